@@ -1,0 +1,27 @@
+# common/: pure values and math (CPPN, ribbon decoding and geometry, RNG), and proto conversion.
+
+# The pure core: no protobuf, sockets, files or logging.
+add_library(ribo_common STATIC
+  cppn/activation.cc
+  cppn/genome.cc
+  cppn/network.cc
+  ribbon/box_overlap.cc
+  ribbon/decode.cc
+  ribbon/fold_collision.cc
+  ribbon/fold_pattern.cc
+  ribbon/geometry.cc
+  ribbon/ribbon_config.cc
+  ribbon/seed_genome.cc
+  util/rng.cc)
+target_include_directories(ribo_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ribo_common PUBLIC Eigen3::Eigen PRIVATE ribo_warnings)
+
+# Schema messages <-> structs, and reading messages from text.
+add_library(ribo_common_proto STATIC
+  proto/convert.cc
+  proto/message_io.cc)
+target_link_libraries(ribo_common_proto PUBLIC ribo_common ribo_proto PRIVATE ribo_warnings)
+
+# Command-line glue shared by the tools.
+add_library(ribo_common_cli STATIC cli/message_options.cc)
+target_link_libraries(ribo_common_cli PUBLIC ribo_common_proto CLI11::CLI11 PRIVATE ribo_warnings)

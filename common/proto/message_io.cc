@@ -1,0 +1,76 @@
+// Text-format and JSON parsing with located errors.
+#include "common/proto/message_io.h"
+
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/text_format.h>
+#include <google/protobuf/util/json_util.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace ribo {
+namespace {
+
+// Keeps the first error the text-format parser reports, with its position (1-based).
+class FirstError : public google::protobuf::io::ErrorCollector {
+ public:
+  void AddError(int line, google::protobuf::io::ColumnNumber column,
+                const std::string& message) override {
+    if (message_.empty()) {
+      line_ = line + 1;
+      column_ = column + 1;
+      message_ = message;
+    }
+  }
+  void AddWarning(int, google::protobuf::io::ColumnNumber, const std::string&) override {}
+
+  std::string Describe(std::string_view source) const {
+    return std::string(source) + ":" + std::to_string(line_) + ":" + std::to_string(column_) +
+           ": " + message_;
+  }
+
+ private:
+  int line_ = 0;
+  int column_ = 0;
+  std::string message_;
+};
+
+}  // namespace
+
+Result<bool> ParseMessage(std::string_view text, std::string_view source,
+                          google::protobuf::Message* message) {
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string_view::npos && text[first] == '{') {
+    const auto status = google::protobuf::util::JsonStringToMessage(
+        google::protobuf::StringPiece(text.data(), text.size()), message);
+    if (!status.ok()) {
+      return Error{std::string(source) + ": not a valid " + message->GetTypeName() +
+                   " in JSON: " + std::string(status.message())};
+    }
+    return true;
+  }
+  google::protobuf::TextFormat::Parser parser;
+  FirstError errors;
+  parser.RecordErrorsTo(&errors);
+  if (!parser.ParseFromString(std::string(text), message)) return Error{errors.Describe(source)};
+  return true;
+}
+
+Result<bool> ReadMessageFile(const std::string& path, google::protobuf::Message* message) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path + ": cannot open file"};
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return Error{path + ": read failed"};
+  return ParseMessage(text.str(), path, message);
+}
+
+std::string ToJsonLine(const google::protobuf::Message& message) {
+  google::protobuf::util::JsonPrintOptions options;
+  options.preserve_proto_field_names = true;
+  std::string json;
+  (void)google::protobuf::util::MessageToJsonString(message, &json, options);
+  return json;
+}
+
+}  // namespace ribo

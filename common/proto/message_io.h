@@ -1,0 +1,25 @@
+// Reading schema messages from text: protobuf text format or JSON, with errors that name the
+// file, line and column.
+#pragma once
+
+#include <google/protobuf/message.h>
+
+#include <string>
+#include <string_view>
+
+#include "common/util/result.h"
+
+namespace ribo {
+
+// Parses `text` into `message`: JSON when the first non-blank character is '{', protobuf text
+// format otherwise. `source` names the input in errors ("genome.txtpb:3:7: ...").
+Result<bool> ParseMessage(std::string_view text, std::string_view source,
+                          google::protobuf::Message* message);
+
+// Reads and parses a file; a missing or unreadable file is an error naming it.
+Result<bool> ReadMessageFile(const std::string& path, google::protobuf::Message* message);
+
+// One-line JSON with the schema's field names, for results printed by the tools.
+std::string ToJsonLine(const google::protobuf::Message& message);
+
+}  // namespace ribo

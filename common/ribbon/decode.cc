@@ -1,0 +1,68 @@
+// CPPN outputs to folds and ribbon lengths.
+#include "common/ribbon/decode.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace ribo {
+
+CppnInputs InputsAt(std::uint32_t position, std::uint32_t segments) {
+  const double half = static_cast<double>(segments) / 2.0;
+  const double x = (static_cast<double>(position) - half) / half;
+  return {x, std::fabs(x)};
+}
+
+Fold FoldFromOutputs(double ud, double lr, double threshold) {
+  if (!std::isfinite(ud)) ud = 0.0;
+  if (!std::isfinite(lr)) lr = 0.0;
+  const double a_ud = std::fabs(ud);
+  const double a_lr = std::fabs(lr);
+  if (a_ud > a_lr) return a_ud > threshold ? (ud > 0 ? Fold::kUp : Fold::kDown) : Fold::kNone;
+  return a_lr > threshold ? (lr > 0 ? Fold::kLeft : Fold::kRight) : Fold::kNone;
+}
+
+std::uint32_t LengthFromOutput(double m, const LengthRange& range, std::uint32_t motor_spacing) {
+  const std::uint32_t k = motor_spacing;
+  const std::uint32_t lowest = (range.min_segments + k - 1) / k * k;
+  const std::uint32_t highest = range.max_segments / k * k;
+  if (!std::isfinite(m)) return lowest;
+  const double wanted = range.min_segments + (std::clamp(m, -1.0, 1.0) + 1.0) / 2.0 *
+                                                 (range.max_segments - range.min_segments);
+  const auto rounded = static_cast<std::uint32_t>(std::lround(wanted / k)) * k;
+  return std::clamp(rounded, lowest, highest);
+}
+
+std::optional<std::string> CheckRibbonNetwork(const Network& network, const RibbonLayout& layout) {
+  const std::size_t outputs = layout.variable ? kVariableLengthOutputs : kFixedLengthOutputs;
+  if (network.num_inputs() != kRibbonInputs || network.num_outputs() != outputs) {
+    return "the ribbon CPPN needs " + std::to_string(kRibbonInputs) + " inputs (x, d) and " +
+           std::to_string(outputs) +
+           (layout.variable ? " outputs (ud, lr, m)" : " outputs (ud, lr)") + "; the genome has " +
+           std::to_string(network.num_inputs()) + " inputs and " +
+           std::to_string(network.num_outputs()) + " outputs";
+  }
+  return std::nullopt;
+}
+
+FoldPattern DecodeRibbon(Network& network, const RibbonLayout& layout, double fold_threshold) {
+  std::array<double, kVariableLengthOutputs> out{};
+  const std::span<double> outputs(out.data(), network.num_outputs());
+  std::uint32_t segments = layout.segments;
+  if (layout.variable) {
+    const std::array<double, kRibbonInputs> origin{0.0, 0.0};
+    network.Activate(origin, outputs);
+    segments = LengthFromOutput(out[2], *layout.variable, layout.motor_spacing);
+  }
+  FoldPattern pattern(segments, Fold::kNone);
+  for (std::uint32_t p = 1; p < segments; ++p) {
+    if (p % layout.motor_spacing == 0) continue;  // Control elements are never bent.
+    const CppnInputs in = InputsAt(p, segments);
+    const std::array<double, kRibbonInputs> inputs{in.x, in.d};
+    network.Activate(inputs, outputs);
+    pattern[p] = FoldFromOutputs(out[0], out[1], fold_threshold);
+  }
+  return pattern;
+}
+
+}  // namespace ribo

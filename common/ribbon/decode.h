@@ -1,0 +1,44 @@
+// Ribbon decoding: the printer queries the CPPN at every position and turns its outputs into
+// folds (paper, section 3.1; SPEC.md "CPPN query and folds").
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "common/cppn/network.h"
+#include "common/ribbon/fold_pattern.h"
+#include "common/ribbon/ribbon_config.h"
+#include "common/util/result.h"
+
+namespace ribo {
+
+// The ribbon CPPN's interface, in node id order within each kind.
+inline constexpr std::size_t kRibbonInputs = 2;           // x, d.
+inline constexpr std::size_t kFixedLengthOutputs = 2;     // ud, lr.
+inline constexpr std::size_t kVariableLengthOutputs = 3;  // ud, lr, m.
+
+struct CppnInputs {
+  double x;  // Signed position, (p - N/2) / (N/2), in [-1, 1).
+  double d;  // Distance from the ribbon centre, |x|: the symmetric input.
+};
+CppnInputs InputsAt(std::uint32_t position, std::uint32_t segments);
+
+// The fold of the larger of |ud|, |lr| when it exceeds the threshold; a tie goes to lr, as the
+// paper's rule reads ("if |ud| > |lr|" folds up or down). A non-finite output counts as 0.
+Fold FoldFromOutputs(double ud, double lr, double threshold);
+
+// The variable length chosen by output m in [-1, 1]: min + (m + 1) / 2 * (max - min), rounded
+// to the nearest multiple of `motor_spacing` inside the range. A non-finite m picks the
+// shortest length. REQUIRES: ValidateLayout passes for this range and spacing.
+std::uint32_t LengthFromOutput(double m, const LengthRange& range, std::uint32_t motor_spacing);
+
+// Checks that the network has the ribbon CPPN's inputs and outputs for this layout.
+std::optional<std::string> CheckRibbonNetwork(const Network& network, const RibbonLayout& layout);
+
+// Decodes the whole ribbon: its length (queried once at x = d = 0 for variable length), then a
+// fold for every position p >= 1 that is not a motor boundary.
+// REQUIRES: ValidateLayout(layout) and CheckRibbonNetwork(network, layout) pass.
+FoldPattern DecodeRibbon(Network& network, const RibbonLayout& layout, double fold_threshold);
+
+}  // namespace ribo

@@ -1,0 +1,55 @@
+// The configuration of a ribbon (its length, motors, collision rule) and of the folding printer.
+// Defaults are SPEC.md's; the schema (proto/ribo/v1/ribo.proto) carries the same defaults.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace ribo {
+
+enum class CollisionMode : std::uint8_t {
+  kOn,   // Fold check before simulation; parts collide with each other and the ground.
+  kOff,  // No fold check; parts pass through each other; only ground contacts.
+};
+
+struct LengthRange {
+  std::uint32_t min_segments = 60;
+  std::uint32_t max_segments = 300;
+
+  bool operator==(const LengthRange&) const = default;
+};
+
+struct RibbonLayout {
+  std::uint32_t segments = 60;          // Fixed length; ignored when `variable` is set.
+  std::optional<LengthRange> variable;  // The CPPN chooses the length in this range.
+  std::uint32_t motor_spacing = 30;     // k: a hinge motor every k segments.
+  CollisionMode collisions = CollisionMode::kOn;
+
+  bool operator==(const RibbonLayout&) const = default;
+};
+
+// The printer and the material: how big a segment is and how the CPPN's outputs become folds.
+struct FoldingConfig {
+  double segment_length_m = 0.5;     // Along the feed direction.
+  double segment_width_m = 0.4;      // Across the ribbon, in its plane.
+  double segment_thickness_m = 0.1;  // Normal to the ribbon's plane.
+  double fold_angle_deg = 45.0;
+  double fold_threshold = 0.4;         // An output folds only when its magnitude exceeds this.
+  double overlap_tolerance_m = 0.001;  // Boxes that only touch (or overlap less) don't collide.
+
+  bool operator==(const FoldingConfig&) const = default;
+};
+
+// Checks the layout alone: a positive spacing, a fixed length that is a positive multiple of
+// it, a variable range that holds one. Returns the problem, or nothing when valid.
+std::optional<std::string> ValidateLayout(const RibbonLayout& layout);
+// Checks that lengths are positive, the angle in (0, 180) and the threshold in [0, 1).
+std::optional<std::string> ValidateFolding(const FoldingConfig& folding);
+
+// Number of motors of a ribbon of `segments` segments: hinges at k, 2k, ..., N - k.
+inline std::uint32_t MotorCount(std::uint32_t segments, std::uint32_t motor_spacing) {
+  return segments / motor_spacing - 1;
+}
+
+}  // namespace ribo

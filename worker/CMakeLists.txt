@@ -1,0 +1,16 @@
+# worker/: the ODE simulation core, the job seam, and the ribo-worker tool.
+
+# The simulation core: a pure function of a request; links ODE, no sockets, protobuf or logging.
+add_library(ribo_sim STATIC
+  sim/evaluate.cc
+  sim/ode_scene.cc
+  sim/physics_config.cc
+  sim/simulate.cc)
+target_link_libraries(ribo_sim PUBLIC ribo_common PkgConfig::ODE PRIVATE ribo_warnings)
+
+# Job messages to evaluations and back.
+add_library(ribo_worker_job STATIC evaluate_job.cc)
+target_link_libraries(ribo_worker_job PUBLIC ribo_sim ribo_common_proto PRIVATE ribo_warnings)
+
+add_executable(ribo-worker main.cc cli/robot_options.cc)
+target_link_libraries(ribo-worker PRIVATE ribo_worker_job ribo_common_cli ribo_warnings)

@@ -1,0 +1,29 @@
+// EvaluateJob: the worker's seam between the schema and the simulation core. A job message
+// becomes an EvaluationRequest (checked once here), is evaluated, and comes back as a result
+// message that names the job.
+#pragma once
+
+#include "common/util/result.h"
+#include "ribo/v1/ribo.pb.h"
+#include "worker/sim/evaluate.h"
+
+namespace ribo {
+
+namespace pb = ::ribo::v1;
+
+// The physics fields of a simulation spec, validated; unset fields take the schema defaults.
+Result<PhysicsConfig> PhysicsFromProto(const pb::SimulationSpec& message);
+void PhysicsToProto(const PhysicsConfig& physics, pb::SimulationSpec* message);
+
+// Everything a job asks for, or why it cannot be evaluated.
+Result<EvaluationRequest> RequestFromJob(const pb::EvaluationJob& job);
+
+// The result message for `evaluation` of `job`: the job's identity copied, every outcome field.
+pb::EvaluationResult ResultToProto(const Evaluation& evaluation, const pb::EvaluationJob& job,
+                                   double compute_time_s);
+
+// Evaluates a job; invalid jobs give INVALID_INPUT results, never exceptions. Measures its own
+// wall time into compute_time_s, the one field that differs between identical runs.
+pb::EvaluationResult EvaluateJob(const pb::EvaluationJob& job);
+
+}  // namespace ribo

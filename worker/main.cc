@@ -1,0 +1,88 @@
+// ribo-worker: evaluates ribbon robots. `eval` and `fold` work on files and patterns given on
+// the command line.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "common/proto/convert.h"
+#include "common/proto/message_io.h"
+#include "common/ribbon/fold_collision.h"
+#include "common/ribbon/geometry.h"
+#include "worker/cli/robot_options.h"
+#include "worker/evaluate_job.h"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+
+void PrintError(const std::string& command, const std::string& message) {
+  std::cerr << "ribo-worker " << command << ": " << message << "\n";
+}
+
+// Prints one JSON result per job; any invalid job is reported on stderr and fails the command.
+int RunEval(const ribo::RobotOptions& options) {
+  auto jobs = options.Jobs();
+  if (!jobs) {
+    PrintError("eval", jobs.error());
+    return kExitBadInput;
+  }
+  const auto labels = options.Labels();
+  int status = 0;
+  for (std::size_t i = 0; i < jobs->size(); ++i) {
+    const ribo::v1::EvaluationResult result = ribo::EvaluateJob((*jobs)[i]);
+    if (result.status() == ribo::v1::INVALID_INPUT) {
+      PrintError("eval", labels[i] + ": " + result.reason());
+      status = kExitBadInput;
+      continue;
+    }
+    std::cout << ribo::ToJsonLine(result) << "\n";
+  }
+  return status;
+}
+
+// Prints the folded geometry of each robot, with its collision verdict.
+int RunFold(const ribo::RobotOptions& options) {
+  auto jobs = options.Jobs();
+  if (!jobs) {
+    PrintError("fold", jobs.error());
+    return kExitBadInput;
+  }
+  const auto labels = options.Labels();
+  int status = 0;
+  for (std::size_t i = 0; i < jobs->size(); ++i) {
+    auto request = ribo::RequestFromJob((*jobs)[i]);
+    auto pattern = request ? ribo::ResolveFoldPattern(*request)
+                           : ribo::Result<ribo::FoldPattern>(ribo::Error{request.error()});
+    if (!pattern) {
+      PrintError("fold", labels[i] + ": " + pattern.error());
+      status = kExitBadInput;
+      continue;
+    }
+    const std::uint32_t k = request->layout.motor_spacing;
+    const ribo::FoldedRibbon ribbon = ribo::FoldRibbon(*pattern, k, request->folding);
+    const auto collision = ribo::FindFoldCollision(ribbon, request->folding.overlap_tolerance_m);
+    std::cout << ribo::ToJsonLine(ribo::FoldedRobotToProto(*pattern, ribbon, collision)) << "\n";
+  }
+  return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ribo-worker: folds ribbon robots, simulates them in ODE and scores their walk"};
+  app.require_subcommand(1);
+
+  CLI::App* eval =
+      app.add_subcommand("eval", "Evaluate genomes or fold patterns; one JSON line each");
+  const ribo::RobotOptions eval_options(*eval);
+  CLI::App* fold = app.add_subcommand(
+      "fold", "Print the folded geometry as JSON: segments, motors, collision verdict");
+  const ribo::RobotOptions fold_options(*fold);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  if (eval->parsed()) return RunEval(eval_options);
+  return RunFold(fold_options);
+}

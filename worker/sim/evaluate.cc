@@ -1,0 +1,97 @@
+// One evaluation, from genome or pattern to fitness.
+#include "worker/sim/evaluate.h"
+
+#include "common/cppn/network.h"
+#include "common/ribbon/decode.h"
+#include "common/ribbon/geometry.h"
+
+namespace ribo {
+namespace {
+
+Evaluation Invalid(std::string reason) {
+  Evaluation e;
+  e.status = EvaluationStatus::kInvalidInput;
+  e.reason = std::move(reason);
+  return e;
+}
+
+}  // namespace
+
+std::optional<std::string> CheckPatternFits(const FoldPattern& pattern,
+                                            const RibbonLayout& layout) {
+  const auto n = static_cast<std::uint32_t>(pattern.size());
+  if (layout.variable) {
+    if (n < layout.variable->min_segments || n > layout.variable->max_segments) {
+      return "fold pattern has " + std::to_string(n) + " segments, outside the ribbon's range [" +
+             std::to_string(layout.variable->min_segments) + ", " +
+             std::to_string(layout.variable->max_segments) + "]";
+    }
+  } else if (n != layout.segments) {
+    return "fold pattern has " + std::to_string(n) + " segments but the ribbon has " +
+           std::to_string(layout.segments);
+  }
+  if (n % layout.motor_spacing != 0) {
+    return "fold pattern has " + std::to_string(n) +
+           " segments, not a multiple of the motor spacing " + std::to_string(layout.motor_spacing);
+  }
+  for (std::uint32_t p = 0; p < n; p += layout.motor_spacing) {
+    if (pattern[p] != Fold::kNone) {
+      return "fold pattern position " + std::to_string(p) + ": '" +
+             std::string(1, FoldChar(pattern[p])) + "' at a motor boundary";
+    }
+  }
+  return std::nullopt;
+}
+
+Result<FoldPattern> ResolveFoldPattern(const EvaluationRequest& request) {
+  if (auto problem = ValidateLayout(request.layout)) return Error{*problem};
+  if (auto problem = ValidateFolding(request.folding)) return Error{*problem};
+  if (const auto* genome = std::get_if<Genome>(&request.robot)) {
+    Result<Network> network = Network::Compile(*genome);
+    if (!network) return Error{"genome " + std::to_string(genome->id) + ": " + network.error()};
+    if (auto problem = CheckRibbonNetwork(*network, request.layout)) return Error{*problem};
+    return DecodeRibbon(network.value(), request.layout, request.folding.fold_threshold);
+  }
+  const auto& pattern = std::get<FoldPattern>(request.robot);
+  if (auto problem = CheckPatternFits(pattern, request.layout)) return Error{*problem};
+  return pattern;
+}
+
+Evaluation Evaluate(const EvaluationRequest& request, PhaseObserver* observer) {
+  if (auto problem = ValidatePhysics(request.physics)) return Invalid(*problem);
+  Result<FoldPattern> resolved = ResolveFoldPattern(request);
+  if (!resolved) return Invalid(resolved.error());
+  FoldPattern pattern = std::move(resolved).value();
+
+  Evaluation result;
+  const std::uint32_t k = request.layout.motor_spacing;
+  result.segments = static_cast<std::uint32_t>(pattern.size());
+  result.motors = MotorCount(result.segments, k);
+  const FoldedRibbon ribbon = FoldRibbon(pattern, k, request.folding);
+  result.pattern = std::move(pattern);
+
+  if (request.layout.collisions == CollisionMode::kOn) {
+    result.collision = FindFoldCollision(ribbon, request.folding.overlap_tolerance_m);
+    if (result.collision) {
+      result.status = EvaluationStatus::kFoldCollision;
+      result.reason = "segments " + std::to_string(result.collision->first) + " and " +
+                      std::to_string(result.collision->second) + " overlap";
+      return result;
+    }
+  }
+
+  const SimulationOutcome sim =
+      Simulate(ribbon, request.layout.collisions, request.physics, observer);
+  result.status =
+      sim.status == SimulationStatus::kOk ? EvaluationStatus::kOk : EvaluationStatus::kUnstable;
+  if (sim.status == SimulationStatus::kUnstable) {
+    result.reason = "unstable at step " + std::to_string(sim.steps_simulated);
+  }
+  result.fitness = sim.fitness;
+  result.start_com = sim.start_com;
+  result.end_com = sim.end_com;
+  result.steps_simulated = sim.steps_simulated;
+  return result;
+}
+
+}  // namespace ribo

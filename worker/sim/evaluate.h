@@ -1,0 +1,59 @@
+// Evaluate: the whole evaluation of one robot as a pure function: decode the CPPN (or take a
+// given fold pattern), fold the ribbon, apply the folding collision rule, simulate, score.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+
+#include "common/cppn/genome.h"
+#include "common/ribbon/fold_collision.h"
+#include "common/ribbon/fold_pattern.h"
+#include "common/ribbon/ribbon_config.h"
+#include "common/util/result.h"
+#include "worker/sim/physics_config.h"
+#include "worker/sim/simulate.h"
+
+namespace ribo {
+
+struct EvaluationRequest {
+  std::variant<Genome, FoldPattern> robot;  // A CPPN to decode, or the folds themselves.
+  RibbonLayout layout;
+  FoldingConfig folding;
+  PhysicsConfig physics;
+};
+
+enum class EvaluationStatus : std::uint8_t {
+  kOk,
+  kFoldCollision,  // Fitness 0; `collision` holds the first offending pair.
+  kUnstable,       // Fitness 0.
+  kInvalidInput,   // Fitness 0; `reason` says what was wrong.
+};
+
+struct Evaluation {
+  EvaluationStatus status = EvaluationStatus::kOk;
+  std::string reason;  // For kInvalidInput (and a short note for the other failures).
+  double fitness = 0.0;
+  std::uint32_t segments = 0;
+  std::uint32_t motors = 0;
+  FoldPattern pattern;
+  Eigen::Vector3d start_com{0, 0, 0};
+  Eigen::Vector3d end_com{0, 0, 0};
+  std::uint32_t steps_simulated = 0;
+  std::optional<SegmentPair> collision;
+};
+
+// Expected failures are statuses, never exceptions. Deterministic: the same request gives the
+// same Evaluation bit for bit. One evaluation at a time per process (see simulate.h).
+Evaluation Evaluate(const EvaluationRequest& request, PhaseObserver* observer = nullptr);
+
+// The fold pattern a request describes: the CPPN decoded for its layout, or the given pattern
+// checked against the layout. Fails with the reason on invalid input of any kind.
+Result<FoldPattern> ResolveFoldPattern(const EvaluationRequest& request);
+
+// Why a fold pattern cannot be used on this layout (wrong length, a fold at position 0 or at a
+// motor boundary), or nothing.
+std::optional<std::string> CheckPatternFits(const FoldPattern& pattern, const RibbonLayout& layout);
+
+}  // namespace ribo

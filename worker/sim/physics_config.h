@@ -1,0 +1,43 @@
+// PhysicsConfig: the numbers of the ODE simulation and the actuation (SPEC.md "Actuation",
+// "Simulation"). Defaults are SPEC.md's and match proto/ribo/v1/ribo.proto.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <string>
+
+namespace ribo {
+
+struct PhysicsConfig {
+  double density_kg_per_m3 = 0.1;  // Of every segment (paper, Table 1).
+
+  // Hinge j's target: clamp(amplitude * sin(w * step + j * phase_offset), +-target_limit).
+  double amplitude_rad = 5.0;                    // The paper's "5 sin(t)".
+  double angular_frequency_rad_per_step = 0.03;  // w.
+  double phase_offset_rad = std::numbers::pi;    // Consecutive hinges in antiphase.
+  double target_limit_deg = 45.0;
+  double servo_gain_per_s = 9.0;  // Hinge velocity = gain * (target - angle).
+  double max_torque_n_m = 5.0;    // dParamFMax.
+  double joint_stop_deg = 45.0;   // Hinge stops at +-this.
+
+  std::uint32_t steps = 1500;
+  double time_step_s = 0.01;
+  double gravity_m_per_s2 = -9.8;  // Along z.
+  double erp = 0.1;
+  double cfm = 1e-4;
+  double friction_mu = std::numeric_limits<double>::infinity();
+  double drop_height_m = 0.01;              // Lowest point above the ground at step 0.
+  double instability_limit_m = 1e4;         // A body beyond this, or NaN: the run is unstable.
+  std::uint32_t quickstep_iterations = 20;  // ODE's default for dWorldQuickStep.
+  std::uint32_t max_contacts_per_pair = 4;  // Contact points dCollide may return per geom pair.
+  std::uint32_t ode_seed = 0;               // dRandSetSeed before every evaluation.
+
+  bool operator==(const PhysicsConfig&) const = default;
+};
+
+// Returns what is wrong (naming the field), or nothing when every value is usable.
+std::optional<std::string> ValidatePhysics(const PhysicsConfig& config);
+
+}  // namespace ribo
