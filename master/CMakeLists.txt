@@ -1,1 +1,1 @@
-# master/: NEAT and the sweep dispatcher (issues 3 and 4).
+# master/: CPPN-NEAT as a pure core over an evaluation seam, then the sweep dispatcher and CLI.

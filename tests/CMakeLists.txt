@@ -1,1 +1,23 @@
-# tests/
+# tests/: GoogleTest suites mirroring the sources. ctest labels: unit (no sockets or processes),
+# integration (one process, inproc sockets), multiprocess (real binaries on loopback).
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
+
+# ribo_add_test(NAME LABEL label SOURCES ... LIBS ... [TIMEOUT seconds])
+function(ribo_add_test name)
+  cmake_parse_arguments(arg "" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(NOT arg_TIMEOUT)
+    set(arg_TIMEOUT 60)
+  endif()
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gtest_main GTest::gmock ribo_warnings)
+  target_compile_definitions(${name} PRIVATE
+    RIBO_BINARY_DIR="${PROJECT_BINARY_DIR}" RIBO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name}
+    PROPERTIES LABELS ${arg_LABEL} TIMEOUT ${arg_TIMEOUT}
+    DISCOVERY_TIMEOUT 30)
+endfunction()
+
+add_subdirectory(common)
+add_subdirectory(worker)
+add_subdirectory(master)

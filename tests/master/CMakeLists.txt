@@ -1,0 +1,1 @@
+# Tests of master/ (NEAT and the sweep dispatcher).
