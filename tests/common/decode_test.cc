@@ -1,0 +1,106 @@
+// Decoding CPPN outputs into folds and ribbon lengths (SPEC.md "CPPN query and folds").
+#include "common/ribbon/decode.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "common/ribbon/seed_genome.h"
+
+namespace ribo {
+namespace {
+
+TEST(Decode, InputsAreSignedPositionAndDistanceFromCentre) {
+  EXPECT_DOUBLE_EQ(InputsAt(0, 60).x, -1.0);
+  EXPECT_DOUBLE_EQ(InputsAt(30, 60).x, 0.0);
+  EXPECT_DOUBLE_EQ(InputsAt(45, 60).x, 0.5);
+  EXPECT_DOUBLE_EQ(InputsAt(15, 60).d, 0.5);
+  EXPECT_DOUBLE_EQ(InputsAt(45, 60).d, 0.5);
+}
+
+TEST(Decode, ThresholdRule) {
+  EXPECT_EQ(FoldFromOutputs(0.4, -0.4, 0.4), Fold::kNone);  // Must exceed, not reach.
+  EXPECT_EQ(FoldFromOutputs(0.41, 0.1, 0.4), Fold::kUp);
+  EXPECT_EQ(FoldFromOutputs(-0.9, 0.5, 0.4), Fold::kDown);
+  EXPECT_EQ(FoldFromOutputs(0.5, 0.6, 0.4), Fold::kLeft);
+  EXPECT_EQ(FoldFromOutputs(0.5, -0.6, 0.4), Fold::kRight);
+  EXPECT_EQ(FoldFromOutputs(0.7, -0.7, 0.4), Fold::kRight);  // A tie goes to left/right.
+  EXPECT_EQ(FoldFromOutputs(0.1, 0.2, 0.4), Fold::kNone);
+}
+
+TEST(Decode, NonFiniteOutputCountsAsZero) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(FoldFromOutputs(nan, 0.9, 0.4), Fold::kLeft);
+  EXPECT_EQ(FoldFromOutputs(-0.9, nan, 0.4), Fold::kDown);
+  EXPECT_EQ(FoldFromOutputs(nan, nan, 0.4), Fold::kNone);
+}
+
+TEST(Decode, VariableLengthMapsOutputOntoTheRangeInMultiplesOfK) {
+  const LengthRange range{60, 300};
+  EXPECT_EQ(LengthFromOutput(-1.0, range, 30), 60u);
+  EXPECT_EQ(LengthFromOutput(1.0, range, 30), 300u);
+  EXPECT_EQ(LengthFromOutput(0.0, range, 30), 180u);
+  EXPECT_EQ(LengthFromOutput(-0.99, range, 15), 60u);  // 61.2 rounds to 60.
+  EXPECT_EQ(LengthFromOutput(-0.9, range, 10), 70u);   // 72 rounds to 70.
+  EXPECT_EQ(LengthFromOutput(std::numeric_limits<double>::quiet_NaN(), range, 30), 60u);
+  EXPECT_EQ(LengthFromOutput(-1.0, LengthRange{50, 100}, 30), 60u);  // Stays inside the range.
+}
+
+TEST(Decode, SeedWithZeroWeightsPrintsAStraightRibbon) {
+  Result<Network> net = Network::Compile(RibbonSeedGenome(false, 0.0));
+  ASSERT_TRUE(net.ok()) << net.error();
+  const FoldPattern pattern = DecodeRibbon(net.value(), RibbonLayout{}, 0.4);
+  EXPECT_EQ(FormatFoldPattern(pattern), std::string(60, '.'));
+}
+
+TEST(Decode, StrongBiasFoldsEveryPositionExceptTheBoundaries) {
+  Genome genome = RibbonSeedGenome(false, 0.0);
+  genome.connections[1].weight = 1.0;  // bias -> ud: ud = bipolar(1) = 0.985 everywhere.
+  Result<Network> net = Network::Compile(genome);
+  ASSERT_TRUE(net.ok()) << net.error();
+  RibbonLayout layout;
+  layout.segments = 30;
+  layout.motor_spacing = 10;
+  EXPECT_EQ(FormatFoldPattern(DecodeRibbon(net.value(), layout, 0.4)),
+            ".UUUUUUUUU.UUUUUUUUU.UUUUUUUUU");
+}
+
+TEST(Decode, DistanceInputMakesSymmetricPatterns) {
+  Genome genome = RibbonSeedGenome(false, 0.0);
+  genome.connections[2].weight = 2.0;   // d -> lr
+  genome.connections[3].weight = -1.0;  // bias -> lr: lr = bipolar(2d - 1).
+  Result<Network> net = Network::Compile(genome);
+  ASSERT_TRUE(net.ok()) << net.error();
+  RibbonLayout layout;
+  layout.segments = 60;
+  layout.motor_spacing = 60;
+  const std::string text = FormatFoldPattern(DecodeRibbon(net.value(), layout, 0.4));
+  // Position p and 60 - p have the same d, so the same fold.
+  for (int p = 1; p < 60; ++p) EXPECT_EQ(text[p], text[60 - p]) << "position " << p;
+  EXPECT_EQ(text[1], 'L');   // d near 1.
+  EXPECT_EQ(text[30], 'R');  // d = 0.
+}
+
+TEST(Decode, VariableLengthQueriesOutputM) {
+  Genome genome = RibbonSeedGenome(true, 0.0);
+  genome.connections[5].weight = 10.0;  // bias -> m: m ~ 1, the longest ribbon.
+  Result<Network> net = Network::Compile(genome);
+  ASSERT_TRUE(net.ok()) << net.error();
+  RibbonLayout layout;
+  layout.variable = LengthRange{60, 300};
+  layout.motor_spacing = 15;
+  ASSERT_FALSE(CheckRibbonNetwork(*net, layout).has_value());
+  EXPECT_EQ(DecodeRibbon(net.value(), layout, 0.4).size(), 300u);
+}
+
+TEST(Decode, NetworkMustMatchTheLayout) {
+  Result<Network> fixed = Network::Compile(RibbonSeedGenome(false, 0.0));
+  ASSERT_TRUE(fixed.ok());
+  RibbonLayout variable;
+  variable.variable = LengthRange{};
+  EXPECT_TRUE(CheckRibbonNetwork(*fixed, variable).has_value());
+  EXPECT_FALSE(CheckRibbonNetwork(*fixed, RibbonLayout{}).has_value());
+}
+
+}  // namespace
+}  // namespace ribo

@@ -1,0 +1,116 @@
+// Oriented-box overlap and the folding collision rule (paper, section 4.1).
+#include "common/ribbon/fold_collision.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "common/ribbon/box_overlap.h"
+#include "tests/common/test_patterns.h"
+
+namespace ribo {
+namespace {
+
+OrientedBox UnitBox(const Eigen::Vector3d& center,
+                    const Eigen::Matrix3d& axes = Eigen::Matrix3d::Identity()) {
+  return {center, axes, Eigen::Vector3d(0.5, 0.5, 0.5)};
+}
+
+TEST(BoxOverlap, CoincidentAndInterpenetratingBoxesOverlap) {
+  EXPECT_TRUE(BoxesOverlap(UnitBox({0, 0, 0}), UnitBox({0, 0, 0}), 0.001));
+  EXPECT_TRUE(BoxesOverlap(UnitBox({0, 0, 0}), UnitBox({0.998, 0, 0}), 0.001));
+}
+
+TEST(BoxOverlap, BoxesThatOnlyTouchDoNotOverlap) {
+  EXPECT_FALSE(BoxesOverlap(UnitBox({0, 0, 0}), UnitBox({1.0, 0, 0}), 0.001));
+  EXPECT_FALSE(BoxesOverlap(UnitBox({0, 0, 0}), UnitBox({0.9995, 0, 0}), 0.001));   // Within 1 mm.
+  EXPECT_FALSE(BoxesOverlap(UnitBox({0, 0, 0}), UnitBox({1.0, 1.0, 1.0}), 0.001));  // Corners.
+}
+
+TEST(BoxOverlap, RotatedBoxes) {
+  const Eigen::Matrix3d r45 =
+      Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  // A diamond's corner reaches sqrt(0.5) = 0.707 from its centre.
+  EXPECT_TRUE(BoxesOverlap(UnitBox({0, 0, 0}), UnitBox({1.2, 0, 0}, r45), 0.001));
+  EXPECT_FALSE(BoxesOverlap(UnitBox({0, 0, 0}), UnitBox({1.22, 0, 0}, r45), 0.001));
+}
+
+TEST(BoxOverlap, EdgeEdgeSeparationNeedsACrossAxis) {
+  // Two long bars crossing at right angles in plan, one above the other: only the axis
+  // x cross y (= z) separates them, which a face axis test also finds; tilt them so that
+  // only an edge-edge axis does.
+  const Eigen::Matrix3d a =
+      Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d b =
+      Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const OrientedBox bar_a{{0, 0, 0}, a, Eigen::Vector3d(2, 0.1, 0.1)};
+  OrientedBox bar_b{{0, 0, 0.5}, b, Eigen::Vector3d(0.1, 2, 0.1)};
+  EXPECT_FALSE(BoxesOverlap(bar_a, bar_b, 0.001));
+  bar_b.center.z() = 0.1;
+  EXPECT_TRUE(BoxesOverlap(bar_a, bar_b, 0.001));
+}
+
+FoldedRibbon Fold(const std::string& text, std::uint32_t spacing) {
+  Result<FoldPattern> pattern = ParseFoldPattern(text, spacing);
+  EXPECT_TRUE(pattern.ok()) << pattern.error();
+  return FoldRibbon(pattern.ok() ? *pattern : FoldPattern{}, spacing, FoldingConfig{});
+}
+
+TEST(FoldCollision, StraightRibbonIsLegal) {
+  EXPECT_FALSE(FindFoldCollision(Fold(std::string(300, '.'), 10), 0.001).has_value());
+}
+
+TEST(FoldCollision, FoldingBackAcrossTwoMotorsIsACollision) {
+  const FoldedRibbon ribbon = Fold(testing::CrossingPattern(), 10);
+  const auto collision = FindFoldCollision(ribbon, 0.001);
+  ASSERT_TRUE(collision.has_value());
+  EXPECT_EQ(*collision, (SegmentPair{2, 23}));
+  EXPECT_GE(collision->second / 10 - collision->first / 10, 2u);
+}
+
+TEST(FoldCollision, TheSameOverlapBetweenNeighbouringPartsIsAllowed) {
+  const FoldedRibbon ribbon = Fold(testing::CrossingPattern(), 20);
+  const auto box = [&](std::uint32_t s) {
+    return OrientedBox{ribbon.segments[s].center, ribbon.segments[s].axes, ribbon.half_extents};
+  };
+  ASSERT_TRUE(BoxesOverlap(box(2), box(23), 0.001));  // Still overlapping, parts 0 and 1.
+  EXPECT_FALSE(FindFoldCollision(ribbon, 0.001).has_value());
+}
+
+TEST(FoldCollision, OverlapsWithinAPartAreAllowed) {
+  // A tight spiral of left folds inside one 60-segment part crosses itself.
+  std::string text(60, 'L');
+  text[0] = '.';
+  const FoldedRibbon ribbon = Fold(text, 60);
+  const OrientedBox first{ribbon.segments[0].center, ribbon.segments[0].axes, ribbon.half_extents};
+  const OrientedBox ninth{ribbon.segments[8].center, ribbon.segments[8].axes, ribbon.half_extents};
+  ASSERT_TRUE(BoxesOverlap(first, ninth, 0.001));  // One full turn later, the same place.
+  EXPECT_FALSE(FindFoldCollision(ribbon, 0.001).has_value());
+}
+
+TEST(FoldCollision, ReportsTheFirstOverlapInPrintOrder) {
+  // Spiral of left folds everywhere but at boundaries: many pairs overlap; the first is the
+  // earliest later segment, paired with its earliest partner.
+  std::string text(60, '.');
+  for (int p = 1; p < 60; ++p) {
+    if (p % 5 != 0) text[p] = 'L';
+  }
+  const FoldedRibbon ribbon = Fold(text, 5);
+  const auto collision = FindFoldCollision(ribbon, 0.001);
+  ASSERT_TRUE(collision.has_value());
+  const auto box = [&](std::uint32_t s) {
+    return OrientedBox{ribbon.segments[s].center, ribbon.segments[s].axes, ribbon.half_extents};
+  };
+  for (std::uint32_t later = 10; later <= collision->second; ++later) {
+    for (std::uint32_t earlier = 0; earlier / 5 + 2 <= later / 5; ++earlier) {
+      if (later < collision->second || earlier < collision->first) {
+        EXPECT_FALSE(BoxesOverlap(box(earlier), box(later), 0.001))
+            << earlier << " and " << later << " overlap before the reported pair";
+      }
+    }
+  }
+  EXPECT_TRUE(BoxesOverlap(box(collision->first), box(collision->second), 0.001));
+}
+
+}  // namespace
+}  // namespace ribo
