@@ -18,6 +18,7 @@ function(ribo_add_test name)
     DISCOVERY_TIMEOUT 30)
 endfunction()
 
+add_subdirectory(support)
 add_subdirectory(common)
 add_subdirectory(worker)
 add_subdirectory(master)

@@ -1,0 +1,40 @@
+// Running the project's real binaries from tests: arguments in, exit status and output back.
+#pragma once
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace ribo::testing {
+
+struct ProcessResult {
+  int exit_code = -1;  // -1 when killed by a signal or timed out.
+  int signal = 0;      // The signal that ended it, if any.
+  bool timed_out = false;
+  std::string out;
+  std::string err;
+};
+
+// Runs `argv` (argv[0] is a path) with stdin closed, waits at most `timeout`, then kills it.
+ProcessResult RunProcess(const std::vector<std::string>& argv,
+                         std::chrono::milliseconds timeout = std::chrono::seconds(60));
+
+// Path of a binary built by this project, e.g. BinaryPath("worker/ribo-worker").
+std::string BinaryPath(const std::string& relative);
+
+// A fresh empty directory under the system temp dir, removed by the destructor.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::string& path() const { return path_; }
+  // Writes `contents` to path()/name and returns the full path.
+  std::string Write(const std::string& name, const std::string& contents) const;
+
+ private:
+  std::string path_;
+};
+
+}  // namespace ribo::testing

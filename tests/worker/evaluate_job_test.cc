@@ -1,0 +1,91 @@
+// The job seam: job messages in, result messages that name the job out.
+#include "worker/evaluate_job.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "common/proto/convert.h"
+#include "common/ribbon/seed_genome.h"
+
+namespace ribo {
+namespace {
+
+using ::testing::HasSubstr;
+
+pb::EvaluationJob PatternJob(const std::string& pattern, std::uint32_t spacing) {
+  pb::EvaluationJob job;
+  job.set_sweep_id("sweep-a");
+  job.set_epoch(3);
+  job.mutable_key()->set_run(2);
+  job.mutable_key()->set_generation(5);
+  job.mutable_key()->set_individual(17);
+  job.set_attempt(1);
+  job.set_fold_pattern(pattern);
+  job.mutable_ribbon()->set_segments(static_cast<std::uint32_t>(pattern.size()));
+  job.mutable_ribbon()->set_motor_spacing(spacing);
+  job.mutable_simulation()->set_steps(50);
+  return job;
+}
+
+TEST(EvaluateJob, ResultNamesTheJob) {
+  const pb::EvaluationResult result = EvaluateJob(PatternJob(std::string(60, '.'), 30));
+  EXPECT_EQ(result.status(), pb::OK) << result.reason();
+  EXPECT_EQ(result.sweep_id(), "sweep-a");
+  EXPECT_EQ(result.epoch(), 3u);
+  EXPECT_EQ(result.key().individual(), 17u);
+  EXPECT_EQ(result.key().generation(), 5u);
+  EXPECT_EQ(result.attempt(), 1u);
+  EXPECT_EQ(result.segments(), 60u);
+  EXPECT_EQ(result.motors(), 1u);
+  EXPECT_EQ(result.steps_simulated(), 50u);
+  EXPECT_EQ(result.fold_pattern(), std::string(60, '.'));
+  EXPECT_GT(result.compute_time_s(), 0.0);
+}
+
+TEST(EvaluateJob, IdenticalJobsGiveIdenticalResultsButForTheTime) {
+  pb::EvaluationResult a = EvaluateJob(PatternJob(std::string(60, '.'), 10));
+  pb::EvaluationResult b = EvaluateJob(PatternJob(std::string(60, '.'), 10));
+  a.clear_compute_time_s();
+  b.clear_compute_time_s();
+  EXPECT_EQ(a.SerializeAsString(), b.SerializeAsString());
+}
+
+TEST(EvaluateJob, GenomeJobsAreDecoded) {
+  pb::EvaluationJob job = PatternJob(std::string(30, '.'), 10);
+  *job.mutable_genome() = GenomeToProto(RibbonSeedGenome(false, 0.0));
+  const pb::EvaluationResult result = EvaluateJob(job);
+  EXPECT_EQ(result.status(), pb::OK) << result.reason();
+  EXPECT_EQ(result.fold_pattern(), std::string(30, '.'));
+}
+
+TEST(EvaluateJob, BadJobsAreInvalidInputWithReason) {
+  pb::EvaluationJob job = PatternJob(std::string(60, '.'), 30);
+  job.clear_fold_pattern();
+  EXPECT_THAT(EvaluateJob(job).reason(), HasSubstr("neither a genome nor a fold pattern"));
+
+  job = PatternJob("..........L.........", 10);
+  pb::EvaluationResult result = EvaluateJob(job);
+  EXPECT_EQ(result.status(), pb::INVALID_INPUT);
+  EXPECT_THAT(result.reason(), HasSubstr("position 10"));
+
+  job = PatternJob(std::string(60, '.'), 30);
+  job.mutable_simulation()->set_erp(2.0);
+  EXPECT_THAT(EvaluateJob(job).reason(), HasSubstr("simulation.erp"));
+
+  job = PatternJob(std::string(60, '.'), 30);
+  job.mutable_ribbon()->set_collision_mode(pb::COLLISION_MODE_UNSPECIFIED);
+  EXPECT_THAT(EvaluateJob(job).reason(), HasSubstr("collision_mode"));
+}
+
+TEST(EvaluateJob, SchemaDefaultsAreTheStructDefaults) {
+  Result<PhysicsConfig> physics = PhysicsFromProto(pb::SimulationSpec());
+  ASSERT_TRUE(physics.ok()) << physics.error();
+  EXPECT_EQ(*physics, PhysicsConfig{});
+  pb::SimulationSpec spec;
+  PhysicsToProto(PhysicsConfig{}, &spec);
+  EXPECT_EQ(spec.SerializeAsString().empty(), false);
+  EXPECT_EQ(*PhysicsFromProto(spec), PhysicsConfig{});
+}
+
+}  // namespace
+}  // namespace ribo

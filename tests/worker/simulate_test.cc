@@ -1,0 +1,148 @@
+// The ODE model: fitness, actuation, collision modes, statuses and determinism.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "common/ribbon/seed_genome.h"
+#include "tests/common/test_patterns.h"
+#include "worker/sim/evaluate.h"
+
+namespace ribo {
+namespace {
+
+using ::testing::HasSubstr;
+
+EvaluationRequest PatternRequest(const std::string& text, std::uint32_t spacing,
+                                 CollisionMode collisions = CollisionMode::kOn) {
+  EvaluationRequest request;
+  Result<FoldPattern> pattern = ParseFoldPattern(text, spacing);
+  EXPECT_TRUE(pattern.ok()) << pattern.error();
+  request.robot = pattern.ok() ? *pattern : FoldPattern{};
+  request.layout.segments = static_cast<std::uint32_t>(text.size());
+  request.layout.motor_spacing = spacing;
+  request.layout.collisions = collisions;
+  return request;
+}
+
+void ExpectSameEvaluation(const Evaluation& a, const Evaluation& b) {
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.fitness, b.fitness);  // Bit for bit, not approximately.
+  EXPECT_EQ(a.start_com, b.start_com);
+  EXPECT_EQ(a.end_com, b.end_com);
+  EXPECT_EQ(a.steps_simulated, b.steps_simulated);
+  EXPECT_EQ(a.pattern, b.pattern);
+}
+
+TEST(WalkingFitness, HorizontalDistanceMinusHeightChange) {
+  EXPECT_DOUBLE_EQ(WalkingFitness({0, 0, 1}, {3, 4, 0}), 4.0);
+  EXPECT_DOUBLE_EQ(WalkingFitness({1, 1, 0}, {1, 1, 2}), -2.0);
+}
+
+TEST(Simulate, SingleRigidPartSettlesByTheDropHeight) {
+  // 30 segments with a motor every 30: one body, no motor. It starts with its underside 1 cm
+  // up and falls flat: F = 0 - 0.01 (hand computed; ERP/CFM penetration is micrometres).
+  const Evaluation e = Evaluate(PatternRequest(std::string(30, '.'), 30));
+  ASSERT_EQ(e.status, EvaluationStatus::kOk) << e.reason;
+  EXPECT_EQ(e.motors, 0u);
+  EXPECT_EQ(e.steps_simulated, 1500u);
+  EXPECT_NEAR(e.start_com.z(), 0.06, 1e-12);  // Drop height + half thickness.
+  EXPECT_NEAR(e.start_com.x(), 7.5, 1e-12);
+  EXPECT_NEAR(e.end_com.z(), 0.05, 1e-4);
+  EXPECT_NEAR(e.fitness, -0.01, 1e-4);
+}
+
+TEST(Simulate, MotorsMoveTheRobotAndWithoutTorqueItLies) {
+  EvaluationRequest request = PatternRequest(std::string(60, '.'), 30);
+  const Evaluation moving = Evaluate(request);
+  ASSERT_EQ(moving.status, EvaluationStatus::kOk);
+  // The one hinge folds the halves up to 45 degrees: the centre of mass rises well above 6 cm.
+  EXPECT_GT(moving.end_com.z(), 0.3);
+  request.physics.max_torque_n_m = 0.0;
+  const Evaluation still = Evaluate(request);
+  ASSERT_EQ(still.status, EvaluationStatus::kOk);
+  EXPECT_NEAR(still.end_com.z(), 0.05, 1e-3);
+}
+
+TEST(Simulate, FoldCollisionIsAStatusWithFitnessZero) {
+  const Evaluation e = Evaluate(PatternRequest(testing::CrossingPattern(), 10));
+  EXPECT_EQ(e.status, EvaluationStatus::kFoldCollision);
+  EXPECT_EQ(e.fitness, 0.0);
+  EXPECT_EQ(e.steps_simulated, 0u);
+  ASSERT_TRUE(e.collision.has_value());
+  EXPECT_EQ(*e.collision, (SegmentPair{2, 23}));
+  EXPECT_EQ(e.motors, 5u);
+}
+
+TEST(Simulate, WithCollisionsOffTheSameDesignSimulates) {
+  const Evaluation e =
+      Evaluate(PatternRequest(testing::CrossingPattern(), 10, CollisionMode::kOff));
+  EXPECT_EQ(e.status, EvaluationStatus::kOk) << e.reason;
+  EXPECT_EQ(e.steps_simulated, 1500u);
+  EXPECT_NE(e.fitness, 0.0);
+}
+
+TEST(Simulate, NeighbouringPartsCollideOnlyWithCollisionsOn) {
+  // Parts 0 and 1 of this design overlap when folded; with collisions on the contacts push
+  // them apart, with collisions off they pass through each other: different motion.
+  const Evaluation on = Evaluate(PatternRequest(testing::CrossingPattern(), 20));
+  const Evaluation off =
+      Evaluate(PatternRequest(testing::CrossingPattern(), 20, CollisionMode::kOff));
+  ASSERT_EQ(on.status, EvaluationStatus::kOk);
+  ASSERT_EQ(off.status, EvaluationStatus::kOk);
+  EXPECT_GT((on.end_com - off.end_com).norm(), 0.01);
+}
+
+TEST(Simulate, RunawayPositionIsUnstableWithFitnessZero) {
+  EvaluationRequest request = PatternRequest(std::string(60, '.'), 30);
+  request.physics.instability_limit_m = 1.0;  // The ribbon is 30 m long: beyond it at once.
+  const Evaluation e = Evaluate(request);
+  EXPECT_EQ(e.status, EvaluationStatus::kUnstable);
+  EXPECT_EQ(e.fitness, 0.0);
+  EXPECT_EQ(e.steps_simulated, 1u);
+}
+
+TEST(Simulate, SameRequestSameResultBitForBit) {
+  const EvaluationRequest a = PatternRequest(testing::CrossingPattern(), 10, CollisionMode::kOff);
+  const Evaluation first = Evaluate(a);
+  // Another robot in between: ODE's process-wide random state must not leak between runs.
+  (void)Evaluate(PatternRequest(testing::CrossingPattern(), 20));
+  ExpectSameEvaluation(first, Evaluate(a));
+}
+
+TEST(Evaluate, GenomeIsDecodedForTheLayout) {
+  EvaluationRequest request;
+  Genome genome = RibbonSeedGenome(false, 0.0);
+  genome.connections[1].weight = 1.0;  // bias -> ud: fold up everywhere allowed.
+  request.robot = genome;
+  request.layout.segments = 30;
+  request.layout.motor_spacing = 10;
+  request.physics.steps = 10;
+  const Evaluation e = Evaluate(request);
+  EXPECT_EQ(FormatFoldPattern(e.pattern), ".UUUUUUUUU.UUUUUUUUU.UUUUUUUUU");
+  EXPECT_EQ(e.segments, 30u);
+  EXPECT_EQ(e.motors, 2u);
+}
+
+TEST(Evaluate, InvalidInputsAreStatusesWithReasons) {
+  EvaluationRequest request = PatternRequest(std::string(60, '.'), 30);
+  request.physics.time_step_s = 0.0;
+  Evaluation e = Evaluate(request);
+  EXPECT_EQ(e.status, EvaluationStatus::kInvalidInput);
+  EXPECT_THAT(e.reason, HasSubstr("time_step_s"));
+
+  Genome cyclic = RibbonSeedGenome(false, 0.5);
+  cyclic.nodes.push_back({7, NodeKind::kHidden, Activation::kSin});
+  cyclic.connections.push_back({10, kNodeUpDown, 7, 1.0, true});
+  cyclic.connections.push_back({11, 7, kNodeUpDown, 1.0, true});
+  request = EvaluationRequest{};
+  request.robot = cyclic;
+  e = Evaluate(request);
+  EXPECT_EQ(e.status, EvaluationStatus::kInvalidInput);
+  EXPECT_THAT(e.reason, HasSubstr("closes a cycle"));
+
+  request = PatternRequest(std::string(60, '.'), 30);
+  request.layout.segments = 90;
+  EXPECT_THAT(Evaluate(request).reason, HasSubstr("60 segments but the ribbon has 90"));
+}
+
+}  // namespace
+}  // namespace ribo
