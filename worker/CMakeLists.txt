@@ -14,3 +14,8 @@ target_link_libraries(ribo_worker_job PUBLIC ribo_sim ribo_common_proto PRIVATE 
 
 add_executable(ribo-worker main.cc cli/robot_options.cc)
 target_link_libraries(ribo-worker PRIVATE ribo_worker_job ribo_common_cli ribo_warnings)
+
+if(RIBO_BUILD_BENCHMARKS)
+  add_executable(ribo-bench-eval bench/eval_bench.cc)
+  target_link_libraries(ribo-bench-eval PRIVATE ribo_sim CLI11::CLI11 ribo_warnings)
+endif()
