@@ -2,7 +2,6 @@
 // goes (fold check, building the ODE scene, collision detection, stepping). Prints figures; it
 // asserts nothing, so a busy machine cannot make it fail.
 #include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -24,7 +23,8 @@ class PhaseTimer : public PhaseObserver {
  public:
   void Enter(SimulationPhase phase) override {
     const Clock::time_point now = Clock::now();
-    if (has_current_) seconds_[static_cast<int>(current_)] += std::chrono::duration<double>(now - since_).count();
+    if (has_current_)
+      seconds_[static_cast<int>(current_)] += std::chrono::duration<double>(now - since_).count();
     current_ = phase;
     since_ = now;
     has_current_ = phase != SimulationPhase::kDone;
@@ -39,10 +39,12 @@ class PhaseTimer : public PhaseObserver {
 };
 
 // A pattern folding at each allowed position with probability `fold_chance`.
-FoldPattern RandomPattern(Rng& rng, std::uint32_t segments, std::uint32_t spacing, double fold_chance) {
+FoldPattern RandomPattern(Rng& rng, std::uint32_t segments, std::uint32_t spacing,
+                          double fold_chance) {
   FoldPattern pattern(segments, Fold::kNone);
   for (std::uint32_t p = 1; p < segments; ++p) {
-    if (p % spacing != 0 && rng.Chance(fold_chance)) pattern[p] = static_cast<Fold>(1 + rng.Below(4));
+    if (p % spacing != 0 && rng.Chance(fold_chance))
+      pattern[p] = static_cast<Fold>(1 + rng.Below(4));
   }
   return pattern;
 }
@@ -65,7 +67,7 @@ void Bench(std::uint32_t segments, std::uint32_t spacing, int wanted, double fol
   request.layout.segments = segments;
   request.layout.motor_spacing = spacing;
 
-  std::vector<double> pass_ms, reject_ms;
+  std::vector<double> pass_ms, reject_ms, check_us;
   double check_s = 0, build_s = 0, collide_s = 0, step_s = 0, total_s = 0;
   int attempts = 0;
   while (static_cast<int>(pass_ms.size()) < wanted && attempts < 100 * wanted) {
@@ -86,6 +88,7 @@ void Bench(std::uint32_t segments, std::uint32_t spacing, int wanted, double fol
     const double seconds = Seconds(start);
     if (e.status != EvaluationStatus::kOk) continue;  // Unstable: not a passing evaluation.
     pass_ms.push_back(1e3 * seconds);
+    check_us.push_back(1e6 * check);
     total_s += seconds;
     check_s += check;
     build_s += timer.seconds(SimulationPhase::kBuild);
@@ -98,11 +101,11 @@ void Bench(std::uint32_t segments, std::uint32_t spacing, int wanted, double fol
   }
   const double median = Median(pass_ms);
   std::printf(
-      "%4u x%-2u %3u motors | passing: n=%3zu median %7.1f ms  %6.1f eval/s/core | "
-      "fold check %4.1f%%  build %4.1f%%  collide %4.1f%%  step %4.1f%% | rejected: n=%3zu "
-      "median %.3f ms\n",
+      "%4u x%-2u %3u motors | passing: n=%3zu median %7.1f ms  %6.1f eval/s/core, fold check "
+      "%6.1f us | fold check %4.1f%%  build %4.1f%%  collide %4.1f%%  step %4.1f%% | rejected: "
+      "n=%3zu median %.3f ms\n",
       segments, spacing, MotorCount(segments, spacing), pass_ms.size(), median, 1e3 / median,
-      100 * check_s / total_s, 100 * build_s / total_s, 100 * collide_s / total_s,
+      Median(check_us), 100 * check_s / total_s, 100 * build_s / total_s, 100 * collide_s / total_s,
       100 * step_s / total_s, reject_ms.size(), reject_ms.empty() ? 0.0 : Median(reject_ms));
 }
 
@@ -115,7 +118,8 @@ int main(int argc, char** argv) {
   double fold_chance = 0.1;
   std::uint64_t seed = 1;
   std::vector<std::string> configs = {"60x30", "150x10", "300x10"};
-  app.add_option("--patterns", patterns, "Passing patterns per configuration")->capture_default_str();
+  app.add_option("--patterns", patterns, "Passing patterns per configuration")
+      ->capture_default_str();
   app.add_option("--fold-chance", fold_chance, "Chance of a fold at each allowed position")
       ->capture_default_str();
   app.add_option("--seed", seed, "Seed of the random patterns")->capture_default_str();
