@@ -65,9 +65,7 @@ int RunFold(const ribo::RobotOptions& options) {
   return status;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Main(int argc, char** argv) {
   CLI::App app{"ribo-worker: folds ribbon robots, simulates them in ODE and scores their walk"};
   app.require_subcommand(1);
 
@@ -85,4 +83,15 @@ int main(int argc, char** argv) {
   }
   if (eval->parsed()) return RunEval(eval_options);
   return RunFold(fold_options);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Main(argc, argv);
+  } catch (const std::exception& e) {  // Third-party failures (allocation, protobuf, ODE).
+    std::cerr << "ribo-worker: " << e.what() << "\n";
+    return 1;
+  }
 }

@@ -20,7 +20,7 @@ const ConnectionGene* FindCycleGene(const std::vector<const ConnectionGene*>& en
                                     const std::set<std::uint32_t>& stuck) {
   std::map<std::uint32_t, std::vector<const ConnectionGene*>> out;
   for (const ConnectionGene* gene : enabled) {
-    if (stuck.count(gene->from) && stuck.count(gene->to)) out[gene->from].push_back(gene);
+    if (stuck.contains(gene->from) && stuck.contains(gene->to)) out[gene->from].push_back(gene);
   }
   enum class Mark { kNew, kActive, kDone };
   std::map<std::uint32_t, Mark> mark;
@@ -62,7 +62,7 @@ Result<Network> Network::Compile(const Genome& genome) {
       return Error{DescribeConnection(gene) + ": innovation number appears more than once"};
     }
     for (std::uint32_t end : {gene.from, gene.to}) {
-      if (!nodes.count(end)) {
+      if (!nodes.contains(end)) {
         return Error{DescribeConnection(gene) + " refers to node " + std::to_string(end) +
                      ", which the genome does not have"};
       }
@@ -96,15 +96,16 @@ Result<Network> Network::Compile(const Genome& genome) {
   net.num_bias_ = slot_of.size() - net.num_inputs_;
 
   // Kahn's algorithm over the computed nodes, always taking the ready node of lowest id.
-  std::map<std::uint32_t, int> pending;  // Unordered incoming links per computed node.
-  std::map<std::uint32_t, std::vector<const ConnectionGene*>> incoming, outgoing;
+  std::map<std::uint32_t, int> pending;  // Incoming links from computed nodes not yet ordered.
+  std::map<std::uint32_t, std::vector<const ConnectionGene*>> incoming;
+  std::map<std::uint32_t, std::vector<const ConnectionGene*>> outgoing;
   for (const auto& [id, node] : nodes) {
     if (node->kind == NodeKind::kHidden || node->kind == NodeKind::kOutput) pending[id] = 0;
   }
   for (const ConnectionGene* gene : enabled) {
     incoming[gene->to].push_back(gene);
     outgoing[gene->from].push_back(gene);
-    if (!slot_of.count(gene->from)) ++pending[gene->to];
+    if (!slot_of.contains(gene->from)) ++pending[gene->to];
   }
   std::priority_queue<std::uint32_t, std::vector<std::uint32_t>, std::greater<>> ready;
   for (const auto& [id, count] : pending) {
@@ -128,7 +129,7 @@ Result<Network> Network::Compile(const Genome& genome) {
   if (slot_of.size() != nodes.size()) {
     std::set<std::uint32_t> stuck;
     for (const auto& [id, node] : nodes) {
-      if (!slot_of.count(id)) stuck.insert(id);
+      if (!slot_of.contains(id)) stuck.insert(id);
     }
     const ConnectionGene* gene = FindCycleGene(enabled, stuck);
     return Error{(gene ? DescribeConnection(*gene) : std::string("a connection gene")) +

@@ -22,7 +22,8 @@ class FirstError : public google::protobuf::io::ErrorCollector {
       message_ = message;
     }
   }
-  void AddWarning(int, google::protobuf::io::ColumnNumber, const std::string&) override {}
+  void AddWarning(int /*line*/, google::protobuf::io::ColumnNumber /*column*/,
+                  const std::string& /*message*/) override {}
 
   std::string Describe(std::string_view source) const {
     return std::string(source) + ":" + std::to_string(line_) + ":" + std::to_string(column_) +

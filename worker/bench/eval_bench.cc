@@ -67,8 +67,14 @@ void Bench(std::uint32_t segments, std::uint32_t spacing, int wanted, double fol
   request.layout.segments = segments;
   request.layout.motor_spacing = spacing;
 
-  std::vector<double> pass_ms, reject_ms, check_us;
-  double check_s = 0, build_s = 0, collide_s = 0, step_s = 0, total_s = 0;
+  std::vector<double> pass_ms;
+  std::vector<double> reject_ms;
+  std::vector<double> check_us;
+  double check_s = 0;
+  double build_s = 0;
+  double collide_s = 0;
+  double step_s = 0;
+  double total_s = 0;
   int attempts = 0;
   while (static_cast<int>(pass_ms.size()) < wanted && attempts < 100 * wanted) {
     ++attempts;
@@ -109,10 +115,7 @@ void Bench(std::uint32_t segments, std::uint32_t spacing, int wanted, double fol
       100 * step_s / total_s, reject_ms.size(), reject_ms.empty() ? 0.0 : Median(reject_ms));
 }
 
-}  // namespace
-}  // namespace ribo
-
-int main(int argc, char** argv) {
+int Main(int argc, char** argv) {
   CLI::App app{"ribo-bench-eval: cost of one evaluation on random legal fold patterns"};
   int patterns = 15;
   double fold_chance = 0.1;
@@ -126,14 +129,27 @@ int main(int argc, char** argv) {
   app.add_option("--config", configs, "SEGMENTSxSPACING, repeatable")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   for (const std::string& config : configs) {
-    unsigned segments = 0, spacing = 0;
+    unsigned segments = 0;
+    unsigned spacing = 0;
     if (std::sscanf(config.c_str(), "%ux%u", &segments, &spacing) != 2 || spacing == 0 ||
         segments % spacing != 0) {
       std::fprintf(stderr, "ribo-bench-eval: --config %s: expected SEGMENTSxSPACING, e.g. 60x30\n",
                    config.c_str());
       return 2;
     }
-    ribo::Bench(segments, spacing, patterns, fold_chance, seed);
+    Bench(segments, spacing, patterns, fold_chance, seed);
   }
   return 0;
+}
+
+}  // namespace
+}  // namespace ribo
+
+int main(int argc, char** argv) {
+  try {
+    return ribo::Main(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ribo-bench-eval: %s\n", e.what());
+    return 1;
+  }
 }

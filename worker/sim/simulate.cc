@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <numeric>
 #include <vector>
 
 #include "worker/sim/ode_scene.h"
@@ -23,12 +24,9 @@ void ToOde(const Eigen::Matrix3d& m, dMatrix3 out) {
   }
 }
 
-// Geom user data: segment index + 1; the ground carries 0.
-void* SegmentTag(std::uint32_t segment) {
-  return reinterpret_cast<void*>(static_cast<std::uintptr_t>(segment) + 1);
-}
-std::uint32_t TaggedSegment(dGeomID geom) {
-  return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(dGeomGetData(geom)) - 1);
+// Geom user data points at the geom's segment index; the ground carries none.
+std::uint32_t SegmentOf(dGeomID geom) {
+  return *static_cast<const std::uint32_t*>(dGeomGetData(geom));
 }
 
 struct CollisionContext {
@@ -45,8 +43,8 @@ struct CollisionContext {
 bool ShouldCollide(const CollisionContext& ctx, dGeomID a, dGeomID b) {
   if (a == ctx.ground || b == ctx.ground) return true;
   if (!ctx.parts_collide) return false;
-  std::uint32_t i = TaggedSegment(a);
-  std::uint32_t j = TaggedSegment(b);
+  std::uint32_t i = SegmentOf(a);
+  std::uint32_t j = SegmentOf(b);
   if (i > j) std::swap(i, j);
   const std::uint32_t k = ctx.motor_spacing;
   if (i / k == j / k) return false;            // Same rigid part.
@@ -125,6 +123,8 @@ SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,
   const Eigen::Vector3d lift(0, 0, LiftToDropHeight(ribbon, physics.drop_height_m));
   const Eigen::Vector3d size = 2.0 * ribbon.half_extents;
   const std::uint32_t k = ribbon.motor_spacing;
+  std::vector<std::uint32_t> segment_index(ribbon.segments.size());
+  std::iota(segment_index.begin(), segment_index.end(), 0U);
   std::vector<dBodyID> bodies(ribbon.num_parts());
   std::vector<double> body_mass(ribbon.num_parts());
   for (std::uint32_t part = 0; part < ribbon.num_parts(); ++part) {
@@ -152,7 +152,7 @@ SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,
       dMatrix3 r;
       ToOde(box.axes, r);
       const dGeomID geom = dCreateBox(scene.space(), size.x(), size.y(), size.z());
-      dGeomSetData(geom, SegmentTag(s));
+      dGeomSetData(geom, &segment_index[s]);
       dGeomSetBody(geom, body);
       dGeomSetOffsetWorldPosition(geom, c.x(), c.y(), c.z());
       dGeomSetOffsetWorldRotation(geom, r);
