@@ -25,3 +25,7 @@ target_link_libraries(ribo_common_proto PUBLIC ribo_common ribo_proto PRIVATE ri
 # Command-line glue shared by the tools.
 add_library(ribo_common_cli STATIC cli/message_options.cc)
 target_link_libraries(ribo_common_cli PUBLIC ribo_common_proto CLI11::CLI11 PRIVATE ribo_warnings)
+
+# The protocol's framing, shared by master and worker (bytes <-> envelopes; no sockets).
+add_library(ribo_envelope STATIC net/envelope.cc)
+target_link_libraries(ribo_envelope PUBLIC ribo_common ribo_proto PRIVATE ribo_warnings)

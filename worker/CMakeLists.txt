@@ -12,8 +12,13 @@ target_link_libraries(ribo_sim PUBLIC ribo_common PkgConfig::ODE PRIVATE ribo_wa
 add_library(ribo_worker_job STATIC evaluate_job.cc)
 target_link_libraries(ribo_worker_job PUBLIC ribo_sim ribo_common_proto PRIVATE ribo_warnings)
 
+# The socket loop: connect, hello, jobs in, results out, heartbeats, reconnection.
+add_library(ribo_worker_serve STATIC serve/evaluator_thread.cc serve/serve.cc)
+target_link_libraries(ribo_worker_serve PUBLIC ribo_worker_job ribo_envelope cppzmq spdlog::spdlog
+  PRIVATE ribo_warnings)
+
 add_executable(ribo-worker main.cc cli/robot_options.cc)
-target_link_libraries(ribo-worker PRIVATE ribo_worker_job ribo_common_cli ribo_warnings)
+target_link_libraries(ribo-worker PRIVATE ribo_worker_serve ribo_common_cli ribo_warnings)
 
 if(RIBO_BUILD_BENCHMARKS)
   add_executable(ribo-bench-eval bench/eval_bench.cc)

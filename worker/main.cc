@@ -1,6 +1,10 @@
-// ribo-worker: evaluates ribbon robots. `eval` and `fold` work on files and patterns given on
-// the command line.
+// ribo-worker: evaluates ribbon robots. `--connect ENDPOINT` serves a master; `eval` and
+// `fold` work on files and patterns given on the command line.
+#include <spdlog/spdlog.h>
+
 #include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
 #include <iostream>
 
 #include "common/proto/convert.h"
@@ -9,10 +13,14 @@
 #include "common/ribbon/geometry.h"
 #include "worker/cli/robot_options.h"
 #include "worker/evaluate_job.h"
+#include "worker/serve/serve.h"
 
 namespace {
 
 constexpr int kExitBadInput = 2;
+
+std::atomic<bool> stop_requested{false};
+extern "C" void RequestStop(int /*signal*/) { stop_requested = true; }
 
 void PrintError(const std::string& command, const std::string& message) {
   std::cerr << "ribo-worker " << command << ": " << message << "\n";
@@ -67,7 +75,18 @@ int RunFold(const ribo::RobotOptions& options) {
 
 int Main(int argc, char** argv) {
   CLI::App app{"ribo-worker: folds ribbon robots, simulates them in ODE and scores their walk"};
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
+  ribo::ServeOptions serve;
+  std::string log_level = "info";
+  app.add_option("--connect", serve.endpoint, "Serve the master at ENDPOINT (tcp://HOST:PORT)")
+      ->type_name("ENDPOINT");
+  app.add_option("--credit", serve.credit, "Jobs held at once: one running, the rest queued")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  app.add_flag("--exit-with-master", serve.exit_on_goodbye,
+               "Exit when the master ends its sweep (for workers a master starts itself)");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
+      ->capture_default_str();
 
   CLI::App* eval =
       app.add_subcommand("eval", "Evaluate genomes or fold patterns; one JSON line each");
@@ -82,7 +101,16 @@ int Main(int argc, char** argv) {
     return app.exit(e);
   }
   if (eval->parsed()) return RunEval(eval_options);
-  return RunFold(fold_options);
+  if (fold->parsed()) return RunFold(fold_options);
+  if (serve.endpoint.empty()) {
+    std::cerr << "ribo-worker: give --connect ENDPOINT, or a command (eval, fold); see --help\n";
+    return kExitBadInput;
+  }
+  spdlog::set_level(spdlog::level::from_str(log_level));
+  spdlog::set_pattern("%Y-%m-%d %H:%M:%S.%e [worker %P] %l: %v");
+  std::signal(SIGTERM, RequestStop);
+  std::signal(SIGINT, RequestStop);
+  return ribo::Serve(serve, stop_requested);
 }
 
 }  // namespace

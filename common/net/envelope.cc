@@ -1,0 +1,28 @@
+// Envelope encoding and decoding.
+#include "common/net/envelope.h"
+
+namespace ribo {
+
+std::string EncodeEnvelope(::ribo::v1::Envelope envelope) {
+  envelope.set_protocol_version(kProtocolVersion);
+  return envelope.SerializeAsString();
+}
+
+Result<::ribo::v1::Envelope> DecodeEnvelope(std::string_view bytes) {
+  ::ribo::v1::Envelope envelope;
+  if (!envelope.ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
+    return Error{"malformed message of " + std::to_string(bytes.size()) + " bytes"};
+  }
+  if (envelope.body_case() == ::ribo::v1::Envelope::BODY_NOT_SET) {
+    return Error{"message of " + std::to_string(bytes.size()) + " bytes has no body"};
+  }
+  return envelope;
+}
+
+std::string BodyName(const ::ribo::v1::Envelope& envelope) {
+  const auto* field =
+      envelope.GetDescriptor()->FindFieldByNumber(static_cast<int>(envelope.body_case()));
+  return field ? field->name() : "nothing";
+}
+
+}  // namespace ribo

@@ -1,0 +1,24 @@
+// Envelope framing: protocol messages to bytes and back, checked once where bytes arrive.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "common/util/result.h"
+#include "ribo/v1/protocol.pb.h"
+
+namespace ribo {
+
+inline constexpr std::uint32_t kProtocolVersion = ::ribo::v1::PROTOCOL_VERSION_CURRENT;
+
+// Serialises with this build's protocol version stamped in.
+std::string EncodeEnvelope(::ribo::v1::Envelope envelope);
+
+// Parses bytes from a peer. Fails on bytes that are not an Envelope or carry no body. The
+// version is not checked here: the receiver decides how to answer another version.
+Result<::ribo::v1::Envelope> DecodeEnvelope(std::string_view bytes);
+
+// "hello", "job", ... for logs.
+std::string BodyName(const ::ribo::v1::Envelope& envelope);
+
+}  // namespace ribo

@@ -1,0 +1,183 @@
+// The worker's connection state machine: connecting, awaiting welcome, serving.
+#include "worker/serve/serve.h"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <optional>
+#include <thread>
+#include <zmq.hpp>
+
+#include "common/net/envelope.h"
+#include "worker/serve/evaluator_thread.h"
+
+namespace ribo {
+namespace {
+
+namespace pb = ::ribo::v1;
+using Clock = std::chrono::steady_clock;
+
+std::chrono::duration<double> Seconds(double s) { return std::chrono::duration<double>(s); }
+
+std::string HostName() {
+  char name[256] = {};
+  if (gethostname(name, sizeof(name) - 1) != 0) return "unknown";
+  return name;
+}
+
+class Connection {
+ public:
+  Connection(zmq::context_t& context, const ServeOptions& options)
+      : options_(options),
+        socket_(context, zmq::socket_type::dealer),
+        heartbeat_(Seconds(options.heartbeat_interval_s)) {
+    socket_.set(zmq::sockopt::linger, 0);
+    socket_.connect(options.endpoint);
+    pb::Envelope hello;
+    hello.mutable_hello()->set_credit(options.credit);
+    hello.mutable_hello()->set_host(HostName());
+    hello.mutable_hello()->set_pid(static_cast<std::uint32_t>(getpid()));
+    Send(std::move(hello));
+    last_heard_ = Clock::now();
+  }
+
+  zmq::socket_t& socket() { return socket_; }
+  bool welcomed() const { return welcomed_; }
+  void Welcome(const pb::Welcome& welcome) {
+    welcomed_ = true;
+    if (welcome.heartbeat_interval_s() > 0) heartbeat_ = Seconds(welcome.heartbeat_interval_s());
+  }
+  void Heard() { last_heard_ = Clock::now(); }
+  bool MasterLost() const {
+    // Before the Welcome, a master that does not answer within the same grace is just as lost.
+    return Clock::now() - last_heard_ > heartbeat_ * static_cast<double>(options_.missed_beats);
+  }
+  std::chrono::duration<double> heartbeat() const { return heartbeat_; }
+
+  void Send(pb::Envelope envelope) { SendBytes(EncodeEnvelope(std::move(envelope))); }
+  void SendBytes(const std::string& bytes) {
+    (void)socket_.send(zmq::buffer(bytes), zmq::send_flags::dontwait);
+    last_sent_ = Clock::now();
+  }
+  void BeatIfQuiet() {
+    if (welcomed_ && Clock::now() - last_sent_ >= heartbeat_) {
+      pb::Envelope beat;
+      beat.mutable_heartbeat();
+      Send(std::move(beat));
+    }
+  }
+
+ private:
+  const ServeOptions& options_;
+  zmq::socket_t socket_;
+  std::chrono::duration<double> heartbeat_;
+  bool welcomed_ = false;
+  Clock::time_point last_heard_;
+  Clock::time_point last_sent_ = Clock::now();
+};
+
+// Sleeps for `seconds`, waking early when asked to stop.
+void SleepUnlessStopped(double seconds, const std::atomic<bool>& stop) {
+  const auto until = Clock::now() + Seconds(seconds);
+  while (!stop && Clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+}
+
+}  // namespace
+
+int Serve(const ServeOptions& options, const std::atomic<bool>& stop) {
+  zmq::context_t context(1);
+  EvaluatorThread evaluator(context);
+  double backoff = options.min_backoff_s;
+  std::uint64_t malformed = 0;
+  spdlog::info("worker {} pid {}: connecting to {}", HostName(), getpid(), options.endpoint);
+
+  while (!stop) {
+    std::optional<Connection> connection;
+    connection.emplace(context, options);
+    bool reconnect = false;
+    while (!stop && !reconnect) {
+      zmq::pollitem_t items[] = {{connection->socket().handle(), 0, ZMQ_POLLIN, 0},
+                                 {evaluator.results().handle(), 0, ZMQ_POLLIN, 0}};
+      zmq::poll(items, 2, std::chrono::milliseconds(100));
+
+      // Results of finished jobs go to the master (of a welcomed connection only).
+      if (items[1].revents & ZMQ_POLLIN) {
+        zmq::message_t message;
+        if (evaluator.results().recv(message, zmq::recv_flags::dontwait) &&
+            connection->welcomed()) {
+          connection->SendBytes(message.to_string());
+        }
+      }
+
+      while (items[0].revents & ZMQ_POLLIN) {
+        zmq::message_t message;
+        if (!connection->socket().recv(message, zmq::recv_flags::dontwait)) break;
+        connection->Heard();
+        Result<pb::Envelope> envelope = DecodeEnvelope(message.to_string_view());
+        if (!envelope) {
+          ++malformed;
+          spdlog::warn("dropped a message from the master: {} ({} so far)", envelope.error(),
+                       malformed);
+          continue;
+        }
+        if (envelope->protocol_version() != kProtocolVersion) {
+          spdlog::error("the master speaks protocol version {}, this worker {}; exiting",
+                        envelope->protocol_version(), kProtocolVersion);
+          return kServeRefused;
+        }
+        switch (envelope->body_case()) {
+          case pb::Envelope::kWelcome:
+            connection->Welcome(envelope->welcome());
+            backoff = options.min_backoff_s;
+            spdlog::info("serving sweep {} (master epoch {})", envelope->welcome().sweep_id(),
+                         envelope->welcome().epoch());
+            break;
+          case pb::Envelope::kRefusal:
+            spdlog::error("refused by the master: {}", envelope->refusal().reason());
+            return kServeRefused;
+          case pb::Envelope::kJob:
+            if (connection->welcomed()) evaluator.Push(std::move(*envelope->mutable_job()));
+            break;
+          case pb::Envelope::kReset:
+            spdlog::info("the master does not know this worker (it restarted); saying hello again");
+            evaluator.ClearQueue();
+            reconnect = true;
+            backoff = 0;
+            break;
+          case pb::Envelope::kGoodbye:
+            evaluator.ClearQueue();
+            if (options.exit_on_goodbye) {
+              spdlog::info("the sweep is over; exiting");
+              return kServeStopped;
+            }
+            spdlog::info("the master said goodbye; waiting for the next one");
+            reconnect = true;
+            break;
+          default:  // Heartbeats only prove the master alive; others are not for workers.
+            break;
+        }
+        if (reconnect) break;
+      }
+      if (reconnect) break;
+
+      if (connection->MasterLost()) {
+        spdlog::warn("no word from the master for {:.1f} s; reconnecting",
+                     (connection->heartbeat() * static_cast<double>(options.missed_beats)).count());
+        const std::size_t dropped = evaluator.ClearQueue();
+        if (dropped > 0) spdlog::info("dropped {} queued jobs of the lost master", dropped);
+        reconnect = true;
+        break;
+      }
+      connection->BeatIfQuiet();
+    }
+    connection.reset();
+    if (stop) break;
+    SleepUnlessStopped(backoff, stop);
+    backoff = std::clamp(backoff * 2, options.min_backoff_s, options.max_backoff_s);
+  }
+  return kServeStopped;
+}
+
+}  // namespace ribo

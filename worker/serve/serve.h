@@ -1,0 +1,30 @@
+// Serve: the worker's socket loop. Connects to a master, says Hello, evaluates the jobs it is
+// sent (one at a time, up to `credit` queued), returns results, beats its heart, and when the
+// master goes silent or restarts, reconnects with exponential backoff and serves the new one.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+
+namespace ribo {
+
+struct ServeOptions {
+  std::string endpoint;             // The master's, e.g. tcp://10.0.0.5:5555.
+  std::uint32_t credit = 2;         // Jobs held at once: one running, the rest queued.
+  double heartbeat_interval_s = 1;  // Until the master's Welcome says otherwise.
+  std::uint32_t missed_beats = 3;   // Silence for this many beats: the master is lost.
+  double min_backoff_s = 0.1;       // Between reconnection attempts, doubling up to the max.
+  double max_backoff_s = 5;
+  bool exit_on_goodbye = false;  // Local workers end with their master's sweep.
+};
+
+// Exit codes of Serve.
+inline constexpr int kServeStopped = 0;  // Stop requested, or Goodbye with exit_on_goodbye.
+inline constexpr int kServeRefused = 3;  // The master refused this worker (e.g. protocol version).
+
+// Runs until `stop` becomes true (checked at least every 100 ms), a refusal, or a Goodbye when
+// exit_on_goodbye. Logs through spdlog's default logger.
+int Serve(const ServeOptions& options, const std::atomic<bool>& stop);
+
+}  // namespace ribo
