@@ -1,1 +1,27 @@
 # master/: CPPN-NEAT as a pure core over an evaluation seam, then the sweep dispatcher and CLI.
+
+# The NEAT core: pure code over the evaluation seam; no sockets, files, logging or clocks.
+add_library(ribo_neat STATIC
+  neat/crossover.cc
+  neat/in_process.cc
+  neat/innovation.cc
+  neat/mutation.cc
+  neat/neat.cc
+  neat/neat_config.cc
+  neat/speciation.cc)
+target_link_libraries(ribo_neat PUBLIC ribo_common PRIVATE ribo_warnings)
+
+# NEAT config and run state <-> schema messages.
+add_library(ribo_neat_proto STATIC neat/neat_proto.cc)
+target_link_libraries(ribo_neat_proto PUBLIC ribo_neat ribo_common_proto PRIVATE ribo_warnings)
+
+# Problems with known solutions, and repeated runs on them.
+add_library(ribo_domains STATIC
+  domains/fold_target.cc
+  domains/trials.cc
+  domains/xor.cc)
+target_link_libraries(ribo_domains PUBLIC ribo_neat PRIVATE ribo_warnings)
+
+add_executable(ribo-master main.cc)
+target_link_libraries(ribo-master PRIVATE ribo_domains ribo_neat_proto ribo_common_cli
+  ribo_warnings)

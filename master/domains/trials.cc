@@ -1,0 +1,93 @@
+// Repeated runs to a solution, and their statistics.
+#include "master/domains/trials.h"
+
+#include <algorithm>
+#include <optional>
+
+#include "common/util/rng.h"
+#include "master/neat/in_process.h"
+#include "master/neat/neat.h"
+
+namespace ribo {
+namespace {
+
+double Mean(const std::vector<double>& values) {
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  return values.empty() ? 0.0 : sum / static_cast<double>(values.size());
+}
+
+double Median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const std::size_t mid = values.size() / 2;
+  return values.size() % 2 == 1 ? values[mid] : (values[mid - 1] + values[mid]) / 2.0;
+}
+
+std::uint32_t CountHidden(const Genome& genome) {
+  return static_cast<std::uint32_t>(
+      std::count_if(genome.nodes.begin(), genome.nodes.end(),
+                    [](const NodeGene& n) { return n.kind == NodeKind::kHidden; }));
+}
+
+}  // namespace
+
+Result<TrialOutcome> RunTrial(const Problem& problem, const NeatConfig& config, std::uint64_t seed,
+                              std::uint32_t max_generations) {
+  Result<Neat> run = Neat::Start(config, problem.seed, seed);
+  if (!run) return Error{run.error()};
+  TrialOutcome outcome;
+  while (outcome.generations < max_generations) {
+    std::optional<Genome> solution;
+    const auto fitness = [&](const Genome& genome) -> Result<double> {
+      const Result<Score> score = problem.score(genome);
+      if (!score) return Error{score.error()};
+      if (score->solved && !solution) solution = genome;
+      return score->fitness;
+    };
+    const Result<GenerationStats> stats = EvaluateGeneration(run.value(), fitness);
+    if (!stats) return Error{stats.error()};
+    outcome.generations = stats->generation + 1;
+    outcome.evaluations = stats->evaluations;
+    if (solution) {
+      outcome.solved = true;
+      outcome.hidden_nodes = CountHidden(*solution);
+      break;
+    }
+  }
+  return outcome;
+}
+
+Result<std::vector<TrialOutcome>> RunTrials(const Problem& problem, const NeatConfig& config,
+                                            std::uint32_t runs, std::uint64_t seed,
+                                            std::uint32_t max_generations) {
+  std::vector<TrialOutcome> outcomes;
+  for (std::uint32_t r = 0; r < runs; ++r) {
+    Result<TrialOutcome> outcome =
+        RunTrial(problem, config, Rng::DeriveSeed(seed, r), max_generations);
+    if (!outcome) return Error{"run " + std::to_string(r) + ": " + outcome.error()};
+    outcomes.push_back(*outcome);
+  }
+  return outcomes;
+}
+
+TrialSummary Summarize(const std::vector<TrialOutcome>& outcomes) {
+  TrialSummary summary;
+  summary.runs = static_cast<std::uint32_t>(outcomes.size());
+  std::vector<double> evaluations, generations, hidden;
+  for (const TrialOutcome& outcome : outcomes) {
+    if (!outcome.solved) continue;
+    ++summary.solved;
+    evaluations.push_back(static_cast<double>(outcome.evaluations));
+    generations.push_back(outcome.generations);
+    hidden.push_back(outcome.hidden_nodes);
+  }
+  summary.mean_evaluations = Mean(evaluations);
+  summary.median_evaluations = Median(evaluations);
+  summary.mean_generations = Mean(generations);
+  summary.median_generations = Median(generations);
+  summary.mean_hidden_nodes = Mean(hidden);
+  return summary;
+}
+
+}  // namespace ribo

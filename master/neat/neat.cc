@@ -1,0 +1,339 @@
+// The NEAT generation cycle: evaluation bookkeeping, statistics, reproduction, speciation.
+#include "master/neat/neat.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "common/cppn/network.h"
+#include "master/neat/crossover.h"
+#include "master/neat/mutation.h"
+#include "master/neat/speciation.h"
+
+namespace ribo {
+namespace {
+
+std::string Describe(const JobKey& key) {
+  return "job (generation " + std::to_string(key.generation) + ", individual " +
+         std::to_string(key.individual) + ")";
+}
+
+// Checks the invariants the operators rely on: genes in order, and a network that compiles
+// and stays acyclic with every connection enabled (as crossover may enable them).
+std::optional<std::string> CheckGenome(const Genome& genome) {
+  const bool nodes_sorted =
+      std::is_sorted(genome.nodes.begin(), genome.nodes.end(),
+                     [](const NodeGene& a, const NodeGene& b) { return a.id < b.id; });
+  if (!nodes_sorted) return "node genes are not in id order";
+  const bool connections_sorted = std::is_sorted(
+      genome.connections.begin(), genome.connections.end(),
+      [](const ConnectionGene& a, const ConnectionGene& b) { return a.innovation < b.innovation; });
+  if (!connections_sorted) return "connection genes are not in innovation order";
+  Genome all_enabled = genome;
+  for (ConnectionGene& gene : all_enabled.connections) gene.enabled = true;
+  const Result<Network> network = Network::Compile(all_enabled);
+  if (!network) return network.error();
+  if (network->num_outputs() == 0) return "the genome has no output node";
+  return std::nullopt;
+}
+
+std::uint32_t CountHidden(const Genome& genome) {
+  return static_cast<std::uint32_t>(
+      std::count_if(genome.nodes.begin(), genome.nodes.end(),
+                    [](const NodeGene& n) { return n.kind == NodeKind::kHidden; }));
+}
+
+std::uint32_t CountEnabled(const Genome& genome) {
+  return static_cast<std::uint32_t>(
+      std::count_if(genome.connections.begin(), genome.connections.end(),
+                    [](const ConnectionGene& c) { return c.enabled; }));
+}
+
+// Roulette-wheel choice of a position in `weight` by its weight, never `excluded` (which may be
+// weight.size(), excluding none); uniform when the weights of the others sum to 0.
+// REQUIRES: a position other than `excluded`.
+std::size_t Select(const std::vector<double>& weight, std::size_t excluded, Rng& rng) {
+  const std::size_t n = weight.size();
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i != excluded) total += weight[i];
+  }
+  if (total > 0.0) {
+    double r = rng.Uniform() * total;
+    std::size_t last = n;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i == excluded || weight[i] <= 0.0) continue;
+      last = i;
+      r -= weight[i];
+      if (r < 0.0) return i;
+    }
+    return last;  // Rounding left r a hair above 0.
+  }
+  const std::size_t count = excluded < n ? n - 1 : n;
+  const std::size_t pick = rng.Below(count);
+  return excluded < n && pick >= excluded ? pick + 1 : pick;
+}
+
+}  // namespace
+
+Result<Neat> Neat::Start(const NeatConfig& config, const Genome& seed, std::uint64_t seed_value) {
+  if (const auto problem = ValidateNeatConfig(config)) return Error{"NEAT config: " + *problem};
+  if (const auto problem = CheckGenome(seed)) return Error{"seed genome: " + *problem};
+
+  RunState state;
+  state.rng = Rng(seed_value);
+  state.threshold = config.initial_threshold;
+  for (const NodeGene& node : seed.nodes) {
+    state.innovations.next_node_id = std::max(state.innovations.next_node_id, node.id + 1);
+  }
+  for (const ConnectionGene& gene : seed.connections) {
+    state.innovations.next_innovation =
+        std::max(state.innovations.next_innovation, gene.innovation + 1);
+  }
+
+  // The first generation: the seed mutated once per member.
+  for (std::uint32_t i = 0; i < config.population_size; ++i) {
+    Genome genome = seed;
+    for (ConnectionGene& gene : genome.connections) {
+      gene.weight = state.rng.Uniform(-config.seed_weight_range, config.seed_weight_range);
+    }
+    MutateAsexual(genome, state.innovations, config, state.rng);
+    genome.id = state.next_genome_id++;
+    state.population.push_back({std::move(genome), 0, std::nullopt});
+  }
+  Speciate(state.population, state.species, state.threshold, config, 0, state.next_species_id);
+  return Neat(config, std::move(state));
+}
+
+Result<Neat> Neat::Restore(const NeatConfig& config, RunState state) {
+  if (const auto problem = ValidateNeatConfig(config)) return Error{"NEAT config: " + *problem};
+  if (state.population.size() != config.population_size) {
+    return Error{"run state: population of " + std::to_string(state.population.size()) +
+                 ", but the config asks for " + std::to_string(config.population_size)};
+  }
+  if (state.rng.state() == Rng::State{}) return Error{"run state: random generator is all zero"};
+
+  const InnovationRecords& records = state.innovations;
+  const auto check = [&](const Genome& genome,
+                         const std::string& where) -> std::optional<std::string> {
+    if (const auto problem = CheckGenome(genome)) return where + ": " + *problem;
+    if (genome.id >= state.next_genome_id) return where + ": genome id not below its counter";
+    for (const NodeGene& node : genome.nodes) {
+      if (node.id >= records.next_node_id) return where + ": node id not below its counter";
+    }
+    for (const ConnectionGene& gene : genome.connections) {
+      if (gene.innovation >= records.next_innovation) {
+        return where + ": innovation number not below its counter";
+      }
+    }
+    return std::nullopt;
+  };
+
+  std::map<std::uint32_t, std::size_t> members;  // By species id.
+  for (std::size_t s = 0; s < state.species.size(); ++s) {
+    const Species& species = state.species[s];
+    const std::string where = "run state: species " + std::to_string(species.id);
+    if (s > 0 && species.id <= state.species[s - 1].id) return Error{where + ": out of id order"};
+    if (species.id >= state.next_species_id) return Error{where + ": id not below its counter"};
+    if (const auto problem = check(species.representative, where)) return Error{*problem};
+    members[species.id] = 0;
+  }
+  for (std::size_t i = 0; i < state.population.size(); ++i) {
+    const Individual& individual = state.population[i];
+    const std::string where = "run state: individual " + std::to_string(i);
+    if (const auto problem = check(individual.genome, where)) return Error{*problem};
+    const auto species = members.find(individual.species);
+    if (species == members.end()) {
+      return Error{where + ": unknown species " + std::to_string(individual.species)};
+    }
+    ++species->second;
+    if (individual.fitness && !std::isfinite(*individual.fitness)) {
+      return Error{where + ": fitness is not finite"};
+    }
+  }
+  for (const auto& [id, count] : members) {
+    if (count == 0) return Error{"run state: species " + std::to_string(id) + " has no members"};
+  }
+  return Neat(config, std::move(state));
+}
+
+std::vector<Job> Neat::PendingJobs() const {
+  std::vector<Job> jobs;
+  for (std::uint32_t i = 0; i < state_.population.size(); ++i) {
+    const Individual& individual = state_.population[i];
+    if (!individual.fitness) jobs.push_back({{state_.generation, i}, individual.genome});
+  }
+  return jobs;
+}
+
+Result<ReportOutcome> Neat::Report(const JobKey& key, double fitness) {
+  if (key.generation < state_.generation) return ReportOutcome::kStale;
+  if (key.generation > state_.generation) {
+    return Error{Describe(key) + ": the run is at generation " + std::to_string(state_.generation)};
+  }
+  if (key.individual >= state_.population.size()) {
+    return Error{Describe(key) + ": the population has " +
+                 std::to_string(state_.population.size()) + " individuals"};
+  }
+  if (!std::isfinite(fitness)) {
+    return Error{Describe(key) + ": fitness " + std::to_string(fitness) + " is not finite"};
+  }
+  std::optional<double>& recorded = state_.population[key.individual].fitness;
+  if (recorded) {
+    if (*recorded == fitness) return ReportOutcome::kAlreadyRecorded;
+    return Error{Describe(key) + ": fitness " + std::to_string(fitness) + " differs from the " +
+                 std::to_string(*recorded) + " recorded before"};
+  }
+  recorded = fitness;
+  return ReportOutcome::kRecorded;
+}
+
+bool Neat::Complete() const {
+  return std::all_of(state_.population.begin(), state_.population.end(),
+                     [](const Individual& individual) { return individual.fitness.has_value(); });
+}
+
+Result<GenerationStats> Neat::Advance() {
+  const std::vector<Individual>& population = state_.population;
+  if (!Complete()) {
+    const std::size_t missing = PendingJobs().size();
+    return Error{"generation " + std::to_string(state_.generation) + ": " +
+                 std::to_string(missing) + " of " + std::to_string(population.size()) +
+                 " results are not in"};
+  }
+
+  // Statistics of the generation; the champion is the fittest, the first of equals.
+  std::size_t champion = 0;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < population.size(); ++i) {
+    sum += *population[i].fitness;
+    if (*population[i].fitness > *population[champion].fitness) champion = i;
+  }
+  const Individual& best = population[champion];
+  state_.evaluations += population.size();
+  const GenerationStats stats{state_.generation,
+                              *best.fitness,
+                              sum / static_cast<double>(population.size()),
+                              static_cast<std::uint32_t>(state_.species.size()),
+                              state_.threshold,
+                              best.genome.id,
+                              CountHidden(best.genome),
+                              CountEnabled(best.genome),
+                              state_.evaluations};
+  if (!state_.best_genome || *best.fitness > state_.best_fitness) {
+    state_.best_genome = best.genome;
+    state_.best_fitness = *best.fitness;
+  }
+
+  // The next generation, speciated by the threshold moved towards the target count.
+  state_.innovations.StartGeneration();
+  std::vector<Individual> next = Reproduce(champion);
+  state_.threshold = AdjustThreshold(state_.threshold, state_.species.size(), config_);
+  state_.population = std::move(next);
+  ++state_.generation;
+  Speciate(state_.population, state_.species, state_.threshold, config_, state_.generation,
+           state_.next_species_id);
+  state_.history.push_back(stats);
+  return stats;
+}
+
+std::vector<Individual> Neat::Reproduce(std::size_t champion) {
+  const std::vector<Individual>& population = state_.population;
+  std::vector<Species>& species = state_.species;
+  const std::uint32_t generation = state_.generation;
+  Rng& rng = state_.rng;
+
+  // Members of each species, fittest first (ties by index).
+  std::map<std::uint32_t, std::size_t> position;  // Species id -> index in `species`.
+  for (std::size_t s = 0; s < species.size(); ++s) position[species[s].id] = s;
+  std::vector<std::vector<std::size_t>> members(species.size());
+  for (std::size_t i = 0; i < population.size(); ++i) {
+    members[position.at(population[i].species)].push_back(i);
+  }
+  for (auto& list : members) {
+    std::stable_sort(list.begin(), list.end(), [&](std::size_t a, std::size_t b) {
+      return *population[a].fitness > *population[b].fitness;
+    });
+  }
+
+  // Shared fitness: fitness raised so that the lowest is not negative, over the species size.
+  double lowest = 0.0;
+  for (const Individual& individual : population) lowest = std::min(lowest, *individual.fitness);
+  const auto raised = [&](std::size_t i) { return *population[i].fitness - lowest; };
+
+  // Species progress, and the offspring each one is allotted.
+  const std::size_t champion_species = position.at(population[champion].species);
+  std::vector<double> shares(species.size(), 0.0);
+  std::vector<bool> eligible(species.size(), false);
+  for (std::size_t s = 0; s < species.size(); ++s) {
+    const double top = *population[members[s].front()].fitness;
+    if (!species[s].best_fitness || top > *species[s].best_fitness) {
+      species[s].best_fitness = top;
+      species[s].last_improvement_generation = generation;
+    }
+    for (std::size_t i : members[s]) shares[s] += raised(i);
+    shares[s] /= static_cast<double>(members[s].size());
+    eligible[s] = s == champion_species || generation - species[s].last_improvement_generation <
+                                               config_.stagnation_generations;
+  }
+  const std::vector<std::uint32_t> offspring =
+      AllotOffspring(shares, eligible, config_.population_size, champion_species);
+
+  std::vector<Individual> next;
+  next.reserve(config_.population_size);
+  for (std::size_t s = 0; s < species.size(); ++s) {
+    const std::vector<std::size_t>& list = members[s];
+    const std::uint32_t count = offspring[s];
+    if (count == 0) continue;
+
+    // Elites: the best members unchanged (the champion is first in its species).
+    auto elites = static_cast<std::uint32_t>(std::lround(config_.elitism * count));
+    if (s == champion_species) elites = std::max(elites, 1U);
+    elites = std::min({elites, count, static_cast<std::uint32_t>(list.size())});
+    for (std::uint32_t e = 0; e < elites; ++e) {
+      next.push_back({population[list[e]].genome, 0, std::nullopt});
+    }
+
+    // Parents: the best share of the species, chosen by raised fitness.
+    const auto pool_size = std::clamp<std::size_t>(
+        static_cast<std::size_t>(
+            std::ceil(config_.survival_share * static_cast<double>(list.size()))),
+        1, list.size());
+    std::vector<double> weight(pool_size);
+    for (std::size_t p = 0; p < pool_size; ++p) weight[p] = raised(list[p]);
+    for (std::uint32_t k = elites; k < count; ++k) {
+      Genome child;
+      if (pool_size >= 2 && rng.Chance(config_.crossover_share)) {
+        // Crossover of two different parents, without mutation.
+        const std::size_t first = Select(weight, pool_size, rng);
+        const Individual& a = population[list[first]];
+        const Individual& b = population[list[Select(weight, first, rng)]];
+        // The fitter parent; between equals the smaller, then the first drawn.
+        const bool a_fitter = *a.fitness != *b.fitness
+                                  ? *a.fitness > *b.fitness
+                                  : a.genome.connections.size() <= b.genome.connections.size();
+        child = a_fitter ? Crossover(a.genome, b.genome, config_.reenable_probability, rng)
+                         : Crossover(b.genome, a.genome, config_.reenable_probability, rng);
+      } else {
+        child = population[list[Select(weight, pool_size, rng)]].genome;
+        MutateAsexual(child, state_.innovations, config_, rng);
+      }
+      child.id = state_.next_genome_id++;
+      next.push_back({std::move(child), 0, std::nullopt});
+    }
+  }
+
+  // Species that breed go on, represented by a random member of this generation.
+  std::size_t kept = 0;
+  for (std::size_t s = 0; s < species.size(); ++s) {
+    if (offspring[s] == 0) continue;
+    species[s].representative = population[members[s][rng.Below(members[s].size())]].genome;
+    if (kept != s) species[kept] = std::move(species[s]);
+    ++kept;
+  }
+  species.resize(kept);
+  return next;
+}
+
+}  // namespace ribo

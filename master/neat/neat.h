@@ -1,0 +1,80 @@
+// Neat: one CPPN-NEAT run as a state machine over an evaluation seam. The run hands out the
+// jobs of the current generation, takes their fitness back in any order and at any time, and
+// breeds the next generation only once every result is in. It does no I/O and reads no clock;
+// its only randomness is its own Rng, seeded once, so a seed determines the run bit for bit.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "common/cppn/genome.h"
+#include "common/util/result.h"
+#include "master/neat/neat_config.h"
+#include "master/neat/run_state.h"
+
+namespace ribo {
+
+// Names one evaluation: an individual of a generation.
+struct JobKey {
+  std::uint32_t generation = 0;
+  std::uint32_t individual = 0;  // Index in the population.
+
+  bool operator==(const JobKey&) const = default;
+};
+
+struct Job {
+  JobKey key;
+  Genome genome;
+
+  bool operator==(const Job&) const = default;
+};
+
+enum class ReportOutcome : std::uint8_t {
+  kRecorded,         // The first result for this job.
+  kAlreadyRecorded,  // The same result again; nothing changes.
+  kStale,            // A result for an earlier generation; ignored.
+};
+
+class Neat {
+ public:
+  // A new run: the seed genome with its weights drawn anew and one asexual mutation, once per
+  // member of the first generation, then speciated. Fails on an invalid config, or a seed that
+  // does not compile (Network::Compile), has no output, or lists connection genes out of
+  // innovation order or node genes out of id order.
+  static Result<Neat> Start(const NeatConfig& config, const Genome& seed, std::uint64_t seed_value);
+
+  // A run continued from a saved state. Fails when the state does not fit the config (its
+  // population size), or is inconsistent (an individual of an unknown species, an id or
+  // innovation number not below its counter).
+  static Result<Neat> Restore(const NeatConfig& config, RunState state);
+
+  const NeatConfig& config() const { return config_; }
+  const RunState& state() const { return state_; }
+  std::uint32_t generation() const { return state_.generation; }
+
+  // The jobs of the current generation whose results are not in yet, in individual order.
+  std::vector<Job> PendingJobs() const;
+
+  // Records the fitness of a job of the current generation. Fails on a job of a later
+  // generation or an unknown individual, a non-finite fitness, or a fitness other than the one
+  // already recorded for the job.
+  Result<ReportOutcome> Report(const JobKey& key, double fitness);
+
+  // True when every job of the current generation has its result.
+  bool Complete() const;
+
+  // Closes the current generation: records its statistics, then breeds and speciates the next
+  // generation, which becomes current. Fails, changing nothing, unless Complete().
+  Result<GenerationStats> Advance();
+
+ private:
+  Neat(const NeatConfig& config, RunState state) : config_(config), state_(std::move(state)) {}
+
+  // Breeds the next population from the evaluated current one.
+  std::vector<Individual> Reproduce(std::size_t champion);
+
+  NeatConfig config_;
+  RunState state_;
+};
+
+}  // namespace ribo

@@ -1,0 +1,62 @@
+// NeatConfig: every parameter of CPPN-NEAT (SPEC.md "Evolution: CPPN-NEAT"). Defaults are
+// SPEC.md's and match NeatConfig in proto/ribo/v1/neat.proto.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace ribo {
+
+struct NeatConfig {
+  std::uint32_t population_size = 100;
+
+  // Reproduction. Each species keeps round(elitism * its offspring) of its best members
+  // unchanged (the champion's species at least one); of its other offspring a share
+  // `crossover_share` comes from crossover without mutation, the rest from mutation only.
+  double elitism = 0.1;
+  double crossover_share = 0.5;
+  double survival_share = 0.2;  // The best share of a species (at least one) that may breed.
+
+  // Asexual offspring: each mutation is drawn independently with its probability.
+  double weight_mutation_probability = 0.75;
+  double add_link_probability = 0.1;
+  double add_node_probability = 0.05;
+
+  // A weight mutation visits every connection gene: it draws a new weight with probability
+  // weight_replacement_probability, else adds a normal deviate of sd weight_perturbation_sd.
+  double weight_replacement_probability = 0.1;
+  double weight_perturbation_sd = 0.5;
+  double weight_limit = 8.0;       // Weights are clamped to +-this.
+  double new_weight_range = 1.0;   // Replacements and new links: uniform in +-this.
+  double seed_weight_range = 1.0;  // The first generation's weights: uniform in +-this.
+
+  // Crossover: a gene disabled in either parent is enabled in the child with this probability.
+  double reenable_probability = 0.25;
+
+  // Compatibility distance: excess * E / n + disjoint * D / n + weight * W, with W the mean
+  // absolute weight difference of matching genes and n the larger gene count, or 1 when both
+  // genomes have fewer than normalization_min_genes connection genes.
+  double excess_coefficient = 1.0;
+  double disjoint_coefficient = 1.0;
+  double weight_coefficient = 0.1;
+  std::uint32_t normalization_min_genes = 20;
+
+  // The compatibility threshold starts at initial_threshold and moves by threshold_step each
+  // generation towards target_species species, never below min_threshold.
+  double initial_threshold = 3.0;
+  double threshold_step = 0.3;
+  double min_threshold = 0.3;
+  std::uint32_t target_species = 10;
+
+  // A species whose best fitness has not improved for this many generations gets no
+  // offspring, unless it holds the generation's champion.
+  std::uint32_t stagnation_generations = 15;
+
+  bool operator==(const NeatConfig&) const = default;
+};
+
+// Returns what is wrong, naming the field, or nothing when every value is usable.
+std::optional<std::string> ValidateNeatConfig(const NeatConfig& config);
+
+}  // namespace ribo

@@ -1,0 +1,195 @@
+// NEAT schema <-> struct conversion, checked where bytes become values.
+#include "master/neat/neat_proto.h"
+
+#include <string>
+#include <utility>
+
+#include "common/proto/convert.h"
+
+namespace ribo {
+namespace {
+
+Result<Genome> GenomeFrom(const pb::Genome& message, const std::string& where) {
+  Result<Genome> genome = GenomeFromProto(message);
+  if (!genome) return Error{where + ": " + genome.error()};
+  return genome;
+}
+
+pb::GenerationStats StatsToProto(const GenerationStats& s) {
+  pb::GenerationStats m;
+  m.set_generation(s.generation);
+  m.set_best_fitness(s.best_fitness);
+  m.set_mean_fitness(s.mean_fitness);
+  m.set_species(s.species);
+  m.set_threshold(s.threshold);
+  m.set_champion_id(s.champion_id);
+  m.set_champion_hidden_nodes(s.champion_hidden_nodes);
+  m.set_champion_enabled_connections(s.champion_enabled_connections);
+  m.set_evaluations(s.evaluations);
+  return m;
+}
+
+GenerationStats StatsFromProto(const pb::GenerationStats& m) {
+  return {
+      m.generation(), m.best_fitness(), m.mean_fitness(),          m.species(),
+      m.threshold(),  m.champion_id(),  m.champion_hidden_nodes(), m.champion_enabled_connections(),
+      m.evaluations()};
+}
+
+}  // namespace
+
+Result<NeatConfig> NeatConfigFromProto(const pb::NeatConfig& m) {
+  NeatConfig config;
+  config.population_size = m.population_size();
+  config.elitism = m.elitism();
+  config.crossover_share = m.crossover_share();
+  config.survival_share = m.survival_share();
+  config.weight_mutation_probability = m.weight_mutation_probability();
+  config.add_link_probability = m.add_link_probability();
+  config.add_node_probability = m.add_node_probability();
+  config.weight_replacement_probability = m.weight_replacement_probability();
+  config.weight_perturbation_sd = m.weight_perturbation_sd();
+  config.weight_limit = m.weight_limit();
+  config.new_weight_range = m.new_weight_range();
+  config.seed_weight_range = m.seed_weight_range();
+  config.reenable_probability = m.reenable_probability();
+  config.excess_coefficient = m.excess_coefficient();
+  config.disjoint_coefficient = m.disjoint_coefficient();
+  config.weight_coefficient = m.weight_coefficient();
+  config.normalization_min_genes = m.normalization_min_genes();
+  config.initial_threshold = m.initial_threshold();
+  config.threshold_step = m.threshold_step();
+  config.min_threshold = m.min_threshold();
+  config.target_species = m.target_species();
+  config.stagnation_generations = m.stagnation_generations();
+  if (const auto problem = ValidateNeatConfig(config)) return Error{"NEAT config: " + *problem};
+  return config;
+}
+
+pb::NeatConfig NeatConfigToProto(const NeatConfig& c) {
+  pb::NeatConfig m;
+  m.set_population_size(c.population_size);
+  m.set_elitism(c.elitism);
+  m.set_crossover_share(c.crossover_share);
+  m.set_survival_share(c.survival_share);
+  m.set_weight_mutation_probability(c.weight_mutation_probability);
+  m.set_add_link_probability(c.add_link_probability);
+  m.set_add_node_probability(c.add_node_probability);
+  m.set_weight_replacement_probability(c.weight_replacement_probability);
+  m.set_weight_perturbation_sd(c.weight_perturbation_sd);
+  m.set_weight_limit(c.weight_limit);
+  m.set_new_weight_range(c.new_weight_range);
+  m.set_seed_weight_range(c.seed_weight_range);
+  m.set_reenable_probability(c.reenable_probability);
+  m.set_excess_coefficient(c.excess_coefficient);
+  m.set_disjoint_coefficient(c.disjoint_coefficient);
+  m.set_weight_coefficient(c.weight_coefficient);
+  m.set_normalization_min_genes(c.normalization_min_genes);
+  m.set_initial_threshold(c.initial_threshold);
+  m.set_threshold_step(c.threshold_step);
+  m.set_min_threshold(c.min_threshold);
+  m.set_target_species(c.target_species);
+  m.set_stagnation_generations(c.stagnation_generations);
+  return m;
+}
+
+pb::RunState SaveRun(const Neat& run) {
+  const RunState& s = run.state();
+  pb::RunState m;
+  *m.mutable_config() = NeatConfigToProto(run.config());
+  m.set_generation(s.generation);
+  for (const Individual& individual : s.population) {
+    pb::Individual* out = m.add_population();
+    *out->mutable_genome() = GenomeToProto(individual.genome);
+    out->set_species(individual.species);
+    if (individual.fitness) out->set_fitness(*individual.fitness);
+  }
+  for (const Species& species : s.species) {
+    pb::Species* out = m.add_species();
+    out->set_id(species.id);
+    *out->mutable_representative() = GenomeToProto(species.representative);
+    if (species.best_fitness) out->set_best_fitness(*species.best_fitness);
+    out->set_last_improvement_generation(species.last_improvement_generation);
+  }
+  m.set_threshold(s.threshold);
+  for (const auto& [link, innovation] : s.innovations.links) {
+    pb::LinkInnovation* out = m.add_link_innovations();
+    out->set_from_node(link.first);
+    out->set_to_node(link.second);
+    out->set_innovation(innovation);
+  }
+  for (const auto& [split, numbers] : s.innovations.splits) {
+    pb::SplitInnovation* out = m.add_split_innovations();
+    out->set_split_innovation(split);
+    out->set_node(numbers.node);
+    out->set_in_innovation(numbers.in_innovation);
+    out->set_out_innovation(numbers.out_innovation);
+  }
+  m.set_next_innovation(s.innovations.next_innovation);
+  m.set_next_node_id(s.innovations.next_node_id);
+  m.set_next_genome_id(s.next_genome_id);
+  m.set_next_species_id(s.next_species_id);
+  for (std::uint64_t word : s.rng.state()) m.add_rng_state(word);
+  m.set_evaluations(s.evaluations);
+  if (s.best_genome) {
+    *m.mutable_best_genome() = GenomeToProto(*s.best_genome);
+    m.set_best_fitness(s.best_fitness);
+  }
+  for (const GenerationStats& stats : s.history) *m.add_history() = StatsToProto(stats);
+  return m;
+}
+
+Result<Neat> RestoreRun(const pb::RunState& m) {
+  Result<NeatConfig> config = NeatConfigFromProto(m.config());
+  if (!config) return Error{"run state: " + config.error()};
+
+  RunState s;
+  s.generation = m.generation();
+  for (int i = 0; i < m.population_size(); ++i) {
+    const pb::Individual& in = m.population(i);
+    Result<Genome> genome = GenomeFrom(in.genome(), "run state: population " + std::to_string(i));
+    if (!genome) return Error{genome.error()};
+    Individual individual{std::move(genome).value(), in.species(), std::nullopt};
+    if (in.has_fitness()) individual.fitness = in.fitness();
+    s.population.push_back(std::move(individual));
+  }
+  for (const pb::Species& in : m.species()) {
+    Result<Genome> representative =
+        GenomeFrom(in.representative(), "run state: species " + std::to_string(in.id()));
+    if (!representative) return Error{representative.error()};
+    Species species{in.id(), std::move(representative).value(), std::nullopt,
+                    in.last_improvement_generation()};
+    if (in.has_best_fitness()) species.best_fitness = in.best_fitness();
+    s.species.push_back(std::move(species));
+  }
+  s.threshold = m.threshold();
+  for (const pb::LinkInnovation& in : m.link_innovations()) {
+    s.innovations.links[{in.from_node(), in.to_node()}] = in.innovation();
+  }
+  for (const pb::SplitInnovation& in : m.split_innovations()) {
+    s.innovations.splits[in.split_innovation()] = {in.node(), in.in_innovation(),
+                                                   in.out_innovation()};
+  }
+  s.innovations.next_innovation = m.next_innovation();
+  s.innovations.next_node_id = m.next_node_id();
+  s.next_genome_id = m.next_genome_id();
+  s.next_species_id = m.next_species_id();
+  Rng::State words{};
+  if (m.rng_state_size() != static_cast<int>(words.size())) {
+    return Error{"run state: rng_state has " + std::to_string(m.rng_state_size()) +
+                 " words, expected " + std::to_string(words.size())};
+  }
+  for (std::size_t i = 0; i < words.size(); ++i) words[i] = m.rng_state(static_cast<int>(i));
+  s.rng = Rng::FromState(words);
+  s.evaluations = m.evaluations();
+  if (m.has_best_genome()) {
+    Result<Genome> best = GenomeFrom(m.best_genome(), "run state: best_genome");
+    if (!best) return Error{best.error()};
+    s.best_genome = std::move(best).value();
+    s.best_fitness = m.best_fitness();
+  }
+  for (const pb::GenerationStats& stats : m.history()) s.history.push_back(StatsFromProto(stats));
+  return Neat::Restore(*config, std::move(s));
+}
+
+}  // namespace ribo

@@ -1,0 +1,64 @@
+// RunState: all mutable state of a NEAT run (population, species, innovation records, id
+// counters, random generator, history). With the NeatConfig it determines the rest of the run.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "common/cppn/genome.h"
+#include "common/util/rng.h"
+#include "master/neat/innovation.h"
+
+namespace ribo {
+
+struct Individual {
+  Genome genome;
+  std::uint32_t species = 0;      // Species id.
+  std::optional<double> fitness;  // Absent until its evaluation is reported.
+
+  bool operator==(const Individual&) const = default;
+};
+
+struct Species {
+  std::uint32_t id = 0;
+  Genome representative;  // New genomes closer to it than the threshold join the species.
+  std::optional<double> best_fitness;             // Best of its members so far.
+  std::uint32_t last_improvement_generation = 0;  // When best_fitness last rose (or founded).
+
+  bool operator==(const Species&) const = default;
+};
+
+// What one generation came to, once every member was evaluated.
+struct GenerationStats {
+  std::uint32_t generation = 0;
+  double best_fitness = 0.0;
+  double mean_fitness = 0.0;
+  std::uint32_t species = 0;
+  double threshold = 0.0;  // The compatibility threshold the generation was split by.
+  std::uint64_t champion_id = 0;
+  std::uint32_t champion_hidden_nodes = 0;
+  std::uint32_t champion_enabled_connections = 0;
+  std::uint64_t evaluations = 0;  // Since the start of the run, this generation included.
+
+  bool operator==(const GenerationStats&) const = default;
+};
+
+struct RunState {
+  std::uint32_t generation = 0;
+  std::vector<Individual> population;  // The job key of an individual is its index here.
+  std::vector<Species> species;        // In id order.
+  double threshold = 0.0;              // Compatibility threshold for the next speciation.
+  InnovationRecords innovations;       // With the node id and innovation counters.
+  std::uint64_t next_genome_id = 0;
+  std::uint32_t next_species_id = 0;
+  Rng rng;
+  std::uint64_t evaluations = 0;      // Reported evaluations of completed generations.
+  std::optional<Genome> best_genome;  // The fittest genome of the run so far.
+  double best_fitness = 0.0;          // Its fitness; meaningful when best_genome is set.
+  std::vector<GenerationStats> history;
+
+  bool operator==(const RunState&) const = default;
+};
+
+}  // namespace ribo
