@@ -1,1 +1,10 @@
 # Tests of master/ (NEAT and the sweep dispatcher).
+ribo_add_test(neat_core_test LABEL unit
+  SOURCES crossover_test.cc mutation_test.cc neat_test.cc speciation_test.cc
+  LIBS ribo_neat ribo_domains)
+ribo_add_test(neat_proto_test LABEL unit
+  SOURCES neat_proto_test.cc
+  LIBS ribo_neat_proto ribo_domains)
+ribo_add_test(domains_test LABEL unit
+  SOURCES domains_test.cc
+  LIBS ribo_domains)

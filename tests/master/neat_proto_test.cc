@@ -1,0 +1,132 @@
+// Tests of the NEAT schema conversion: config defaults, and save and restore of a whole run.
+#include "master/neat/neat_proto.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "master/domains/xor.h"
+#include "master/neat/in_process.h"
+
+namespace ribo {
+namespace {
+
+Result<double> XorFitness(const Genome& genome) {
+  const Result<Score> score = ScoreXor(genome);
+  if (!score) return Error{score.error()};
+  return score->fitness;
+}
+
+// Through bytes, as a journal would store it.
+Result<Neat> SaveAndRestore(const Neat& run) {
+  std::string bytes;
+  EXPECT_TRUE(SaveRun(run).SerializeToString(&bytes));
+  pb::RunState message;
+  EXPECT_TRUE(message.ParseFromString(bytes));
+  return RestoreRun(message);
+}
+
+TEST(NeatConfigProto, SchemaDefaultsAreTheStructDefaults) {
+  const Result<NeatConfig> config = NeatConfigFromProto(pb::NeatConfig());
+  ASSERT_TRUE(config.ok()) << config.error();
+  EXPECT_EQ(*config, NeatConfig{});
+  EXPECT_EQ(config->population_size, 100U);
+  EXPECT_EQ(config->elitism, 0.1);
+  EXPECT_EQ(config->crossover_share, 0.5);
+  EXPECT_EQ(config->weight_mutation_probability, 0.75);
+  EXPECT_EQ(config->add_link_probability, 0.1);
+  EXPECT_EQ(config->add_node_probability, 0.05);
+  EXPECT_EQ(config->excess_coefficient, 1.0);
+  EXPECT_EQ(config->disjoint_coefficient, 1.0);
+  EXPECT_EQ(config->weight_coefficient, 0.1);
+  EXPECT_EQ(config->reenable_probability, 0.25);
+}
+
+TEST(NeatConfigProto, RoundTripsEveryFieldAndRejectsBadValues) {
+  NeatConfig config;
+  config.population_size = 17;
+  config.elitism = 0.3;
+  config.stagnation_generations = 4;
+  config.normalization_min_genes = 3;
+  config.target_species = 2;
+  config.weight_coefficient = 0.7;
+  EXPECT_EQ(NeatConfigFromProto(NeatConfigToProto(config)).value(), config);
+
+  pb::NeatConfig bad;
+  bad.set_add_node_probability(1.5);
+  const Result<NeatConfig> refused = NeatConfigFromProto(bad);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().find("add_node_probability"), std::string::npos);
+}
+
+TEST(RunStateProto, ARestoredRunContinuesExactlyAsTheUninterruptedOne) {
+  NeatConfig config;
+  config.population_size = 60;
+  Neat uninterrupted = Neat::Start(config, XorSeedGenome(), 21).value();
+  Neat first_half = Neat::Start(config, XorSeedGenome(), 21).value();
+  for (int g = 0; g < 12; ++g) {
+    ASSERT_TRUE(EvaluateGeneration(uninterrupted, XorFitness).ok());
+    ASSERT_TRUE(EvaluateGeneration(first_half, XorFitness).ok());
+  }
+  Result<Neat> restored = SaveAndRestore(first_half);
+  ASSERT_TRUE(restored.ok()) << restored.error();
+  EXPECT_EQ(restored->state(), first_half.state());
+  EXPECT_EQ(restored->config(), config);
+  for (int g = 0; g < 12; ++g) {
+    ASSERT_TRUE(EvaluateGeneration(uninterrupted, XorFitness).ok());
+    ASSERT_TRUE(EvaluateGeneration(restored.value(), XorFitness).ok());
+  }
+  EXPECT_EQ(restored->state(), uninterrupted.state());
+  EXPECT_EQ(SaveRun(*restored).SerializeAsString(), SaveRun(uninterrupted).SerializeAsString());
+}
+
+TEST(RunStateProto, SavesAGenerationHalfEvaluated) {
+  Neat uninterrupted = Neat::Start(NeatConfig{}, XorSeedGenome(), 22).value();
+  Neat interrupted = Neat::Start(NeatConfig{}, XorSeedGenome(), 22).value();
+  for (int g = 0; g < 3; ++g) {
+    ASSERT_TRUE(EvaluateGeneration(uninterrupted, XorFitness).ok());
+    ASSERT_TRUE(EvaluateGeneration(interrupted, XorFitness).ok());
+  }
+  const std::vector<Job> jobs = interrupted.PendingJobs();
+  for (std::size_t i = 0; i < jobs.size(); i += 2) {
+    ASSERT_TRUE(interrupted.Report(jobs[i].key, XorFitness(jobs[i].genome).value()).ok());
+  }
+  Result<Neat> restored = SaveAndRestore(interrupted);
+  ASSERT_TRUE(restored.ok()) << restored.error();
+  EXPECT_EQ(restored->PendingJobs().size(), jobs.size() / 2);
+  for (int g = 0; g < 5; ++g) {
+    ASSERT_TRUE(EvaluateGeneration(uninterrupted, XorFitness).ok());
+    ASSERT_TRUE(EvaluateGeneration(restored.value(), XorFitness).ok());
+  }
+  EXPECT_EQ(restored->state(), uninterrupted.state());
+}
+
+TEST(RunStateProto, RefusesAnInconsistentState) {
+  const Neat run = Neat::Start(NeatConfig{}, XorSeedGenome(), 23).value();
+  const pb::RunState good = SaveRun(run);
+
+  pb::RunState short_rng = good;
+  short_rng.mutable_rng_state()->RemoveLast();
+  EXPECT_FALSE(RestoreRun(short_rng).ok());
+
+  pb::RunState wrong_size = good;
+  wrong_size.mutable_config()->set_population_size(50);
+  EXPECT_FALSE(RestoreRun(wrong_size).ok());
+
+  pb::RunState unknown_species = good;
+  unknown_species.mutable_population(4)->set_species(1000);
+  const Result<Neat> refused = RestoreRun(unknown_species);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().find("individual 4"), std::string::npos) << refused.error();
+
+  pb::RunState stale_counter = good;
+  stale_counter.set_next_innovation(1);
+  EXPECT_FALSE(RestoreRun(stale_counter).ok());
+
+  pb::RunState bad_genome = good;
+  bad_genome.mutable_population(2)->mutable_genome()->mutable_nodes(0)->clear_kind();
+  EXPECT_FALSE(RestoreRun(bad_genome).ok());
+}
+
+}  // namespace
+}  // namespace ribo
