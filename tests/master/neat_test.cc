@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
+#include <utility>
 
 #include "common/cppn/network.h"
 #include "common/ribbon/seed_genome.h"
@@ -144,30 +146,47 @@ TEST(NeatAdvance, KeepsThePopulationSizeExactly) {
   }
 }
 
-TEST(NeatAdvance, ElitismKeepsTheChampionUnchanged) {
-  Neat run = StartXor(3);
-  for (int g = 0; g < 30; ++g) {
+// Checks over `generations` generations that the champion survives unchanged; returns the
+// number of elites (members that keep a genome of the previous generation) per generation.
+std::vector<std::int64_t> CheckChampionSurvives(Neat& run, int generations) {
+  std::vector<std::int64_t> elite_counts;
+  for (int g = 0; g < generations; ++g) {
     const std::vector<Individual> before = run.state().population;
     const Result<GenerationStats> stats = EvaluateGeneration(run, HashFitness);
-    ASSERT_TRUE(stats.ok());
+    EXPECT_TRUE(stats.ok());
+    if (!stats.ok()) break;
     const auto champion = std::find_if(
         before.begin(), before.end(),
         [&](const Individual& individual) { return individual.genome.id == stats->champion_id; });
-    ASSERT_NE(champion, before.end());
+    EXPECT_NE(champion, before.end());
     const auto& next = run.state().population;
     EXPECT_TRUE(std::any_of(
         next.begin(), next.end(),
         [&](const Individual& individual) { return individual.genome == champion->genome; }))
         << "generation " << g;
-    // Elites are the only members that keep an id of the last generation: about 10%.
+    // Only elites keep an id of the last generation.
     std::set<std::uint64_t> old_ids;
     for (const Individual& individual : before) old_ids.insert(individual.genome.id);
-    const auto elites = std::count_if(next.begin(), next.end(), [&](const Individual& i) {
+    elite_counts.push_back(std::count_if(next.begin(), next.end(), [&](const Individual& i) {
       return old_ids.count(i.genome.id) > 0;
-    });
-    EXPECT_GE(elites, 1);
-    EXPECT_LE(elites, 20);
+    }));
   }
+  return elite_counts;
+}
+
+TEST(NeatAdvance, ElitismKeepsTheChampionUnchanged) {
+  Neat run = StartXor(3);
+  for (std::int64_t elites : CheckChampionSurvives(run, 30)) {
+    EXPECT_GE(elites, 1);
+    EXPECT_LE(elites, 20);  // About 10% of 100.
+  }
+}
+
+TEST(NeatAdvance, TheChampionSurvivesEvenWithoutElitism) {
+  NeatConfig config;
+  config.elitism = 0.0;
+  Neat run = StartXor(3, config);
+  for (std::int64_t elites : CheckChampionSurvives(run, 30)) EXPECT_EQ(elites, 1);
 }
 
 TEST(NeatAdvance, BestFitnessNeverDropsWithElitism) {
@@ -223,6 +242,30 @@ TEST(NeatAdvance, StagnationNeverKillsTheBestSpecies) {
       EXPECT_TRUE(founded_now || fresh || species.id == champion.species)
           << "generation " << g << ", species " << species.id;
     }
+  }
+}
+
+TEST(NeatAdvance, NumbersEachStructuralChangeOncePerGeneration) {
+  NeatConfig config;
+  config.add_link_probability = 0.5;
+  config.add_node_probability = 0.3;
+  Neat run = StartXor(7, config);
+  for (int g = 0; g < 10; ++g) {
+    const std::uint64_t first_new = run.state().innovations.next_innovation;
+    ASSERT_TRUE(EvaluateGeneration(run, HashFitness).ok());
+    // New genes of this generation: one number per (from, to), and only numbers just given.
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint64_t> seen;
+    std::size_t new_genes = 0;
+    for (const Individual& individual : run.state().population) {
+      for (const ConnectionGene& gene : individual.genome.connections) {
+        if (gene.innovation < first_new) continue;
+        ++new_genes;
+        const auto [it, added] = seen.try_emplace({gene.from, gene.to}, gene.innovation);
+        EXPECT_EQ(it->second, gene.innovation) << gene.from << " -> " << gene.to;
+      }
+    }
+    EXPECT_GT(new_genes, seen.size());  // Some changes were made twice and share numbers.
+    EXPECT_EQ(run.state().innovations.links, seen);
   }
 }
 
