@@ -25,3 +25,8 @@ target_link_libraries(ribo_domains PUBLIC ribo_neat PRIVATE ribo_warnings)
 add_executable(ribo-master main.cc)
 target_link_libraries(ribo-master PRIVATE ribo_domains ribo_neat_proto ribo_common_cli
   ribo_warnings)
+
+if(RIBO_BUILD_BENCHMARKS)
+  add_executable(ribo-neat-bench bench/neat_bench.cc)
+  target_link_libraries(ribo-neat-bench PRIVATE ribo_domains CLI11::CLI11 ribo_warnings)
+endif()

@@ -5,6 +5,8 @@
 #include "master/domains/fold_target.h"
 #include "master/domains/trials.h"
 #include "master/domains/xor.h"
+#include "master/neat/in_process.h"
+#include "master/neat/neat.h"
 #include "tests/master/test_genomes.h"
 
 namespace ribo {
@@ -47,6 +49,18 @@ TEST(FoldTarget, TheReferenceGenomeIsTheOptimum) {
   EXPECT_FALSE(seed.solved);
   EXPECT_LT(seed.fitness, 0.5);
   EXPECT_FALSE(ScoreFoldTarget(XorSeedGenome(), target).ok());
+}
+
+TEST(FoldTarget, EvolutionClimbsTowardsTheTarget) {
+  const Problem problem = FoldTargetProblem(DefaultFoldTarget());
+  Neat run = Neat::Start(NeatConfig{}, problem.seed, 3).value();
+  for (int g = 0; g < 40; ++g) {
+    ASSERT_TRUE(EvaluateGeneration(run, [&](const Genome& genome) -> Result<double> {
+                  return problem.score(genome).value().fitness;
+                }).ok());
+  }
+  // Better than the first generation's best by several positions of the 58.
+  EXPECT_GT(run.state().best_fitness, run.state().history.front().best_fitness + 3.0 / 58);
 }
 
 TEST(Trials, SummarizesSolvedRunsOnly) {

@@ -1,0 +1,68 @@
+// The master's own cost per generation (speciation and reproduction, without evaluation) at
+// several population sizes, on the fold-target problem so that genomes grow as in real runs.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include "master/domains/fold_target.h"
+#include "master/neat/neat.h"
+
+namespace {
+
+struct Figures {
+  double mean_us = 0.0;  // Per Advance(), over all generations.
+  double max_us = 0.0;
+  double mean_connections = 0.0;  // Per genome, in the last generation.
+  std::size_t species = 0;        // In the last generation.
+};
+
+Figures Measure(std::uint32_t population, std::uint32_t generations, std::uint64_t seed) {
+  ribo::NeatConfig config;
+  config.population_size = population;
+  const ribo::FoldTarget target = ribo::DefaultFoldTarget();
+  const ribo::Problem problem = ribo::FoldTargetProblem(target);
+  ribo::Neat run = ribo::Neat::Start(config, problem.seed, seed).value();
+  Figures figures;
+  double total_us = 0.0;
+  for (std::uint32_t g = 0; g < generations; ++g) {
+    for (const ribo::Job& job : run.PendingJobs()) {
+      (void)run.Report(job.key, problem.score(job.genome).value().fitness).value();
+    }
+    const auto start = std::chrono::steady_clock::now();
+    (void)run.Advance().value();
+    const std::chrono::duration<double, std::micro> took = std::chrono::steady_clock::now() - start;
+    total_us += took.count();
+    figures.max_us = std::max(figures.max_us, took.count());
+  }
+  figures.mean_us = total_us / generations;
+  double connections = 0.0;
+  for (const ribo::Individual& individual : run.state().population) {
+    connections += static_cast<double>(individual.genome.connections.size());
+  }
+  figures.mean_connections = connections / population;
+  figures.species = run.state().species.size();
+  return figures;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ribo-neat-bench: the NEAT master's cost per generation, evaluation excluded"};
+  std::vector<std::uint32_t> populations = {100, 1000};
+  std::uint32_t generations = 200;
+  std::uint64_t seed = 1;
+  app.add_option("--populations", populations, "Population sizes")->capture_default_str();
+  app.add_option("--generations", generations, "Generations per size")->capture_default_str();
+  app.add_option("--seed", seed, "Seed of the runs")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  std::printf("%-10s %-11s %14s %14s %16s %8s\n", "population", "generations", "mean us/gen",
+              "max us/gen", "genes/genome", "species");
+  for (std::uint32_t population : populations) {
+    const Figures f = Measure(population, generations, seed);
+    std::printf("%-10u %-11u %14.1f %14.1f %16.1f %8zu\n", population, generations, f.mean_us,
+                f.max_us, f.mean_connections, f.species);
+  }
+  return 0;
+}
