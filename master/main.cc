@@ -34,7 +34,8 @@ struct TrialOptions {
   }
 };
 
-int RunTrials(const std::string& name, const ribo::Problem& problem, const TrialOptions& options) {
+int RunTrialCommand(const std::string& name, const ribo::Problem& problem,
+                    const TrialOptions& options) {
   ribo::v1::NeatConfig message;
   if (const auto applied = options.neat->Apply(&message); !applied) {
     std::cerr << "ribo-master " << name << ": " << applied.error() << "\n";
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
 
-  if (xor_command->parsed()) return RunTrials("xor", ribo::XorProblem(), xor_options);
-  return RunTrials("fold-target", ribo::FoldTargetProblem(ribo::DefaultFoldTarget()), fold_options);
+  if (xor_command->parsed()) return RunTrialCommand("xor", ribo::XorProblem(), xor_options);
+  return RunTrialCommand("fold-target", ribo::FoldTargetProblem(ribo::DefaultFoldTarget()),
+                         fold_options);
 }

@@ -1,6 +1,8 @@
 // Sequential evaluation of a generation.
 #include "master/neat/in_process.h"
 
+#include <string>
+
 namespace ribo {
 
 Result<GenerationStats> EvaluateGeneration(Neat& run, const FitnessFunction& fitness) {

@@ -229,7 +229,7 @@ Result<GenerationStats> Neat::Advance() {
   // The next generation, speciated by the threshold moved towards the target count.
   state_.innovations.StartGeneration();
   std::vector<Individual> next = Reproduce(champion);
-  state_.threshold = AdjustThreshold(state_.threshold, state_.species.size(), config_);
+  state_.threshold = AdjustThreshold(state_.threshold, stats.species, config_);
   state_.population = std::move(next);
   ++state_.generation;
   Speciate(state_.population, state_.species, state_.threshold, config_, state_.generation,
