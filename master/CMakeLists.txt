@@ -22,8 +22,25 @@ add_library(ribo_domains STATIC
   domains/xor.cc)
 target_link_libraries(ribo_domains PUBLIC ribo_neat PRIVATE ribo_warnings)
 
-add_executable(ribo-master main.cc)
-target_link_libraries(ribo-master PRIVATE ribo_domains ribo_neat_proto ribo_common_cli
+# Sweeps as pure code: the plan, the runs, the job source with its cache.
+add_library(ribo_sweep_core STATIC
+  sweep/run_driver.cc
+  sweep/sweep_core.cc
+  sweep/sweep_plan.cc)
+target_link_libraries(ribo_sweep_core PUBLIC ribo_neat_proto ribo_worker_job PRIVATE ribo_warnings)
+
+# The shells: the dispatcher socket, local workers, the sweep directory, the main loop.
+add_library(ribo_sweep STATIC
+  cluster/dispatcher.cc
+  cluster/local_workers.cc
+  sweep/progress_line.cc
+  sweep/run_sweep.cc
+  sweep/sweep_dir.cc)
+target_link_libraries(ribo_sweep PUBLIC ribo_sweep_core ribo_envelope cppzmq spdlog::spdlog
+  PRIVATE ribo_warnings)
+
+add_executable(ribo-master main.cc cli/sweep_commands.cc)
+target_link_libraries(ribo-master PRIVATE ribo_sweep ribo_domains ribo_neat_proto ribo_common_cli
   ribo_warnings)
 
 if(RIBO_BUILD_BENCHMARKS)

@@ -1,11 +1,12 @@
-// ribo-master: runs CPPN-NEAT. `xor` and `fold-target` prove the engine on problems with known
-// solutions: many runs, and how fast they solved them.
+// ribo-master: runs CPPN-NEAT. `run` and `resume` drive sweeps of ribbon-robot experiments over
+// workers; `xor` and `fold-target` prove the engine on problems with known solutions.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "common/cli/message_options.h"
+#include "master/cli/sweep_commands.h"
 #include "master/domains/fold_target.h"
 #include "master/domains/trials.h"
 #include "master/domains/xor.h"
@@ -78,6 +79,7 @@ int main(int argc, char** argv) {
   CLI::App* fold_command = app.add_subcommand(
       "fold-target", "Evolve a ribbon CPPN to fold a known target pattern, many times");
   const TrialOptions fold_options(*fold_command);
+  ribo::SweepCommands sweeps(app);
 
   try {
     app.parse(argc, argv);
@@ -85,6 +87,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
 
+  if (sweeps.parsed()) return sweeps.Run();
   if (xor_command->parsed()) return RunTrialCommand("xor", ribo::XorProblem(), xor_options);
   return RunTrialCommand("fold-target", ribo::FoldTargetProblem(ribo::DefaultFoldTarget()),
                          fold_options);

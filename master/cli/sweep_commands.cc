@@ -1,0 +1,104 @@
+// Options, logging and signal handling for sweeps.
+#include "master/cli/sweep_commands.h"
+
+#include <spdlog/sinks/base_sink.h>
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <mutex>
+
+namespace ribo {
+namespace {
+
+std::atomic<bool> stop_requested{false};
+extern "C" void RequestStop(int /*signal*/) { stop_requested = true; }
+
+// Log lines on stderr first clear the live progress line, which the next update redraws.
+class StderrSink : public spdlog::sinks::base_sink<std::mutex> {
+ protected:
+  void sink_it_(const spdlog::details::log_msg& msg) override {
+    spdlog::memory_buf_t formatted;
+    formatter_->format(msg, formatted);
+    if (isatty(STDERR_FILENO)) std::fputs("\r\033[K", stderr);
+    std::fwrite(formatted.data(), 1, formatted.size(), stderr);
+  }
+  void flush_() override { std::fflush(stderr); }
+};
+
+}  // namespace
+
+SweepCommands::SweepCommands(CLI::App& app) {
+  run_ = app.add_subcommand("run", "Run a sweep file into an output directory");
+  run_->add_option("sweep", sweep_file_, "Sweep file (ribo.v1.Sweep in protobuf text format)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  AddShared(*run_);
+  resume_ = app.add_subcommand("resume", "Continue a stopped sweep from its checkpoints");
+  AddShared(*resume_);
+}
+
+void SweepCommands::AddShared(CLI::App& command) {
+  if (&command == run_) {
+    command.add_option("--out", options_.dir, "Output directory (created)")->required();
+  } else {
+    command.add_option("dir", options_.dir, "The sweep's output directory")->required();
+  }
+  command
+      .add_option("--bind", options_.bind,
+                  "Listen on ENDPOINT for workers started elsewhere (ribo-worker --connect)")
+      ->type_name("ENDPOINT");
+  command.add_option("--local-workers", options_.local_workers,
+                     "Worker processes to start here (default: one per core, none with --bind)");
+  command.add_option("--worker-binary", options_.worker_binary, "The ribo-worker to start");
+  command.add_flag("--quiet", options_.quiet, "No progress line");
+  command.add_option("--log-file", log_file_, "Also log to this file");
+  command.add_option("--log-level", log_level_, "trace, debug, info, warn, error")
+      ->capture_default_str();
+  command
+      .add_option("--heartbeat-s", options_.heartbeat_interval_s,
+                  "Heartbeat interval; a worker silent for 3 beats is lost")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command
+      .add_option("--job-deadline-s", options_.job_deadline_s,
+                  "Send a job unanswered this long to another worker as well")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command.add_option("--max-active-runs", options_.max_active_runs, "Runs in progress at once")
+      ->capture_default_str()
+      ->check(CLI::Range(1U, 100000U));
+  command.add_flag("--no-cache", no_cache_, "Evaluate repeated fold patterns again");
+}
+
+int SweepCommands::Run() {
+  auto sink = std::make_shared<StderrSink>();
+  std::vector<spdlog::sink_ptr> sinks{sink};
+  if (!log_file_.empty()) {
+    try {
+      sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file_));
+    } catch (const spdlog::spdlog_ex& e) {
+      std::fprintf(stderr, "ribo-master: --log-file %s: %s\n", log_file_.c_str(), e.what());
+      return kSweepBadInput;
+    }
+  }
+  auto logger = std::make_shared<spdlog::logger>("ribo-master", sinks.begin(), sinks.end());
+  logger->set_pattern("%Y-%m-%d %H:%M:%S.%e [master] %l: %v");
+  logger->set_level(spdlog::level::from_str(log_level_));
+  // With a live progress line, info lines go to the log file only.
+  if (!options_.quiet && !log_file_.empty() && isatty(STDERR_FILENO))
+    sink->set_level(spdlog::level::warn);
+  logger->flush_on(spdlog::level::info);
+  spdlog::set_default_logger(logger);
+
+  std::signal(SIGTERM, RequestStop);
+  std::signal(SIGINT, RequestStop);
+  std::signal(SIGPIPE, SIG_IGN);
+  options_.cache = !no_cache_;
+  if (run_->parsed()) options_.sweep_file = sweep_file_;
+  return RunSweep(options_, stop_requested);
+}
+
+}  // namespace ribo

@@ -1,0 +1,250 @@
+// The master's side of the protocol.
+#include "master/cluster/dispatcher.h"
+
+#include <spdlog/spdlog.h>
+
+#include <vector>
+
+#include "common/net/envelope.h"
+
+namespace ribo {
+
+namespace pb = ::ribo::v1;
+
+namespace {
+std::chrono::duration<double> Seconds(double s) { return std::chrono::duration<double>(s); }
+
+// Malformed input is logged in full only at first, so that a flood cannot fill the log.
+constexpr std::uint64_t kMalformedLogLimit = 10;
+}  // namespace
+
+Dispatcher::Dispatcher(zmq::context_t& context, const std::string& endpoint,
+                       DispatcherConfig config)
+    : config_(std::move(config)), socket_(context, zmq::socket_type::router) {
+  socket_.set(zmq::sockopt::linger, 0);
+  socket_.set(zmq::sockopt::router_mandatory, 1);
+  socket_.set(zmq::sockopt::sndhwm, 100000);
+  socket_.set(zmq::sockopt::rcvhwm, 100000);
+  socket_.bind(endpoint);
+  endpoint_ = socket_.get(zmq::sockopt::last_endpoint);
+}
+
+void Dispatcher::Poll(std::chrono::milliseconds timeout, JobSource& source) {
+  zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
+  zmq::poll(&item, 1, timeout);
+  if (item.revents & ZMQ_POLLIN) Receive(source);
+  Expire();
+  Dispatch(source);
+}
+
+void Dispatcher::Receive(JobSource& source) {
+  // Drain what has arrived, so that one poll serves many results at high rates.
+  for (int budget = 10000; budget > 0; --budget) {
+    std::vector<zmq::message_t> frames;
+    for (;;) {
+      zmq::message_t frame;
+      if (!socket_.recv(frame, zmq::recv_flags::dontwait)) break;
+      const bool more = frame.more();
+      frames.push_back(std::move(frame));
+      if (!more) break;
+    }
+    if (frames.empty()) return;
+    if (frames.size() != 2) {
+      if (++counters_.malformed <= kMalformedLogLimit) {
+        spdlog::warn("dropped a message of {} frames (expected 2)", frames.size());
+      }
+      continue;
+    }
+    Handle(frames[0].to_string(), frames[1].to_string(), source);
+  }
+}
+
+void Dispatcher::Handle(const std::string& peer, const std::string& bytes, JobSource& source) {
+  Result<pb::Envelope> decoded = DecodeEnvelope(bytes);
+  if (!decoded) {
+    if (++counters_.malformed <= kMalformedLogLimit) {
+      spdlog::warn("dropped a message: {} ({} so far)", decoded.error(), counters_.malformed);
+    }
+    return;
+  }
+  pb::Envelope& envelope = *decoded;
+  if (envelope.protocol_version() != kProtocolVersion) {
+    ++counters_.refused;
+    const std::string reason = "protocol version " + std::to_string(envelope.protocol_version()) +
+                               " is not this master's " + std::to_string(kProtocolVersion);
+    spdlog::warn("refused a worker{}: {}",
+                 envelope.has_hello() ? " on " + envelope.hello().host() + " pid " +
+                                            std::to_string(envelope.hello().pid())
+                                      : std::string(),
+                 reason);
+    pb::Envelope refusal;
+    refusal.mutable_refusal()->set_reason(reason);
+    Send(peer, refusal);
+    return;
+  }
+
+  const auto now = Clock::now();
+  if (envelope.has_hello()) {
+    if (workers_.contains(peer)) Lose(peer, "said hello again");
+    Worker& worker = workers_[peer];
+    worker.name = envelope.hello().host() + ":" + std::to_string(envelope.hello().pid());
+    worker.credit = std::max(1U, envelope.hello().credit());
+    worker.last_heard = now;
+    worker.last_sent = now;
+    for (std::uint32_t i = 0; i < worker.credit; ++i) ready_.push_back(peer);
+    pb::Envelope welcome;
+    welcome.mutable_welcome()->set_sweep_id(config_.sweep_id);
+    welcome.mutable_welcome()->set_epoch(config_.epoch);
+    welcome.mutable_welcome()->set_heartbeat_interval_s(config_.heartbeat_interval_s);
+    Send(peer, welcome);
+    spdlog::info("worker {} joined (credit {}); {} workers", worker.name, worker.credit,
+                 workers_.size());
+    return;
+  }
+
+  auto it = workers_.find(peer);
+  if (it != workers_.end()) it->second.last_heard = now;
+  if (envelope.has_result()) HandleResult(peer, envelope.result(), source);
+  if (it == workers_.end()) {
+    // A worker of a previous master: ask it to introduce itself.
+    pb::Envelope reset;
+    reset.mutable_reset();
+    Send(peer, reset);
+  }
+}
+
+void Dispatcher::HandleResult(const std::string& peer, const pb::EvaluationResult& result,
+                              JobSource& source) {
+  const Key key{result.key().run(), result.key().generation(), result.key().individual()};
+  if (auto it = workers_.find(peer); it != workers_.end()) {
+    if (it->second.outstanding.erase(key) > 0) ready_.push_back(peer);  // Credit comes back.
+  }
+  if (result.sweep_id() != config_.sweep_id || result.epoch() != config_.epoch) {
+    ++counters_.stale;
+    return;
+  }
+  auto flight = in_flight_.find(key);
+  if (flight == in_flight_.end()) {
+    ++counters_.duplicates;
+    return;
+  }
+  in_flight_.erase(flight);
+  ++counters_.results;
+  source.Accept(result);
+}
+
+void Dispatcher::Dispatch(JobSource& source) {
+  while (!ready_.empty()) {
+    const std::string peer = ready_.front();
+    auto worker = workers_.find(peer);
+    if (worker == workers_.end() || worker->second.outstanding.size() >= worker->second.credit) {
+      ready_.pop_front();  // A lost worker, or credit already used.
+      continue;
+    }
+    // Jobs to send again come first; skip those answered in the meantime.
+    while (!retry_.empty() && !in_flight_.contains(retry_.front())) retry_.pop_front();
+    if (!retry_.empty()) {
+      const Key key = retry_.front();
+      retry_.pop_front();
+      ready_.pop_front();
+      SendJob(peer, in_flight_.at(key), /*resend=*/true);
+      continue;
+    }
+    std::optional<pb::EvaluationJob> job = source.NextJob();
+    if (!job) return;
+    const Key key{job->key().run(), job->key().generation(), job->key().individual()};
+    InFlight& flight = in_flight_[key];
+    flight.job = std::move(*job);
+    flight.job.set_sweep_id(config_.sweep_id);
+    flight.job.set_epoch(config_.epoch);
+    flight.job.set_attempt(0);
+    ready_.pop_front();
+    SendJob(peer, flight, /*resend=*/false);
+  }
+}
+
+void Dispatcher::SendJob(const std::string& peer, InFlight& flight, bool resend) {
+  const Key key{flight.job.key().run(), flight.job.key().generation(),
+                flight.job.key().individual()};
+  if (resend) {
+    flight.job.set_attempt(flight.job.attempt() + 1);
+    ++counters_.resent;
+  }
+  flight.holders.insert(peer);
+  flight.deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(Seconds(config_.job_deadline_s));
+  workers_.at(peer).outstanding.insert(key);
+  ++counters_.jobs_sent;
+  pb::Envelope envelope;
+  *envelope.mutable_job() = flight.job;
+  if (!Send(peer, envelope)) Lose(peer, "cannot be reached");
+}
+
+void Dispatcher::Expire() {
+  const auto now = Clock::now();
+  // Checking every few tens of milliseconds is enough for beats of a second or more.
+  if (now - last_expire_ < std::chrono::milliseconds(20)) return;
+  last_expire_ = now;
+  const auto silence = Seconds(config_.heartbeat_interval_s * config_.missed_beats);
+  std::vector<std::string> lost;
+  for (auto& [peer, worker] : workers_) {
+    if (now - worker.last_heard > silence) {
+      lost.push_back(peer);
+    } else if (now - worker.last_sent >= Seconds(config_.heartbeat_interval_s)) {
+      pb::Envelope beat;
+      beat.mutable_heartbeat();
+      if (!Send(peer, beat)) lost.push_back(peer);
+    }
+  }
+  for (const std::string& peer : lost) Lose(peer, "fell silent");
+  for (auto& [key, flight] : in_flight_) {
+    if (flight.deadline < now) {
+      spdlog::debug("job {}/{}/{} passed its deadline; sending it again", std::get<0>(key),
+                    std::get<1>(key), std::get<2>(key));
+      flight.deadline =
+          now + std::chrono::duration_cast<Clock::duration>(Seconds(config_.job_deadline_s));
+      retry_.push_back(key);
+    }
+  }
+}
+
+void Dispatcher::Lose(const std::string& peer, const char* why) {
+  auto it = workers_.find(peer);
+  if (it == workers_.end()) return;
+  std::size_t requeued = 0;
+  for (const Key& key : it->second.outstanding) {
+    auto flight = in_flight_.find(key);
+    if (flight == in_flight_.end()) continue;
+    flight->second.holders.erase(peer);
+    if (flight->second.holders.empty()) {
+      retry_.push_front(key);
+      ++requeued;
+    }
+  }
+  ++counters_.workers_lost;
+  spdlog::warn("worker {} {}; {} of its jobs go back to the queue; {} workers left",
+               it->second.name, why, requeued, workers_.size() - 1);
+  workers_.erase(it);
+}
+
+bool Dispatcher::Send(const std::string& peer, const pb::Envelope& envelope) {
+  const std::string bytes = EncodeEnvelope(envelope);
+  try {
+    if (!socket_.send(zmq::buffer(peer), zmq::send_flags::sndmore | zmq::send_flags::dontwait)) {
+      return false;
+    }
+    if (!socket_.send(zmq::buffer(bytes), zmq::send_flags::dontwait)) return false;
+  } catch (const zmq::error_t&) {
+    return false;  // EHOSTUNREACH: the peer is gone.
+  }
+  if (auto it = workers_.find(peer); it != workers_.end()) it->second.last_sent = Clock::now();
+  return true;
+}
+
+void Dispatcher::SayGoodbye() {
+  pb::Envelope goodbye;
+  goodbye.mutable_goodbye();
+  for (const auto& [peer, worker] : workers_) Send(peer, goodbye);
+}
+
+}  // namespace ribo

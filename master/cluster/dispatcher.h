@@ -1,0 +1,109 @@
+// Dispatcher: the master's socket. Binds a ROUTER, welcomes workers, hands each job to the
+// worker that has waited longest with free credit, re-queues the jobs of workers that fall
+// silent, re-sends jobs past their deadline, and passes each job's first result to the job
+// source. Stale, duplicated, unknown and malformed messages are dropped and counted.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <tuple>
+#include <zmq.hpp>
+
+#include "common/util/result.h"
+#include "ribo/v1/protocol.pb.h"
+
+namespace ribo {
+
+// Where jobs come from and results go: the sweep, or a test's stand-in.
+class JobSource {
+ public:
+  virtual ~JobSource() = default;
+  virtual std::optional<::ribo::v1::EvaluationJob> NextJob() = 0;
+  // The first result of a job handed out by NextJob.
+  virtual void Accept(const ::ribo::v1::EvaluationResult& result) = 0;
+};
+
+struct DispatcherConfig {
+  std::string sweep_id;
+  std::uint64_t epoch = 0;
+  double heartbeat_interval_s = 1.0;
+  std::uint32_t missed_beats = 3;  // Silent this many beats: the worker is lost.
+  double job_deadline_s = 120.0;   // A job unanswered this long is sent to another worker too.
+};
+
+struct DispatcherCounters {
+  std::uint64_t jobs_sent = 0;
+  std::uint64_t results = 0;     // First results, passed on.
+  std::uint64_t resent = 0;      // Jobs sent again (lost worker or deadline).
+  std::uint64_t stale = 0;       // Results of another sweep or master epoch.
+  std::uint64_t duplicates = 0;  // Results of jobs already answered, or never sent.
+  std::uint64_t malformed = 0;   // Bytes that were not a protocol message.
+  std::uint64_t refused = 0;     // Workers of another protocol version.
+  std::uint64_t workers_lost = 0;
+};
+
+class Dispatcher {
+ public:
+  // Binds `endpoint` (e.g. tcp://127.0.0.1:* picks a free port). Throws zmq::error_t when the
+  // endpoint cannot be bound: a start-up failure for main to report.
+  Dispatcher(zmq::context_t& context, const std::string& endpoint, DispatcherConfig config);
+
+  // The bound endpoint, with the port resolved.
+  const std::string& endpoint() const { return endpoint_; }
+
+  // Waits up to `timeout` for messages, handles them, sends jobs to free credit, heartbeats,
+  // and expires silent workers and late jobs.
+  void Poll(std::chrono::milliseconds timeout, JobSource& source);
+
+  // Tells every worker the sweep is over.
+  void SayGoodbye();
+
+  std::size_t workers() const { return workers_.size(); }
+  std::size_t jobs_in_flight() const { return in_flight_.size(); }
+  const DispatcherCounters& counters() const { return counters_; }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  using Key =
+      std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>;  // run, generation, individual
+
+  struct Worker {
+    std::string name;  // host:pid, for logs.
+    std::uint32_t credit = 1;
+    std::set<Key> outstanding;  // Jobs sent to it and not answered by it.
+    Clock::time_point last_heard;
+    Clock::time_point last_sent;
+  };
+  struct InFlight {
+    ::ribo::v1::EvaluationJob job;
+    std::set<std::string> holders;  // Workers that have it.
+    Clock::time_point deadline;
+  };
+
+  void Receive(JobSource& source);
+  void Handle(const std::string& peer, const std::string& bytes, JobSource& source);
+  void HandleResult(const std::string& peer, const ::ribo::v1::EvaluationResult& result,
+                    JobSource& source);
+  void Dispatch(JobSource& source);
+  void Expire();
+  void Lose(const std::string& peer, const char* why);
+  bool Send(const std::string& peer, const ::ribo::v1::Envelope& envelope);
+  void SendJob(const std::string& peer, InFlight& flight, bool resend);
+
+  DispatcherConfig config_;
+  zmq::socket_t socket_;
+  std::string endpoint_;
+  std::map<std::string, Worker> workers_;  // By routing id.
+  std::deque<std::string> ready_;          // One entry per free credit, longest waiting first.
+  std::map<Key, InFlight> in_flight_;
+  std::deque<Key> retry_;  // Jobs to send again before new ones.
+  DispatcherCounters counters_;
+  Clock::time_point last_expire_;
+};
+
+}  // namespace ribo

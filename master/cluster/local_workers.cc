@@ -1,0 +1,130 @@
+// fork/exec of local workers.
+#include "master/cluster/local_workers.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spdlog/spdlog.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <thread>
+
+namespace ribo {
+
+namespace fs = std::filesystem;
+
+std::string DefaultWorkerBinary() {
+  std::error_code error;
+  const fs::path self = fs::read_symlink("/proc/self/exe", error);
+  if (error) return "ribo-worker";
+  for (const fs::path& candidate : {self.parent_path() / "ribo-worker",
+                                    self.parent_path().parent_path() / "worker" / "ribo-worker"}) {
+    if (fs::exists(candidate)) return candidate.string();
+  }
+  return "ribo-worker";  // Found on PATH by execvp.
+}
+
+Result<LocalWorkers> LocalWorkers::Start(int count, const std::string& binary,
+                                         const std::string& endpoint, const std::string& log_dir) {
+  LocalWorkers workers(binary, endpoint, log_dir);
+  std::error_code error;
+  fs::create_directories(log_dir, error);
+  if (error) return Error{log_dir + ": cannot create: " + error.message()};
+  for (int i = 0; i < count; ++i) {
+    Result<pid_t> pid = workers.Spawn(static_cast<std::size_t>(i));
+    if (!pid) return Error{pid.error()};
+    workers.pids_.push_back(*pid);
+  }
+  return workers;
+}
+
+LocalWorkers::LocalWorkers(LocalWorkers&& other) noexcept
+    : binary_(std::move(other.binary_)),
+      endpoint_(std::move(other.endpoint_)),
+      log_dir_(std::move(other.log_dir_)),
+      pids_(std::move(other.pids_)) {
+  other.pids_.clear();
+}
+
+LocalWorkers::~LocalWorkers() { StopAll(); }
+
+Result<pid_t> LocalWorkers::Spawn(std::size_t index) const {
+  const std::string log = log_dir_ + "/worker-" + std::to_string(index) + ".log";
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) return Error{std::string("cannot start a worker: ") + std::strerror(errno)};
+  if (pid == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(1);  // The master died before prctl took effect.
+    const int in = open("/dev/null", O_RDONLY);
+    const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (in >= 0) dup2(in, 0);
+    if (out >= 0) {
+      dup2(out, 1);
+      dup2(out, 2);
+    }
+    const char* argv[] = {binary_.c_str(), "--connect", endpoint_.c_str(), "--exit-with-master",
+                          nullptr};
+    execvp(argv[0], const_cast<char* const*>(argv));
+    std::fprintf(stderr, "cannot run %s: %s\n", binary_.c_str(), std::strerror(errno));
+    _exit(127);
+  }
+  return pid;
+}
+
+int LocalWorkers::Reap() {
+  int restarted = 0;
+  for (std::size_t i = 0; i < pids_.size(); ++i) {
+    if (pids_[i] == 0) continue;
+    int status = 0;
+    if (waitpid(pids_[i], &status, WNOHANG) != pids_[i]) continue;
+    spdlog::warn("local worker {} (pid {}) ended ({}); starting another", i, pids_[i],
+                 WIFSIGNALED(status) ? std::string("signal ") + std::to_string(WTERMSIG(status))
+                                     : std::string("exit ") + std::to_string(WEXITSTATUS(status)));
+    Result<pid_t> pid = Spawn(i);
+    pids_[i] = pid ? *pid : 0;
+    if (pid) ++restarted;
+  }
+  return restarted;
+}
+
+void LocalWorkers::Wait(double seconds) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  for (;;) {
+    bool running = false;
+    for (pid_t& pid : pids_) {
+      if (pid != 0 && waitpid(pid, nullptr, WNOHANG) == pid) pid = 0;
+      running = running || pid != 0;
+    }
+    if (!running || std::chrono::steady_clock::now() > until) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  StopAll();
+}
+
+void LocalWorkers::StopAll() {
+  for (pid_t pid : pids_) {
+    if (pid != 0) kill(pid, SIGTERM);
+  }
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  for (pid_t& pid : pids_) {
+    while (pid != 0) {
+      if (waitpid(pid, nullptr, WNOHANG) == pid) {
+        pid = 0;
+      } else if (std::chrono::steady_clock::now() > until) {
+        kill(pid, SIGKILL);
+        waitpid(pid, nullptr, 0);
+        pid = 0;
+      } else {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+    }
+  }
+  pids_.clear();
+}
+
+}  // namespace ribo

@@ -1,0 +1,200 @@
+// Wiring of a sweep: directory, lock, plan, core, dispatcher, local workers, files, progress.
+#include "master/sweep/run_sweep.h"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <thread>
+#include <zmq.hpp>
+
+#include "master/cluster/dispatcher.h"
+#include "master/cluster/local_workers.h"
+#include "master/sweep/progress_line.h"
+#include "master/sweep/sweep_core.h"
+#include "master/sweep/sweep_dir.h"
+#include "master/sweep/sweep_plan.h"
+
+namespace ribo {
+namespace {
+
+namespace pb = ::ribo::v1;
+
+// The dispatcher's view of the core: failures to record are bugs, logged, never silent.
+class CoreSource : public JobSource {
+ public:
+  explicit CoreSource(SweepCore& core) : core_(core) {}
+  std::optional<pb::EvaluationJob> NextJob() override { return core_.NextJob(); }
+  void Accept(const pb::EvaluationResult& result) override {
+    if (result.status() == pb::INVALID_INPUT) {
+      spdlog::warn("a worker could not evaluate run {} generation {} individual {}: {}",
+                   result.key().run(), result.key().generation(), result.key().individual(),
+                   result.reason());
+    }
+    if (Result<bool> accepted = core_.Accept(result); !accepted) {
+      spdlog::error("{}", accepted.error());
+      failed_ = true;
+    }
+  }
+  bool failed() const { return failed_; }
+
+ private:
+  SweepCore& core_;
+  bool failed_ = false;
+};
+
+void LogGeneration(const SweepPlan& plan, const CompletedGeneration& done) {
+  const pb::GenerationRecord& r = *done.checkpoint.generations().rbegin();
+  spdlog::info(
+      "{} generation {}: best {:.4f} mean {:.4f} species {} fold collisions {:.0f}% best CPPN {} "
+      "hidden {} links, {} segments | cache {}/{} hits",
+      RunName(plan, plan.runs[done.run]), r.generation(), r.best_fitness(), r.mean_fitness(),
+      r.species(), 100 * r.fold_collision_share(), r.best_hidden_nodes(), r.best_connections(),
+      r.best_segments(), done.cache_hits, done.cache_lookups);
+}
+
+}  // namespace
+
+int RunSweep(const SweepRunOptions& options, const std::atomic<bool>& stop) {
+  // The directory and the plan.
+  std::optional<SweepDir> dir;
+  std::string text;
+  if (options.sweep_file) {
+    Result<std::string> read = ReadFile(*options.sweep_file);
+    if (!read) {
+      spdlog::error("{}", read.error());
+      return kSweepBadInput;
+    }
+    text = *read;
+    Result<SweepPlan> check = ParseSweep(text, *options.sweep_file);
+    if (!check) {
+      spdlog::error("{}", check.error());
+      return kSweepBadInput;
+    }
+    Result<SweepDir> created = SweepDir::Create(options.dir, text);
+    if (!created) {
+      spdlog::error("{}", created.error());
+      return kSweepBadInput;
+    }
+    dir.emplace(std::move(created).value());
+  } else {
+    Result<SweepDir> opened = SweepDir::Open(options.dir);
+    if (!opened) {
+      spdlog::error("{}", opened.error());
+      return kSweepBadInput;
+    }
+    dir.emplace(std::move(opened).value());
+    Result<std::string> read = dir->SweepText();
+    if (!read) {
+      spdlog::error("{}", read.error());
+      return kSweepBadInput;
+    }
+    text = *read;
+  }
+  Result<std::uint64_t> epoch = dir->LockAndBumpEpoch();
+  if (!epoch) {
+    spdlog::error("{}", epoch.error());
+    return kSweepBadInput;
+  }
+  Result<SweepPlan> plan = ParseSweep(text, dir->path() + "/sweep.txtpb");
+  if (!plan) {
+    spdlog::error("{}", plan.error());
+    return kSweepBadInput;
+  }
+  Result<std::map<std::uint32_t, pb::RunCheckpoint>> checkpoints = dir->LoadCheckpoints();
+  if (!checkpoints) {
+    spdlog::error("{}", checkpoints.error());
+    return kSweepFailed;
+  }
+  SweepOptions sweep_options;
+  sweep_options.max_active_runs = options.max_active_runs;
+  sweep_options.cache = options.cache;
+  Result<SweepCore> core = SweepCore::Create(*plan, *checkpoints, sweep_options);
+  if (!core) {
+    spdlog::error("{}", core.error());
+    return kSweepFailed;
+  }
+  const std::size_t resumed = checkpoints->size();
+  checkpoints->clear();  // The core holds what it needs.
+
+  // The socket: the endpoint asked for; on resume, the one used before, so that workers
+  // started elsewhere find this master again.
+  std::string bind = options.bind;
+  if (bind.empty() && !options.sweep_file) {
+    if (Result<std::string> previous = dir->ReadEndpoint(); previous) bind = *previous;
+  }
+  if (bind.empty()) bind = "tcp://127.0.0.1:*";
+  zmq::context_t context(1);
+  DispatcherConfig config;
+  config.sweep_id = plan->sweep_id;
+  config.epoch = *epoch;
+  config.heartbeat_interval_s = options.heartbeat_interval_s;
+  config.job_deadline_s = options.job_deadline_s;
+  std::optional<Dispatcher> dispatcher;
+  try {
+    dispatcher.emplace(context, bind, config);
+  } catch (const zmq::error_t& e) {
+    spdlog::error("cannot listen on {}: {}", bind, e.what());
+    return kSweepBadInput;
+  }
+  if (Result<bool> written = dir->WriteEndpoint(dispatcher->endpoint()); !written) {
+    spdlog::error("{}", written.error());
+    return kSweepFailed;
+  }
+  spdlog::info("sweep {} ({} runs of {} generations, {} treatments) epoch {}: listening on {}{}",
+               plan->name.empty() ? plan->sweep_id : plan->name, plan->runs.size(),
+               plan->generations, plan->treatments.size(), *epoch, dispatcher->endpoint(),
+               resumed ? ", resuming " + std::to_string(resumed) + " runs" : std::string());
+
+  const int local = options.local_workers >= 0
+                        ? options.local_workers
+                        : (options.bind.empty()
+                               ? static_cast<int>(std::max(1U, std::thread::hardware_concurrency()))
+                               : 0);
+  Result<LocalWorkers> workers = LocalWorkers::Start(
+      local, options.worker_binary.empty() ? DefaultWorkerBinary() : options.worker_binary,
+      dispatcher->endpoint(), dir->path() + "/state/logs");
+  if (!workers) {
+    spdlog::error("{}", workers.error());
+    return kSweepFailed;
+  }
+  if (local > 0) spdlog::info("started {} local workers", local);
+
+  CoreSource source(*core);
+  ProgressLine progress(!options.quiet);
+  while (!core->Done() && !stop && !source.failed()) {
+    dispatcher->Poll(std::chrono::milliseconds(100), source);
+    for (const CompletedGeneration& done : core->TakeCompleted()) {
+      if (Result<bool> written = dir->WriteGeneration(*plan, done.run, done.checkpoint); !written) {
+        spdlog::error("{}", written.error());
+        return kSweepFailed;
+      }
+      LogGeneration(*plan, done);
+    }
+    workers->Reap();
+    progress.Update(core->Progress(), dispatcher->workers());
+  }
+  progress.Finish();
+  const DispatcherCounters& c = dispatcher->counters();
+  spdlog::info(
+      "jobs sent {}, results {}, resent {}, stale {}, duplicates {}, malformed {}, "
+      "refused {}, workers lost {}, cache hits {}",
+      c.jobs_sent, c.results, c.resent, c.stale, c.duplicates, c.malformed, c.refused,
+      c.workers_lost, core->Progress().cache_hits);
+  if (source.failed()) return kSweepFailed;
+  if (!core->Done()) {
+    spdlog::warn("stopped; `ribo-master resume {}` continues the sweep", dir->path());
+    return kSweepStopped;
+  }
+  if (Result<bool> written = dir->WriteSummary(*plan, core->final_best()); !written) {
+    spdlog::error("{}", written.error());
+    return kSweepFailed;
+  }
+  dispatcher->SayGoodbye();
+  // Give the goodbyes a moment to leave, and local workers time to exit by themselves.
+  for (int i = 0; i < 5; ++i) dispatcher->Poll(std::chrono::milliseconds(20), source);
+  workers->Wait(2.0);
+  spdlog::info("sweep done: {}/summary.csv", dir->path());
+  return kSweepDone;
+}
+
+}  // namespace ribo

@@ -1,0 +1,33 @@
+// RunSweep: the master's main loop. Opens or creates the sweep directory, takes its lock,
+// binds the dispatcher, starts local workers if asked, and turns results into generations,
+// checkpoints and files until every run is done or it is told to stop.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace ribo {
+
+struct SweepRunOptions {
+  std::string dir;
+  std::optional<std::string> sweep_file;  // Set for `run`; unset for `resume`.
+  std::string bind;           // Empty: tcp://127.0.0.1:*; on resume, the endpoint used before.
+  int local_workers = -1;     // -1: one per core without --bind, none with it.
+  std::string worker_binary;  // Empty: DefaultWorkerBinary().
+  bool quiet = false;
+  double heartbeat_interval_s = 1.0;
+  double job_deadline_s = 120.0;
+  std::uint32_t max_active_runs = 64;
+  bool cache = true;
+};
+
+inline constexpr int kSweepDone = 0;
+inline constexpr int kSweepFailed = 1;
+inline constexpr int kSweepBadInput = 2;
+inline constexpr int kSweepStopped = 130;  // Interrupted; `resume` continues it.
+
+int RunSweep(const SweepRunOptions& options, const std::atomic<bool>& stop);
+
+}  // namespace ribo

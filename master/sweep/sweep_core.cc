@@ -1,0 +1,191 @@
+// The sweep's job source: run scheduling, decoding, the fitness cache.
+#include "master/sweep/sweep_core.h"
+
+#include "common/cppn/network.h"
+#include "common/ribbon/decode.h"
+
+namespace ribo {
+
+namespace pb = ::ribo::v1;
+
+SweepCore::SweepCore(const SweepPlan& plan, const SweepOptions& options)
+    : plan_(plan),
+      options_(options),
+      final_best_(plan.runs.size()),
+      cache_(plan.treatments.size()) {}
+
+Result<SweepCore> SweepCore::Create(const SweepPlan& plan,
+                                    const std::map<std::uint32_t, pb::RunCheckpoint>& checkpoints,
+                                    const SweepOptions& options) {
+  SweepCore core(plan, options);
+  for (const auto& [run, checkpoint] : checkpoints) {
+    if (run >= plan.runs.size())
+      return Error{"a checkpoint names run " + std::to_string(run) +
+                   ", which the sweep does not have"};
+    const TreatmentPlan& treatment = plan.treatments[plan.runs[run].treatment];
+    Result<RunDriver> driver = RunDriver::Restore(treatment, plan.generations, checkpoint);
+    if (!driver) return Error{RunName(plan, plan.runs[run]) + ": " + driver.error()};
+    core.generations_done_ += driver->records().size();
+    core.evaluations_ += driver->records().empty() ? 0 : driver->records().back().evaluations();
+    if (driver->records().size() > 0) {
+      const double best = driver->best_fitness();
+      if (!core.best_ || best > *core.best_) core.best_ = best;
+    }
+    if (driver->finished()) {
+      ++core.runs_done_;
+      core.final_best_[run] = driver->best_fitness();
+    } else {
+      core.active_.emplace(run, std::move(driver).value());
+    }
+  }
+  // Runs are started in order; a resumed sweep continues after the last one begun.
+  core.next_run_ = checkpoints.empty() ? 0 : checkpoints.rbegin()->first + 1;
+  for (std::uint32_t run = 0; run < core.next_run_; ++run) {
+    if (!checkpoints.contains(run)) {
+      Result<RunDriver> driver = RunDriver::Start(plan.treatments[plan.runs[run].treatment],
+                                                  plan.generations, RunSeed(plan, plan.runs[run]));
+      if (!driver) return Error{RunName(plan, plan.runs[run]) + ": " + driver.error()};
+      core.active_.emplace(run, std::move(driver).value());
+    }
+  }
+  return core;
+}
+
+std::optional<pb::EvaluationJob> SweepCore::NextJob() {
+  if (ready_.empty()) Refill();
+  if (ready_.empty()) return std::nullopt;
+  pb::EvaluationJob job = std::move(ready_.front());
+  ready_.pop_front();
+  return job;
+}
+
+void SweepCore::Refill() {
+  while (ready_.empty()) {
+    bool handed_out = false;
+    // Copy the keys: recording cache hits may finish runs and erase them.
+    std::vector<std::uint32_t> runs;
+    for (const auto& [run, driver] : active_) runs.push_back(run);
+    for (std::uint32_t run : runs) {
+      auto it = active_.find(run);
+      if (it == active_.end()) continue;
+      std::vector<Job> jobs = it->second.TakeJobs();
+      if (jobs.empty()) continue;
+      handed_out = true;
+      Enqueue(run, jobs);
+    }
+    if (handed_out) continue;  // Cache hits may have completed generations with new jobs.
+    if (next_run_ >= plan_.runs.size() || active_.size() >= options_.max_active_runs) return;
+    const RunId id = plan_.runs[next_run_];
+    Result<RunDriver> driver =
+        RunDriver::Start(plan_.treatments[id.treatment], plan_.generations, RunSeed(plan_, id));
+    // The plan was validated, so starting cannot fail; a run that did would never finish.
+    if (driver) active_.emplace(next_run_, std::move(driver).value());
+    ++next_run_;
+  }
+}
+
+void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
+  const std::uint32_t t = plan_.runs[run].treatment;
+  const TreatmentPlan& treatment = plan_.treatments[t];
+  for (const Job& job : jobs) {
+    JobOutcome outcome;
+    Result<Network> network = Network::Compile(job.genome);
+    std::optional<std::string> problem;
+    if (!network) {
+      problem = network.error();
+    } else {
+      problem = CheckRibbonNetwork(*network, treatment.layout);
+    }
+    if (problem) {
+      // NEAT keeps genomes valid, so this is a bug; the robot scores 0 rather than stall the run.
+      outcome.status = pb::INVALID_INPUT;
+      (void)Record(run, job.key, outcome);
+      continue;
+    }
+    const std::string pattern = FormatFoldPattern(
+        DecodeRibbon(network.value(), treatment.layout, treatment.folding.fold_threshold));
+    if (options_.cache) {
+      auto& [lookups, hits] = generation_cache_[run];
+      ++lookups;
+      if (auto hit = cache_[t].find(pattern); hit != cache_[t].end()) {
+        ++hits;
+        ++cache_hits_;
+        (void)Record(run, job.key, hit->second);
+        continue;
+      }
+    }
+    pb::EvaluationJob message;
+    message.mutable_key()->set_run(run);
+    message.mutable_key()->set_generation(job.key.generation);
+    message.mutable_key()->set_individual(job.key.individual);
+    message.set_fold_pattern(pattern);
+    *message.mutable_ribbon() = treatment.ribbon;
+    *message.mutable_simulation() = treatment.simulation;
+    ready_.push_back(std::move(message));
+  }
+}
+
+Result<bool> SweepCore::Accept(const pb::EvaluationResult& result) {
+  const std::uint32_t run = result.key().run();
+  if (run >= plan_.runs.size()) return false;
+  JobOutcome outcome{result.status(), result.status() == pb::OK ? result.fitness() : 0.0,
+                     result.segments(), result.motors(), result.fold_pattern()};
+  const std::uint32_t t = plan_.runs[run].treatment;
+  if (options_.cache && result.status() != pb::INVALID_INPUT) {
+    if (cache_[t].size() >= options_.cache_capacity) cache_[t].clear();
+    cache_[t].emplace(result.fold_pattern(), outcome);
+  }
+  return Record(run, JobKey{result.key().generation(), result.key().individual()}, outcome);
+}
+
+Result<bool> SweepCore::Record(std::uint32_t run, const JobKey& key, const JobOutcome& outcome) {
+  auto it = active_.find(run);
+  if (it == active_.end()) return false;
+  RunDriver& driver = it->second;
+  Result<bool> completed = driver.Report(key, outcome);
+  if (!completed) {
+    return Error{RunName(plan_, plan_.runs[run]) + " generation " + std::to_string(key.generation) +
+                 " individual " + std::to_string(key.individual) + ": " + completed.error()};
+  }
+  ++evaluations_;
+  if (!*completed) return false;
+
+  ++generations_done_;
+  if (!best_ || driver.best_fitness() > *best_) best_ = driver.best_fitness();
+  CompletedGeneration done;
+  done.run = run;
+  done.checkpoint =
+      driver.Checkpoint(plan_.treatments[plan_.runs[run].treatment].name, plan_.runs[run].run);
+  const auto [lookups, hits] = generation_cache_[run];
+  done.cache_lookups = lookups;
+  done.cache_hits = hits;
+  generation_cache_.erase(run);
+  completed_.push_back(std::move(done));
+  if (driver.finished()) {
+    final_best_[run] = driver.best_fitness();
+    ++runs_done_;
+    active_.erase(it);
+  }
+  return true;
+}
+
+std::vector<CompletedGeneration> SweepCore::TakeCompleted() {
+  std::vector<CompletedGeneration> out;
+  out.swap(completed_);
+  return out;
+}
+
+SweepProgress SweepCore::Progress() const {
+  SweepProgress p;
+  p.runs_done = runs_done_;
+  p.runs_total = static_cast<std::uint32_t>(plan_.runs.size());
+  for (const auto& [run, driver] : active_) p.active.emplace_back(run, driver.generation());
+  p.evaluations = evaluations_;
+  p.cache_hits = cache_hits_;
+  p.best_fitness = best_;
+  p.generations_done = generations_done_;
+  p.generations_total = static_cast<std::uint64_t>(plan_.generations) * plan_.runs.size();
+  return p;
+}
+
+}  // namespace ribo

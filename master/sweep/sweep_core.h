@@ -1,0 +1,94 @@
+// SweepCore: all runs of a sweep as one source of evaluation jobs. Runs start in order and
+// progress independently, so that while some wait at their generation barrier the jobs of
+// others keep the workers busy. Repeated fold patterns are answered from a cache. Pure: no
+// sockets, files or clocks; the shell persists what TakeCompleted returns.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "common/util/result.h"
+#include "master/sweep/run_driver.h"
+#include "master/sweep/sweep_plan.h"
+#include "ribo/v1/ribo.pb.h"
+#include "ribo/v1/sweep.pb.h"
+
+namespace ribo {
+
+struct SweepOptions {
+  std::uint32_t max_active_runs = 64;    // Runs in progress at once (bounds memory and queue).
+  bool cache = true;                     // Answer repeated fold patterns without evaluating.
+  std::size_t cache_capacity = 1 << 20;  // Outcomes kept per treatment; cleared when full.
+};
+
+// A generation that finished: what the shell writes and logs.
+struct CompletedGeneration {
+  std::uint32_t run = 0;  // Index in SweepPlan::runs.
+  ::ribo::v1::RunCheckpoint checkpoint;
+  std::uint64_t cache_lookups = 0;  // Of that generation.
+  std::uint64_t cache_hits = 0;
+};
+
+struct SweepProgress {
+  std::uint32_t runs_done = 0;
+  std::uint32_t runs_total = 0;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> active;  // (run index, generation).
+  std::uint64_t evaluations = 0;  // Outcomes accepted, cache hits included.
+  std::uint64_t cache_hits = 0;
+  std::optional<double> best_fitness;  // Over all runs so far.
+  std::uint64_t generations_done = 0;
+  std::uint64_t generations_total = 0;
+};
+
+class SweepCore {
+ public:
+  // `checkpoints` maps run indices to their last saved state; other runs start fresh.
+  static Result<SweepCore> Create(
+      const SweepPlan& plan, const std::map<std::uint32_t, ::ribo::v1::RunCheckpoint>& checkpoints,
+      const SweepOptions& options);
+
+  // The next job to evaluate, or nothing when every run in progress waits for results (or all
+  // are done). The job has its key, robot, ribbon and simulation; the dispatcher stamps the
+  // sweep id, epoch and attempt.
+  std::optional<::ribo::v1::EvaluationJob> NextJob();
+
+  // Takes the result of a job this core handed out. Results of jobs already answered are
+  // ignored. Fails only on a result NEAT refuses (a bug, reported with the job's key).
+  Result<bool> Accept(const ::ribo::v1::EvaluationResult& result);
+
+  std::vector<CompletedGeneration> TakeCompleted();
+  bool Done() const { return runs_done_ == plan_.runs.size(); }
+  SweepProgress Progress() const;
+  // The final best fitness of each finished run (by run index), for the summary.
+  const std::vector<std::optional<double>>& final_best() const { return final_best_; }
+
+ private:
+  SweepCore(const SweepPlan& plan, const SweepOptions& options);
+  // Decodes, answers from the cache or queues the jobs a run hands out.
+  void Enqueue(std::uint32_t run, const std::vector<Job>& jobs);
+  Result<bool> Record(std::uint32_t run, const JobKey& key, const JobOutcome& outcome);
+  void Refill();
+
+  const SweepPlan& plan_;
+  SweepOptions options_;
+  std::map<std::uint32_t, RunDriver> active_;
+  std::uint32_t next_run_ = 0;  // The next run to start, in plan order.
+  std::uint32_t runs_done_ = 0;
+  std::vector<std::optional<double>> final_best_;
+  std::deque<::ribo::v1::EvaluationJob> ready_;
+  std::vector<std::unordered_map<std::string, JobOutcome>> cache_;  // Per treatment; lookups only.
+  std::map<std::uint32_t, std::pair<std::uint64_t, std::uint64_t>>
+      generation_cache_;  // Lookups, hits.
+  std::vector<CompletedGeneration> completed_;
+  std::uint64_t evaluations_ = 0;
+  std::uint64_t cache_hits_ = 0;
+  std::uint64_t generations_done_ = 0;
+  std::optional<double> best_;
+};
+
+}  // namespace ribo

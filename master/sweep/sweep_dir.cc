@@ -1,0 +1,239 @@
+// Files of a sweep directory.
+#include "master/sweep/sweep_dir.h"
+
+#include <fcntl.h>
+#include <google/protobuf/text_format.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace ribo {
+
+namespace fs = std::filesystem;
+namespace pb = ::ribo::v1;
+
+namespace {
+
+std::string Errno(const std::string& what, const std::string& path) {
+  return path + ": " + what + ": " + std::strerror(errno);
+}
+
+std::string CheckpointPath(const std::string& dir, std::uint32_t run) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "run-%04u.pb", run);
+  return dir + "/state/" + name;
+}
+
+// Shortest text that reads back as the same double.
+std::string Number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.17g", v);
+  return text;
+}
+
+}  // namespace
+
+Result<bool> WriteFileAtomically(const std::string& path, const std::string& contents) {
+  const std::string tmp = path + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return Error{Errno("cannot create", tmp)};
+  std::size_t written = 0;
+  while (written < contents.size()) {
+    const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      ::close(fd);
+      return Error{Errno("write failed", tmp)};
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) {
+    ::close(fd);
+    return Error{Errno("fsync failed", tmp)};
+  }
+  ::close(fd);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) return Error{Errno("rename failed", path)};
+  const std::string parent = fs::path(path).parent_path().string();
+  const int dir = ::open(parent.empty() ? "." : parent.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
+  }
+  return true;
+}
+
+Result<std::string> ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path + ": cannot open file"};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+Result<SweepDir> SweepDir::Create(const std::string& dir, const std::string& sweep_text) {
+  std::error_code error;
+  if (fs::exists(dir + "/sweep.txtpb")) {
+    return Error{dir + ": already holds a sweep; use `ribo-master resume " + dir + "`"};
+  }
+  fs::create_directories(dir + "/state", error);
+  if (error) return Error{dir + ": cannot create: " + error.message()};
+  fs::create_directories(dir + "/runs", error);
+  if (error) return Error{dir + "/runs: cannot create: " + error.message()};
+  if (Result<bool> written = WriteFileAtomically(dir + "/sweep.txtpb", sweep_text); !written) {
+    return Error{written.error()};
+  }
+  return SweepDir(dir);
+}
+
+Result<SweepDir> SweepDir::Open(const std::string& dir) {
+  if (!fs::exists(dir + "/sweep.txtpb"))
+    return Error{dir + ": not a sweep directory (no sweep.txtpb)"};
+  return SweepDir(dir);
+}
+
+Result<std::string> SweepDir::SweepText() const { return ReadFile(dir_ + "/sweep.txtpb"); }
+
+Result<std::uint64_t> SweepDir::LockAndBumpEpoch() {
+  const std::string lock_path = dir_ + "/state/lock";
+  const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) return Error{Errno("cannot open", lock_path)};
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    char holder[32] = {};
+    const ssize_t n = ::pread(fd, holder, sizeof(holder) - 1, 0);
+    ::close(fd);
+    return Error{dir_ + ": another master is running this sweep" +
+                 (n > 0 ? std::string(" (pid ") + holder + ")" : std::string())};
+  }
+  const std::string pid = std::to_string(::getpid());
+  if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.data(), pid.size(), 0) < 0) {
+    ::close(fd);
+    return Error{Errno("cannot write", lock_path)};
+  }
+  lock_fd_ = std::shared_ptr<int>(new int(fd), [](int* p) {
+    ::close(*p);
+    delete p;
+  });
+
+  std::uint64_t epoch = 0;
+  if (Result<std::string> text = ReadFile(dir_ + "/state/epoch"); text) {
+    epoch = std::strtoull(text->c_str(), nullptr, 10);
+  }
+  ++epoch;
+  if (Result<bool> written =
+          WriteFileAtomically(dir_ + "/state/epoch", std::to_string(epoch) + "\n");
+      !written) {
+    return Error{written.error()};
+  }
+  return epoch;
+}
+
+Result<std::map<std::uint32_t, pb::RunCheckpoint>> SweepDir::LoadCheckpoints() const {
+  std::map<std::uint32_t, pb::RunCheckpoint> checkpoints;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(dir_ + "/state", error)) {
+    const std::string name = entry.path().filename().string();
+    unsigned run = 0;
+    char tail[8] = {};
+    if (std::sscanf(name.c_str(), "run-%u.%2s", &run, tail) != 2 || std::string(tail) != "pb" ||
+        name.size() != std::strlen("run-0000.pb")) {
+      continue;
+    }
+    Result<std::string> bytes = ReadFile(entry.path().string());
+    if (!bytes) return Error{bytes.error()};
+    pb::RunCheckpoint checkpoint;
+    if (!checkpoint.ParseFromString(*bytes))
+      return Error{entry.path().string() + ": not a run checkpoint"};
+    checkpoints.emplace(run, std::move(checkpoint));
+  }
+  if (error) return Error{dir_ + "/state: " + error.message()};
+  return checkpoints;
+}
+
+std::string RunCsv(const pb::RunCheckpoint& checkpoint) {
+  std::string csv =
+      "generation,evaluations,best_fitness,mean_fitness,species,fold_collision_share,"
+      "best_hidden_nodes,best_connections,best_segments\n";
+  for (const pb::GenerationRecord& r : checkpoint.generations()) {
+    csv += std::to_string(r.generation()) + "," + std::to_string(r.evaluations()) + "," +
+           Number(r.best_fitness()) + "," + Number(r.mean_fitness()) + "," +
+           std::to_string(r.species()) + "," + Number(r.fold_collision_share()) + "," +
+           std::to_string(r.best_hidden_nodes()) + "," + std::to_string(r.best_connections()) +
+           "," + std::to_string(r.best_segments()) + "\n";
+  }
+  return csv;
+}
+
+Result<bool> SweepDir::WriteGeneration(const SweepPlan& plan, std::uint32_t run,
+                                       const pb::RunCheckpoint& checkpoint) const {
+  if (Result<bool> ok =
+          WriteFileAtomically(CheckpointPath(dir_, run), checkpoint.SerializeAsString());
+      !ok) {
+    return ok;
+  }
+  const RunId id = plan.runs[run];
+  const std::string base = dir_ + "/runs/" + RunName(plan, id);
+  std::error_code error;
+  fs::create_directories(fs::path(base).parent_path(), error);
+  if (error) return Error{base + ": cannot create its directory: " + error.message()};
+  if (Result<bool> ok = WriteFileAtomically(base + ".csv", RunCsv(checkpoint)); !ok) return ok;
+  if (!checkpoint.has_best_genome()) return true;
+  std::string genome;
+  google::protobuf::TextFormat::PrintToString(checkpoint.best_genome(), &genome);
+  const std::string header = "# Best genome of " + RunName(plan, id) + ": fitness " +
+                             Number(checkpoint.best_fitness()) + ", " +
+                             std::to_string(checkpoint.best_segments()) + " segments, " +
+                             std::to_string(checkpoint.best_motors()) + " motors\n# folds " +
+                             checkpoint.best_fold_pattern() + "\n";
+  return WriteFileAtomically(base + ".best.txtpb", header + genome);
+}
+
+Result<bool> SweepDir::WriteSummary(const SweepPlan& plan,
+                                    const std::vector<std::optional<double>>& final_best) const {
+  std::string csv =
+      "treatment,segments,motor_spacing,collisions,runs,runs_finished,mean_best_fitness,sd_best_"
+      "fitness\n";
+  for (std::uint32_t t = 0; t < plan.treatments.size(); ++t) {
+    const TreatmentPlan& treatment = plan.treatments[t];
+    std::vector<double> best;
+    for (std::uint32_t run = 0; run < plan.runs.size(); ++run) {
+      if (plan.runs[run].treatment == t && final_best[run]) best.push_back(*final_best[run]);
+    }
+    double mean = 0;
+    for (double b : best) mean += b;
+    mean = best.empty() ? 0 : mean / static_cast<double>(best.size());
+    double var = 0;
+    for (double b : best) var += (b - mean) * (b - mean);
+    const double sd = best.size() > 1 ? std::sqrt(var / static_cast<double>(best.size() - 1)) : 0;
+    const std::string segments =
+        treatment.layout.variable ? std::to_string(treatment.layout.variable->min_segments) + "-" +
+                                        std::to_string(treatment.layout.variable->max_segments)
+                                  : std::to_string(treatment.layout.segments);
+    csv += treatment.name + "," + segments + "," + std::to_string(treatment.layout.motor_spacing) +
+           "," + (treatment.layout.collisions == CollisionMode::kOn ? "on" : "off") + "," +
+           std::to_string(treatment.runs) + "," + std::to_string(best.size()) + "," + Number(mean) +
+           "," + Number(sd) + "\n";
+  }
+  return WriteFileAtomically(dir_ + "/summary.csv", csv);
+}
+
+Result<bool> SweepDir::WriteEndpoint(const std::string& endpoint) const {
+  return WriteFileAtomically(dir_ + "/endpoint", endpoint + "\n");
+}
+
+Result<std::string> SweepDir::ReadEndpoint() const {
+  Result<std::string> text = ReadFile(dir_ + "/endpoint");
+  if (!text) return text;
+  std::string endpoint = *text;
+  while (!endpoint.empty() && (endpoint.back() == '\n' || endpoint.back() == ' '))
+    endpoint.pop_back();
+  return endpoint;
+}
+
+}  // namespace ribo

@@ -1,0 +1,65 @@
+// SweepDir: a sweep's output directory. Results are written atomically (write, fsync, rename),
+// so a master killed at any moment leaves every file either old or new, never torn.
+//
+//   DIR/sweep.txtpb                      the sweep file, as given
+//   DIR/summary.csv                      per treatment: runs, mean and sd of final best fitness
+//   DIR/runs/TREATMENT/run-NN.csv        one row per generation
+//   DIR/runs/TREATMENT/run-NN.best.txtpb the best genome of the run
+//   DIR/endpoint                         where the master listens (for workers started elsewhere)
+//   DIR/state/run-NNNN.pb                checkpoints (ribo.v1.RunCheckpoint), by run index
+//   DIR/state/epoch, DIR/state/lock      the master's incarnation; one master at a time
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/util/result.h"
+#include "master/sweep/sweep_plan.h"
+#include "ribo/v1/sweep.pb.h"
+
+namespace ribo {
+
+// Writes `contents` to `path` atomically: a temporary file beside it, fsync, rename, fsync of
+// the directory.
+Result<bool> WriteFileAtomically(const std::string& path, const std::string& contents);
+Result<std::string> ReadFile(const std::string& path);
+
+class SweepDir {
+ public:
+  // Creates DIR with the sweep file in it; fails when DIR already holds a sweep.
+  static Result<SweepDir> Create(const std::string& dir, const std::string& sweep_text);
+  // Opens an existing sweep directory.
+  static Result<SweepDir> Open(const std::string& dir);
+
+  const std::string& path() const { return dir_; }
+  Result<std::string> SweepText() const;
+
+  // Takes the directory's lock for the life of this process; fails naming the holder when
+  // another master has it. Also counts up and returns the master's epoch.
+  Result<std::uint64_t> LockAndBumpEpoch();
+
+  Result<std::map<std::uint32_t, ::ribo::v1::RunCheckpoint>> LoadCheckpoints() const;
+
+  // The checkpoint, then the run's CSV and best genome.
+  Result<bool> WriteGeneration(const SweepPlan& plan, std::uint32_t run,
+                               const ::ribo::v1::RunCheckpoint& checkpoint) const;
+  // `final_best` holds, by run index, the final best fitness of each finished run.
+  Result<bool> WriteSummary(const SweepPlan& plan,
+                            const std::vector<std::optional<double>>& final_best) const;
+  Result<bool> WriteEndpoint(const std::string& endpoint) const;
+  Result<std::string> ReadEndpoint() const;
+
+ private:
+  explicit SweepDir(std::string dir) : dir_(std::move(dir)) {}
+  std::string dir_;
+  std::shared_ptr<int> lock_fd_;  // Held open while locked; closing releases the lock.
+};
+
+// The CSV of a run's generation records, header included.
+std::string RunCsv(const ::ribo::v1::RunCheckpoint& checkpoint);
+
+}  // namespace ribo

@@ -1,0 +1,168 @@
+// Sweep files: parse with locations, merge defaults, validate, resolve.
+#include "master/sweep/sweep_plan.h"
+
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/text_format.h>
+
+#include <cstdio>
+#include <set>
+
+#include "common/proto/convert.h"
+#include "common/util/rng.h"
+#include "master/neat/neat_proto.h"
+#include "worker/evaluate_job.h"
+
+namespace ribo {
+namespace {
+
+namespace pb = ::ribo::v1;
+using google::protobuf::TextFormat;
+
+class FirstError : public google::protobuf::io::ErrorCollector {
+ public:
+  void AddError(int line, google::protobuf::io::ColumnNumber column,
+                const std::string& message) override {
+    if (message_.empty())
+      message_ = std::to_string(line + 1) + ":" + std::to_string(column + 1) + ": " + message;
+  }
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string message_;
+};
+
+std::uint64_t Fnv1a(std::string_view text) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (const char c : text) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 0x100000001b3ULL;
+  }
+  return hash;
+}
+
+bool ValidName(const std::string& name) {
+  if (name.empty()) return false;
+  for (const char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '-' || c == '_' || c == '.';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+// Finds where a field was written: in treatment `index` if it set it, else in the defaults.
+class Locator {
+ public:
+  Locator(std::string_view source, const TextFormat::ParseInfoTree& tree)
+      : source_(source), tree_(tree) {}
+
+  std::string At(int treatment, const std::string& field) const {
+    const auto* sweep = pb::Sweep::descriptor();
+    const auto* treatment_field = sweep->FindFieldByName("treatment");
+    const auto* inner = pb::Treatment::descriptor()->FindFieldByName(field);
+    if (treatment >= 0 && inner) {
+      if (const auto* nested = tree_.GetTreeForNested(treatment_field, treatment)) {
+        const auto location = nested->GetLocation(inner, -1);
+        if (location.line >= 0) return Format(location.line, location.column);
+      }
+      if (const auto* defaults = tree_.GetTreeForNested(sweep->FindFieldByName("defaults"), -1)) {
+        const auto location = defaults->GetLocation(inner, -1);
+        if (location.line >= 0) return Format(location.line, location.column);
+      }
+      const auto location = tree_.GetLocation(treatment_field, treatment);
+      if (location.line >= 0) return Format(location.line, location.column);
+    }
+    const auto* top = sweep->FindFieldByName(field);
+    if (top) {
+      const auto location = tree_.GetLocation(top, top->is_repeated() ? 0 : -1);
+      if (location.line >= 0) return Format(location.line, location.column);
+    }
+    return std::string(source_);
+  }
+
+ private:
+  std::string Format(int line, int column) const {
+    return std::string(source_) + ":" + std::to_string(line + 1) + ":" + std::to_string(column + 1);
+  }
+  std::string_view source_;
+  const TextFormat::ParseInfoTree& tree_;
+};
+
+}  // namespace
+
+Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source) {
+  pb::Sweep sweep;
+  TextFormat::Parser parser;
+  TextFormat::ParseInfoTree tree;
+  FirstError errors;
+  parser.RecordErrorsTo(&errors);
+  parser.WriteLocationsTo(&tree);
+  if (!parser.ParseFromString(std::string(text), &sweep)) {
+    return Error{std::string(source) + ":" + errors.message()};
+  }
+  const Locator where(source, tree);
+
+  SweepPlan plan;
+  plan.name = sweep.name();
+  plan.base_seed = sweep.base_seed();
+  plan.generations = sweep.generations();
+  char id[17];
+  std::snprintf(id, sizeof(id), "%016llx", static_cast<unsigned long long>(Fnv1a(text)));
+  plan.sweep_id = id;
+  if (plan.generations == 0)
+    return Error{where.At(-1, "generations") + ": generations must be at least 1"};
+  if (sweep.treatment_size() == 0)
+    return Error{std::string(source) + ": the sweep has no treatment"};
+
+  std::set<std::string> names;
+  for (int i = 0; i < sweep.treatment_size(); ++i) {
+    pb::Treatment treatment = sweep.defaults();
+    treatment.clear_name();
+    treatment.clear_runs();
+    treatment.MergeFrom(sweep.treatment(i));
+    TreatmentPlan t;
+    t.name = sweep.treatment(i).name();
+    const std::string label = "treatment \"" + t.name + "\"";
+    if (!ValidName(t.name)) {
+      return Error{where.At(i, "name") + ": treatment " + std::to_string(i + 1) + ": name \"" +
+                   t.name + "\" must be non-empty letters, digits, '-', '_' or '.'"};
+    }
+    if (!names.insert(t.name).second) {
+      return Error{where.At(i, "name") + ": " + label + " appears more than once"};
+    }
+    t.runs = sweep.treatment(i).has_runs() ? sweep.treatment(i).runs() : sweep.runs_per_treatment();
+    if (t.runs == 0) return Error{where.At(i, "runs") + ": " + label + ": runs must be at least 1"};
+    t.ribbon = treatment.ribbon();
+    t.simulation = treatment.simulation();
+
+    Result<RibbonLayout> layout = LayoutFromProto(t.ribbon);
+    if (!layout) return Error{where.At(i, "ribbon") + ": " + label + ": " + layout.error()};
+    t.layout = *layout;
+    Result<FoldingConfig> folding = FoldingFromProto(t.simulation);
+    if (!folding) return Error{where.At(i, "simulation") + ": " + label + ": " + folding.error()};
+    t.folding = *folding;
+    if (Result<PhysicsConfig> physics = PhysicsFromProto(t.simulation); !physics) {
+      return Error{where.At(i, "simulation") + ": " + label + ": " + physics.error()};
+    }
+    Result<NeatConfig> neat = NeatConfigFromProto(treatment.neat());
+    if (!neat) return Error{where.At(i, "neat") + ": " + label + ": neat." + neat.error()};
+    t.neat = *neat;
+    for (std::uint32_t r = 0; r < t.runs; ++r)
+      plan.runs.push_back(RunId{static_cast<std::uint32_t>(i), r});
+    plan.treatments.push_back(std::move(t));
+  }
+  return plan;
+}
+
+std::uint64_t RunSeed(const SweepPlan& plan, const RunId& id) {
+  return Rng::DeriveSeed(Rng::DeriveSeed(plan.base_seed, Fnv1a(plan.treatments[id.treatment].name)),
+                         id.run);
+}
+
+std::string RunName(const SweepPlan& plan, const RunId& id) {
+  char run[16];
+  std::snprintf(run, sizeof(run), "run-%02u", id.run);
+  return plan.treatments[id.treatment].name + "/" + run;
+}
+
+}  // namespace ribo

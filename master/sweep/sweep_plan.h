@@ -1,0 +1,54 @@
+// SweepPlan: a sweep file read, merged with its defaults, validated and resolved into the
+// settings each run needs. Errors name the file, line and field.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/ribbon/ribbon_config.h"
+#include "common/util/result.h"
+#include "master/neat/neat_config.h"
+#include "ribo/v1/sweep.pb.h"
+
+namespace ribo {
+
+struct TreatmentPlan {
+  std::string name;
+  ::ribo::v1::RibbonSpec ribbon;          // Effective: defaults merged, as sent in jobs.
+  ::ribo::v1::SimulationSpec simulation;  // Effective, as sent in jobs.
+  RibbonLayout layout;
+  FoldingConfig folding;
+  NeatConfig neat;
+  std::uint32_t runs = 0;
+};
+
+// Names one run of a sweep: its treatment and its index there.
+struct RunId {
+  std::uint32_t treatment = 0;
+  std::uint32_t run = 0;
+
+  auto operator<=>(const RunId&) const = default;
+};
+
+struct SweepPlan {
+  std::string name;
+  std::uint64_t base_seed = 1;
+  std::uint32_t generations = 500;
+  std::vector<TreatmentPlan> treatments;
+  std::vector<RunId> runs;  // Every run, treatment by treatment; a run's index here is its key.
+  std::string sweep_id;     // Identifies the sweep on the wire: a hash of the sweep file.
+};
+
+// Parses and checks a sweep in protobuf text format; `source` names it in errors.
+Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source);
+
+// The seed of a run: derived from the base seed, the treatment's name and the run's index, so
+// adding or reordering treatments leaves the other runs unchanged.
+std::uint64_t RunSeed(const SweepPlan& plan, const RunId& id);
+
+// "60x10/run-03", for logs and file names.
+std::string RunName(const SweepPlan& plan, const RunId& id);
+
+}  // namespace ribo
