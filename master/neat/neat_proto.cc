@@ -62,7 +62,7 @@ Result<NeatConfig> NeatConfigFromProto(const pb::NeatConfig& m) {
   config.min_threshold = m.min_threshold();
   config.target_species = m.target_species();
   config.stagnation_generations = m.stagnation_generations();
-  if (const auto problem = ValidateNeatConfig(config)) return Error{"NEAT config: " + *problem};
+  if (const auto problem = ValidateNeatConfig(config)) return Error{"neat." + *problem};
   return config;
 }
 

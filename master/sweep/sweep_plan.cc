@@ -145,7 +145,7 @@ Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source) {
       return Error{where.At(i, "simulation") + ": " + label + ": " + physics.error()};
     }
     Result<NeatConfig> neat = NeatConfigFromProto(treatment.neat());
-    if (!neat) return Error{where.At(i, "neat") + ": " + label + ": neat." + neat.error()};
+    if (!neat) return Error{where.At(i, "neat") + ": " + label + ": " + neat.error()};
     t.neat = *neat;
     for (std::uint32_t r = 0; r < t.runs; ++r)
       plan.runs.push_back(RunId{static_cast<std::uint32_t>(i), r});

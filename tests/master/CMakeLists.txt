@@ -8,3 +8,9 @@ ribo_add_test(neat_proto_test LABEL unit
 ribo_add_test(domains_test LABEL unit
   SOURCES domains_test.cc
   LIBS ribo_domains)
+ribo_add_test(sweep_core_test LABEL unit
+  SOURCES sweep_plan_test.cc sweep_core_test.cc
+  LIBS ribo_sweep_core)
+ribo_add_test(dispatcher_test LABEL integration
+  SOURCES dispatcher_test.cc
+  LIBS ribo_sweep)

@@ -1,0 +1,266 @@
+// The dispatcher in one process over inproc sockets, with scripted workers: credit, loss,
+// deadlines, stale and duplicate results, refusal of other protocol versions, garbage.
+#include "master/cluster/dispatcher.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+#include "common/net/envelope.h"
+
+namespace ribo {
+namespace {
+
+namespace pb = ::ribo::v1;
+using std::chrono::milliseconds;
+
+// Hands out `count` jobs keyed (0, 0, i) and keeps what comes back.
+class CountingSource : public JobSource {
+ public:
+  explicit CountingSource(std::uint32_t count) : count_(count) {}
+  std::optional<pb::EvaluationJob> NextJob() override {
+    if (next_ >= count_) return std::nullopt;
+    pb::EvaluationJob job;
+    job.mutable_key()->set_individual(next_++);
+    job.set_fold_pattern("..........");
+    return job;
+  }
+  void Accept(const pb::EvaluationResult& result) override { accepted.push_back(result); }
+  std::vector<pb::EvaluationResult> accepted;
+
+ private:
+  std::uint32_t count_;
+  std::uint32_t next_ = 0;
+};
+
+// A worker whose every move the test makes.
+class ScriptedWorker {
+ public:
+  ScriptedWorker(zmq::context_t& context, const std::string& endpoint)
+      : socket_(context, zmq::socket_type::dealer) {
+    socket_.set(zmq::sockopt::linger, 0);
+    socket_.connect(endpoint);
+  }
+  void SendRaw(const std::string& bytes) {
+    socket_.send(zmq::buffer(bytes), zmq::send_flags::none);
+  }
+  void Send(pb::Envelope envelope) { SendRaw(EncodeEnvelope(std::move(envelope))); }
+  void Hello(std::uint32_t credit) {
+    pb::Envelope hello;
+    hello.mutable_hello()->set_credit(credit);
+    hello.mutable_hello()->set_host("test");
+    Send(hello);
+  }
+  // The next message, if one arrives while `dispatcher` is polled for up to `timeout`. A
+  // beating worker sends a heartbeat every 20 ms meanwhile.
+  std::optional<pb::Envelope> Receive(Dispatcher& dispatcher, JobSource& source,
+                                      milliseconds timeout = milliseconds(2000)) {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < until) {
+      if (beating && std::chrono::steady_clock::now() - last_beat_ > milliseconds(20)) {
+        pb::Envelope beat;
+        beat.mutable_heartbeat();
+        Send(beat);
+        last_beat_ = std::chrono::steady_clock::now();
+      }
+      dispatcher.Poll(milliseconds(5), source);
+      zmq::message_t message;
+      if (socket_.recv(message, zmq::recv_flags::dontwait)) {
+        Result<pb::Envelope> envelope = DecodeEnvelope(message.to_string_view());
+        if (envelope) return *envelope;
+      }
+    }
+    return std::nullopt;
+  }
+  // The next job, skipping welcomes and heartbeats.
+  std::optional<pb::EvaluationJob> NextJob(Dispatcher& dispatcher, JobSource& source,
+                                           milliseconds timeout = milliseconds(2000)) {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < until) {
+      auto envelope = Receive(dispatcher, source, milliseconds(50));
+      if (envelope && envelope->has_job()) return envelope->job();
+    }
+    return std::nullopt;
+  }
+  void Answer(const pb::EvaluationJob& job, std::uint64_t epoch_offset = 0) {
+    pb::Envelope envelope;
+    pb::EvaluationResult& result = *envelope.mutable_result();
+    result.set_sweep_id(job.sweep_id());
+    result.set_epoch(job.epoch() + epoch_offset);
+    *result.mutable_key() = job.key();
+    result.set_attempt(job.attempt());
+    result.set_status(pb::OK);
+    result.set_fitness(1.0 + job.key().individual());
+    Send(envelope);
+  }
+
+  bool beating = true;
+
+ private:
+  zmq::socket_t socket_;
+  std::chrono::steady_clock::time_point last_beat_;
+};
+
+class DispatcherTest : public ::testing::Test {
+ protected:
+  DispatcherConfig Config() {
+    DispatcherConfig config;
+    config.sweep_id = "sweep";
+    config.epoch = 4;
+    return config;
+  }
+  void PollFor(Dispatcher& dispatcher, JobSource& source, milliseconds duration) {
+    const auto until = std::chrono::steady_clock::now() + duration;
+    while (std::chrono::steady_clock::now() < until) dispatcher.Poll(milliseconds(5), source);
+  }
+  std::string Endpoint() {
+    static std::atomic<int> n{0};
+    return "inproc://dispatcher-test-" + std::to_string(n++);
+  }
+  zmq::context_t context_{1};
+};
+
+TEST_F(DispatcherTest, JobsGoToFreeCreditAndEachResultReachesTheSourceOnce) {
+  Dispatcher dispatcher(context_, Endpoint(), Config());
+  CountingSource source(5);
+  ScriptedWorker worker(context_, dispatcher.endpoint());
+  worker.Hello(2);
+  auto welcome = worker.Receive(dispatcher, source);
+  ASSERT_TRUE(welcome && welcome->has_welcome());
+  EXPECT_EQ(welcome->welcome().epoch(), 4u);
+  // With credit 2 the worker holds two jobs, no more.
+  auto first = worker.NextJob(dispatcher, source);
+  auto second = worker.NextJob(dispatcher, source);
+  ASSERT_TRUE(first && second);
+  EXPECT_FALSE(worker.NextJob(dispatcher, source, milliseconds(100)).has_value());
+  EXPECT_EQ(dispatcher.jobs_in_flight(), 2u);
+  EXPECT_EQ(first->sweep_id(), "sweep");
+  EXPECT_EQ(first->epoch(), 4u);
+  worker.Answer(*first);
+  worker.Answer(*first);  // Twice: the second is a duplicate.
+  for (int i = 0; i < 3; ++i) {
+    auto job = worker.NextJob(dispatcher, source);
+    ASSERT_TRUE(job);
+    worker.Answer(*job);
+  }
+  worker.Answer(*second);
+  PollFor(dispatcher, source, milliseconds(50));
+  EXPECT_EQ(source.accepted.size(), 5u);
+  EXPECT_EQ(dispatcher.counters().duplicates, 1u);
+  EXPECT_EQ(dispatcher.jobs_in_flight(), 0u);
+}
+
+TEST_F(DispatcherTest, JobsOfALostWorkerGoToAnother) {
+  DispatcherConfig config = Config();
+  config.heartbeat_interval_s = 0.05;  // Lost after 0.15 s of silence.
+  Dispatcher dispatcher(context_, Endpoint(), config);
+  CountingSource source(2);
+  ScriptedWorker silent(context_, dispatcher.endpoint());
+  silent.beating = false;
+  silent.Hello(2);
+  ASSERT_TRUE(silent.NextJob(dispatcher, source));
+  ASSERT_TRUE(silent.NextJob(dispatcher, source));
+  ScriptedWorker healthy(context_, dispatcher.endpoint());
+  healthy.Hello(1);
+  // The healthy worker gets both jobs once the silent one is given up, each as attempt 1.
+  for (int i = 0; i < 2; ++i) {
+    auto job = healthy.NextJob(dispatcher, source);
+    ASSERT_TRUE(job) << "job " << i;
+    EXPECT_EQ(job->attempt(), 1u);
+    healthy.Answer(*job);
+  }
+  PollFor(dispatcher, source, milliseconds(30));
+  EXPECT_EQ(source.accepted.size(), 2u);
+  EXPECT_EQ(dispatcher.counters().workers_lost, 1u);
+  EXPECT_EQ(dispatcher.counters().resent, 2u);
+}
+
+TEST_F(DispatcherTest, AJobPastItsDeadlineIsSentElsewhereAndTheLateAnswerIsDropped) {
+  DispatcherConfig config = Config();
+  config.job_deadline_s = 0.1;
+  Dispatcher dispatcher(context_, Endpoint(), config);
+  CountingSource source(1);
+  ScriptedWorker slow(context_, dispatcher.endpoint());
+  slow.Hello(1);
+  auto job = slow.NextJob(dispatcher, source);
+  ASSERT_TRUE(job);
+  ScriptedWorker quick(context_, dispatcher.endpoint());
+  quick.Hello(1);
+  auto again = quick.NextJob(dispatcher, source);
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->key().individual(), job->key().individual());
+  EXPECT_EQ(again->attempt(), 1u);
+  quick.Answer(*again);
+  slow.Answer(*job);
+  PollFor(dispatcher, source, milliseconds(50));
+  ASSERT_EQ(source.accepted.size(), 1u);
+  EXPECT_EQ(source.accepted[0].attempt(), 1u);
+  EXPECT_EQ(dispatcher.counters().duplicates, 1u);
+}
+
+TEST_F(DispatcherTest, ResultsOfAnotherEpochAreStale) {
+  Dispatcher dispatcher(context_, Endpoint(), Config());
+  CountingSource source(1);
+  ScriptedWorker worker(context_, dispatcher.endpoint());
+  worker.Hello(1);
+  auto job = worker.NextJob(dispatcher, source);
+  ASSERT_TRUE(job);
+  worker.Answer(*job, /*epoch_offset=*/1);
+  PollFor(dispatcher, source, milliseconds(50));
+  EXPECT_TRUE(source.accepted.empty());
+  EXPECT_EQ(dispatcher.counters().stale, 1u);
+  worker.Answer(*job);
+  PollFor(dispatcher, source, milliseconds(50));
+  EXPECT_EQ(source.accepted.size(), 1u);
+}
+
+TEST_F(DispatcherTest, AWorkerOfAnotherProtocolVersionIsRefused) {
+  Dispatcher dispatcher(context_, Endpoint(), Config());
+  CountingSource source(1);
+  ScriptedWorker worker(context_, dispatcher.endpoint());
+  pb::Envelope hello;
+  hello.set_protocol_version(kProtocolVersion + 1);
+  hello.mutable_hello()->set_credit(1);
+  worker.SendRaw(hello.SerializeAsString());
+  auto answer = worker.Receive(dispatcher, source);
+  ASSERT_TRUE(answer);
+  ASSERT_TRUE(answer->has_refusal());
+  EXPECT_NE(answer->refusal().reason().find("protocol version 2"), std::string::npos)
+      << answer->refusal().reason();
+  EXPECT_EQ(dispatcher.workers(), 0u);
+  EXPECT_EQ(dispatcher.counters().refused, 1u);
+}
+
+TEST_F(DispatcherTest, GarbageIsCountedAndDroppedAndWorkGoesOn) {
+  Dispatcher dispatcher(context_, Endpoint(), Config());
+  CountingSource source(1);
+  ScriptedWorker worker(context_, dispatcher.endpoint());
+  worker.SendRaw(std::string("\xff\x00\x13garbage", 10));
+  worker.SendRaw("");
+  pb::Envelope empty;  // Well-formed protobuf with no body.
+  worker.SendRaw(empty.SerializeAsString());
+  PollFor(dispatcher, source, milliseconds(50));
+  EXPECT_EQ(dispatcher.counters().malformed, 3u);
+  worker.Hello(1);
+  auto job = worker.NextJob(dispatcher, source);
+  ASSERT_TRUE(job);
+  worker.Answer(*job);
+  PollFor(dispatcher, source, milliseconds(50));
+  EXPECT_EQ(source.accepted.size(), 1u);
+}
+
+TEST_F(DispatcherTest, AnUnknownWorkerIsAskedToSayHello) {
+  Dispatcher dispatcher(context_, Endpoint(), Config());
+  CountingSource source(0);
+  ScriptedWorker worker(context_, dispatcher.endpoint());
+  pb::Envelope beat;
+  beat.mutable_heartbeat();
+  worker.Send(beat);
+  auto answer = worker.Receive(dispatcher, source);
+  ASSERT_TRUE(answer);
+  EXPECT_TRUE(answer->has_reset());
+}
+
+}  // namespace
+}  // namespace ribo

@@ -1,0 +1,124 @@
+// The sweep's job source, driven in-process: completion, cache transparency, order
+// independence, and resumption from checkpoints.
+#include "master/sweep/sweep_core.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "common/util/rng.h"
+#include "worker/evaluate_job.h"
+
+namespace ribo {
+namespace {
+
+namespace pb = ::ribo::v1;
+
+constexpr char kSweep[] = R"(
+generations: 3
+runs_per_treatment: 2
+defaults { simulation { steps: 60 } neat { population_size: 8 } }
+treatment { name: "a" ribbon { segments: 60 motor_spacing: 10 } }
+treatment { name: "b" ribbon { variable { } motor_spacing: 30 } }
+)";
+
+SweepPlan Plan() {
+  Result<SweepPlan> plan = ParseSweep(kSweep, "test");
+  EXPECT_TRUE(plan.ok()) << plan.error();
+  return plan.ok() ? *plan : SweepPlan{};
+}
+
+// Runs the sweep to the end, evaluating `batch` jobs at a time in an order drawn from
+// `shuffle_seed` (0: in order). Returns the final checkpoint of every run, serialised.
+std::map<std::uint32_t, std::string> RunToEnd(
+    const SweepPlan& plan, SweepOptions options, std::uint64_t shuffle_seed,
+    const std::map<std::uint32_t, pb::RunCheckpoint>& from = {},
+    std::map<std::uint32_t, pb::RunCheckpoint>* stop_after_generations = nullptr,
+    std::uint64_t stop_at = 0) {
+  Result<SweepCore> created = SweepCore::Create(plan, from, options);
+  EXPECT_TRUE(created.ok()) << created.error();
+  SweepCore& core = created.value();
+  Rng rng(shuffle_seed);
+  std::map<std::uint32_t, std::string> last;
+  std::uint64_t generations = 0;
+  while (!core.Done()) {
+    std::vector<pb::EvaluationJob> jobs;
+    while (auto job = core.NextJob()) jobs.push_back(*job);
+    if (jobs.empty()) {
+      ADD_FAILURE() << "no job to do but the sweep is not done";
+      break;
+    }
+    if (shuffle_seed != 0) {
+      for (std::size_t i = jobs.size(); i > 1; --i) std::swap(jobs[i - 1], jobs[rng.Below(i)]);
+    }
+    for (const pb::EvaluationJob& job : jobs) {
+      EXPECT_TRUE(core.Accept(EvaluateJob(job)).ok());
+      for (CompletedGeneration& done : core.TakeCompleted()) {
+        last[done.run] = done.checkpoint.SerializeAsString();
+        if (stop_after_generations) (*stop_after_generations)[done.run] = done.checkpoint;
+        if (stop_after_generations && ++generations == stop_at) return last;
+      }
+    }
+  }
+  return last;
+}
+
+TEST(SweepCore, RunsEveryRunToItsLastGeneration) {
+  const SweepPlan plan = Plan();
+  Result<SweepCore> core = SweepCore::Create(plan, {}, SweepOptions{});
+  ASSERT_TRUE(core.ok()) << core.error();
+  const auto last = RunToEnd(plan, SweepOptions{}, 0);
+  ASSERT_EQ(last.size(), 4u);
+  for (const auto& [run, bytes] : last) {
+    pb::RunCheckpoint checkpoint;
+    ASSERT_TRUE(checkpoint.ParseFromString(bytes));
+    EXPECT_TRUE(checkpoint.finished());
+    EXPECT_EQ(checkpoint.generations_size(), 3);
+    EXPECT_EQ(checkpoint.generations(2).evaluations(), 24u);
+    EXPECT_TRUE(checkpoint.has_best_genome());
+    EXPECT_EQ(checkpoint.treatment(), run < 2 ? "a" : "b");
+  }
+}
+
+TEST(SweepCore, CacheAndResultOrderDoNotChangeTheOutcome) {
+  const SweepPlan plan = Plan();
+  SweepOptions no_cache;
+  no_cache.cache = false;
+  const auto reference = RunToEnd(plan, SweepOptions{}, 0);
+  EXPECT_EQ(RunToEnd(plan, no_cache, 0), reference);
+  EXPECT_EQ(RunToEnd(plan, SweepOptions{}, 12345), reference);
+  SweepOptions one_at_a_time;
+  one_at_a_time.max_active_runs = 1;
+  EXPECT_EQ(RunToEnd(plan, one_at_a_time, 99), reference);
+}
+
+TEST(SweepCore, ResumingFromCheckpointsGivesTheSameSweep) {
+  const SweepPlan plan = Plan();
+  const auto reference = RunToEnd(plan, SweepOptions{}, 0);
+  std::map<std::uint32_t, pb::RunCheckpoint> saved;
+  (void)RunToEnd(plan, SweepOptions{}, 7, {}, &saved, 5);  // Stop after 5 generations in all.
+  ASSERT_FALSE(saved.empty());
+  auto resumed = RunToEnd(plan, SweepOptions{}, 3, saved);
+  // Runs that finished before the stop are not re-run; take their saved final state.
+  for (const auto& [run, checkpoint] : saved) {
+    if (checkpoint.finished()) resumed[run] = checkpoint.SerializeAsString();
+  }
+  EXPECT_EQ(resumed, reference);
+}
+
+TEST(SweepCore, ProgressCountsRunsAndGenerations) {
+  const SweepPlan plan = Plan();
+  Result<SweepCore> core = SweepCore::Create(plan, {}, SweepOptions{});
+  ASSERT_TRUE(core.ok());
+  SweepProgress p = core->Progress();
+  EXPECT_EQ(p.runs_total, 4u);
+  EXPECT_EQ(p.generations_total, 12u);
+  EXPECT_FALSE(p.best_fitness.has_value());
+  while (auto job = core->NextJob()) ASSERT_TRUE(core->Accept(EvaluateJob(*job)).ok());
+  p = core->Progress();
+  EXPECT_GE(p.generations_done, 1u);
+  EXPECT_TRUE(p.best_fitness.has_value());
+}
+
+}  // namespace
+}  // namespace ribo

@@ -1,0 +1,112 @@
+// Sweep files: defaults merged under treatments, seeds, and errors with file, line and field.
+#include "master/sweep/sweep_plan.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace ribo {
+namespace {
+
+using ::testing::HasSubstr;
+
+constexpr char kSweep[] = R"(name: "t"
+base_seed: 7
+generations: 4
+runs_per_treatment: 2
+defaults {
+  ribbon { motor_spacing: 10 }
+  simulation { steps: 200 }
+  neat { population_size: 12 }
+}
+treatment { name: "a" ribbon { segments: 60 } }
+treatment { name: "b" ribbon { segments: 150 motor_spacing: 30 } runs: 3 simulation { erp: 0.2 } }
+treatment { name: "v" ribbon { variable { min_segments: 60 max_segments: 300 } } }
+)";
+
+TEST(SweepPlan, DefaultsAreMergedUnderEachTreatment) {
+  Result<SweepPlan> plan = ParseSweep(kSweep, "t.txtpb");
+  ASSERT_TRUE(plan.ok()) << plan.error();
+  ASSERT_EQ(plan->treatments.size(), 3u);
+  const TreatmentPlan& a = plan->treatments[0];
+  EXPECT_EQ(a.layout.segments, 60u);
+  EXPECT_EQ(a.layout.motor_spacing, 10u);
+  EXPECT_EQ(a.simulation.steps(), 200u);
+  EXPECT_EQ(a.neat.population_size, 12u);
+  const TreatmentPlan& b = plan->treatments[1];
+  EXPECT_EQ(b.layout.motor_spacing, 30u);  // The treatment's own value wins.
+  EXPECT_EQ(b.simulation.steps(), 200u);
+  EXPECT_EQ(b.simulation.erp(), 0.2);
+  EXPECT_EQ(b.runs, 3u);
+  EXPECT_TRUE(plan->treatments[2].layout.variable.has_value());
+  EXPECT_EQ(plan->runs.size(), 2u + 3u + 2u);
+  EXPECT_EQ(plan->generations, 4u);
+}
+
+TEST(SweepPlan, RunSeedsDependOnTreatmentNameNotOrder) {
+  Result<SweepPlan> plan = ParseSweep(kSweep, "t.txtpb");
+  ASSERT_TRUE(plan.ok());
+  const std::uint64_t a0 = RunSeed(*plan, RunId{0, 0});
+  EXPECT_NE(a0, RunSeed(*plan, RunId{0, 1}));
+  EXPECT_NE(a0, RunSeed(*plan, RunId{1, 0}));
+  // With treatment "a" moved to the end, its runs keep their seeds.
+  std::string reordered = kSweep;
+  const std::string line = "treatment { name: \"a\" ribbon { segments: 60 } }\n";
+  reordered.erase(reordered.find(line), line.size());
+  reordered += line;
+  Result<SweepPlan> other = ParseSweep(reordered, "t.txtpb");
+  ASSERT_TRUE(other.ok()) << other.error();
+  EXPECT_EQ(other->treatments[2].name, "a");
+  EXPECT_EQ(RunSeed(*other, RunId{2, 0}), a0);
+  EXPECT_NE(plan->sweep_id, other->sweep_id);
+  EXPECT_EQ(RunName(*plan, RunId{1, 2}), "b/run-02");
+}
+
+TEST(SweepPlan, TypoNamesFileLineAndField) {
+  std::string typo = kSweep;
+  typo.replace(typo.find("runs: 3"), 7, "rnus: 3");
+  Result<SweepPlan> plan = ParseSweep(typo, "t.txtpb");
+  ASSERT_FALSE(plan.ok());
+  EXPECT_THAT(plan.error(), HasSubstr("t.txtpb:11:"));
+  EXPECT_THAT(plan.error(), HasSubstr("rnus"));
+}
+
+TEST(SweepPlan, BadValueNamesTheLineOfTheTreatmentField) {
+  std::string bad = kSweep;
+  bad.replace(bad.find("segments: 60 }"), 14, "segments: 65 }");
+  Result<SweepPlan> plan = ParseSweep(bad, "t.txtpb");
+  ASSERT_FALSE(plan.ok());
+  EXPECT_THAT(plan.error(), HasSubstr("t.txtpb:10:"));
+  EXPECT_THAT(plan.error(), HasSubstr("treatment \"a\""));
+  EXPECT_THAT(plan.error(), HasSubstr("ribbon.segments 65"));
+}
+
+TEST(SweepPlan, BadValueInTheDefaultsNamesTheDefaults) {
+  std::string bad = kSweep;
+  bad.replace(bad.find("population_size: 12"), 19, "population_size: 1");
+  Result<SweepPlan> plan = ParseSweep(bad, "t.txtpb");
+  ASSERT_FALSE(plan.ok());
+  EXPECT_THAT(plan.error(), HasSubstr("t.txtpb:8:"));
+  EXPECT_THAT(plan.error(), HasSubstr("neat.population_size"));
+
+  bad = kSweep;
+  bad.replace(bad.find("steps: 200"), 10, "time_step_s: -1");
+  plan = ParseSweep(bad, "t.txtpb");
+  ASSERT_FALSE(plan.ok());
+  EXPECT_THAT(plan.error(), HasSubstr("t.txtpb:7:"));
+  EXPECT_THAT(plan.error(), HasSubstr("simulation.time_step_s"));
+}
+
+TEST(SweepPlan, NamesMustBeUniqueAndUsableInFileNames) {
+  std::string dup = kSweep;
+  dup.replace(dup.find("name: \"b\""), 9, "name: \"a\"");
+  EXPECT_THAT(ParseSweep(dup, "t.txtpb").error(), HasSubstr("appears more than once"));
+  std::string slash = kSweep;
+  slash.replace(slash.find("name: \"b\""), 9, "name: \"b/c\"");
+  EXPECT_THAT(ParseSweep(slash, "t.txtpb").error(), HasSubstr("t.txtpb:11:"));
+  EXPECT_THAT(ParseSweep("generations: 0 treatment { name: \"x\" }", "t.txtpb").error(),
+              HasSubstr("generations must be at least 1"));
+  EXPECT_THAT(ParseSweep("name: \"x\"", "t.txtpb").error(), HasSubstr("no treatment"));
+}
+
+}  // namespace
+}  // namespace ribo
