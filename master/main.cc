@@ -67,9 +67,7 @@ int RunTrialCommand(const std::string& name, const ribo::Problem& problem,
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Main(int argc, char** argv) {
   CLI::App app{"ribo-master: evolves ribbon robot CPPNs with NEAT"};
   app.require_subcommand(1);
 
@@ -91,4 +89,15 @@ int main(int argc, char** argv) {
   if (xor_command->parsed()) return RunTrialCommand("xor", ribo::XorProblem(), xor_options);
   return RunTrialCommand("fold-target", ribo::FoldTargetProblem(ribo::DefaultFoldTarget()),
                          fold_options);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Main(argc, argv);
+  } catch (const std::exception& e) {  // Third-party failures (allocation, sockets).
+    std::cerr << "ribo-master: " << e.what() << "\n";
+    return kExitFailure;
+  }
 }

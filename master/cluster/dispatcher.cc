@@ -3,6 +3,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cerrno>
 #include <vector>
 
 #include "common/net/envelope.h"
@@ -31,7 +32,12 @@ Dispatcher::Dispatcher(zmq::context_t& context, const std::string& endpoint,
 
 void Dispatcher::Poll(std::chrono::milliseconds timeout, JobSource& source) {
   zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
-  zmq::poll(&item, 1, timeout);
+  try {
+    zmq::poll(&item, 1, timeout);
+  } catch (const zmq::error_t& e) {
+    if (e.num() != EINTR) throw;
+    return;  // A signal: the caller decides whether to go on.
+  }
   if (item.revents & ZMQ_POLLIN) Receive(source);
   Expire();
   Dispatch(source);

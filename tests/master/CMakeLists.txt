@@ -14,3 +14,7 @@ ribo_add_test(sweep_core_test LABEL unit
 ribo_add_test(dispatcher_test LABEL integration
   SOURCES dispatcher_test.cc
   LIBS ribo_sweep)
+ribo_add_test(sweep_process_test LABEL multiprocess TIMEOUT 300
+  SOURCES sweep_process_test.cc
+  LIBS ribo_sweep ribo_test_support)
+add_dependencies(sweep_process_test ribo-master ribo-worker)

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <optional>
 #include <thread>
@@ -100,7 +101,12 @@ int Serve(const ServeOptions& options, const std::atomic<bool>& stop) {
     while (!stop && !reconnect) {
       zmq::pollitem_t items[] = {{connection->socket().handle(), 0, ZMQ_POLLIN, 0},
                                  {evaluator.results().handle(), 0, ZMQ_POLLIN, 0}};
-      zmq::poll(items, 2, std::chrono::milliseconds(100));
+      try {
+        zmq::poll(items, 2, std::chrono::milliseconds(100));
+      } catch (const zmq::error_t& e) {
+        if (e.num() != EINTR) throw;
+        continue;  // A signal: `stop` says whether to go on.
+      }
 
       // Results of finished jobs go to the master (of a welcomed connection only).
       if (items[1].revents & ZMQ_POLLIN) {

@@ -1,0 +1,284 @@
+// Sweeps with the real binaries on loopback: the same files whatever the number of workers,
+// whichever worker or master is killed on the way; one master per directory; protocol
+// refusals and garbage on the sockets.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <filesystem>
+#include <map>
+#include <zmq.hpp>
+
+#include "common/net/envelope.h"
+#include "master/sweep/sweep_core.h"
+#include "master/sweep/sweep_dir.h"
+#include "tests/support/subprocess.h"
+#include "worker/evaluate_job.h"
+
+namespace ribo {
+namespace {
+
+namespace fs = std::filesystem;
+namespace pb = ::ribo::v1;
+using std::chrono::milliseconds;
+using std::chrono::seconds;
+using testing::ChildProcess;
+using ::testing::HasSubstr;
+using testing::ReadWholeFile;
+using testing::RunProcess;
+using testing::TempDir;
+using testing::WaitFor;
+
+const std::string kMaster = testing::BinaryPath("master/ribo-master");
+const std::string kWorker = testing::BinaryPath("worker/ribo-worker");
+
+constexpr char kSweep[] = R"(name: "multiprocess"
+base_seed: 3
+generations: 6
+runs_per_treatment: 2
+defaults { simulation { steps: 600 } neat { population_size: 16 } }
+treatment { name: "a" ribbon { segments: 60 motor_spacing: 10 } }
+treatment { name: "b" ribbon { segments: 60 motor_spacing: 30 } }
+)";
+
+// Every result file of a sweep directory (not its state or endpoint), by relative path.
+std::map<std::string, std::string> ResultFiles(const std::string& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    const std::string relative = fs::relative(entry.path(), dir).string();
+    if (!entry.is_regular_file() || relative.starts_with("state") || relative == "endpoint")
+      continue;
+    files[relative] = ReadWholeFile(entry.path().string());
+  }
+  return files;
+}
+
+// The sweep evaluated in this process, written as the master writes it.
+std::map<std::string, std::string> ReferenceFiles() {
+  static const std::map<std::string, std::string> files = [] {
+    TempDir dir;
+    const std::string path = dir.path() + "/reference";
+    Result<SweepDir> sweep_dir = SweepDir::Create(path, kSweep);
+    Result<SweepPlan> plan = ParseSweep(kSweep, "sweep");
+    Result<SweepCore> core = SweepCore::Create(*plan, {}, SweepOptions{});
+    while (!core->Done()) {
+      while (auto job = core->NextJob()) {
+        (void)core->Accept(EvaluateJob(*job));
+        for (const CompletedGeneration& done : core->TakeCompleted()) {
+          (void)sweep_dir->WriteGeneration(*plan, done.run, done.checkpoint);
+        }
+      }
+    }
+    (void)sweep_dir->WriteSummary(*plan, core->final_best());
+    return ResultFiles(path);
+  }();
+  return files;
+}
+
+std::size_t Checkpoints(const std::string& dir) {
+  std::size_t n = 0;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(dir + "/state", error)) {
+    n += entry.path().extension() == ".pb";
+  }
+  return n;
+}
+
+class SweepProcessTest : public ::testing::Test {
+ protected:
+  void SetUp() override { sweep_file_ = dir_.Write("sweep.txtpb", kSweep); }
+  std::string Out(const std::string& name) const { return dir_.path() + "/" + name; }
+  std::string Log(const std::string& name) const { return dir_.path() + "/" + name + ".log"; }
+
+  TempDir dir_;
+  std::string sweep_file_;
+};
+
+TEST_F(SweepProcessTest, OneAndTwoLocalWorkersWriteTheSameFilesAsTheReference) {
+  const auto reference = ReferenceFiles();
+  ASSERT_EQ(reference.count("summary.csv"), 1u);
+  ASSERT_EQ(reference.count("runs/a/run-01.csv"), 1u);
+  EXPECT_EQ(std::count(reference.at("runs/a/run-01.csv").begin(),
+                       reference.at("runs/a/run-01.csv").end(), '\n'),
+            7);  // Header and six generations.
+  for (const char* workers : {"1", "2"}) {
+    const std::string out = Out(std::string("w") + workers);
+    const auto run = RunProcess(
+        {kMaster, "run", sweep_file_, "--out", out, "--quiet", "--local-workers", workers},
+        seconds(240));
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(ResultFiles(out), reference) << workers << " workers";
+  }
+}
+
+TEST_F(SweepProcessTest, AWorkerKilledMidGenerationChangesNothing) {
+  const std::string out = Out("killed-worker");
+  ChildProcess master({kMaster, "run", sweep_file_, "--out", out, "--quiet", "--bind",
+                       "tcp://127.0.0.1:*", "--heartbeat-s", "0.2"},
+                      Log("master"));
+  ASSERT_TRUE(WaitFor([&] { return fs::exists(out + "/endpoint"); }, seconds(20)));
+  std::string endpoint = ReadWholeFile(out + "/endpoint");
+  endpoint.pop_back();
+  ChildProcess victim({kWorker, "--connect", endpoint, "--exit-with-master"}, Log("victim"));
+  ChildProcess survivor({kWorker, "--connect", endpoint, "--exit-with-master"}, Log("survivor"));
+  ASSERT_TRUE(WaitFor([&] { return Checkpoints(out) >= 1; }, seconds(60)));
+  ASSERT_FALSE(fs::exists(out + "/summary.csv")) << "the sweep ended before the kill";
+  victim.Kill(SIGKILL);
+  EXPECT_EQ(master.Wait(seconds(240)), 0) << ReadWholeFile(Log("master"));
+  EXPECT_THAT(ReadWholeFile(Log("master")), HasSubstr("fell silent"));
+  EXPECT_EQ(ResultFiles(out), ReferenceFiles());
+}
+
+TEST_F(SweepProcessTest, AMasterKilledMidSweepResumesToTheSameFiles) {
+  const std::string out = Out("killed-master");
+  {
+    ChildProcess master(
+        {kMaster, "run", sweep_file_, "--out", out, "--quiet", "--local-workers", "2"},
+        Log("first"));
+    ASSERT_TRUE(WaitFor([&] { return Checkpoints(out) >= 2; }, seconds(60)));
+    master.Kill(SIGKILL);
+    master.Wait(seconds(10));
+  }
+  ASSERT_FALSE(fs::exists(out + "/summary.csv")) << "the sweep ended before the kill";
+  const auto resumed =
+      RunProcess({kMaster, "resume", out, "--quiet", "--local-workers", "2"}, seconds(240));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_THAT(resumed.err, HasSubstr("resuming"));
+  EXPECT_EQ(ResultFiles(out), ReferenceFiles());
+}
+
+TEST_F(SweepProcessTest, ASecondMasterOnTheSameDirectoryIsRefused) {
+  const std::string out = Out("busy");
+  ChildProcess master(
+      {kMaster, "run", sweep_file_, "--out", out, "--quiet", "--bind", "tcp://127.0.0.1:*"},
+      Log("master"));  // No workers: it waits.
+  ASSERT_TRUE(WaitFor([&] { return fs::exists(out + "/endpoint"); }, seconds(20)));
+  const auto second = RunProcess({kMaster, "resume", out, "--quiet", "--local-workers", "0"});
+  EXPECT_EQ(second.exit_code, 2);
+  EXPECT_THAT(second.err, HasSubstr("another master is running this sweep"));
+  const auto again = RunProcess({kMaster, "run", sweep_file_, "--out", out, "--quiet"});
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_THAT(again.err, HasSubstr("already holds a sweep"));
+  master.Kill(SIGTERM);
+  EXPECT_EQ(master.Wait(seconds(10)), 130);  // Stopped, resumable.
+}
+
+TEST_F(SweepProcessTest, GarbageOnTheMastersSocketCrashesNothing) {
+  const std::string out = Out("garbage");
+  ChildProcess master(
+      {kMaster, "run", sweep_file_, "--out", out, "--quiet", "--bind", "tcp://127.0.0.1:*"},
+      Log("master"));
+  ASSERT_TRUE(WaitFor([&] { return fs::exists(out + "/endpoint"); }, seconds(20)));
+  std::string endpoint = ReadWholeFile(out + "/endpoint");
+  endpoint.pop_back();
+  {
+    zmq::context_t context(1);
+    zmq::socket_t noise(context, zmq::socket_type::dealer);
+    noise.set(zmq::sockopt::linger, 500);
+    noise.connect(endpoint);
+    for (int i = 0; i < 50; ++i) {
+      std::string bytes(static_cast<std::size_t>(1 + i * 7), static_cast<char>(0xA5 ^ i));
+      noise.send(zmq::buffer(bytes), i % 5 == 0 ? zmq::send_flags::sndmore : zmq::send_flags::none);
+    }
+    noise.send(zmq::buffer(std::string("end")), zmq::send_flags::none);
+  }
+  ChildProcess worker({kWorker, "--connect", endpoint, "--exit-with-master"}, Log("worker"));
+  EXPECT_EQ(master.Wait(seconds(240)), 0) << ReadWholeFile(Log("master"));
+  EXPECT_THAT(ReadWholeFile(Log("master")), HasSubstr("dropped a message"));
+  EXPECT_EQ(ResultFiles(out), ReferenceFiles());
+}
+
+// A master played by the test: a ROUTER on loopback that the real worker connects to.
+class ScriptedMaster {
+ public:
+  ScriptedMaster() : socket_(context_, zmq::socket_type::router) {
+    socket_.set(zmq::sockopt::linger, 0);
+    socket_.bind("tcp://127.0.0.1:*");
+    endpoint_ = socket_.get(zmq::sockopt::last_endpoint);
+  }
+  const std::string& endpoint() const { return endpoint_; }
+  // The next message and its sender, waiting up to `timeout`.
+  std::optional<std::pair<std::string, pb::Envelope>> Receive(
+      milliseconds timeout = milliseconds(10000)) {
+    zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < until) {
+      zmq::poll(&item, 1, milliseconds(50));
+      if (!(item.revents & ZMQ_POLLIN)) continue;
+      zmq::message_t peer, body;
+      (void)socket_.recv(peer);
+      (void)socket_.recv(body);
+      Result<pb::Envelope> envelope = DecodeEnvelope(body.to_string_view());
+      if (envelope && !envelope->has_heartbeat())
+        return std::make_pair(peer.to_string(), *envelope);
+    }
+    return std::nullopt;
+  }
+  void SendRaw(const std::string& peer, const std::string& bytes) {
+    socket_.send(zmq::buffer(peer), zmq::send_flags::sndmore);
+    socket_.send(zmq::buffer(bytes), zmq::send_flags::none);
+  }
+  void Send(const std::string& peer, pb::Envelope envelope) {
+    SendRaw(peer, EncodeEnvelope(std::move(envelope)));
+  }
+
+ private:
+  zmq::context_t context_{1};
+  zmq::socket_t socket_;
+  std::string endpoint_;
+};
+
+TEST_F(SweepProcessTest, AWorkerLeavesAMasterOfAnotherProtocolVersion) {
+  ScriptedMaster fake;
+  ChildProcess worker({kWorker, "--connect", fake.endpoint()}, Log("worker"));
+  auto hello = fake.Receive();
+  ASSERT_TRUE(hello && hello->second.has_hello());
+  EXPECT_EQ(hello->second.protocol_version(), kProtocolVersion);
+  pb::Envelope welcome;
+  welcome.set_protocol_version(kProtocolVersion + 1);
+  welcome.mutable_welcome()->set_epoch(1);
+  fake.SendRaw(hello->first, welcome.SerializeAsString());
+  EXPECT_EQ(worker.Wait(seconds(10)), 3);
+  EXPECT_THAT(ReadWholeFile(Log("worker")), HasSubstr("the master speaks protocol version 2"));
+}
+
+TEST_F(SweepProcessTest, ARefusedWorkerSaysWhyAndExits) {
+  ScriptedMaster fake;
+  ChildProcess worker({kWorker, "--connect", fake.endpoint()}, Log("worker"));
+  auto hello = fake.Receive();
+  ASSERT_TRUE(hello);
+  pb::Envelope refusal;
+  refusal.mutable_refusal()->set_reason("protocol version 1 is not this master's 2");
+  fake.Send(hello->first, refusal);
+  EXPECT_EQ(worker.Wait(seconds(10)), 3);
+  EXPECT_THAT(ReadWholeFile(Log("worker")), HasSubstr("refused by the master: protocol version 1"));
+}
+
+TEST_F(SweepProcessTest, GarbageOnAWorkersSocketCrashesNothing) {
+  ScriptedMaster fake;
+  ChildProcess worker({kWorker, "--connect", fake.endpoint()}, Log("worker"));
+  auto hello = fake.Receive();
+  ASSERT_TRUE(hello);
+  fake.SendRaw(hello->first, std::string("\x08\xff\xff\xff\xff\x0f garbage", 16));
+  fake.SendRaw(hello->first, "");
+  pb::Envelope welcome;
+  welcome.mutable_welcome()->set_epoch(9);
+  welcome.mutable_welcome()->set_heartbeat_interval_s(1);
+  fake.Send(hello->first, welcome);
+  pb::Envelope job;
+  job.mutable_job()->set_epoch(9);
+  job.mutable_job()->mutable_key()->set_individual(42);
+  job.mutable_job()->set_fold_pattern(std::string(60, '.'));
+  job.mutable_job()->mutable_simulation()->set_steps(30);
+  fake.Send(hello->first, job);
+  auto result = fake.Receive();
+  ASSERT_TRUE(result && result->second.has_result()) << ReadWholeFile(Log("worker"));
+  EXPECT_EQ(result->second.result().key().individual(), 42u);
+  EXPECT_EQ(result->second.result().status(), pb::OK);
+  EXPECT_EQ(result->second.result().steps_simulated(), 30u);
+  EXPECT_TRUE(worker.running());
+  EXPECT_THAT(ReadWholeFile(Log("worker")), HasSubstr("dropped a message from the master"));
+}
+
+}  // namespace
+}  // namespace ribo
