@@ -46,4 +46,6 @@ target_link_libraries(ribo-master PRIVATE ribo_sweep ribo_domains ribo_neat_prot
 if(RIBO_BUILD_BENCHMARKS)
   add_executable(ribo-neat-bench bench/neat_bench.cc)
   target_link_libraries(ribo-neat-bench PRIVATE ribo_domains CLI11::CLI11 ribo_warnings)
+  add_executable(ribo-bench-dispatch bench/dispatch_bench.cc)
+  target_link_libraries(ribo-bench-dispatch PRIVATE ribo_sweep CLI11::CLI11 ribo_warnings)
 endif()

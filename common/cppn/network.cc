@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <queue>
 #include <set>
@@ -11,8 +12,6 @@
 
 namespace ribo {
 namespace {
-
-using NodeMap = std::map<std::uint32_t, const NodeGene*>;
 
 // Finds an enabled connection that closes a cycle among `stuck` nodes (those Kahn's algorithm
 // could not order), by depth-first search for a back edge.
@@ -48,26 +47,54 @@ const ConnectionGene* FindCycleGene(const std::vector<const ConnectionGene*>& en
 }  // namespace
 
 Result<Network> Network::Compile(const Genome& genome) {
-  NodeMap nodes;
-  for (const NodeGene& node : genome.nodes) {
-    if (!nodes.emplace(node.id, &node).second) {
-      return Error{"node gene " + std::to_string(node.id) + " appears more than once"};
+  // Nodes by id; a node's position in this order indexes every per-node array below. Compiling
+  // happens once per robot in the master, so it avoids node-based containers.
+  const std::size_t n = genome.nodes.size();
+  std::vector<const NodeGene*> nodes(n);
+  for (std::size_t i = 0; i < n; ++i) nodes[i] = &genome.nodes[i];
+  std::sort(nodes.begin(), nodes.end(),
+            [](const NodeGene* a, const NodeGene* b) { return a->id < b->id; });
+  for (std::size_t i = 1; i < n; ++i) {
+    if (nodes[i]->id == nodes[i - 1]->id) {
+      return Error{"node gene " + std::to_string(nodes[i]->id) + " appears more than once"};
+    }
+  }
+  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  const auto position = [&](std::uint32_t id) -> std::uint32_t {
+    const auto it = std::lower_bound(nodes.begin(), nodes.end(), id,
+                                     [](const NodeGene* node, std::uint32_t v) { return node->id < v; });
+    return it != nodes.end() && (*it)->id == id ? static_cast<std::uint32_t>(it - nodes.begin()) : kNone;
+  };
+
+  std::vector<std::uint64_t> innovations;
+  innovations.reserve(genome.connections.size());
+  for (const ConnectionGene& gene : genome.connections) innovations.push_back(gene.innovation);
+  std::sort(innovations.begin(), innovations.end());
+  if (std::adjacent_find(innovations.begin(), innovations.end()) != innovations.end()) {
+    std::set<std::uint64_t> seen;  // Name the first repeat in genome order.
+    for (const ConnectionGene& gene : genome.connections) {
+      if (!seen.insert(gene.innovation).second) {
+        return Error{DescribeConnection(gene) + ": innovation number appears more than once"};
+      }
     }
   }
 
-  std::set<std::uint64_t> innovations;
-  std::vector<const ConnectionGene*> enabled;
+  struct Edge {
+    const ConnectionGene* gene;
+    std::uint32_t from;  // Positions.
+    std::uint32_t to;
+  };
+  std::vector<Edge> enabled;
   for (const ConnectionGene& gene : genome.connections) {
-    if (!innovations.insert(gene.innovation).second) {
-      return Error{DescribeConnection(gene) + ": innovation number appears more than once"};
-    }
-    for (std::uint32_t end : {gene.from, gene.to}) {
-      if (!nodes.contains(end)) {
+    const std::uint32_t from = position(gene.from);
+    const std::uint32_t to = position(gene.to);
+    for (const auto& [end, at] : {std::pair{gene.from, from}, std::pair{gene.to, to}}) {
+      if (at == kNone) {
         return Error{DescribeConnection(gene) + " refers to node " + std::to_string(end) +
                      ", which the genome does not have"};
       }
     }
-    const NodeKind target = nodes.at(gene.to)->kind;
+    const NodeKind target = nodes[to]->kind;
     if (target == NodeKind::kInput || target == NodeKind::kBias) {
       return Error{DescribeConnection(gene) + " ends at an input or bias node"};
     }
@@ -75,71 +102,78 @@ Result<Network> Network::Compile(const Genome& genome) {
       return Error{DescribeConnection(gene) + " has a non-finite weight (" +
                    std::to_string(gene.weight) + ")"};
     }
-    if (gene.enabled) enabled.push_back(&gene);
+    if (gene.enabled) enabled.push_back(Edge{&gene, from, to});
   }
-  std::stable_sort(enabled.begin(), enabled.end(),
-                   [](const ConnectionGene* a, const ConnectionGene* b) {
-                     return a->innovation < b->innovation;
-                   });
+  std::stable_sort(enabled.begin(), enabled.end(), [](const Edge& a, const Edge& b) {
+    return a.gene->innovation < b.gene->innovation;
+  });
 
   Network net;
-  std::map<std::uint32_t, std::uint32_t> slot_of;
+  std::vector<std::uint32_t> slot_of(n, kNone);
+  std::uint32_t slots = 0;
   for (NodeKind kind : {NodeKind::kInput, NodeKind::kBias}) {
-    for (const auto& [id, node] : nodes) {
-      if (node->kind == kind) slot_of[id] = static_cast<std::uint32_t>(slot_of.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (nodes[i]->kind == kind) slot_of[i] = slots++;
     }
+    if (kind == NodeKind::kInput) net.num_inputs_ = slots;
   }
-  net.num_inputs_ =
-      static_cast<std::size_t>(std::count_if(nodes.begin(), nodes.end(), [](const auto& entry) {
-        return entry.second->kind == NodeKind::kInput;
-      }));
-  net.num_bias_ = slot_of.size() - net.num_inputs_;
+  net.num_bias_ = slots - net.num_inputs_;
+
+  // Incoming and outgoing links per node, each list in innovation order (compressed rows).
+  const auto rows = [&](auto end_of) {
+    std::vector<std::uint32_t> start(n + 1, 0);
+    for (const Edge& e : enabled) ++start[end_of(e) + 1];
+    for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    std::vector<std::uint32_t> list(enabled.size());
+    for (std::uint32_t e = 0; e < enabled.size(); ++e) list[fill[end_of(enabled[e])]++] = e;
+    return std::pair{std::move(start), std::move(list)};
+  };
+  const auto [in_start, in_list] = rows([](const Edge& e) { return e.to; });
+  const auto [out_start, out_list] = rows([](const Edge& e) { return e.from; });
 
   // Kahn's algorithm over the computed nodes, always taking the ready node of lowest id.
-  std::map<std::uint32_t, int> pending;  // Incoming links from computed nodes not yet ordered.
-  std::map<std::uint32_t, std::vector<const ConnectionGene*>> incoming;
-  std::map<std::uint32_t, std::vector<const ConnectionGene*>> outgoing;
-  for (const auto& [id, node] : nodes) {
-    if (node->kind == NodeKind::kHidden || node->kind == NodeKind::kOutput) pending[id] = 0;
-  }
-  for (const ConnectionGene* gene : enabled) {
-    incoming[gene->to].push_back(gene);
-    outgoing[gene->from].push_back(gene);
-    if (!slot_of.contains(gene->from)) ++pending[gene->to];
+  std::vector<int> pending(n, 0);  // Incoming links from computed nodes not yet ordered.
+  for (const Edge& e : enabled) {
+    if (slot_of[e.from] == kNone) ++pending[e.to];
   }
   std::priority_queue<std::uint32_t, std::vector<std::uint32_t>, std::greater<>> ready;
-  for (const auto& [id, count] : pending) {
-    if (count == 0) ready.push(id);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const NodeKind kind = nodes[i]->kind;
+    if ((kind == NodeKind::kHidden || kind == NodeKind::kOutput) && pending[i] == 0) ready.push(i);
   }
   while (!ready.empty()) {
-    const std::uint32_t id = ready.top();
+    const std::uint32_t i = ready.top();
     ready.pop();
-    const auto slot = static_cast<std::uint32_t>(slot_of.size());
-    slot_of[id] = slot;
-    Unit unit{slot, nodes.at(id)->activation, static_cast<std::uint32_t>(net.links_.size()), 0};
-    for (const ConnectionGene* gene : incoming[id]) {
-      net.links_.push_back(Link{slot_of.at(gene->from), gene->weight});
+    slot_of[i] = slots++;
+    Unit unit{slot_of[i], nodes[i]->activation, static_cast<std::uint32_t>(net.links_.size()), 0};
+    for (std::uint32_t k = in_start[i]; k < in_start[i + 1]; ++k) {
+      const Edge& e = enabled[in_list[k]];
+      net.links_.push_back(Link{slot_of[e.from], e.gene->weight});
     }
     unit.end_link = static_cast<std::uint32_t>(net.links_.size());
     net.units_.push_back(unit);
-    for (const ConnectionGene* gene : outgoing[id]) {
-      if (--pending[gene->to] == 0) ready.push(gene->to);
+    for (std::uint32_t k = out_start[i]; k < out_start[i + 1]; ++k) {
+      const std::uint32_t to = enabled[out_list[k]].to;
+      if (--pending[to] == 0) ready.push(to);
     }
   }
-  if (slot_of.size() != nodes.size()) {
+  if (slots != n) {
     std::set<std::uint32_t> stuck;
-    for (const auto& [id, node] : nodes) {
-      if (!slot_of.contains(id)) stuck.insert(id);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (slot_of[i] == kNone) stuck.insert(nodes[i]->id);
     }
-    const ConnectionGene* gene = FindCycleGene(enabled, stuck);
+    std::vector<const ConnectionGene*> genes;
+    for (const Edge& e : enabled) genes.push_back(e.gene);
+    const ConnectionGene* gene = FindCycleGene(genes, stuck);
     return Error{(gene ? DescribeConnection(*gene) : std::string("a connection gene")) +
                  " closes a cycle; CPPNs must be feed-forward"};
   }
 
-  for (const auto& [id, node] : nodes) {
-    if (node->kind == NodeKind::kOutput) net.output_slots_.push_back(slot_of.at(id));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (nodes[i]->kind == NodeKind::kOutput) net.output_slots_.push_back(slot_of[i]);
   }
-  net.values_.assign(nodes.size(), 0.0);
+  net.values_.assign(n, 0.0);
   return net;
 }
 

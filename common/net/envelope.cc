@@ -3,7 +3,7 @@
 
 namespace ribo {
 
-std::string EncodeEnvelope(::ribo::v1::Envelope envelope) {
+std::string EncodeEnvelope(::ribo::v1::Envelope& envelope) {
   envelope.set_protocol_version(kProtocolVersion);
   return envelope.SerializeAsString();
 }

@@ -11,8 +11,10 @@ namespace ribo {
 
 inline constexpr std::uint32_t kProtocolVersion = ::ribo::v1::PROTOCOL_VERSION_CURRENT;
 
-// Serialises with this build's protocol version stamped in.
-std::string EncodeEnvelope(::ribo::v1::Envelope envelope);
+// Serialises with this build's protocol version stamped in (into `envelope` itself, which
+// spares a copy of a large body).
+std::string EncodeEnvelope(::ribo::v1::Envelope& envelope);
+inline std::string EncodeEnvelope(::ribo::v1::Envelope&& envelope) { return EncodeEnvelope(envelope); }
 
 // Parses bytes from a peer. Fails on bytes that are not an Envelope or carry no body. The
 // version is not checked here: the receiver decides how to answer another version.

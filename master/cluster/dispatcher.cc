@@ -181,9 +181,12 @@ void Dispatcher::SendJob(const std::string& peer, InFlight& flight, bool resend)
       Clock::now() + std::chrono::duration_cast<Clock::duration>(Seconds(config_.job_deadline_s));
   workers_.at(peer).outstanding.insert(key);
   ++counters_.jobs_sent;
+  // Lend the job to the envelope rather than copy it.
   pb::Envelope envelope;
-  *envelope.mutable_job() = flight.job;
-  if (!Send(peer, envelope)) Lose(peer, "cannot be reached");
+  envelope.set_allocated_job(&flight.job);
+  const bool sent = Send(peer, envelope);
+  (void)envelope.release_job();
+  if (!sent) Lose(peer, "cannot be reached");
 }
 
 void Dispatcher::Expire() {
@@ -233,7 +236,7 @@ void Dispatcher::Lose(const std::string& peer, const char* why) {
   workers_.erase(it);
 }
 
-bool Dispatcher::Send(const std::string& peer, const pb::Envelope& envelope) {
+bool Dispatcher::Send(const std::string& peer, pb::Envelope& envelope) {
   const std::string bytes = EncodeEnvelope(envelope);
   try {
     if (!socket_.send(zmq::buffer(peer), zmq::send_flags::sndmore | zmq::send_flags::dontwait)) {

@@ -92,7 +92,7 @@ class Dispatcher {
   void Dispatch(JobSource& source);
   void Expire();
   void Lose(const std::string& peer, const char* why);
-  bool Send(const std::string& peer, const ::ribo::v1::Envelope& envelope);
+  bool Send(const std::string& peer, ::ribo::v1::Envelope& envelope);
   void SendJob(const std::string& peer, InFlight& flight, bool resend);
 
   DispatcherConfig config_;

@@ -2,6 +2,7 @@
 #include "master/sweep/sweep_core.h"
 
 #include "common/cppn/network.h"
+#include "common/proto/convert.h"
 #include "common/ribbon/decode.h"
 
 namespace ribo {
@@ -88,23 +89,23 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
   const std::uint32_t t = plan_.runs[run].treatment;
   const TreatmentPlan& treatment = plan_.treatments[t];
   for (const Job& job : jobs) {
-    JobOutcome outcome;
-    Result<Network> network = Network::Compile(job.genome);
-    std::optional<std::string> problem;
-    if (!network) {
-      problem = network.error();
+    pb::EvaluationJob message;
+    if (!options_.cache) {
+      // Without a cache the master need not know the pattern: the worker decodes the genome.
+      *message.mutable_genome() = GenomeToProto(job.genome);
     } else {
-      problem = CheckRibbonNetwork(*network, treatment.layout);
-    }
-    if (problem) {
-      // NEAT keeps genomes valid, so this is a bug; the robot scores 0 rather than stall the run.
-      outcome.status = pb::INVALID_INPUT;
-      (void)Record(run, job.key, outcome);
-      continue;
-    }
-    const std::string pattern = FormatFoldPattern(
-        DecodeRibbon(network.value(), treatment.layout, treatment.folding.fold_threshold));
-    if (options_.cache) {
+      Result<Network> network = Network::Compile(job.genome);
+      std::optional<std::string> problem =
+          network ? CheckRibbonNetwork(*network, treatment.layout) : network.error();
+      if (problem) {
+        // NEAT keeps genomes valid, so this is a bug; the robot scores 0 rather than stall the run.
+        JobOutcome invalid;
+        invalid.status = pb::INVALID_INPUT;
+        (void)Record(run, job.key, invalid);
+        continue;
+      }
+      std::string pattern = FormatFoldPattern(
+          DecodeRibbon(network.value(), treatment.layout, treatment.folding.fold_threshold));
       auto& [lookups, hits] = generation_cache_[run];
       ++lookups;
       if (auto hit = cache_[t].find(pattern); hit != cache_[t].end()) {
@@ -113,12 +114,11 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
         (void)Record(run, job.key, hit->second);
         continue;
       }
+      message.set_fold_pattern(std::move(pattern));
     }
-    pb::EvaluationJob message;
     message.mutable_key()->set_run(run);
     message.mutable_key()->set_generation(job.key.generation);
     message.mutable_key()->set_individual(job.key.individual);
-    message.set_fold_pattern(pattern);
     *message.mutable_ribbon() = treatment.ribbon;
     *message.mutable_simulation() = treatment.simulation;
     ready_.push_back(std::move(message));
