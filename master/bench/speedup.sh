@@ -13,8 +13,8 @@ declare -A seconds
 for workers in 1 "$n"; do
   start=$(date +%s.%N)
   "$master" run "$sweep" --out "$work/w$workers" --quiet --log-level warn --local-workers "$workers"
-  seconds[$workers]=$(echo "$(date +%s.%N) - $start" | bc)
+  seconds[$workers]=$(awk -v a="$(date +%s.%N)" -v b="$start" 'BEGIN { print a - b }')
   printf '%2d worker(s): %6.1f s\n' "$workers" "${seconds[$workers]}"
 done
 diff -r -x state -x endpoint "$work/w1" "$work/w$n" >/dev/null && echo "same files: yes" || echo "same files: NO"
-printf 'speed-up of %d workers over 1: %.2f\n' "$n" "$(echo "${seconds[1]} / ${seconds[$n]}" | bc -l)"
+printf 'speed-up of %d workers over 1: %.2f\n' "$n" "$(awk -v a="${seconds[1]}" -v b="${seconds[$n]}" 'BEGIN { print a / b }')"

@@ -4,6 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 namespace ribo {
 namespace {
 
@@ -106,6 +109,48 @@ TEST(SweepPlan, NamesMustBeUniqueAndUsableInFileNames) {
   EXPECT_THAT(ParseSweep("generations: 0 treatment { name: \"x\" }", "t.txtpb").error(),
               HasSubstr("generations must be at least 1"));
   EXPECT_THAT(ParseSweep("name: \"x\"", "t.txtpb").error(), HasSubstr("no treatment"));
+}
+
+}  // namespace
+}  // namespace ribo
+
+namespace ribo {
+namespace {
+
+Result<SweepPlan> ShippedSweep(const std::string& name) {
+  const std::string path = std::string(RIBO_SOURCE_DIR) + "/deploy/sweeps/" + name;
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseSweep(text.str(), path);
+}
+
+TEST(ShippedSweeps, Figure5HasTwelveTreatmentsOf40Runs) {
+  Result<SweepPlan> plan = ShippedSweep("fig5.txtpb");
+  ASSERT_TRUE(plan.ok()) << plan.error();
+  EXPECT_EQ(plan->treatments.size(), 12u);
+  EXPECT_EQ(plan->runs.size(), 480u);
+  EXPECT_EQ(plan->generations, 500u);
+  EXPECT_EQ(plan->treatments[0].neat.population_size, 100u);
+  EXPECT_EQ(plan->treatments[8].layout.segments, 300u);
+  EXPECT_EQ(plan->treatments[8].layout.motor_spacing, 30u);
+  EXPECT_TRUE(plan->treatments[11].layout.variable.has_value());
+}
+
+TEST(ShippedSweeps, Figure7PairsCollisionsOnAndOff) {
+  Result<SweepPlan> plan = ShippedSweep("fig7.txtpb");
+  ASSERT_TRUE(plan.ok()) << plan.error();
+  ASSERT_EQ(plan->treatments.size(), 6u);
+  EXPECT_EQ(plan->runs.size(), 120u);
+  EXPECT_EQ(plan->treatments[0].layout.collisions, CollisionMode::kOn);
+  EXPECT_EQ(plan->treatments[1].layout.collisions, CollisionMode::kOff);
+}
+
+TEST(ShippedSweeps, QuickSweepIsSmall) {
+  Result<SweepPlan> plan = ShippedSweep("quick.txtpb");
+  ASSERT_TRUE(plan.ok()) << plan.error();
+  EXPECT_LE(plan->runs.size() * plan->generations * plan->treatments[0].neat.population_size,
+            6000u);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <zmq.hpp>
 
 #include "common/net/envelope.h"
@@ -92,16 +93,17 @@ class SweepProcessTest : public ::testing::Test {
 
   TempDir dir_;
   std::string sweep_file_;
+  std::vector<std::unique_ptr<ChildProcess>> workers_;
 };
 
-TEST_F(SweepProcessTest, OneAndTwoLocalWorkersWriteTheSameFilesAsTheReference) {
+TEST_F(SweepProcessTest, OneTwoAndFourLocalWorkersWriteTheSameFilesAsTheReference) {
   const auto reference = ReferenceFiles();
   ASSERT_EQ(reference.count("summary.csv"), 1u);
   ASSERT_EQ(reference.count("runs/a/run-01.csv"), 1u);
   EXPECT_EQ(std::count(reference.at("runs/a/run-01.csv").begin(),
                        reference.at("runs/a/run-01.csv").end(), '\n'),
             7);  // Header and six generations.
-  for (const char* workers : {"1", "2"}) {
+  for (const char* workers : {"1", "2", "4"}) {
     const std::string out = Out(std::string("w") + workers);
     const auto run = RunProcess(
         {kMaster, "run", sweep_file_, "--out", out, "--quiet", "--local-workers", workers},
@@ -145,6 +147,37 @@ TEST_F(SweepProcessTest, AMasterKilledMidSweepResumesToTheSameFiles) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_THAT(resumed.err, HasSubstr("resuming"));
   EXPECT_EQ(ResultFiles(out), ReferenceFiles());
+}
+
+TEST_F(SweepProcessTest, WorkersStartedElsewhereServeTheResumedMaster) {
+  const std::string out = Out("restarted");
+  std::string endpoint;
+  {
+    ChildProcess master({kMaster, "run", sweep_file_, "--out", out, "--quiet", "--bind",
+                         "tcp://127.0.0.1:*", "--heartbeat-s", "0.2"},
+                        Log("first"));
+    ASSERT_TRUE(WaitFor([&] { return fs::exists(out + "/endpoint"); }, seconds(20)));
+    endpoint = ReadWholeFile(out + "/endpoint");
+    endpoint.pop_back();
+    workers_.push_back(std::make_unique<ChildProcess>(
+        std::vector<std::string>{kWorker, "--connect", endpoint, "--exit-with-master"},
+        Log("worker")));
+    ASSERT_TRUE(WaitFor([&] { return Checkpoints(out) >= 1; }, seconds(60)));
+    master.Kill(SIGKILL);
+    master.Wait(seconds(10));
+  }
+  ASSERT_FALSE(fs::exists(out + "/summary.csv")) << "the sweep ended before the kill";
+  // The same worker process, still running, finds the new master on the same endpoint.
+  const auto resumed =
+      RunProcess({kMaster, "resume", out, "--quiet", "--heartbeat-s", "0.2"}, seconds(240));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_THAT(resumed.err, HasSubstr("listening on " + endpoint));
+  EXPECT_EQ(ResultFiles(out), ReferenceFiles());
+  const std::string worker_log = ReadWholeFile(Log("worker"));
+  // One worker process served both masters (it rejoined on a Reset or after the silence).
+  EXPECT_THAT(worker_log, HasSubstr("master epoch 1"));
+  EXPECT_THAT(worker_log, HasSubstr("master epoch 2"));
+  EXPECT_EQ(workers_[0]->Wait(seconds(10)), 0);  // It ended with the sweep.
 }
 
 TEST_F(SweepProcessTest, ASecondMasterOnTheSameDirectoryIsRefused) {
