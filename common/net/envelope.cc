@@ -8,14 +8,20 @@ std::string EncodeEnvelope(::ribo::v1::Envelope& envelope) {
   return envelope.SerializeAsString();
 }
 
+std::optional<std::string> DecodeEnvelopeInto(std::string_view bytes,
+                                              ::ribo::v1::Envelope* envelope) {
+  if (!envelope->ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
+    return "malformed message of " + std::to_string(bytes.size()) + " bytes";
+  }
+  if (envelope->body_case() == ::ribo::v1::Envelope::BODY_NOT_SET) {
+    return "message of " + std::to_string(bytes.size()) + " bytes has no body";
+  }
+  return std::nullopt;
+}
+
 Result<::ribo::v1::Envelope> DecodeEnvelope(std::string_view bytes) {
   ::ribo::v1::Envelope envelope;
-  if (!envelope.ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
-    return Error{"malformed message of " + std::to_string(bytes.size()) + " bytes"};
-  }
-  if (envelope.body_case() == ::ribo::v1::Envelope::BODY_NOT_SET) {
-    return Error{"message of " + std::to_string(bytes.size()) + " bytes has no body"};
-  }
+  if (auto problem = DecodeEnvelopeInto(bytes, &envelope)) return Error{*problem};
   return envelope;
 }
 

@@ -169,10 +169,15 @@ int Main(int argc, char** argv) {
   app.add_option("--windows", windows, "Measurement windows; the median is reported")
       ->capture_default_str();
   app.add_option("--seconds", seconds, "Length of a window")->capture_default_str();
+  std::string sources = "both";
+  app.add_option("--source", sources, "dispatcher (trivial source), core (sweep core) or both")
+      ->check(CLI::IsMember({"dispatcher", "core", "both"}))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::warn);
 
   for (const bool full : {false, true}) {
+    if (sources != "both" && (sources == "core") != full) continue;
     zmq::context_t context(1);
     DispatcherConfig config;
     config.sweep_id = "bench";
@@ -181,6 +186,7 @@ int Main(int argc, char** argv) {
     std::atomic<bool> stop{false};
     std::thread swarm(Swarm, dispatcher.endpoint(), workers, credit, std::cref(stop));
     std::vector<Window> rates;
+    std::uint64_t total_jobs = 0;
     if (full) {
       Result<SweepPlan> plan = ParseSweep(kBenchSweep, "bench");
       SweepOptions options;
@@ -188,9 +194,11 @@ int Main(int argc, char** argv) {
       Result<SweepCore> core = SweepCore::Create(*plan, {}, options);
       CoreSource source(*core);
       rates = Measure(dispatcher, source, workers, windows, seconds);
+      total_jobs = source.accepted;
     } else {
       EndlessSource source;
       rates = Measure(dispatcher, source, workers, windows, seconds);
+      total_jobs = source.accepted;
     }
     stop = true;
     swarm.join();
@@ -202,9 +210,9 @@ int Main(int argc, char** argv) {
     }
     std::printf(
         "%-22s %5d workers x credit %u: median %7.0f jobs/s wall, %7.0f jobs per master-thread "
-        "CPU second (%.1f us/job)\n",
+        "CPU second (%.1f us/job); %llu jobs\n",
         full ? "master with sweep core" : "dispatcher alone", workers, credit, Median(wall),
-        Median(cpu), 1e6 / Median(cpu));
+        Median(cpu), 1e6 / Median(cpu), static_cast<unsigned long long>(total_jobs));
   }
   return 0;
 }

@@ -61,19 +61,22 @@ void Dispatcher::Receive(JobSource& source) {
       }
       continue;
     }
-    Handle(frames[0].to_string(), frames[1].to_string(), source);
+    Handle(frames[0].to_string(), frames[1].to_string_view(), source);
   }
 }
 
-void Dispatcher::Handle(const std::string& peer, const std::string& bytes, JobSource& source) {
-  Result<pb::Envelope> decoded = DecodeEnvelope(bytes);
-  if (!decoded) {
+void Dispatcher::Handle(const std::string& peer, std::string_view bytes, JobSource& source) {
+  struct ResetArena {
+    google::protobuf::Arena& arena;
+    ~ResetArena() { arena.Reset(); }
+  } arena_guard{arena_};
+  pb::Envelope& envelope = *google::protobuf::Arena::CreateMessage<pb::Envelope>(&arena_);
+  if (auto problem = DecodeEnvelopeInto(bytes, &envelope)) {
     if (++counters_.malformed <= kMalformedLogLimit) {
-      spdlog::warn("dropped a message: {} ({} so far)", decoded.error(), counters_.malformed);
+      spdlog::warn("dropped a message: {} ({} so far)", *problem, counters_.malformed);
     }
     return;
   }
-  pb::Envelope& envelope = *decoded;
   if (envelope.protocol_version() != kProtocolVersion) {
     ++counters_.refused;
     const std::string reason = "protocol version " + std::to_string(envelope.protocol_version()) +

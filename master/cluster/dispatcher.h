@@ -4,6 +4,8 @@
 // source. Stale, duplicated, unknown and malformed messages are dropped and counted.
 #pragma once
 
+#include <google/protobuf/arena.h>
+
 #include <chrono>
 #include <cstdint>
 #include <deque>
@@ -11,6 +13,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <tuple>
 #include <zmq.hpp>
 
@@ -86,7 +89,7 @@ class Dispatcher {
   };
 
   void Receive(JobSource& source);
-  void Handle(const std::string& peer, const std::string& bytes, JobSource& source);
+  void Handle(const std::string& peer, std::string_view bytes, JobSource& source);
   void HandleResult(const std::string& peer, const ::ribo::v1::EvaluationResult& result,
                     JobSource& source);
   void Dispatch(JobSource& source);
@@ -104,6 +107,7 @@ class Dispatcher {
   std::deque<Key> retry_;  // Jobs to send again before new ones.
   DispatcherCounters counters_;
   Clock::time_point last_expire_;
+  google::protobuf::Arena arena_;  // Holds each received envelope; reset after handling it.
 };
 
 }  // namespace ribo
