@@ -61,9 +61,11 @@ Result<Network> Network::Compile(const Genome& genome) {
   }
   constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   const auto position = [&](std::uint32_t id) -> std::uint32_t {
-    const auto it = std::lower_bound(nodes.begin(), nodes.end(), id,
-                                     [](const NodeGene* node, std::uint32_t v) { return node->id < v; });
-    return it != nodes.end() && (*it)->id == id ? static_cast<std::uint32_t>(it - nodes.begin()) : kNone;
+    const auto it =
+        std::lower_bound(nodes.begin(), nodes.end(), id,
+                         [](const NodeGene* node, std::uint32_t v) { return node->id < v; });
+    return it != nodes.end() && (*it)->id == id ? static_cast<std::uint32_t>(it - nodes.begin())
+                                                : kNone;
   };
 
   std::vector<std::uint64_t> innovations;

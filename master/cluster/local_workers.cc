@@ -30,6 +30,9 @@ std::string DefaultWorkerBinary() {
 
 Result<LocalWorkers> LocalWorkers::Start(int count, const std::string& binary,
                                          const std::string& endpoint, const std::string& log_dir) {
+  if (count > 0 && binary.find('/') != std::string::npos && access(binary.c_str(), X_OK) != 0) {
+    return Error{binary + ": no worker binary there; give --worker-binary PATH"};
+  }
   LocalWorkers workers(binary, endpoint, log_dir);
   std::error_code error;
   fs::create_directories(log_dir, error);
@@ -82,9 +85,17 @@ int LocalWorkers::Reap() {
     if (pids_[i] == 0) continue;
     int status = 0;
     if (waitpid(pids_[i], &status, WNOHANG) != pids_[i]) continue;
-    spdlog::warn("local worker {} (pid {}) ended ({}); starting another", i, pids_[i],
-                 WIFSIGNALED(status) ? std::string("signal ") + std::to_string(WTERMSIG(status))
-                                     : std::string("exit ") + std::to_string(WEXITSTATUS(status)));
+    const std::string how = WIFSIGNALED(status)
+                                ? std::string("signal ") + std::to_string(WTERMSIG(status))
+                                : std::string("exit ") + std::to_string(WEXITSTATUS(status));
+    // 127: it could not be run at all, and 3: refused by this master; starting again won't help.
+    if (WIFEXITED(status) && (WEXITSTATUS(status) == 127 || WEXITSTATUS(status) == 3)) {
+      spdlog::error("local worker {} (pid {}) ended ({}); see {}/worker-{}.log", i, pids_[i], how,
+                    log_dir_, i);
+      pids_[i] = 0;
+      continue;
+    }
+    spdlog::warn("local worker {} (pid {}) ended ({}); starting another", i, pids_[i], how);
     Result<pid_t> pid = Spawn(i);
     pids_[i] = pid ? *pid : 0;
     if (pid) ++restarted;

@@ -22,18 +22,16 @@ std::string Slurp(const std::string& path) {
   return s.str();
 }
 
-}  // namespace
-
-ProcessResult RunProcess(const std::vector<std::string>& argv, std::chrono::milliseconds timeout) {
-  TempDir dir;
-  const std::string out_path = dir.path() + "/stdout";
-  const std::string err_path = dir.path() + "/stderr";
-  ProcessResult result;
+// Forks and executes `argv` with stdin closed and stdout and stderr appended to the given files
+// (the same file for both when the paths are equal). Returns the child's pid.
+pid_t Spawn(const std::vector<std::string>& argv, const std::string& out_path,
+            const std::string& err_path) {
   const pid_t pid = fork();
   if (pid == 0) {
     const int in = open("/dev/null", O_RDONLY);
-    const int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    const int err =
+        err_path == out_path ? out : open(err_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     dup2(in, 0);
     dup2(out, 1);
     dup2(err, 2);
@@ -43,6 +41,17 @@ ProcessResult RunProcess(const std::vector<std::string>& argv, std::chrono::mill
     execv(args[0], args.data());
     _exit(127);
   }
+  return pid;
+}
+
+}  // namespace
+
+ProcessResult RunProcess(const std::vector<std::string>& argv, std::chrono::milliseconds timeout) {
+  TempDir dir;
+  const std::string out_path = dir.path() + "/stdout";
+  const std::string err_path = dir.path() + "/stderr";
+  ProcessResult result;
+  const pid_t pid = Spawn(argv, out_path, err_path);
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   int status = 0;
   for (;;) {
@@ -63,21 +72,8 @@ ProcessResult RunProcess(const std::vector<std::string>& argv, std::chrono::mill
   return result;
 }
 
-ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& log_path) {
-  pid_ = fork();
-  if (pid_ == 0) {
-    const int in = open("/dev/null", O_RDONLY);
-    const int out = open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    dup2(in, 0);
-    dup2(out, 1);
-    dup2(out, 2);
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execv(args[0], args.data());
-    _exit(127);
-  }
-}
+ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& log_path)
+    : pid_(Spawn(argv, log_path, log_path)) {}
 
 ChildProcess::~ChildProcess() {
   if (pid_ > 0 && !reaped_) {
