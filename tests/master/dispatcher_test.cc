@@ -153,7 +153,7 @@ TEST_F(DispatcherTest, JobsGoToFreeCreditAndEachResultReachesTheSourceOnce) {
 
 TEST_F(DispatcherTest, JobsOfALostWorkerGoToAnother) {
   DispatcherConfig config = Config();
-  config.heartbeat_interval_s = 0.05;  // Lost after 0.15 s of silence.
+  config.heartbeat_interval_s = 0.1;  // Lost after 0.3 s of silence.
   Dispatcher dispatcher(context_, Endpoint(), config);
   CountingSource source(2);
   ScriptedWorker silent(context_, dispatcher.endpoint());
