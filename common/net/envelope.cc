@@ -25,6 +25,42 @@ Result<::ribo::v1::Envelope> DecodeEnvelope(std::string_view bytes) {
   return envelope;
 }
 
+OutgoingJob ToOutgoing(const ::ribo::v1::EvaluationJob& job) {
+  return OutgoingJob{job.key().run(), job.key().generation(), job.key().individual(),
+                     job.SerializeAsString()};
+}
+
+namespace {
+void AppendVarint(std::string& out, std::uint64_t value) {
+  while (value >= 0x80) {
+    out.push_back(static_cast<char>(value | 0x80));
+    value >>= 7;
+  }
+  out.push_back(static_cast<char>(value));
+}
+}  // namespace
+
+std::string EncodeJobEnvelope(std::string_view job, const std::string& sweep_id,
+                              std::uint64_t epoch, std::uint32_t attempt) {
+  ::ribo::v1::EvaluationJob stamp;
+  stamp.set_sweep_id(sweep_id);
+  stamp.set_epoch(epoch);
+  stamp.set_attempt(attempt);
+  const std::string stamp_bytes = stamp.SerializeAsString();
+  // Envelope field 1 (protocol_version, varint) and field 6 (job, length-delimited).
+  constexpr char kVersionTag = (1 << 3) | 0;
+  constexpr char kJobTag = (6 << 3) | 2;
+  std::string out;
+  out.reserve(job.size() + stamp_bytes.size() + 16);
+  out.push_back(kVersionTag);
+  AppendVarint(out, kProtocolVersion);
+  out.push_back(kJobTag);
+  AppendVarint(out, job.size() + stamp_bytes.size());
+  out.append(job);
+  out.append(stamp_bytes);
+  return out;
+}
+
 std::string BodyName(const ::ribo::v1::Envelope& envelope) {
   const auto* field =
       envelope.GetDescriptor()->FindFieldByNumber(static_cast<int>(envelope.body_case()));

@@ -28,6 +28,22 @@ Result<::ribo::v1::Envelope> DecodeEnvelope(std::string_view bytes);
 std::optional<std::string> DecodeEnvelopeInto(std::string_view bytes,
                                               ::ribo::v1::Envelope* envelope);
 
+// A job ready to send, serialised once by whoever made it: the master re-sends it unchanged but
+// for the fields that say to whom and when it is sent (see EncodeJobEnvelope).
+struct OutgoingJob {
+  std::uint32_t run = 0;  // The job's key, as inside `job`.
+  std::uint32_t generation = 0;
+  std::uint32_t individual = 0;
+  std::string job;  // A serialised EvaluationJob without sweep id, epoch and attempt.
+};
+OutgoingJob ToOutgoing(const ::ribo::v1::EvaluationJob& job);
+
+// The bytes of an Envelope carrying `job` with the sweep id, epoch and attempt set. Protobuf
+// merges concatenated messages, so these are appended to the job's bytes rather than the job
+// parsed, changed and serialised again.
+std::string EncodeJobEnvelope(std::string_view job, const std::string& sweep_id,
+                              std::uint64_t epoch, std::uint32_t attempt);
+
 // "hello", "job", ... for logs.
 std::string BodyName(const ::ribo::v1::Envelope& envelope);
 

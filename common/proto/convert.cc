@@ -102,22 +102,29 @@ Result<Genome> GenomeFromProto(const pb::Genome& message) {
 
 pb::Genome GenomeToProto(const Genome& genome) {
   pb::Genome message;
-  message.set_id(genome.id);
+  GenomeToProto(genome, &message);
+  return message;
+}
+
+void GenomeToProto(const Genome& genome, pb::Genome* message) {
+  message->Clear();
+  message->set_id(genome.id);
+  message->mutable_nodes()->Reserve(static_cast<int>(genome.nodes.size()));
+  message->mutable_connections()->Reserve(static_cast<int>(genome.connections.size()));
   for (const NodeGene& node : genome.nodes) {
-    pb::NodeGene* out = message.add_nodes();
+    pb::NodeGene* out = message->add_nodes();
     out->set_id(node.id);
     out->set_kind(KindToProto(node.kind));
     out->set_activation(ActivationToProto(node.activation));
   }
   for (const ConnectionGene& c : genome.connections) {
-    pb::ConnectionGene* out = message.add_connections();
+    pb::ConnectionGene* out = message->add_connections();
     out->set_innovation(c.innovation);
     out->set_from_node(c.from);
     out->set_to_node(c.to);
     out->set_weight(c.weight);
     out->set_enabled(c.enabled);
   }
-  return message;
 }
 
 Result<RibbonLayout> LayoutFromProto(const pb::RibbonSpec& message) {

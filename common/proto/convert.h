@@ -18,6 +18,8 @@ namespace pb = ::ribo::v1;
 // Fails on a node kind left unspecified, or on a hidden or output node without an activation.
 Result<Genome> GenomeFromProto(const pb::Genome& message);
 pb::Genome GenomeToProto(const Genome& genome);
+// The same into `out` (cleared first), which may live on an arena.
+void GenomeToProto(const Genome& genome, pb::Genome* out);
 
 // Unset fields take their schema defaults; the result is validated (ValidateLayout).
 Result<RibbonLayout> LayoutFromProto(const pb::RibbonSpec& message);

@@ -29,13 +29,13 @@ using Clock = std::chrono::steady_clock;
 // Endless jobs with a fixed pattern: the dispatcher's cost alone.
 class EndlessSource : public JobSource {
  public:
-  std::optional<pb::EvaluationJob> NextJob() override {
+  std::optional<OutgoingJob> NextJob() override {
     pb::EvaluationJob job;
     job.mutable_key()->set_run(static_cast<std::uint32_t>(next_ >> 20));
     job.mutable_key()->set_individual(static_cast<std::uint32_t>(next_ & 0xfffff));
     ++next_;
     job.set_fold_pattern(std::string(60, '.'));
-    return job;
+    return ToOutgoing(job);
   }
   void Accept(const pb::EvaluationResult& /*result*/) override { ++accepted; }
   std::uint64_t accepted = 0;
@@ -48,7 +48,7 @@ class EndlessSource : public JobSource {
 class CoreSource : public JobSource {
  public:
   explicit CoreSource(SweepCore& core) : core_(core) {}
-  std::optional<pb::EvaluationJob> NextJob() override { return core_.NextJob(); }
+  std::optional<OutgoingJob> NextJob() override { return core_.NextJob(); }
   void Accept(const pb::EvaluationResult& result) override {
     ++accepted;
     (void)core_.Accept(result);

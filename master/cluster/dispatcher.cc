@@ -156,27 +156,23 @@ void Dispatcher::Dispatch(JobSource& source) {
       const Key key = retry_.front();
       retry_.pop_front();
       ready_.pop_front();
-      SendJob(peer, in_flight_.at(key), /*resend=*/true);
+      SendJob(peer, key, in_flight_.at(key), /*resend=*/true);
       continue;
     }
-    std::optional<pb::EvaluationJob> job = source.NextJob();
+    std::optional<OutgoingJob> job = source.NextJob();
     if (!job) return;
-    const Key key{job->key().run(), job->key().generation(), job->key().individual()};
+    const Key key{job->run, job->generation, job->individual};
     InFlight& flight = in_flight_[key];
-    flight.job = std::move(*job);
-    flight.job.set_sweep_id(config_.sweep_id);
-    flight.job.set_epoch(config_.epoch);
-    flight.job.set_attempt(0);
+    flight.job = std::move(job->job);
+    flight.attempt = 0;
     ready_.pop_front();
-    SendJob(peer, flight, /*resend=*/false);
+    SendJob(peer, key, flight, /*resend=*/false);
   }
 }
 
-void Dispatcher::SendJob(const std::string& peer, InFlight& flight, bool resend) {
-  const Key key{flight.job.key().run(), flight.job.key().generation(),
-                flight.job.key().individual()};
+void Dispatcher::SendJob(const std::string& peer, const Key& key, InFlight& flight, bool resend) {
   if (resend) {
-    flight.job.set_attempt(flight.job.attempt() + 1);
+    ++flight.attempt;
     ++counters_.resent;
   }
   flight.holders.insert(peer);
@@ -184,12 +180,9 @@ void Dispatcher::SendJob(const std::string& peer, InFlight& flight, bool resend)
       Clock::now() + std::chrono::duration_cast<Clock::duration>(Seconds(config_.job_deadline_s));
   workers_.at(peer).outstanding.insert(key);
   ++counters_.jobs_sent;
-  // Lend the job to the envelope rather than copy it.
-  pb::Envelope envelope;
-  envelope.set_allocated_job(&flight.job);
-  const bool sent = Send(peer, envelope);
-  (void)envelope.release_job();
-  if (!sent) Lose(peer, "cannot be reached");
+  const std::string bytes =
+      EncodeJobEnvelope(flight.job, config_.sweep_id, config_.epoch, flight.attempt);
+  if (!SendBytes(peer, bytes)) Lose(peer, "cannot be reached");
 }
 
 void Dispatcher::Expire() {
@@ -240,7 +233,10 @@ void Dispatcher::Lose(const std::string& peer, const char* why) {
 }
 
 bool Dispatcher::Send(const std::string& peer, pb::Envelope& envelope) {
-  const std::string bytes = EncodeEnvelope(envelope);
+  return SendBytes(peer, EncodeEnvelope(envelope));
+}
+
+bool Dispatcher::SendBytes(const std::string& peer, const std::string& bytes) {
   try {
     if (!socket_.send(zmq::buffer(peer), zmq::send_flags::sndmore | zmq::send_flags::dontwait)) {
       return false;

@@ -17,6 +17,7 @@
 #include <tuple>
 #include <zmq.hpp>
 
+#include "common/net/envelope.h"
 #include "common/util/result.h"
 #include "ribo/v1/protocol.pb.h"
 
@@ -26,7 +27,7 @@ namespace ribo {
 class JobSource {
  public:
   virtual ~JobSource() = default;
-  virtual std::optional<::ribo::v1::EvaluationJob> NextJob() = 0;
+  virtual std::optional<OutgoingJob> NextJob() = 0;
   // The first result of a job handed out by NextJob.
   virtual void Accept(const ::ribo::v1::EvaluationResult& result) = 0;
 };
@@ -83,7 +84,8 @@ class Dispatcher {
     Clock::time_point last_sent;
   };
   struct InFlight {
-    ::ribo::v1::EvaluationJob job;
+    std::string job;  // Serialised, as OutgoingJob::job.
+    std::uint32_t attempt = 0;
     std::set<std::string> holders;  // Workers that have it.
     Clock::time_point deadline;
   };
@@ -96,7 +98,8 @@ class Dispatcher {
   void Expire();
   void Lose(const std::string& peer, const char* why);
   bool Send(const std::string& peer, ::ribo::v1::Envelope& envelope);
-  void SendJob(const std::string& peer, InFlight& flight, bool resend);
+  bool SendBytes(const std::string& peer, const std::string& bytes);
+  void SendJob(const std::string& peer, const Key& key, InFlight& flight, bool resend);
 
   DispatcherConfig config_;
   zmq::socket_t socket_;

@@ -94,20 +94,27 @@ pb::NeatConfig NeatConfigToProto(const NeatConfig& c) {
 }
 
 pb::RunState SaveRun(const Neat& run) {
+  pb::RunState message;
+  SaveRun(run, &message);
+  return message;
+}
+
+void SaveRun(const Neat& run, pb::RunState* out_state) {
   const RunState& s = run.state();
-  pb::RunState m;
+  pb::RunState& m = *out_state;
+  m.Clear();
   *m.mutable_config() = NeatConfigToProto(run.config());
   m.set_generation(s.generation);
   for (const Individual& individual : s.population) {
     pb::Individual* out = m.add_population();
-    *out->mutable_genome() = GenomeToProto(individual.genome);
+    GenomeToProto(individual.genome, out->mutable_genome());
     out->set_species(individual.species);
     if (individual.fitness) out->set_fitness(*individual.fitness);
   }
   for (const Species& species : s.species) {
     pb::Species* out = m.add_species();
     out->set_id(species.id);
-    *out->mutable_representative() = GenomeToProto(species.representative);
+    GenomeToProto(species.representative, out->mutable_representative());
     if (species.best_fitness) out->set_best_fitness(*species.best_fitness);
     out->set_last_improvement_generation(species.last_improvement_generation);
   }
@@ -132,11 +139,10 @@ pb::RunState SaveRun(const Neat& run) {
   for (std::uint64_t word : s.rng.state()) m.add_rng_state(word);
   m.set_evaluations(s.evaluations);
   if (s.best_genome) {
-    *m.mutable_best_genome() = GenomeToProto(*s.best_genome);
+    GenomeToProto(*s.best_genome, m.mutable_best_genome());
     m.set_best_fitness(s.best_fitness);
   }
   for (const GenerationStats& stats : s.history) *m.add_history() = StatsToProto(stats);
-  return m;
 }
 
 Result<Neat> RestoreRun(const pb::RunState& m) {

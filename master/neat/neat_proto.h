@@ -17,6 +17,8 @@ pb::NeatConfig NeatConfigToProto(const NeatConfig& config);
 
 // The run's config and state in one message.
 pb::RunState SaveRun(const Neat& run);
+// The same into `out` (cleared first), which may live on an arena.
+void SaveRun(const Neat& run, pb::RunState* out);
 
 // The run a message saved, continuing exactly where it was. Fails, naming the field, on a
 // malformed message, and on a state Neat::Restore refuses.

@@ -106,22 +106,23 @@ Result<bool> RunDriver::CompleteGeneration() {
   return true;
 }
 
-pb::RunCheckpoint RunDriver::Checkpoint(const std::string& treatment, std::uint32_t run) const {
-  pb::RunCheckpoint checkpoint;
+void RunDriver::Checkpoint(const std::string& treatment, std::uint32_t run,
+                           pb::RunCheckpoint* out) const {
+  pb::RunCheckpoint& checkpoint = *out;
+  checkpoint.Clear();
   checkpoint.set_treatment(treatment);
   checkpoint.set_run(run);
   checkpoint.set_seed(seed_);
-  *checkpoint.mutable_neat() = SaveRun(neat_);
+  SaveRun(neat_, checkpoint.mutable_neat());
   for (const auto& record : records_) *checkpoint.add_generations() = record;
   checkpoint.set_finished(finished_);
   if (best_) {
-    *checkpoint.mutable_best_genome() = GenomeToProto(*best_);
+    GenomeToProto(*best_, checkpoint.mutable_best_genome());
     checkpoint.set_best_fitness(best_fitness_);
     checkpoint.set_best_segments(best_outcome_.segments);
     checkpoint.set_best_motors(best_outcome_.motors);
     checkpoint.set_best_fold_pattern(best_outcome_.fold_pattern);
   }
-  return checkpoint;
 }
 
 }  // namespace ribo

@@ -47,8 +47,9 @@ class RunDriver {
   const std::vector<::ribo::v1::GenerationRecord>& records() const { return records_; }
   double best_fitness() const { return best_.has_value() ? best_fitness_ : 0.0; }
 
-  // Everything needed to continue the run.
-  ::ribo::v1::RunCheckpoint Checkpoint(const std::string& treatment, std::uint32_t run) const;
+  // Everything needed to continue the run, written into `out` (which may live on an arena).
+  void Checkpoint(const std::string& treatment, std::uint32_t run,
+                  ::ribo::v1::RunCheckpoint* out) const;
 
  private:
   RunDriver(Neat neat, std::uint32_t generations, std::uint64_t seed);

@@ -23,7 +23,7 @@ namespace pb = ::ribo::v1;
 class CoreSource : public JobSource {
  public:
   explicit CoreSource(SweepCore& core) : core_(core) {}
-  std::optional<pb::EvaluationJob> NextJob() override { return core_.NextJob(); }
+  std::optional<OutgoingJob> NextJob() override { return core_.NextJob(); }
   void Accept(const pb::EvaluationResult& result) override {
     if (result.status() == pb::INVALID_INPUT) {
       spdlog::warn("a worker could not evaluate run {} generation {} individual {}: {}",
@@ -43,7 +43,7 @@ class CoreSource : public JobSource {
 };
 
 void LogGeneration(const SweepPlan& plan, const CompletedGeneration& done) {
-  const pb::GenerationRecord& r = *done.checkpoint.generations().rbegin();
+  const pb::GenerationRecord& r = *done.checkpoint->generations().rbegin();
   spdlog::info(
       "{} generation {}: best {:.4f} mean {:.4f} species {} fold collisions {:.0f}% best CPPN {} "
       "hidden {} links, {} segments | cache {}/{} hits",
@@ -164,7 +164,8 @@ int RunSweep(const SweepRunOptions& options, const std::atomic<bool>& stop) {
   while (!core->Done() && !stop && !source.failed()) {
     dispatcher->Poll(std::chrono::milliseconds(100), source);
     for (const CompletedGeneration& done : core->TakeCompleted()) {
-      if (Result<bool> written = dir->WriteGeneration(*plan, done.run, done.checkpoint); !written) {
+      if (Result<bool> written = dir->WriteGeneration(*plan, done.run, *done.checkpoint);
+          !written) {
         spdlog::error("{}", written.error());
         return kSweepFailed;
       }

@@ -52,10 +52,10 @@ Result<SweepCore> SweepCore::Create(const SweepPlan& plan,
   return core;
 }
 
-std::optional<pb::EvaluationJob> SweepCore::NextJob() {
+std::optional<OutgoingJob> SweepCore::NextJob() {
   if (ready_.empty()) Refill();
   if (ready_.empty()) return std::nullopt;
-  pb::EvaluationJob job = std::move(ready_.front());
+  OutgoingJob job = std::move(ready_.front());
   ready_.pop_front();
   return job;
 }
@@ -89,10 +89,11 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
   const std::uint32_t t = plan_.runs[run].treatment;
   const TreatmentPlan& treatment = plan_.treatments[t];
   for (const Job& job : jobs) {
-    pb::EvaluationJob message;
+    scratch_->Reset();
+    auto& message = *google::protobuf::Arena::CreateMessage<pb::EvaluationJob>(scratch_.get());
     if (!options_.cache) {
       // Without a cache the master need not know the pattern: the worker decodes the genome.
-      *message.mutable_genome() = GenomeToProto(job.genome);
+      GenomeToProto(job.genome, message.mutable_genome());
     } else {
       Result<Network> network = Network::Compile(job.genome);
       std::optional<std::string> problem =
@@ -121,7 +122,8 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
     message.mutable_key()->set_individual(job.key.individual);
     *message.mutable_ribbon() = treatment.ribbon;
     *message.mutable_simulation() = treatment.simulation;
-    ready_.push_back(std::move(message));
+    ready_.push_back(
+        OutgoingJob{run, job.key.generation, job.key.individual, message.SerializeAsString()});
   }
 }
 
@@ -154,8 +156,10 @@ Result<bool> SweepCore::Record(std::uint32_t run, const JobKey& key, const JobOu
   if (!best_ || driver.best_fitness() > *best_) best_ = driver.best_fitness();
   CompletedGeneration done;
   done.run = run;
-  done.checkpoint =
-      driver.Checkpoint(plan_.treatments[plan_.runs[run].treatment].name, plan_.runs[run].run);
+  done.arena = std::make_shared<google::protobuf::Arena>();
+  done.checkpoint = google::protobuf::Arena::CreateMessage<pb::RunCheckpoint>(done.arena.get());
+  driver.Checkpoint(plan_.treatments[plan_.runs[run].treatment].name, plan_.runs[run].run,
+                    done.checkpoint);
   const auto [lookups, hits] = generation_cache_[run];
   done.cache_lookups = lookups;
   done.cache_hits = hits;

@@ -4,14 +4,18 @@
 // sockets, files or clocks; the shell persists what TakeCompleted returns.
 #pragma once
 
+#include <google/protobuf/arena.h>
+
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
+#include "common/net/envelope.h"
 #include "common/util/result.h"
 #include "master/sweep/run_driver.h"
 #include "master/sweep/sweep_plan.h"
@@ -29,7 +33,10 @@ struct SweepOptions {
 // A generation that finished: what the shell writes and logs.
 struct CompletedGeneration {
   std::uint32_t run = 0;  // Index in SweepPlan::runs.
-  ::ribo::v1::RunCheckpoint checkpoint;
+  // The checkpoint lives on its own arena: built from thousands of small messages, it is then
+  // allocated and freed in a few blocks.
+  std::shared_ptr<google::protobuf::Arena> arena;
+  ::ribo::v1::RunCheckpoint* checkpoint = nullptr;
   std::uint64_t cache_lookups = 0;  // Of that generation.
   std::uint64_t cache_hits = 0;
 };
@@ -53,9 +60,9 @@ class SweepCore {
       const SweepOptions& options);
 
   // The next job to evaluate, or nothing when every run in progress waits for results (or all
-  // are done). The job has its key, robot, ribbon and simulation; the dispatcher stamps the
-  // sweep id, epoch and attempt.
-  std::optional<::ribo::v1::EvaluationJob> NextJob();
+  // are done). The serialised job has its key, robot, ribbon and simulation; the dispatcher
+  // adds the sweep id, epoch and attempt.
+  std::optional<OutgoingJob> NextJob();
 
   // Takes the result of a job this core handed out. Results of jobs already answered are
   // ignored. Fails only on a result NEAT refuses (a bug, reported with the job's key).
@@ -80,7 +87,9 @@ class SweepCore {
   std::uint32_t next_run_ = 0;  // The next run to start, in plan order.
   std::uint32_t runs_done_ = 0;
   std::vector<std::optional<double>> final_best_;
-  std::deque<::ribo::v1::EvaluationJob> ready_;
+  std::deque<OutgoingJob> ready_;
+  // Each job is built here, serialised, and cleared (held by pointer: arenas do not move).
+  std::unique_ptr<google::protobuf::Arena> scratch_ = std::make_unique<google::protobuf::Arena>();
   std::vector<std::unordered_map<std::string, JobOutcome>> cache_;  // Per treatment; lookups only.
   std::map<std::uint32_t, std::pair<std::uint64_t, std::uint64_t>>
       generation_cache_;  // Lookups, hits.

@@ -6,3 +6,6 @@ ribo_add_test(common_unit_tests LABEL unit
 ribo_add_test(common_proto_tests LABEL unit
   SOURCES convert_test.cc
   LIBS ribo_common_proto)
+ribo_add_test(common_envelope_test LABEL unit
+  SOURCES envelope_test.cc
+  LIBS ribo_envelope)

@@ -19,12 +19,12 @@ using std::chrono::milliseconds;
 class CountingSource : public JobSource {
  public:
   explicit CountingSource(std::uint32_t count) : count_(count) {}
-  std::optional<pb::EvaluationJob> NextJob() override {
+  std::optional<OutgoingJob> NextJob() override {
     if (next_ >= count_) return std::nullopt;
     pb::EvaluationJob job;
     job.mutable_key()->set_individual(next_++);
     job.set_fold_pattern("..........");
-    return job;
+    return ToOutgoing(job);
   }
   void Accept(const pb::EvaluationResult& result) override { accepted.push_back(result); }
   std::vector<pb::EvaluationResult> accepted;

@@ -43,7 +43,11 @@ std::map<std::uint32_t, std::string> RunToEnd(
   std::uint64_t generations = 0;
   while (!core.Done()) {
     std::vector<pb::EvaluationJob> jobs;
-    while (auto job = core.NextJob()) jobs.push_back(*job);
+    while (auto job = core.NextJob()) {
+      jobs.emplace_back();
+      EXPECT_TRUE(jobs.back().ParseFromString(job->job));
+      EXPECT_EQ(jobs.back().key().individual(), job->individual);
+    }
     if (jobs.empty()) {
       ADD_FAILURE() << "no job to do but the sweep is not done";
       break;
@@ -54,8 +58,8 @@ std::map<std::uint32_t, std::string> RunToEnd(
     for (const pb::EvaluationJob& job : jobs) {
       EXPECT_TRUE(core.Accept(EvaluateJob(job)).ok());
       for (CompletedGeneration& done : core.TakeCompleted()) {
-        last[done.run] = done.checkpoint.SerializeAsString();
-        if (stop_after_generations) (*stop_after_generations)[done.run] = done.checkpoint;
+        last[done.run] = done.checkpoint->SerializeAsString();
+        if (stop_after_generations) (*stop_after_generations)[done.run] = *done.checkpoint;
         if (stop_after_generations && ++generations == stop_at) return last;
       }
     }
@@ -114,7 +118,11 @@ TEST(SweepCore, ProgressCountsRunsAndGenerations) {
   EXPECT_EQ(p.runs_total, 4u);
   EXPECT_EQ(p.generations_total, 12u);
   EXPECT_FALSE(p.best_fitness.has_value());
-  while (auto job = core->NextJob()) ASSERT_TRUE(core->Accept(EvaluateJob(*job)).ok());
+  while (auto job = core->NextJob()) {
+    pb::EvaluationJob message;
+    ASSERT_TRUE(message.ParseFromString(job->job));
+    ASSERT_TRUE(core->Accept(EvaluateJob(message)).ok());
+  }
   p = core->Progress();
   EXPECT_GE(p.generations_done, 1u);
   EXPECT_TRUE(p.best_fitness.has_value());

@@ -64,9 +64,11 @@ std::map<std::string, std::string> ReferenceFiles() {
     Result<SweepCore> core = SweepCore::Create(*plan, {}, SweepOptions{});
     while (!core->Done()) {
       while (auto job = core->NextJob()) {
-        (void)core->Accept(EvaluateJob(*job));
+        pb::EvaluationJob message;
+        message.ParseFromString(job->job);
+        (void)core->Accept(EvaluateJob(message));
         for (const CompletedGeneration& done : core->TakeCompleted()) {
-          (void)sweep_dir->WriteGeneration(*plan, done.run, done.checkpoint);
+          (void)sweep_dir->WriteGeneration(*plan, done.run, *done.checkpoint);
         }
       }
     }
