@@ -61,6 +61,18 @@ std::string EncodeJobEnvelope(std::string_view job, const std::string& sweep_id,
   return out;
 }
 
+namespace {
+google::protobuf::ArenaOptions WithBlock(char* block, std::size_t bytes) {
+  google::protobuf::ArenaOptions options;
+  options.initial_block = block;
+  options.initial_block_size = bytes;
+  return options;
+}
+}  // namespace
+
+ReusableArena::ReusableArena()
+    : block_(new char[kBlockBytes]), arena_(WithBlock(block_.get(), kBlockBytes)) {}
+
 std::string BodyName(const ::ribo::v1::Envelope& envelope) {
   const auto* field =
       envelope.GetDescriptor()->FindFieldByNumber(static_cast<int>(envelope.body_case()));

@@ -1,6 +1,9 @@
 // Envelope framing: protocol messages to bytes and back, checked once where bytes arrive.
 #pragma once
 
+#include <google/protobuf/arena.h>
+
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -43,6 +46,22 @@ OutgoingJob ToOutgoing(const ::ribo::v1::EvaluationJob& job);
 // parsed, changed and serialised again.
 std::string EncodeJobEnvelope(std::string_view job, const std::string& sweep_id,
                               std::uint64_t epoch, std::uint32_t attempt);
+
+// An arena for messages built or parsed over and over: its first block is its own and survives
+// Reset(), so that reuse does not go back to malloc. Not movable, like the arena it holds.
+class ReusableArena {
+ public:
+  ReusableArena();
+  ReusableArena(const ReusableArena&) = delete;
+  ReusableArena& operator=(const ReusableArena&) = delete;
+  google::protobuf::Arena* get() { return &arena_; }
+  void Reset() { arena_.Reset(); }
+
+ private:
+  static constexpr std::size_t kBlockBytes = 64 * 1024;
+  std::unique_ptr<char[]> block_;
+  google::protobuf::Arena arena_;
+};
 
 // "hello", "job", ... for logs.
 std::string BodyName(const ::ribo::v1::Envelope& envelope);

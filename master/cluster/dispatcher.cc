@@ -67,10 +67,10 @@ void Dispatcher::Receive(JobSource& source) {
 
 void Dispatcher::Handle(const std::string& peer, std::string_view bytes, JobSource& source) {
   struct ResetArena {
-    google::protobuf::Arena& arena;
+    ReusableArena& arena;
     ~ResetArena() { arena.Reset(); }
   } arena_guard{arena_};
-  pb::Envelope& envelope = *google::protobuf::Arena::CreateMessage<pb::Envelope>(&arena_);
+  pb::Envelope& envelope = *google::protobuf::Arena::CreateMessage<pb::Envelope>(arena_.get());
   if (auto problem = DecodeEnvelopeInto(bytes, &envelope)) {
     if (++counters_.malformed <= kMalformedLogLimit) {
       spdlog::warn("dropped a message: {} ({} so far)", *problem, counters_.malformed);

@@ -110,7 +110,7 @@ class Dispatcher {
   std::deque<Key> retry_;  // Jobs to send again before new ones.
   DispatcherCounters counters_;
   Clock::time_point last_expire_;
-  google::protobuf::Arena arena_;  // Holds each received envelope; reset after handling it.
+  ReusableArena arena_;  // Holds each received envelope; reset after handling it.
 };
 
 }  // namespace ribo

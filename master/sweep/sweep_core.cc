@@ -90,7 +90,7 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
   const TreatmentPlan& treatment = plan_.treatments[t];
   for (const Job& job : jobs) {
     scratch_->Reset();
-    auto& message = *google::protobuf::Arena::CreateMessage<pb::EvaluationJob>(scratch_.get());
+    auto& message = *google::protobuf::Arena::CreateMessage<pb::EvaluationJob>(scratch_->get());
     if (!options_.cache) {
       // Without a cache the master need not know the pattern: the worker decodes the genome.
       GenomeToProto(job.genome, message.mutable_genome());

@@ -89,7 +89,7 @@ class SweepCore {
   std::vector<std::optional<double>> final_best_;
   std::deque<OutgoingJob> ready_;
   // Each job is built here, serialised, and cleared (held by pointer: arenas do not move).
-  std::unique_ptr<google::protobuf::Arena> scratch_ = std::make_unique<google::protobuf::Arena>();
+  std::unique_ptr<ReusableArena> scratch_ = std::make_unique<ReusableArena>();
   std::vector<std::unordered_map<std::string, JobOutcome>> cache_;  // Per treatment; lookups only.
   std::map<std::uint32_t, std::pair<std::uint64_t, std::uint64_t>>
       generation_cache_;  // Lookups, hits.
