@@ -75,7 +75,7 @@ ReusableArena::ReusableArena()
 
 std::string BodyName(const ::ribo::v1::Envelope& envelope) {
   const auto* field =
-      envelope.GetDescriptor()->FindFieldByNumber(static_cast<int>(envelope.body_case()));
+      ::ribo::v1::Envelope::descriptor()->FindFieldByNumber(static_cast<int>(envelope.body_case()));
   return field ? field->name() : "nothing";
 }
 

@@ -58,7 +58,7 @@ class ReusableArena {
   void Reset() { arena_.Reset(); }
 
  private:
-  static constexpr std::size_t kBlockBytes = 64 * 1024;
+  static constexpr std::size_t kBlockBytes = std::size_t{64} * 1024;
   std::unique_ptr<char[]> block_;
   google::protobuf::Arena arena_;
 };

@@ -18,7 +18,7 @@ class LocalWorkers {
   static Result<LocalWorkers> Start(int count, const std::string& binary,
                                     const std::string& endpoint, const std::string& log_dir);
   ~LocalWorkers();  // Stops them: SIGTERM, then SIGKILL after a grace period.
-  LocalWorkers(LocalWorkers&&) noexcept;
+  LocalWorkers(LocalWorkers&& other) noexcept;
   LocalWorkers& operator=(LocalWorkers&&) = delete;
   LocalWorkers(const LocalWorkers&) = delete;
 

@@ -70,7 +70,7 @@ void ProgressLine::Update(const SweepProgress& progress, std::size_t workers) {
   drawn_ = true;
 }
 
-void ProgressLine::Finish() {
+void ProgressLine::Finish() const {
   if (enabled_ && terminal_ && drawn_) std::fprintf(stderr, "\n");
 }
 

@@ -19,7 +19,7 @@ class ProgressLine {
   // Redraws if due: every 0.5 s on a terminal, every 30 s otherwise.
   void Update(const SweepProgress& progress, std::size_t workers);
   // Ends the line so that what follows starts on its own.
-  void Finish();
+  void Finish() const;
 
   // The text of the line, for tests: pure.
   static std::string Format(const SweepProgress& progress, std::size_t workers,

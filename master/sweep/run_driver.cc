@@ -77,7 +77,7 @@ Result<bool> RunDriver::CompleteGeneration() {
     if (outcomes_[i]->fitness > outcomes_[champion]->fitness) champion = i;
   }
   const Genome champion_genome = neat_.state().population[champion].genome;
-  const double collided =
+  const auto collided =
       static_cast<double>(std::count_if(outcomes_.begin(), outcomes_.end(), [](const auto& o) {
         return o->status == pb::FOLD_COLLISION;
       }));

@@ -28,7 +28,7 @@ Result<SweepCore> SweepCore::Create(const SweepPlan& plan,
     if (!driver) return Error{RunName(plan, plan.runs[run]) + ": " + driver.error()};
     core.generations_done_ += driver->records().size();
     core.evaluations_ += driver->records().empty() ? 0 : driver->records().back().evaluations();
-    if (driver->records().size() > 0) {
+    if (!driver->records().empty()) {
       const double best = driver->best_fitness();
       if (!core.best_ || best > *core.best_) core.best_ = best;
     }

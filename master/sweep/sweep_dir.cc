@@ -116,7 +116,7 @@ Result<std::uint64_t> SweepDir::LockAndBumpEpoch() {
     ::close(fd);
     return Error{Errno("cannot write", lock_path)};
   }
-  lock_fd_ = std::shared_ptr<int>(new int(fd), [](int* p) {
+  lock_fd_ = std::shared_ptr<int>(new int(fd), [](const int* p) {
     ::close(*p);
     delete p;
   });
