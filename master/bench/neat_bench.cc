@@ -45,9 +45,7 @@ Figures Measure(std::uint32_t population, std::uint32_t generations, std::uint64
   return figures;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Main(int argc, char** argv) {
   CLI::App app{"ribo-neat-bench: the NEAT master's cost per generation, evaluation excluded"};
   std::vector<std::uint32_t> populations = {100, 1000};
   std::uint32_t generations = 200;
@@ -65,4 +63,15 @@ int main(int argc, char** argv) {
                 f.max_us, f.mean_connections, f.species);
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Main(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ribo-neat-bench: %s\n", e.what());
+    return 1;
+  }
 }

@@ -74,7 +74,9 @@ Result<std::vector<TrialOutcome>> RunTrials(const Problem& problem, const NeatCo
 TrialSummary Summarize(const std::vector<TrialOutcome>& outcomes) {
   TrialSummary summary;
   summary.runs = static_cast<std::uint32_t>(outcomes.size());
-  std::vector<double> evaluations, generations, hidden;
+  std::vector<double> evaluations;
+  std::vector<double> generations;
+  std::vector<double> hidden;
   for (const TrialOutcome& outcome : outcomes) {
     if (!outcome.solved) continue;
     ++summary.solved;

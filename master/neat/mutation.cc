@@ -50,7 +50,7 @@ void InsertNode(Genome& genome, const NodeGene& node) {
 }  // namespace
 
 bool WouldCreateCycle(const Genome& genome, std::uint32_t from, std::uint32_t to) {
-  return Descendants(Successors(genome), to).count(from) > 0;
+  return Descendants(Successors(genome), to).contains(from);
 }
 
 void MutateWeights(Genome& genome, const NeatConfig& config, Rng& rng) {
@@ -74,8 +74,8 @@ bool AddLink(Genome& genome, InnovationRecords& records, const NeatConfig& confi
     if (target.kind != NodeKind::kHidden && target.kind != NodeKind::kOutput) continue;
     const std::set<std::uint32_t> below = Descendants(out, target.id);
     for (const NodeGene& source : genome.nodes) {
-      if (source.kind == NodeKind::kOutput || below.count(source.id)) continue;
-      if (!linked.count({source.id, target.id})) candidates.emplace_back(source.id, target.id);
+      if (source.kind == NodeKind::kOutput || below.contains(source.id)) continue;
+      if (!linked.contains({source.id, target.id})) candidates.emplace_back(source.id, target.id);
     }
   }
   if (candidates.empty()) return false;
