@@ -176,15 +176,6 @@ Result<FoldingConfig> FoldingFromProto(const pb::SimulationSpec& message) {
   return folding;
 }
 
-void FoldingToProto(const FoldingConfig& folding, pb::SimulationSpec* message) {
-  message->set_segment_length_m(folding.segment_length_m);
-  message->set_segment_width_m(folding.segment_width_m);
-  message->set_segment_thickness_m(folding.segment_thickness_m);
-  message->set_fold_angle_deg(folding.fold_angle_deg);
-  message->set_fold_threshold(folding.fold_threshold);
-  message->set_overlap_tolerance_m(folding.overlap_tolerance_m);
-}
-
 pb::Vec3 Vec3ToProto(const Eigen::Vector3d& v) {
   pb::Vec3 message;
   message.set_x(v.x());
@@ -192,8 +183,6 @@ pb::Vec3 Vec3ToProto(const Eigen::Vector3d& v) {
   message.set_z(v.z());
   return message;
 }
-
-Eigen::Vector3d Vec3FromProto(const pb::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 pb::SegmentPair SegmentPairToProto(const SegmentPair& pair, std::uint32_t motor_spacing) {
   pb::SegmentPair message;

@@ -27,10 +27,8 @@ pb::RibbonSpec LayoutToProto(const RibbonLayout& layout);
 
 // The folding fields of a simulation spec, validated (ValidateFolding).
 Result<FoldingConfig> FoldingFromProto(const pb::SimulationSpec& message);
-void FoldingToProto(const FoldingConfig& folding, pb::SimulationSpec* message);
 
 pb::Vec3 Vec3ToProto(const Eigen::Vector3d& v);
-Eigen::Vector3d Vec3FromProto(const pb::Vec3& v);
 
 pb::SegmentPair SegmentPairToProto(const SegmentPair& pair, std::uint32_t motor_spacing);
 
