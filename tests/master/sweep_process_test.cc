@@ -294,7 +294,7 @@ TEST_F(SweepProcessTest, GarbageOnAWorkersSocketCrashesNothing) {
   ChildProcess worker({kWorker, "--connect", fake.endpoint()}, Log("worker"));
   auto hello = fake.Receive();
   ASSERT_TRUE(hello);
-  fake.SendRaw(hello->first, std::string("\x08\xff\xff\xff\xff\x0f garbage", 16));
+  fake.SendRaw(hello->first, std::string("\x08\xff\xff\xff\xff\x0f garbage"));
   fake.SendRaw(hello->first, "");
   pb::Envelope welcome;
   welcome.mutable_welcome()->set_epoch(9);
