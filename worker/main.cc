@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
+#include <functional>
 #include <iostream>
 
 #include "common/proto/convert.h"
@@ -26,51 +27,47 @@ void PrintError(const std::string& command, const std::string& message) {
   std::cerr << "ribo-worker " << command << ": " << message << "\n";
 }
 
-// Prints one JSON result per job; any invalid job is reported on stderr and fails the command.
-int RunEval(const ribo::RobotOptions& options) {
+// Runs `handle` on every job the options describe and prints the JSON line it returns; a job it
+// rejects is reported on stderr and fails the command, the others still run.
+int ForEachJob(
+    const std::string& command, const ribo::RobotOptions& options,
+    const std::function<ribo::Result<std::string>(const ribo::v1::EvaluationJob&)>& handle) {
   auto jobs = options.Jobs();
   if (!jobs) {
-    PrintError("eval", jobs.error());
+    PrintError(command, jobs.error());
     return kExitBadInput;
   }
   const auto labels = options.Labels();
   int status = 0;
   for (std::size_t i = 0; i < jobs->size(); ++i) {
-    const ribo::v1::EvaluationResult result = ribo::EvaluateJob((*jobs)[i]);
-    if (result.status() == ribo::v1::INVALID_INPUT) {
-      PrintError("eval", labels[i] + ": " + result.reason());
+    const ribo::Result<std::string> line = handle((*jobs)[i]);
+    if (!line) {
+      PrintError(command, labels[i] + ": " + line.error());
       status = kExitBadInput;
       continue;
     }
-    std::cout << ribo::ToJsonLine(result) << "\n";
+    std::cout << *line << "\n";
   }
   return status;
 }
 
-// Prints the folded geometry of each robot, with its collision verdict.
-int RunFold(const ribo::RobotOptions& options) {
-  auto jobs = options.Jobs();
-  if (!jobs) {
-    PrintError("fold", jobs.error());
-    return kExitBadInput;
-  }
-  const auto labels = options.Labels();
-  int status = 0;
-  for (std::size_t i = 0; i < jobs->size(); ++i) {
-    auto request = ribo::RequestFromJob((*jobs)[i]);
-    auto pattern = request ? ribo::ResolveFoldPattern(*request)
-                           : ribo::Result<ribo::FoldPattern>(ribo::Error{request.error()});
-    if (!pattern) {
-      PrintError("fold", labels[i] + ": " + pattern.error());
-      status = kExitBadInput;
-      continue;
-    }
-    const std::uint32_t k = request->layout.motor_spacing;
-    const ribo::FoldedRibbon ribbon = ribo::FoldRibbon(*pattern, k, request->folding);
-    const auto collision = ribo::FindFoldCollision(ribbon, request->folding.overlap_tolerance_m);
-    std::cout << ribo::ToJsonLine(ribo::FoldedRobotToProto(*pattern, ribbon, collision)) << "\n";
-  }
-  return status;
+// One JSON result per robot.
+ribo::Result<std::string> EvalLine(const ribo::v1::EvaluationJob& job) {
+  const ribo::v1::EvaluationResult result = ribo::EvaluateJob(job);
+  if (result.status() == ribo::v1::INVALID_INPUT) return ribo::Error{result.reason()};
+  return ribo::ToJsonLine(result);
+}
+
+// The folded geometry of a robot, with its collision verdict.
+ribo::Result<std::string> FoldLine(const ribo::v1::EvaluationJob& job) {
+  const auto request = ribo::RequestFromJob(job);
+  if (!request) return ribo::Error{request.error()};
+  const auto pattern = ribo::ResolveFoldPattern(*request);
+  if (!pattern) return ribo::Error{pattern.error()};
+  const ribo::FoldedRibbon ribbon =
+      ribo::FoldRibbon(*pattern, request->layout.motor_spacing, request->folding);
+  const auto collision = ribo::FindFoldCollision(ribbon, request->folding.overlap_tolerance_m);
+  return ribo::ToJsonLine(ribo::FoldedRobotToProto(*pattern, ribbon, collision));
 }
 
 int Main(int argc, char** argv) {
@@ -100,8 +97,8 @@ int Main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  if (eval->parsed()) return RunEval(eval_options);
-  if (fold->parsed()) return RunFold(fold_options);
+  if (eval->parsed()) return ForEachJob("eval", eval_options, EvalLine);
+  if (fold->parsed()) return ForEachJob("fold", fold_options, FoldLine);
   if (serve.endpoint.empty()) {
     std::cerr << "ribo-worker: give --connect ENDPOINT, or a command (eval, fold); see --help\n";
     return kExitBadInput;

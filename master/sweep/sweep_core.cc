@@ -43,13 +43,19 @@ Result<SweepCore> SweepCore::Create(const SweepPlan& plan,
   core.next_run_ = checkpoints.empty() ? 0 : checkpoints.rbegin()->first + 1;
   for (std::uint32_t run = 0; run < core.next_run_; ++run) {
     if (!checkpoints.contains(run)) {
-      Result<RunDriver> driver = RunDriver::Start(plan.treatments[plan.runs[run].treatment],
-                                                  plan.generations, RunSeed(plan, plan.runs[run]));
-      if (!driver) return Error{RunName(plan, plan.runs[run]) + ": " + driver.error()};
-      core.active_.emplace(run, std::move(driver).value());
+      if (Result<bool> started = core.StartRun(run); !started) return Error{started.error()};
     }
   }
   return core;
+}
+
+Result<bool> SweepCore::StartRun(std::uint32_t run) {
+  const RunId id = plan_.runs[run];
+  Result<RunDriver> driver =
+      RunDriver::Start(plan_.treatments[id.treatment], plan_.generations, RunSeed(plan_, id));
+  if (!driver) return Error{RunName(plan_, id) + ": " + driver.error()};
+  active_.emplace(run, std::move(driver).value());
+  return true;
 }
 
 std::optional<OutgoingJob> SweepCore::NextJob() {
@@ -76,11 +82,8 @@ void SweepCore::Refill() {
     }
     if (handed_out) continue;  // Cache hits may have completed generations with new jobs.
     if (next_run_ >= plan_.runs.size() || active_.size() >= options_.max_active_runs) return;
-    const RunId id = plan_.runs[next_run_];
-    Result<RunDriver> driver =
-        RunDriver::Start(plan_.treatments[id.treatment], plan_.generations, RunSeed(plan_, id));
     // The plan was validated, so starting cannot fail; a run that did would never finish.
-    if (driver) active_.emplace(next_run_, std::move(driver).value());
+    (void)StartRun(next_run_);
     ++next_run_;
   }
 }

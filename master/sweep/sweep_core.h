@@ -76,6 +76,8 @@ class SweepCore {
 
  private:
   SweepCore(const SweepPlan& plan, const SweepOptions& options);
+  // Starts run `run` (an index in the plan) from its seed.
+  Result<bool> StartRun(std::uint32_t run);
   // Decodes, answers from the cache or queues the jobs a run hands out.
   void Enqueue(std::uint32_t run, const std::vector<Job>& jobs);
   Result<bool> Record(std::uint32_t run, const JobKey& key, const JobOutcome& outcome);
