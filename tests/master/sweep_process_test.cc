@@ -24,6 +24,7 @@ namespace pb = ::ribo::v1;
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 using testing::ChildProcess;
+using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
 using testing::ReadWholeFile;
 using testing::RunProcess;
@@ -129,7 +130,10 @@ TEST_F(SweepProcessTest, AWorkerKilledMidGenerationChangesNothing) {
   ASSERT_FALSE(fs::exists(out + "/summary.csv")) << "the sweep ended before the kill";
   victim.Kill(SIGKILL);
   EXPECT_EQ(master.Wait(seconds(240)), 0) << ReadWholeFile(Log("master"));
-  EXPECT_THAT(ReadWholeFile(Log("master")), HasSubstr("fell silent"));
+  // The master notices either way: the heartbeat stops, or a send to the closed peer fails.
+  const std::string victim_lost =
+      ":" + std::to_string(victim.pid()) + " (fell silent|cannot be reached)";
+  EXPECT_THAT(ReadWholeFile(Log("master")), ContainsRegex(victim_lost));
   EXPECT_EQ(ResultFiles(out), ReferenceFiles());
 }
 
