@@ -2,6 +2,8 @@
 
 # The simulation core: a pure function of a request; links ODE, no sockets, protobuf or logging.
 add_library(ribo_sim STATIC
+  sim/body_plan.cc
+  sim/broad_phase.cc
   sim/evaluate.cc
   sim/ode_scene.cc
   sim/physics_config.cc

@@ -45,6 +45,16 @@ Result<PhysicsConfig> PhysicsFromProto(const pb::SimulationSpec& m) {
   c.quickstep_iterations = m.quickstep_iterations();
   c.max_contacts_per_pair = m.max_contacts_per_pair();
   c.ode_seed = m.ode_seed();
+  switch (m.engine()) {
+    case pb::FAST:
+      c.engine = SimulationEngine::kFast;
+      break;
+    case pb::REFERENCE:
+      c.engine = SimulationEngine::kReference;
+      break;
+    default:
+      return Error{"simulation.engine must be FAST or REFERENCE"};
+  }
   if (auto problem = ValidatePhysics(c)) return Error{"simulation." + *problem};
   return c;
 }
@@ -69,6 +79,7 @@ void PhysicsToProto(const PhysicsConfig& c, pb::SimulationSpec* m) {
   m->set_quickstep_iterations(c.quickstep_iterations);
   m->set_max_contacts_per_pair(c.max_contacts_per_pair);
   m->set_ode_seed(c.ode_seed);
+  m->set_engine(c.engine == SimulationEngine::kReference ? pb::REFERENCE : pb::FAST);
 }
 
 Result<EvaluationRequest> RequestFromJob(const pb::EvaluationJob& job) {

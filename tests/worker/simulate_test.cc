@@ -12,8 +12,10 @@ namespace {
 using ::testing::HasSubstr;
 
 EvaluationRequest PatternRequest(const std::string& text, std::uint32_t spacing,
-                                 CollisionMode collisions = CollisionMode::kOn) {
+                                 CollisionMode collisions = CollisionMode::kOn,
+                                 SimulationEngine engine = SimulationEngine::kFast) {
   EvaluationRequest request;
+  request.physics.engine = engine;
   Result<FoldPattern> pattern = ParseFoldPattern(text, spacing);
   EXPECT_TRUE(pattern.ok()) << pattern.error();
   request.robot = pattern.ok() ? *pattern : FoldPattern{};
@@ -32,15 +34,30 @@ void ExpectSameEvaluation(const Evaluation& a, const Evaluation& b) {
   EXPECT_EQ(a.pattern, b.pattern);
 }
 
+// Both engines build the same model; every behaviour below holds for each.
+class Simulate : public ::testing::TestWithParam<SimulationEngine> {
+ protected:
+  EvaluationRequest Request(const std::string& text, std::uint32_t spacing,
+                            CollisionMode collisions = CollisionMode::kOn) const {
+    return PatternRequest(text, spacing, collisions, GetParam());
+  }
+};
+
+INSTANTIATE_TEST_SUITE_P(Engines, Simulate,
+                         ::testing::Values(SimulationEngine::kFast, SimulationEngine::kReference),
+                         [](const auto& engine) {
+                           return engine.param == SimulationEngine::kFast ? "Fast" : "Reference";
+                         });
+
 TEST(WalkingFitness, HorizontalDistanceMinusHeightChange) {
   EXPECT_DOUBLE_EQ(WalkingFitness({0, 0, 1}, {3, 4, 0}), 4.0);
   EXPECT_DOUBLE_EQ(WalkingFitness({1, 1, 0}, {1, 1, 2}), -2.0);
 }
 
-TEST(Simulate, SingleRigidPartSettlesByTheDropHeight) {
+TEST_P(Simulate, SingleRigidPartSettlesByTheDropHeight) {
   // 30 segments with a motor every 30: one body, no motor. It starts with its underside 1 cm
   // up and falls flat: F = 0 - 0.01 (hand computed; ERP/CFM penetration is micrometres).
-  const Evaluation e = Evaluate(PatternRequest(std::string(30, '.'), 30));
+  const Evaluation e = Evaluate(Request(std::string(30, '.'), 30));
   ASSERT_EQ(e.status, EvaluationStatus::kOk) << e.reason;
   EXPECT_EQ(e.motors, 0u);
   EXPECT_EQ(e.steps_simulated, 1500u);
@@ -50,8 +67,8 @@ TEST(Simulate, SingleRigidPartSettlesByTheDropHeight) {
   EXPECT_NEAR(e.fitness, -0.01, 1e-4);
 }
 
-TEST(Simulate, MotorsMoveTheRobotAndWithoutTorqueItLies) {
-  EvaluationRequest request = PatternRequest(std::string(60, '.'), 30);
+TEST_P(Simulate, MotorsMoveTheRobotAndWithoutTorqueItLies) {
+  EvaluationRequest request = Request(std::string(60, '.'), 30);
   const Evaluation moving = Evaluate(request);
   ASSERT_EQ(moving.status, EvaluationStatus::kOk);
   // The one hinge folds the halves up to 45 degrees: the centre of mass rises well above 6 cm.
@@ -62,8 +79,8 @@ TEST(Simulate, MotorsMoveTheRobotAndWithoutTorqueItLies) {
   EXPECT_NEAR(still.end_com.z(), 0.05, 1e-3);
 }
 
-TEST(Simulate, FoldCollisionIsAStatusWithFitnessZero) {
-  const Evaluation e = Evaluate(PatternRequest(testing::CrossingPattern(), 10));
+TEST_P(Simulate, FoldCollisionIsAStatusWithFitnessZero) {
+  const Evaluation e = Evaluate(Request(testing::CrossingPattern(), 10));
   EXPECT_EQ(e.status, EvaluationStatus::kFoldCollision);
   EXPECT_EQ(e.fitness, 0.0);
   EXPECT_EQ(e.steps_simulated, 0u);
@@ -72,27 +89,25 @@ TEST(Simulate, FoldCollisionIsAStatusWithFitnessZero) {
   EXPECT_EQ(e.motors, 5u);
 }
 
-TEST(Simulate, WithCollisionsOffTheSameDesignSimulates) {
-  const Evaluation e =
-      Evaluate(PatternRequest(testing::CrossingPattern(), 10, CollisionMode::kOff));
+TEST_P(Simulate, WithCollisionsOffTheSameDesignSimulates) {
+  const Evaluation e = Evaluate(Request(testing::CrossingPattern(), 10, CollisionMode::kOff));
   EXPECT_EQ(e.status, EvaluationStatus::kOk) << e.reason;
   EXPECT_EQ(e.steps_simulated, 1500u);
   EXPECT_NE(e.fitness, 0.0);
 }
 
-TEST(Simulate, NeighbouringPartsCollideOnlyWithCollisionsOn) {
+TEST_P(Simulate, NeighbouringPartsCollideOnlyWithCollisionsOn) {
   // Parts 0 and 1 of this design overlap when folded; with collisions on the contacts push
   // them apart, with collisions off they pass through each other: different motion.
-  const Evaluation on = Evaluate(PatternRequest(testing::CrossingPattern(), 20));
-  const Evaluation off =
-      Evaluate(PatternRequest(testing::CrossingPattern(), 20, CollisionMode::kOff));
+  const Evaluation on = Evaluate(Request(testing::CrossingPattern(), 20));
+  const Evaluation off = Evaluate(Request(testing::CrossingPattern(), 20, CollisionMode::kOff));
   ASSERT_EQ(on.status, EvaluationStatus::kOk);
   ASSERT_EQ(off.status, EvaluationStatus::kOk);
   EXPECT_GT((on.end_com - off.end_com).norm(), 0.01);
 }
 
-TEST(Simulate, RunawayPositionIsUnstableWithFitnessZero) {
-  EvaluationRequest request = PatternRequest(std::string(60, '.'), 30);
+TEST_P(Simulate, RunawayPositionIsUnstableWithFitnessZero) {
+  EvaluationRequest request = Request(std::string(60, '.'), 30);
   request.physics.instability_limit_m = 1.0;  // The ribbon is 30 m long: beyond it at once.
   const Evaluation e = Evaluate(request);
   EXPECT_EQ(e.status, EvaluationStatus::kUnstable);
@@ -100,11 +115,11 @@ TEST(Simulate, RunawayPositionIsUnstableWithFitnessZero) {
   EXPECT_EQ(e.steps_simulated, 1u);
 }
 
-TEST(Simulate, SameRequestSameResultBitForBit) {
-  const EvaluationRequest a = PatternRequest(testing::CrossingPattern(), 10, CollisionMode::kOff);
+TEST_P(Simulate, SameRequestSameResultBitForBit) {
+  const EvaluationRequest a = Request(testing::CrossingPattern(), 10, CollisionMode::kOff);
   const Evaluation first = Evaluate(a);
   // Another robot in between: ODE's process-wide random state must not leak between runs.
-  (void)Evaluate(PatternRequest(testing::CrossingPattern(), 20));
+  (void)Evaluate(Request(testing::CrossingPattern(), 20));
   ExpectSameEvaluation(first, Evaluate(a));
 }
 

@@ -1,6 +1,10 @@
 // ribo-bench-eval: milliseconds per evaluation of random legal fold patterns, and where the time
-// goes (fold check, building the ODE scene, collision detection, stepping). Prints figures; it
-// asserts nothing, so a busy machine cannot make it fail.
+// goes (fold check, building the ODE scene, collision detection, stepping), plus the cost of
+// rejected designs decoded from random CPPNs. Prints figures; it asserts nothing, so a busy
+// machine cannot make it fail. Under callgrind with --instructions it also marks every measured
+// evaluation so that worker/bench/instructions.sh can count its instructions alone.
+#include <valgrind/callgrind.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -10,6 +14,7 @@
 
 #include "common/ribbon/fold_collision.h"
 #include "common/ribbon/geometry.h"
+#include "common/ribbon/seed_genome.h"
 #include "common/util/rng.h"
 #include "worker/sim/evaluate.h"
 
@@ -38,6 +43,22 @@ class PhaseTimer : public PhaseObserver {
   bool has_current_ = false;
 };
 
+// Callgrind statistics per evaluation: zeroed before it, dumped after it under a label such as
+// "ribo pass 60x30", which instructions.sh groups by.
+class InstructionMarks {
+ public:
+  explicit InstructionMarks(bool on) : on_(on) {}
+  void Begin() const {
+    if (on_) CALLGRIND_ZERO_STATS;
+  }
+  void End(const std::string& label) const {
+    if (on_) CALLGRIND_DUMP_STATS_AT(label.c_str());
+  }
+
+ private:
+  bool on_;
+};
+
 // A pattern folding at each allowed position with probability `fold_chance`.
 FoldPattern RandomPattern(Rng& rng, std::uint32_t segments, std::uint32_t spacing,
                           double fold_chance) {
@@ -47,6 +68,30 @@ FoldPattern RandomPattern(Rng& rng, std::uint32_t segments, std::uint32_t spacin
       pattern[p] = static_cast<Fold>(1 + rng.Below(4));
   }
   return pattern;
+}
+
+// The seed CPPN with random weights, links from x and two hidden nodes: folds all along the
+// ribbon, so that most long ribbons collide.
+Genome RandomCppn(Rng& rng) {
+  Genome genome = RibbonSeedGenome(/*variable_length=*/false, 0.0);
+  const auto weight = [&rng] { return rng.Uniform(-3.0, 3.0); };
+  for (ConnectionGene& link : genome.connections) link.weight = weight();
+  std::uint64_t innovation = genome.connections.size();
+  std::uint32_t next_node = kNodeLength + 1;
+  for (int h = 0; h < 2; ++h) {
+    const std::uint32_t hidden = next_node++;
+    genome.nodes.push_back(
+        {hidden, NodeKind::kHidden, kHiddenActivations[rng.Below(kHiddenActivations.size())]});
+    genome.connections.push_back({innovation++, kNodeX, hidden, weight(), true});
+    genome.connections.push_back({innovation++, kNodeD, hidden, weight(), true});
+    for (std::uint32_t out : {kNodeUpDown, kNodeLeftRight}) {
+      genome.connections.push_back({innovation++, hidden, out, weight(), true});
+    }
+  }
+  for (std::uint32_t out : {kNodeUpDown, kNodeLeftRight}) {
+    genome.connections.push_back({innovation++, kNodeX, out, weight(), true});
+  }
+  return genome;
 }
 
 double Median(std::vector<double> v) {
@@ -59,16 +104,24 @@ double Seconds(Clock::time_point from) {
   return std::chrono::duration<double>(Clock::now() - from).count();
 }
 
-void Bench(std::uint32_t segments, std::uint32_t spacing, int wanted, double fold_chance,
-           std::uint64_t seed) {
-  Rng rng(seed);
+struct BenchOptions {
+  int patterns = 15;
+  double fold_chance = 0.1;
+  std::uint64_t seed = 1;
+  PhysicsConfig physics;
+  InstructionMarks marks{false};
+};
+
+void BenchPassing(std::uint32_t segments, std::uint32_t spacing, const BenchOptions& options) {
+  Rng rng(options.seed);
   const FoldingConfig folding;
   EvaluationRequest request;
   request.layout.segments = segments;
   request.layout.motor_spacing = spacing;
+  request.physics = options.physics;
+  const std::string label = "ribo pass " + std::to_string(segments) + "x" + std::to_string(spacing);
 
   std::vector<double> pass_ms;
-  std::vector<double> reject_ms;
   std::vector<double> check_us;
   double check_s = 0;
   double build_s = 0;
@@ -76,22 +129,25 @@ void Bench(std::uint32_t segments, std::uint32_t spacing, int wanted, double fol
   double step_s = 0;
   double total_s = 0;
   int attempts = 0;
-  while (static_cast<int>(pass_ms.size()) < wanted && attempts < 100 * wanted) {
+  int rejected = 0;
+  while (static_cast<int>(pass_ms.size()) < options.patterns && attempts < 100 * options.patterns) {
     ++attempts;
-    request.robot = RandomPattern(rng, segments, spacing, fold_chance);
+    request.robot = RandomPattern(rng, segments, spacing, options.fold_chance);
     // The fold check on its own, as the evaluation runs it first.
     const Clock::time_point check_start = Clock::now();
     const FoldedRibbon ribbon = FoldRibbon(std::get<FoldPattern>(request.robot), spacing, folding);
     const bool collides = FindFoldCollision(ribbon, folding.overlap_tolerance_m).has_value();
     const double check = Seconds(check_start);
     if (collides) {
-      reject_ms.push_back(1e3 * check);
+      ++rejected;
       continue;
     }
     PhaseTimer timer;
+    options.marks.Begin();
     const Clock::time_point start = Clock::now();
     const Evaluation e = Evaluate(request, &timer);
     const double seconds = Seconds(start);
+    options.marks.End(label);
     if (e.status != EvaluationStatus::kOk) continue;  // Unstable: not a passing evaluation.
     pass_ms.push_back(1e3 * seconds);
     check_us.push_back(1e6 * check);
@@ -108,26 +164,73 @@ void Bench(std::uint32_t segments, std::uint32_t spacing, int wanted, double fol
   const double median = Median(pass_ms);
   std::printf(
       "%4u x%-2u %3u motors | passing: n=%3zu median %7.1f ms  %6.1f eval/s/core, fold check "
-      "%6.1f us | fold check %4.1f%%  build %4.1f%%  collide %4.1f%%  step %4.1f%% | rejected: "
-      "n=%3zu median %.3f ms\n",
+      "%6.1f us | fold check %4.1f%%  build %4.1f%%  collide %4.1f%%  step %4.1f%% | %d patterns "
+      "rejected on the way\n",
       segments, spacing, MotorCount(segments, spacing), pass_ms.size(), median, 1e3 / median,
       Median(check_us), 100 * check_s / total_s, 100 * build_s / total_s, 100 * collide_s / total_s,
-      100 * step_s / total_s, reject_ms.size(), reject_ms.empty() ? 0.0 : Median(reject_ms));
+      100 * step_s / total_s, rejected);
+}
+
+// Designs decoded from random CPPNs that the fold check rejects: decoding, folding and the check.
+void BenchRejected(std::uint32_t segments, std::uint32_t spacing, const BenchOptions& options) {
+  Rng rng(options.seed);
+  EvaluationRequest request;
+  request.layout.segments = segments;
+  request.layout.motor_spacing = spacing;
+  request.physics = options.physics;
+  const std::string label =
+      "ribo reject " + std::to_string(segments) + "x" + std::to_string(spacing);
+  std::vector<double> reject_us;
+  int attempts = 0;
+  while (static_cast<int>(reject_us.size()) < options.patterns &&
+         attempts < 100 * options.patterns) {
+    ++attempts;
+    request.robot = RandomCppn(rng);
+    // A passing design would be simulated: only rejected ones are measured and marked.
+    const FoldPattern pattern = *ResolveFoldPattern(request);
+    const FoldedRibbon ribbon = FoldRibbon(pattern, spacing, request.folding);
+    if (!FindFoldCollision(ribbon, request.folding.overlap_tolerance_m)) continue;
+    options.marks.Begin();
+    const Clock::time_point start = Clock::now();
+    const Evaluation e = Evaluate(request);
+    const double seconds = Seconds(start);
+    options.marks.End(label);
+    if (e.status == EvaluationStatus::kFoldCollision) reject_us.push_back(1e6 * seconds);
+  }
+  std::printf("%4u x%-2u rejected designs from random CPPNs: n=%3zu of %d, median %.1f us\n",
+              segments, spacing, reject_us.size(), attempts,
+              reject_us.empty() ? 0.0 : Median(reject_us));
 }
 
 int Main(int argc, char** argv) {
   CLI::App app{"ribo-bench-eval: cost of one evaluation on random legal fold patterns"};
-  int patterns = 15;
-  double fold_chance = 0.1;
-  std::uint64_t seed = 1;
+  BenchOptions options;
   std::vector<std::string> configs = {"60x30", "150x10", "300x10"};
-  app.add_option("--patterns", patterns, "Passing patterns per configuration")
+  std::string engine = "fast";
+  bool instructions = false;
+  bool rejected = false;
+  app.add_option("--patterns", options.patterns, "Measured evaluations per configuration")
       ->capture_default_str();
-  app.add_option("--fold-chance", fold_chance, "Chance of a fold at each allowed position")
+  app.add_option("--fold-chance", options.fold_chance, "Chance of a fold at each allowed position")
       ->capture_default_str();
-  app.add_option("--seed", seed, "Seed of the random patterns")->capture_default_str();
+  app.add_option("--seed", options.seed, "Seed of the random patterns")->capture_default_str();
   app.add_option("--config", configs, "SEGMENTSxSPACING, repeatable")->capture_default_str();
+  app.add_option("--engine", engine, "fast or reference")
+      ->check(CLI::IsMember({"fast", "reference"}))
+      ->capture_default_str();
+  app.add_flag("--rejected", rejected, "Also measure rejected designs decoded from random CPPNs");
+  app.add_flag("--instructions", instructions,
+               "Mark each evaluation for callgrind (run by worker/bench/instructions.sh)");
   CLI11_PARSE(app, argc, argv);
+  if (instructions && !RUNNING_ON_VALGRIND) {
+    std::fprintf(stderr,
+                 "ribo-bench-eval: --instructions needs valgrind --tool=callgrind; "
+                 "worker/bench/instructions.sh runs it so\n");
+    return 2;
+  }
+  options.marks = InstructionMarks(instructions);
+  options.physics.engine =
+      engine == "reference" ? SimulationEngine::kReference : SimulationEngine::kFast;
   for (const std::string& config : configs) {
     unsigned segments = 0;
     unsigned spacing = 0;
@@ -137,7 +240,8 @@ int Main(int argc, char** argv) {
                    config.c_str());
       return 2;
     }
-    Bench(segments, spacing, patterns, fold_chance, seed);
+    BenchPassing(segments, spacing, options);
+    if (rejected) BenchRejected(segments, spacing, options);
   }
   return 0;
 }

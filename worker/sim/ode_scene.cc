@@ -18,18 +18,26 @@ void EnsureOdeInitialized() {
   (void)initialized;
 }
 
-OdeScene::OdeScene() {
+OdeScene::OdeScene(bool with_space) {
   EnsureOdeInitialized();
   world_ = dWorldCreate();
-  space_ = dHashSpaceCreate(nullptr);
+  space_ = with_space ? dHashSpaceCreate(nullptr) : nullptr;
   ground_ = dCreatePlane(space_, 0, 0, 1, 0);
+  if (!space_) standalone_.push_back(ground_);
   contacts_ = dJointGroupCreate(0);
+}
+
+dGeomID OdeScene::AddBox(double lx, double ly, double lz) {
+  const dGeomID box = dCreateBox(space_, lx, ly, lz);
+  if (!space_) standalone_.push_back(box);
+  return box;
 }
 
 OdeScene::~OdeScene() {
   dJointGroupDestroy(contacts_);
-  dSpaceDestroy(space_);  // Destroys the geoms it holds.
-  dWorldDestroy(world_);  // Destroys bodies and joints.
+  for (dGeomID geom : standalone_) dGeomDestroy(geom);
+  if (space_) dSpaceDestroy(space_);  // Destroys the geoms it holds.
+  dWorldDestroy(world_);              // Destroys bodies and joints.
 }
 
 }  // namespace ribo

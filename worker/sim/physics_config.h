@@ -10,6 +10,17 @@
 
 namespace ribo {
 
+// How the robot is built in ODE and how contacts are found. Both keep SPEC.md's model; they
+// differ in how many contact points a straight run of segments lying on something produces.
+enum class SimulationEngine : std::uint8_t {
+  // Each straight run of a part is one box (the same solid as its segments), and contacts come
+  // from a broad phase over part and box bounds (broad_phase.h) with no allocation per step.
+  kFast,
+  // One box geom per segment in ODE's hash space with a near callback: the straightforward
+  // build, kept to check the fast engine against.
+  kReference,
+};
+
 struct PhysicsConfig {
   double density_kg_per_m3 = 0.1;  // Of every segment (paper, Table 1).
 
@@ -33,6 +44,7 @@ struct PhysicsConfig {
   std::uint32_t quickstep_iterations = 20;  // ODE's default for dWorldQuickStep.
   std::uint32_t max_contacts_per_pair = 4;  // Contact points dCollide may return per geom pair.
   std::uint32_t ode_seed = 0;               // dRandSetSeed before every evaluation.
+  SimulationEngine engine = SimulationEngine::kFast;
 
   bool operator==(const PhysicsConfig&) const = default;
 };

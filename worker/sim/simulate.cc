@@ -6,16 +6,16 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
-#include <numeric>
 #include <vector>
 
+#include "worker/sim/body_plan.h"
+#include "worker/sim/broad_phase.h"
 #include "worker/sim/ode_scene.h"
 
 namespace ribo {
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
-constexpr std::uint32_t kMaxContacts = 64;
 
 void ToOde(const Eigen::Matrix3d& m, dMatrix3 out) {
   for (int i = 0; i < 3; ++i) {
@@ -24,49 +24,76 @@ void ToOde(const Eigen::Matrix3d& m, dMatrix3 out) {
   }
 }
 
-// Geom user data points at the geom's segment index; the ground carries none.
-std::uint32_t SegmentOf(dGeomID geom) {
-  return *static_cast<const std::uint32_t*>(dGeomGetData(geom));
-}
+// Geom user data points at the geom's PartBox; the ground carries none.
+const PartBox& BoxOf(dGeomID geom) { return *static_cast<const PartBox*>(dGeomGetData(geom)); }
 
-struct CollisionContext {
-  dWorldID world;
-  dJointGroupID contacts;
+// Turns the touching points of two geoms into contact joints for this step.
+class ContactMaker {
+ public:
+  ContactMaker(dWorldID world, dJointGroupID group, const PhysicsConfig& physics)
+      : world_(world), group_(group), physics_(physics), buffer_(physics.max_contacts_per_pair) {}
+
+  void Touch(dGeomID a, dGeomID b) {
+    const int n =
+        dCollide(a, b, static_cast<int>(buffer_.size()), &buffer_[0].geom, sizeof(dContact));
+    const dBodyID body_a = dGeomGetBody(a);
+    const dBodyID body_b = dGeomGetBody(b);
+    for (int c = 0; c < n; ++c) {
+      dContact& contact = buffer_[static_cast<std::size_t>(c)];
+      contact.surface.mode = 0;
+      contact.surface.mu = physics_.friction_mu;
+      const dJointID joint = dJointCreateContact(world_, group_, &contact);
+      dJointAttach(joint, body_a, body_b);
+    }
+  }
+
+ private:
+  dWorldID world_;
+  dJointGroupID group_;
+  const PhysicsConfig& physics_;
+  std::vector<dContact> buffer_;  // Reused: dCollide fills the geometry, Touch the surface.
+};
+
+// The reference engine's near callback over ODE's hash space.
+struct SpaceCallbackContext {
+  ContactMaker* contacts;
   dGeomID ground;
-  const PhysicsConfig* physics;
-  std::uint32_t motor_spacing;
   bool parts_collide;
 };
 
-// Which pairs touch: everything with the ground; with collisions on, segments of different
-// parts, except the two that meet at a hinge.
-bool ShouldCollide(const CollisionContext& ctx, dGeomID a, dGeomID b) {
-  if (a == ctx.ground || b == ctx.ground) return true;
-  if (!ctx.parts_collide) return false;
-  std::uint32_t i = SegmentOf(a);
-  std::uint32_t j = SegmentOf(b);
-  if (i > j) std::swap(i, j);
-  const std::uint32_t k = ctx.motor_spacing;
-  if (i / k == j / k) return false;            // Same rigid part.
-  if (j == i + 1 && j % k == 0) return false;  // The pair joined by a hinge.
-  return true;
-}
-
 void NearCallback(void* data, dGeomID a, dGeomID b) {
-  const auto& ctx = *static_cast<const CollisionContext*>(data);
-  if (!ShouldCollide(ctx, a, b)) return;
-  std::array<dContact, kMaxContacts> contact{};
-  const int n = dCollide(a, b, static_cast<int>(ctx.physics->max_contacts_per_pair),
-                         &contact[0].geom, sizeof(dContact));
-  const dBodyID body_a = dGeomGetBody(a);
-  const dBodyID body_b = dGeomGetBody(b);
-  for (int c = 0; c < n; ++c) {
-    contact[c].surface.mode = 0;
-    contact[c].surface.mu = ctx.physics->friction_mu;
-    const dJointID joint = dJointCreateContact(ctx.world, ctx.contacts, &contact[c]);
-    dJointAttach(joint, body_a, body_b);
+  const auto& ctx = *static_cast<const SpaceCallbackContext*>(data);
+  const bool with_ground = a == ctx.ground || b == ctx.ground;
+  if (with_ground || (ctx.parts_collide && BoxesMayTouch(BoxOf(a), BoxOf(b)))) {
+    ctx.contacts->Touch(a, b);
   }
 }
+
+// The fast engine's contact search: bounds of every geom, then the broad phase's candidates.
+class BroadPhaseContacts {
+ public:
+  BroadPhaseContacts(const std::vector<PartBox>& boxes, const std::vector<dGeomID>& geoms,
+                     dGeomID ground, bool parts_collide)
+      : broad_(boxes, parts_collide), geoms_(geoms), ground_(ground), bounds_(geoms.size()) {
+    grounded_.reserve(geoms.size());
+  }
+
+  void Collide(ContactMaker& contacts) {
+    for (std::size_t i = 0; i < geoms_.size(); ++i) dGeomGetAABB(geoms_[i], bounds_[i].data());
+    broad_.FindGrounded(bounds_, 0.0, &grounded_);
+    for (std::uint32_t i : grounded_) contacts.Touch(geoms_[i], ground_);
+    broad_.FindPairs(bounds_, &pairs_);
+    for (const auto& [i, j] : pairs_) contacts.Touch(geoms_[i], geoms_[j]);
+  }
+
+ private:
+  BroadPhase broad_;
+  const std::vector<dGeomID>& geoms_;
+  dGeomID ground_;
+  std::vector<Aabb> bounds_;
+  std::vector<std::uint32_t> grounded_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;
+};
 
 // Lifts the robot so that its lowest box corner is `drop_height` above z = 0.
 double LiftToDropHeight(const FoldedRibbon& ribbon, double drop_height) {
@@ -111,28 +138,32 @@ SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,
     if (observer) observer->Enter(phase);
   };
   enter(SimulationPhase::kBuild);
-  OdeScene scene;
+  const bool reference = physics.engine == SimulationEngine::kReference;
+  OdeScene scene(/*with_space=*/reference);
   dRandSetSeed(physics.ode_seed);  // QuickStep's constraint order draws from ODE's global RNG.
   dWorldSetGravity(scene.world(), 0, 0, physics.gravity_m_per_s2);
   dWorldSetERP(scene.world(), physics.erp);
   dWorldSetCFM(scene.world(), physics.cfm);
   dWorldSetQuickStepNumIterations(scene.world(), static_cast<int>(physics.quickstep_iterations));
 
-  // One rigid body per part, its segments as box geoms at fixed offsets, its mass composed from
-  // theirs and centred on the body's origin as ODE requires.
+  // One rigid body per part, its boxes as geoms at fixed offsets, its mass composed from theirs
+  // and centred on the body's origin as ODE requires.
   const Eigen::Vector3d lift(0, 0, LiftToDropHeight(ribbon, physics.drop_height_m));
-  const Eigen::Vector3d size = 2.0 * ribbon.half_extents;
-  const std::uint32_t k = ribbon.motor_spacing;
-  std::vector<std::uint32_t> segment_index(ribbon.segments.size());
-  std::iota(segment_index.begin(), segment_index.end(), 0U);
+  const std::vector<PartBox> boxes =
+      PlanBoxes(ribbon, reference ? BoxPlan::kOnePerSegment : BoxPlan::kStraightRunsMerged);
+  std::vector<dGeomID> geoms(boxes.size());
   std::vector<dBodyID> bodies(ribbon.num_parts());
   std::vector<double> body_mass(ribbon.num_parts());
+  std::size_t next_box = 0;
   for (std::uint32_t part = 0; part < ribbon.num_parts(); ++part) {
+    const std::size_t first_box = next_box;
+    while (next_box < boxes.size() && boxes[next_box].part == part) ++next_box;
     dMass total;
     dMassSetZero(&total);
-    for (std::uint32_t s = part * k; s < (part + 1) * k; ++s) {
-      const SegmentBox& box = ribbon.segments[s];
+    for (std::size_t b = first_box; b < next_box; ++b) {
+      const PartBox& box = boxes[b];
       const Eigen::Vector3d c = box.center + lift;
+      const Eigen::Vector3d size = 2.0 * box.half_extents;
       dMatrix3 r;
       ToOde(box.axes, r);
       dMass m;
@@ -146,16 +177,18 @@ SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,
     const dBodyID body = dBodyCreate(scene.world());
     dBodySetPosition(body, com.x(), com.y(), com.z());
     dBodySetMass(body, &total);
-    for (std::uint32_t s = part * k; s < (part + 1) * k; ++s) {
-      const SegmentBox& box = ribbon.segments[s];
+    for (std::size_t b = first_box; b < next_box; ++b) {
+      const PartBox& box = boxes[b];
       const Eigen::Vector3d c = box.center + lift;
+      const Eigen::Vector3d size = 2.0 * box.half_extents;
       dMatrix3 r;
       ToOde(box.axes, r);
-      const dGeomID geom = dCreateBox(scene.space(), size.x(), size.y(), size.z());
-      dGeomSetData(geom, &segment_index[s]);
+      const dGeomID geom = scene.AddBox(size.x(), size.y(), size.z());
+      dGeomSetData(geom, const_cast<PartBox*>(&box));
       dGeomSetBody(geom, body);
       dGeomSetOffsetWorldPosition(geom, c.x(), c.y(), c.z());
       dGeomSetOffsetWorldRotation(geom, r);
+      geoms[b] = geom;
     }
     bodies[part] = body;
     body_mass[part] = total.mass;
@@ -178,12 +211,10 @@ SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,
     hinges.push_back(hinge);
   }
 
-  CollisionContext ctx{scene.world(),
-                       scene.contacts(),
-                       scene.ground(),
-                       &physics,
-                       k,
-                       collisions == CollisionMode::kOn};
+  const bool parts_collide = collisions == CollisionMode::kOn;
+  ContactMaker contacts(scene.world(), scene.contacts(), physics);
+  SpaceCallbackContext space_ctx{&contacts, scene.ground(), parts_collide};
+  BroadPhaseContacts broad(boxes, geoms, scene.ground(), parts_collide);
   SimulationOutcome outcome;
   outcome.start_com = CenterOfMass(bodies, body_mass);
   const double limit = physics.target_limit_deg * kDegree;
@@ -197,7 +228,11 @@ SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,
       dJointSetHingeParam(hinges[j], dParamVel, physics.servo_gain_per_s * (target - angle));
     }
     enter(SimulationPhase::kCollide);
-    dSpaceCollide(scene.space(), &ctx, &NearCallback);
+    if (reference) {
+      dSpaceCollide(scene.space(), &space_ctx, &NearCallback);
+    } else {
+      broad.Collide(contacts);
+    }
     enter(SimulationPhase::kStep);
     dWorldQuickStep(scene.world(), physics.time_step_s);
     dJointGroupEmpty(scene.contacts());
