@@ -40,9 +40,45 @@ add_library(ribo_sweep STATIC
 target_link_libraries(ribo_sweep PUBLIC ribo_sweep_core ribo_envelope cppzmq spdlog::spdlog
   PRIVATE ribo_warnings)
 
+# The report of a sweep: its numbers (pure), figures as gnuplot scripts (pure), the page (pure),
+# and the shell that writes them and runs gnuplot and ribo-worker replay.
+add_library(ribo_report_core STATIC
+  report/figures.cc
+  report/report_data.cc
+  report/report_page.cc
+  report/statistics.cc)
+target_link_libraries(ribo_report_core PUBLIC ribo_sweep_core PRIVATE ribo_warnings)
+add_library(ribo_report STATIC report/write_report.cc)
+target_link_libraries(ribo_report PUBLIC ribo_report_core ribo_sweep PRIVATE ribo_warnings)
+
+# The report's 3D viewer: report/web/viewer.js and three.js bundled by esbuild into
+# report-viewer.js beside ribo-master, which inlines it into the page. The npm packages are
+# pinned by report/web/package-lock.json and installed into the build tree.
+find_program(RIBO_NPM npm REQUIRED)
+set(ribo_web_src ${CMAKE_CURRENT_SOURCE_DIR}/report/web)
+set(ribo_web ${CMAKE_CURRENT_BINARY_DIR}/report-web)
+add_custom_command(
+  OUTPUT ${ribo_web}/node_modules/.package-lock.json
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ribo_web}
+  COMMAND ${CMAKE_COMMAND} -E copy ${ribo_web_src}/package.json ${ribo_web_src}/package-lock.json
+    ${ribo_web}
+  COMMAND ${RIBO_NPM} ci --no-audit --no-fund --loglevel=error --prefix ${ribo_web}
+  DEPENDS ${ribo_web_src}/package.json ${ribo_web_src}/package-lock.json
+  COMMENT "npm packages of the report viewer")
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/report-viewer.js
+  COMMAND ${CMAKE_COMMAND} -E copy ${ribo_web_src}/viewer.js ${ribo_web}/viewer.js
+  COMMAND ${ribo_web}/node_modules/.bin/esbuild ${ribo_web}/viewer.js --bundle --minify
+    --format=iife --target=es2020 --log-level=warning
+    --outfile=${CMAKE_CURRENT_BINARY_DIR}/report-viewer.js
+  DEPENDS ${ribo_web_src}/viewer.js ${ribo_web}/node_modules/.package-lock.json
+  COMMENT "Bundling the report viewer")
+add_custom_target(report_viewer ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/report-viewer.js)
+
 add_executable(ribo-master main.cc cli/sweep_commands.cc)
-target_link_libraries(ribo-master PRIVATE ribo_sweep ribo_domains ribo_neat_proto ribo_common_cli
-  ribo_warnings)
+target_link_libraries(ribo-master PRIVATE ribo_sweep ribo_report ribo_domains ribo_neat_proto
+  ribo_common_cli ribo_warnings)
+add_dependencies(ribo-master report_viewer)
 
 if(RIBO_BUILD_BENCHMARKS)
   add_executable(ribo-neat-bench bench/neat_bench.cc)

@@ -7,10 +7,12 @@
 
 #include "common/cli/message_options.h"
 #include "master/cli/sweep_commands.h"
+#include "master/cluster/local_workers.h"
 #include "master/domains/fold_target.h"
 #include "master/domains/trials.h"
 #include "master/domains/xor.h"
 #include "master/neat/neat_proto.h"
+#include "master/report/write_report.h"
 
 namespace {
 
@@ -78,6 +80,17 @@ int Main(int argc, char** argv) {
       "fold-target", "Evolve a ribbon CPPN to fold a known target pattern, many times");
   const TrialOptions fold_options(*fold_command);
   ribo::SweepCommands sweeps(app);
+  CLI::App* report_command = app.add_subcommand(
+      "report", "Write DIR/report/index.html: figures, t-tests, robots and a replay of a sweep");
+  ribo::ReportOptions report;
+  report_command->add_option("dir", report.sweep_dir, "The sweep's output directory")->required();
+  report_command->add_option("--replay-every", report.replay_every, "Record every n-th step")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 1500u));
+  bool no_replay = false;
+  report_command->add_flag("--no-replay", no_replay, "Leave out the replay and the 3D viewer");
+  report_command->add_option("--worker-binary", report.worker_binary,
+                             "The ribo-worker for the replay");
 
   try {
     app.parse(argc, argv);
@@ -86,6 +99,19 @@ int Main(int argc, char** argv) {
   }
 
   if (sweeps.parsed()) return sweeps.Run();
+  if (report_command->parsed()) {
+    report.replay = !no_replay;
+    if (report.worker_binary.empty()) report.worker_binary = ribo::DefaultWorkerBinary();
+    report.viewer_script = ribo::DefaultViewerScript();
+    report.progress = [](const std::string& line) { std::cerr << "report: " << line << "\n"; };
+    const auto page = ribo::WriteReport(report);
+    if (!page) {
+      std::cerr << "ribo-master report: " << page.error() << "\n";
+      return kExitBadInput;
+    }
+    std::cout << *page << "\n";
+    return 0;
+  }
   if (xor_command->parsed()) return RunTrialCommand("xor", ribo::XorProblem(), xor_options);
   return RunTrialCommand("fold-target", ribo::FoldTargetProblem(ribo::DefaultFoldTarget()),
                          fold_options);

@@ -14,6 +14,9 @@ ribo_install_packages() {
     [[ -z "$pkg" || "$pkg" == \#* ]] && continue
     dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
   done <"$ribo_root/deploy/debian-packages.txt"
+  # npm comes with some builds of nodejs (e.g. NodeSource's); Debian's own nodejs needs the npm
+  # package beside it.
+  command -v npm >/dev/null || missing+=(npm)
   [[ ${#missing[@]} -eq 0 ]] && return 0
   echo "setup: installing ${missing[*]}"
   local sudo=()

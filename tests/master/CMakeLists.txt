@@ -18,3 +18,6 @@ ribo_add_test(sweep_process_test LABEL multiprocess TIMEOUT 300
   SOURCES sweep_process_test.cc
   LIBS ribo_sweep ribo_test_support)
 add_dependencies(sweep_process_test ribo-master ribo-worker)
+ribo_add_test(report_test LABEL unit
+  SOURCES statistics_test.cc report_data_test.cc
+  LIBS ribo_report_core)

@@ -1,0 +1,244 @@
+// gnuplot scripts for the report's charts and robots.
+#include "master/report/figures.h"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace ribo {
+namespace {
+
+namespace pb = ::ribo::v1;
+
+std::string Number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  return buffer;
+}
+
+// gnuplot strings in single quotes: a quote is doubled.
+std::string Quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'')
+      out += "''";
+    else
+      out += c;
+  }
+  return out + "'";
+}
+
+// A string column of inline data: double quotes, which gnuplot's data parser reads as one field.
+std::string DataString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? '\'' : c;
+  return out + "\"";
+}
+
+std::string Header(const std::string& name, int width, int height) {
+  return "set terminal svg size " + std::to_string(width) + "," + std::to_string(height) +
+         " dynamic enhanced font 'sans,12' background rgb 'white'\nset output " +
+         Quoted(name + ".svg") + "\nset encoding utf8\n";
+}
+
+std::string Label(const pb::TreatmentResult& t) {
+  if (t.variable_length()) return t.name() + " (variable)";
+  return t.name() + " (" + std::to_string(t.motors()) + (t.motors() == 1 ? " motor)" : " motors)");
+}
+
+FigureScript FinalBestChart(const pb::Report& report) {
+  std::string data = "$final << EOD\n";
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    if (t.runs().empty()) continue;
+    data += DataString(Label(t)) + " " + Number(t.final_best().mean()) + " " +
+            Number(t.final_best().sd()) + "\n";
+  }
+  data += "EOD\n";
+  return {"fig5-final-best", "Final best fitness per treatment (mean and standard deviation)",
+          Header("fig5-final-best", 900, 420) + data +
+              "set style fill solid 0.6 border -1\nset boxwidth 0.6\nset grid ytics\n"
+              "set ylabel 'final best fitness'\nset xtics rotate by -30 left noenhanced\n"
+              "set yrange [0:*]\nset key off\nset bmargin 7\n"
+              "plot $final using 0:2:3:xtic(1) with boxerrorbars lc rgb '#4c72b0'\n"};
+}
+
+FigureScript CurvesChart(const pb::Report& report) {
+  std::string data;
+  std::string plot = "plot ";
+  int index = 0;
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    if (!t.has_curve() || t.curve().mean().empty()) continue;
+    const std::string block = "$curve" + std::to_string(index);
+    data += block + " << EOD\n";
+    for (int g = 0; g < t.curve().mean_size(); ++g) {
+      data += Number(t.curve().evaluations(g)) + " " + Number(t.curve().mean(g)) + " " +
+              Number(t.curve().sd(g)) + "\n";
+    }
+    data += "EOD\n";
+    const std::string color = "lc " + std::to_string(index + 1);
+    if (index > 0) plot += ", \\\n     ";
+    plot += block + " using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.15 " +
+            color + " notitle, \\\n     " + block + " using 1:2 with lines lw 2 " + color +
+            " title " + Quoted(Label(t));
+    ++index;
+  }
+  return {"fig6-best-over-evaluations",
+          "Best fitness over evaluations (mean over runs, band: one standard deviation)",
+          Header("fig6-best-over-evaluations", 900, 420) + data +
+              "set grid\nset xlabel 'evaluations'\nset ylabel 'best fitness so far'\n"
+              "set key outside right noenhanced\n" +
+              (index ? plot + "\n"
+                     : "set label 'no generation finished yet' at graph 0.5,0.5 "
+                       "center\nplot NaN notitle\n")};
+}
+
+const pb::TreatmentResult* Find(const pb::Report& report, const std::string& name) {
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    if (t.name() == name) return &t;
+  }
+  return nullptr;
+}
+
+FigureScript CollisionChart(const pb::Report& report) {
+  std::string data = "$pairs << EOD\n";
+  for (const pb::CollisionContrast& c : report.collision_contrasts()) {
+    const pb::TreatmentResult* on = Find(report, c.collisions_on());
+    const pb::TreatmentResult* off = Find(report, c.collisions_off());
+    data += DataString(c.collisions_on() + " / " + c.collisions_off()) + " " +
+            Number(on->final_best().mean()) + " " + Number(on->final_best().sd()) + " " +
+            Number(off->final_best().mean()) + " " + Number(off->final_best().sd()) + "\n";
+  }
+  data += "EOD\n";
+  return {"fig7-collisions", "Collision rule on and off for the same ribbons",
+          Header("fig7-collisions", 900, 420) + data +
+              "set style data histogram\nset style histogram errorbars gap 2 lw 1\n"
+              "set style fill solid 0.6 border -1\nset grid ytics\nset yrange [0:*]\n"
+              "set ylabel 'final best fitness'\nset xtics noenhanced\nset key noenhanced\n"
+              "plot $pairs using 2:3:xtic(1) title 'collisions on' lc rgb '#4c72b0', "
+              "'' using 4:5 title 'collisions off' lc rgb '#dd8452'\n"};
+}
+
+FigureScript LengthsChart(const pb::Report& report) {
+  std::string data;
+  std::string plot = "plot ";
+  int index = 0;
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    if (!t.variable_length() || t.lengths().empty()) continue;
+    const std::string block = "$lengths" + std::to_string(index);
+    data += block + " << EOD\n";
+    for (const pb::LengthCount& l : t.lengths()) {
+      data += std::to_string(l.segments()) + " " + std::to_string(l.runs()) + "\n";
+    }
+    data += "EOD\n";
+    if (index > 0) plot += ", ";
+    plot += block + " using ($1+" + std::to_string(3 * index) + "):2 with boxes title " +
+            Quoted(t.name());
+    ++index;
+  }
+  return {"lengths-chosen", "Ribbon lengths of the best robots of variable-length runs",
+          Header("lengths-chosen", 900, 360) + data +
+              "set style fill solid 0.7 border -1\nset boxwidth 3\nset grid ytics\n"
+              "set xlabel 'segments'\nset ylabel 'runs'\nset yrange [0:*]\nset key noenhanced\n" +
+              plot + "\n"};
+}
+
+Eigen::Vector3d FromProto(const pb::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+// The six faces of a box as gnuplot polygons (blocks separated by blank lines).
+void AddBox(const Eigen::Vector3d& center, const std::array<Eigen::Vector3d, 3>& half_axes,
+            std::string* out) {
+  static constexpr std::array<std::array<int, 4>, 6> kFaces = {
+      {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}}};
+  std::array<Eigen::Vector3d, 8> corner;
+  for (int i = 0; i < 8; ++i) {
+    corner[i] = center + (i & 1 ? 1.0 : -1.0) * half_axes[0] + (i & 2 ? 1.0 : -1.0) * half_axes[1] +
+                (i & 4 ? 1.0 : -1.0) * half_axes[2];
+  }
+  for (const auto& face : kFaces) {
+    for (int i : face) {
+      *out +=
+          Number(corner[i].x()) + " " + Number(corner[i].y()) + " " + Number(corner[i].z()) + "\n";
+    }
+    *out += "\n";
+  }
+}
+
+// Polygons of the first `shown` segments and of the motors among them, as two data blocks.
+std::string RobotData(const pb::FoldedRobot& robot, std::uint32_t shown, const std::string& tag) {
+  std::string segments = "$segments" + tag + " << EOD\n";
+  std::string motors = "$motors" + tag + " << EOD\n";
+  for (const pb::SegmentPlacement& s : robot.segment()) {
+    if (s.index() >= shown) break;
+    const Eigen::Vector3d h = FromProto(s.half_extents_m());
+    AddBox(FromProto(s.center()),
+           {h.x() * FromProto(s.feed_axis()), h.y() * FromProto(s.width_axis()),
+            h.z() * FromProto(s.normal_axis())},
+           &segments);
+  }
+  for (const pb::MotorPlacement& m : robot.motor()) {
+    if (m.boundary() >= shown || m.boundary() >= static_cast<std::uint32_t>(robot.segment_size()))
+      continue;
+    const pb::SegmentPlacement& s = robot.segment(static_cast<int>(m.boundary()));
+    const Eigen::Vector3d h = FromProto(s.half_extents_m());
+    // A red block across the hinge, a little wider and thicker than the ribbon.
+    AddBox(FromProto(m.anchor()),
+           {0.15 * h.x() * FromProto(s.feed_axis()), 1.1 * h.y() * FromProto(s.width_axis()),
+            1.6 * h.z() * FromProto(s.normal_axis())},
+           &motors);
+  }
+  if (motors.back() == '\n' && robot.motor().empty()) motors += "NaN NaN NaN\n";
+  return segments + "EOD\n" + motors + "EOD\n";
+}
+
+std::string RobotView() {
+  return "set view equal xyz\nset view 60,30,1.4\nunset border\nunset tics\nunset key\n"
+         "set pm3d depthorder border lc rgb '#404040' lw 0.5\nset xyplane relative 0\n";
+}
+
+std::string RobotPlot(const std::string& tag, bool has_motors) {
+  std::string plot = "splot $segments" + tag + " with polygons fc rgb '#c8ccd4'";
+  if (has_motors) plot += ", $motors" + tag + " with polygons fc rgb '#d62728'";
+  return plot + "\n";
+}
+
+}  // namespace
+
+std::vector<FigureScript> ChartScripts(const pb::Report& report) {
+  std::vector<FigureScript> scripts = {FinalBestChart(report), CurvesChart(report)};
+  if (!report.collision_contrasts().empty()) scripts.push_back(CollisionChart(report));
+  const bool variable = std::any_of(report.treatments().begin(), report.treatments().end(),
+                                    [](const auto& t) { return t.variable_length(); });
+  if (variable) scripts.push_back(LengthsChart(report));
+  return scripts;
+}
+
+FigureScript RobotScript(const pb::FoldedRobot& robot, const std::string& name,
+                         const std::string& title, std::uint32_t segments_shown, int width,
+                         int height) {
+  const std::uint32_t shown = std::min(segments_shown, robot.segments());
+  return {name, title,
+          Header(name, width, height) + RobotData(robot, shown, "") + RobotView() +
+              RobotPlot("", !robot.motor().empty())};
+}
+
+FigureScript FoldingScript(const pb::FoldedRobot& robot, const std::string& name, int panels) {
+  std::string script = Header(name, 260 * panels, 300);
+  script += RobotView();
+  script += "set multiplot layout 1," + std::to_string(panels) + "\n";
+  for (int p = 1; p <= panels; ++p) {
+    const std::uint32_t shown = std::max<std::uint32_t>(
+        1, static_cast<std::uint32_t>(static_cast<double>(robot.segments()) * p / panels));
+    const std::string tag = std::to_string(p);
+    script += RobotData(robot, shown, tag);
+    script += "set title '" + std::to_string(shown) + " segments'\n";
+    const bool motors = std::any_of(robot.motor().begin(), robot.motor().end(),
+                                    [shown](const auto& m) { return m.boundary() < shown; });
+    script += RobotPlot(tag, motors);
+  }
+  script += "unset multiplot\n";
+  return {name, "Folding the best robot, segment by segment", script};
+}
+
+}  // namespace ribo

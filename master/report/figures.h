@@ -1,0 +1,35 @@
+// The report's figures as gnuplot scripts: each script holds its own data (inline data blocks)
+// and writes one SVG file, so a researcher can restyle and re-render any figure alone. Pure:
+// text in, text out; render_figures.h runs gnuplot on them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ribo/v1/report.pb.h"
+
+namespace ribo {
+
+struct FigureScript {
+  std::string name;    // File name without extension: NAME.gp renders NAME.svg.
+  std::string title;   // For the page.
+  std::string script;  // gnuplot commands; the output file is set by the script.
+};
+
+// Fig. 5 (final best fitness per treatment), Fig. 6 (best fitness over evaluations), Fig. 7
+// (collisions on and off, when the sweep has such pairs), lengths chosen by variable-length
+// treatments (when it has them).
+std::vector<FigureScript> ChartScripts(const ::ribo::v1::Report& report);
+
+// A robot drawn in 3D as folded: grey segments, red motors (the paper's Fig. 8), to NAME.svg.
+// With `segments_shown` less than the robot's length, only the first segments (the folding in
+// progress, Fig. 9).
+FigureScript RobotScript(const ::ribo::v1::FoldedRobot& robot, const std::string& name,
+                         const std::string& title, std::uint32_t segments_shown, int width,
+                         int height);
+
+// The folding of one robot segment by segment: `panels` stages side by side, to NAME.svg.
+FigureScript FoldingScript(const ::ribo::v1::FoldedRobot& robot, const std::string& name,
+                           int panels);
+
+}  // namespace ribo

@@ -1,0 +1,188 @@
+// From checkpoints to the report's numbers.
+#include "master/report/report_data.h"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "common/proto/convert.h"
+#include "common/ribbon/fold_collision.h"
+#include "common/ribbon/geometry.h"
+#include "master/report/statistics.h"
+
+namespace ribo {
+namespace {
+
+namespace pb = ::ribo::v1;
+
+void SummaryToProto(const SampleSummary& s, pb::SampleSummary* out) {
+  out->set_n(static_cast<std::uint32_t>(s.n));
+  out->set_mean(s.mean);
+  out->set_sd(s.sd);
+  out->set_min(s.min);
+  out->set_max(s.max);
+}
+
+std::string DescribeRibbon(const RibbonLayout& layout) {
+  const std::string length = layout.variable ? std::to_string(layout.variable->min_segments) + "-" +
+                                                   std::to_string(layout.variable->max_segments)
+                                             : std::to_string(layout.segments);
+  return length + " segments, a motor every " + std::to_string(layout.motor_spacing) +
+         (layout.collisions == CollisionMode::kOn ? "" : ", collisions off");
+}
+
+// The run's best robot folded again from its pattern, for the gallery.
+void AddBestRobot(const TreatmentPlan& treatment, const pb::RunCheckpoint& checkpoint,
+                  pb::RunResult* out) {
+  if (!checkpoint.has_best_fold_pattern()) return;
+  const Result<FoldPattern> pattern =
+      ParseFoldPattern(checkpoint.best_fold_pattern(), treatment.layout.motor_spacing);
+  if (!pattern) return;  // Not expected: the master wrote it from a decoded genome.
+  const FoldedRibbon ribbon =
+      FoldRibbon(*pattern, treatment.layout.motor_spacing, treatment.folding);
+  const auto collision = treatment.layout.collisions == CollisionMode::kOn
+                             ? FindFoldCollision(ribbon, treatment.folding.overlap_tolerance_m)
+                             : std::nullopt;
+  *out->mutable_best_robot() = FoldedRobotToProto(*pattern, ribbon, collision);
+}
+
+void AddRun(const TreatmentPlan& treatment, const pb::RunCheckpoint& checkpoint,
+            pb::RunResult* out) {
+  out->set_run(checkpoint.run());
+  out->set_finished(checkpoint.finished());
+  out->set_final_best_fitness(checkpoint.best_fitness());
+  out->set_best_segments(checkpoint.best_segments());
+  out->set_best_motors(checkpoint.best_motors());
+  double best = -std::numeric_limits<double>::infinity();
+  for (const pb::GenerationRecord& g : checkpoint.generations()) {
+    best = std::max(best, g.best_fitness());
+    out->add_evaluations(g.evaluations());
+    out->add_best_so_far(best);
+  }
+  AddBestRobot(treatment, checkpoint, out);
+}
+
+// Mean, spread and range of the best fitness so far across runs, for as many generations as
+// every run has reached.
+void AddCurve(pb::TreatmentResult* t) {
+  if (t->runs().empty()) return;
+  int generations = std::numeric_limits<int>::max();
+  for (const pb::RunResult& run : t->runs())
+    generations = std::min(generations, run.best_so_far_size());
+  pb::FitnessCurve* curve = t->mutable_curve();
+  for (int g = 0; g < generations; ++g) {
+    std::vector<double> best;
+    double evaluations = 0;
+    for (const pb::RunResult& run : t->runs()) {
+      best.push_back(run.best_so_far(g));
+      evaluations += static_cast<double>(run.evaluations(g));
+    }
+    const SampleSummary s = Summarize(best);
+    curve->add_evaluations(evaluations / static_cast<double>(best.size()));
+    curve->add_mean(s.mean);
+    curve->add_sd(s.sd);
+    curve->add_min(s.min);
+    curve->add_max(s.max);
+  }
+}
+
+std::vector<double> FinalBest(const pb::TreatmentResult& t) {
+  std::vector<double> values;
+  for (const pb::RunResult& run : t.runs()) values.push_back(run.final_best_fitness());
+  return values;
+}
+
+void AddComparison(const pb::TreatmentResult& a, const pb::TreatmentResult& b, pb::Report* report) {
+  const std::vector<double> x = FinalBest(a);
+  const std::vector<double> y = FinalBest(b);
+  if (x.empty() || y.empty()) return;
+  pb::Comparison* c = report->add_comparisons();
+  c->set_first(a.name());
+  c->set_second(b.name());
+  c->set_difference_of_means(Summarize(x).mean - Summarize(y).mean);
+  const auto student = StudentTTest(x, y);
+  const auto welch = WelchTTest(x, y);
+  c->set_testable(student.has_value() && welch.has_value());
+  if (!c->testable()) return;
+  c->set_student_t(student->t);
+  c->set_student_df(student->df);
+  c->set_student_p(student->p);
+  c->set_welch_t(welch->t);
+  c->set_welch_df(welch->df);
+  c->set_welch_p(welch->p);
+}
+
+bool SameRibbonButCollisions(const TreatmentPlan& a, const TreatmentPlan& b) {
+  RibbonLayout x = a.layout;
+  RibbonLayout y = b.layout;
+  if (x.collisions == y.collisions) return false;
+  x.collisions = y.collisions;
+  return x == y;
+}
+
+}  // namespace
+
+pb::Report BuildReport(const SweepPlan& plan,
+                       const std::map<std::uint32_t, pb::RunCheckpoint>& checkpoints) {
+  pb::Report report;
+  report.set_sweep_name(plan.name);
+  report.set_generations(plan.generations);
+  for (const TreatmentPlan& treatment : plan.treatments) {
+    pb::TreatmentResult* t = report.add_treatments();
+    t->set_name(treatment.name);
+    t->set_ribbon(DescribeRibbon(treatment.layout));
+    t->set_motor_spacing(treatment.layout.motor_spacing);
+    t->set_variable_length(treatment.layout.variable.has_value());
+    t->set_motors(treatment.layout.variable
+                      ? 0
+                      : MotorCount(treatment.layout.segments, treatment.layout.motor_spacing));
+    t->set_collisions(treatment.layout.collisions == CollisionMode::kOn);
+    t->set_runs_planned(treatment.runs);
+  }
+  for (std::uint32_t index = 0; index < plan.runs.size(); ++index) {
+    const auto it = checkpoints.find(index);
+    if (it == checkpoints.end() || it->second.generations().empty()) continue;
+    const RunId& id = plan.runs[index];
+    AddRun(plan.treatments[id.treatment], it->second,
+           report.mutable_treatments(static_cast<int>(id.treatment))->add_runs());
+  }
+  for (pb::TreatmentResult& t : *report.mutable_treatments()) {
+    SummaryToProto(Summarize(FinalBest(t)), t.mutable_final_best());
+    AddCurve(&t);
+    if (!t.variable_length()) continue;
+    std::map<std::uint32_t, std::uint32_t> lengths;
+    for (const pb::RunResult& run : t.runs()) ++lengths[run.best_segments()];
+    for (const auto& [segments, runs] : lengths) {
+      pb::LengthCount* count = t.add_lengths();
+      count->set_segments(segments);
+      count->set_runs(runs);
+    }
+  }
+  for (int a = 0; a < report.treatments_size(); ++a) {
+    for (int b = a + 1; b < report.treatments_size(); ++b) {
+      AddComparison(report.treatments(a), report.treatments(b), &report);
+      if (SameRibbonButCollisions(plan.treatments[a], plan.treatments[b])) {
+        pb::CollisionContrast* contrast = report.add_collision_contrasts();
+        const bool a_on = plan.treatments[a].layout.collisions == CollisionMode::kOn;
+        contrast->set_ribbon(
+            DescribeRibbon(a_on ? plan.treatments[a].layout : plan.treatments[b].layout));
+        contrast->set_collisions_on(a_on ? plan.treatments[a].name : plan.treatments[b].name);
+        contrast->set_collisions_off(a_on ? plan.treatments[b].name : plan.treatments[a].name);
+      }
+    }
+  }
+  // The replay shows the best robot of the whole sweep.
+  double best = -std::numeric_limits<double>::infinity();
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    for (const pb::RunResult& run : t.runs()) {
+      if (run.final_best_fitness() > best && run.has_best_robot()) {
+        best = run.final_best_fitness();
+        report.set_replay_treatment(t.name());
+        report.set_replay_run(run.run());
+      }
+    }
+  }
+  return report;
+}
+
+}  // namespace ribo

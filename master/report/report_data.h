@@ -1,0 +1,19 @@
+// BuildReport: a sweep's plan and run checkpoints, turned into the numbers of its report
+// (ribo.v1.Report): final best fitness per treatment, fitness curves, pairwise t-tests,
+// collision contrasts, chosen lengths, and each run's best robot as folded. Pure.
+#pragma once
+
+#include <cstdint>
+#include <map>
+
+#include "master/sweep/sweep_plan.h"
+#include "ribo/v1/report.pb.h"
+#include "ribo/v1/sweep.pb.h"
+
+namespace ribo {
+
+// `checkpoints` by run index (SweepPlan::runs); runs without one are left out of the figures.
+::ribo::v1::Report BuildReport(
+    const SweepPlan& plan, const std::map<std::uint32_t, ::ribo::v1::RunCheckpoint>& checkpoints);
+
+}  // namespace ribo

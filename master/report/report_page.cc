@@ -1,0 +1,234 @@
+// HTML for the report page.
+#include "master/report/report_page.h"
+
+#include <cstdio>
+
+namespace ribo {
+namespace {
+
+namespace pb = ::ribo::v1;
+
+std::string Fixed(double v, int digits) {
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
+  return buffer;
+}
+
+std::string PValue(double p) {
+  if (p < 1e-4) {
+    char buffer[48];
+    std::snprintf(buffer, sizeof buffer, "%.1e", p);
+    return buffer;
+  }
+  return Fixed(p, 4);
+}
+
+// A JSON text inside <script>: "</" would end the element early, so it is escaped ("<\/" is
+// the same JSON string).
+std::string ScriptSafe(const std::string& json) {
+  std::string out;
+  out.reserve(json.size());
+  for (std::size_t i = 0; i < json.size(); ++i) {
+    if (json[i] == '<' && i + 1 < json.size() && json[i + 1] == '/') {
+      out += "<\\/";
+      ++i;
+    } else {
+      out += json[i];
+    }
+  }
+  return out;
+}
+
+// SVG text without its XML prolog, to sit inside the page.
+std::string InlineSvg(const std::string& svg) {
+  const std::size_t start = svg.find("<svg");
+  return start == std::string::npos ? svg : svg.substr(start);
+}
+
+const char kStyle[] = R"css(
+body { font-family: system-ui, sans-serif; margin: 0 auto; max-width: 1100px; padding: 1em 2em;
+       color: #222; }
+h1 { margin-bottom: 0.2em; }
+nav a { margin-right: 1em; }
+section { margin: 2.5em 0; }
+figure.chart svg { max-width: 100%; height: auto; }
+table { border-collapse: collapse; margin: 1em 0; font-size: 0.9em; }
+th, td { border: 1px solid #ccc; padding: 0.25em 0.6em; text-align: right; }
+th:first-child, td:first-child { text-align: left; }
+td.significant { background: #e8f3e8; }
+.gallery { display: grid; grid-template-columns: repeat(auto-fill, minmax(220px, 1fr));
+           gap: 0.8em; }
+.gallery figure { margin: 0; border: 1px solid #ddd; padding: 0.3em; }
+.gallery img { width: 100%; }
+.gallery figcaption, .note { font-size: 0.85em; color: #555; }
+#replay-view { position: relative; width: 100%; height: 480px; border: 1px solid #ccc; }
+#replay-view canvas { width: 100%; height: 100%; display: block; }
+#replay-controls { margin: 0.5em 0; }
+#replay-controls input[type=range] { width: 60%; vertical-align: middle; }
+)css";
+
+std::string FinalBestTable(const pb::Report& report) {
+  std::string html =
+      "<table id=\"final-best\"><tr><th>treatment</th><th>ribbon</th><th>motors</th><th>runs</th>"
+      "<th>mean</th><th>sd</th><th>min</th><th>max</th></tr>\n";
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    std::uint32_t finished = 0;
+    for (const pb::RunResult& run : t.runs()) finished += run.finished() ? 1 : 0;
+    html += "<tr><td>" + EscapeHtml(t.name()) + "</td><td>" + EscapeHtml(t.ribbon()) + "</td><td>" +
+            (t.variable_length() ? "varies" : std::to_string(t.motors())) + "</td><td>" +
+            std::to_string(finished) + " of " + std::to_string(t.runs_planned()) + "</td><td>" +
+            Fixed(t.final_best().mean(), 3) + "</td><td>" + Fixed(t.final_best().sd(), 3) +
+            "</td><td>" + Fixed(t.final_best().min(), 3) + "</td><td>" +
+            Fixed(t.final_best().max(), 3) + "</td></tr>\n";
+  }
+  return html + "</table>\n";
+}
+
+std::string ComparisonTable(const pb::Report& report) {
+  std::string html =
+      "<table id=\"comparisons\"><tr><th>first</th><th>second</th><th>difference of means</th>"
+      "<th>Student t</th><th>df</th><th>p</th><th>Welch t</th><th>df</th><th>p</th></tr>\n";
+  for (const pb::Comparison& c : report.comparisons()) {
+    html += "<tr><td>" + EscapeHtml(c.first()) + "</td><td>" + EscapeHtml(c.second()) +
+            "</td><td>" + Fixed(c.difference_of_means(), 3) + "</td>";
+    if (!c.testable()) {
+      html += "<td colspan=\"6\">too few runs or no spread to test</td></tr>\n";
+      continue;
+    }
+    const auto p_cell = [](double p) {
+      return std::string(p < 0.05 ? "<td class=\"significant\">" : "<td>") + PValue(p) + "</td>";
+    };
+    html += "<td>" + Fixed(c.student_t(), 3) + "</td><td>" + Fixed(c.student_df(), 0) + "</td>" +
+            p_cell(c.student_p()) + "<td>" + Fixed(c.welch_t(), 3) + "</td><td>" +
+            Fixed(c.welch_df(), 1) + "</td>" + p_cell(c.welch_p()) + "</tr>\n";
+  }
+  return html + "</table>\n";
+}
+
+std::string Chart(const PageParts& parts, const std::string& name) {
+  const auto svg = parts.chart_svgs.find(name);
+  if (svg == parts.chart_svgs.end()) return "";
+  const auto title = parts.chart_titles.find(name);
+  return "<figure class=\"chart\" data-figure=\"" + name + "\">" + InlineSvg(svg->second) +
+         "<figcaption>" + EscapeHtml(title == parts.chart_titles.end() ? name : title->second) +
+         " (<a href=\"figures/" + name + ".svg\">SVG</a>, <a href=\"figures/" + name +
+         ".gp\">gnuplot</a>)</figcaption></figure>\n";
+}
+
+std::string Gallery(const pb::Report& report) {
+  std::string html;
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    if (t.runs().empty()) continue;
+    html += "<h3>" + EscapeHtml(t.name()) + " <span class=\"note\">" + EscapeHtml(t.ribbon()) +
+            "</span></h3>\n<div class=\"gallery\">\n";
+    for (const pb::RunResult& run : t.runs()) {
+      if (!run.has_best_robot()) continue;
+      html += "<figure><img alt=\"best robot of run " + std::to_string(run.run()) +
+              "\" src=\"gallery/" + GalleryName(t.name(), run.run()) + ".svg\"><figcaption>run " +
+              std::to_string(run.run()) + ": fitness " + Fixed(run.final_best_fitness(), 2) + ", " +
+              std::to_string(run.best_segments()) + " segments, " +
+              std::to_string(run.best_motors()) + " motors" +
+              (run.best_robot().fold_collision() ? ", rejected by the fold check" : "") +
+              (run.finished() ? "" : " (running)") + "</figcaption></figure>\n";
+    }
+    html += "</div>\n";
+  }
+  return html;
+}
+
+}  // namespace
+
+std::string EscapeHtml(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string GalleryName(const std::string& treatment, std::uint32_t run) {
+  char buffer[16];
+  std::snprintf(buffer, sizeof buffer, "run-%02u", run);
+  return treatment + "-" + buffer;
+}
+
+std::string RenderPage(const pb::Report& report, const PageParts& parts) {
+  std::uint32_t finished = 0;
+  std::uint32_t planned = 0;
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    planned += t.runs_planned();
+    for (const pb::RunResult& run : t.runs()) finished += run.finished() ? 1 : 0;
+  }
+  std::string html = "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" +
+                     EscapeHtml("ribo report: " + report.sweep_name()) + "</title>\n<style>" +
+                     kStyle + "</style></head>\n<body>\n";
+  html += "<header><h1>" + EscapeHtml(report.sweep_name()) + "</h1><p class=\"note\">" +
+          std::to_string(finished) + " of " + std::to_string(planned) + " runs finished, " +
+          std::to_string(report.generations()) +
+          " generations each. Numbers: <a href=\"report.json\">report.json</a>, "
+          "<a href=\"final-best.csv\">final-best.csv</a>, <a href=\"curves.csv\">curves.csv</a>, "
+          "<a href=\"comparisons.csv\">comparisons.csv</a>.</p></header>\n";
+  html +=
+      "<nav><a href=\"#final\">Final fitness</a><a href=\"#curves\">Over evaluations</a>" +
+      std::string(report.collision_contrasts().empty() ? ""
+                                                       : "<a href=\"#collisions\">Collisions</a>") +
+      "<a href=\"#tests\">t-tests</a><a href=\"#gallery\">Robots</a>" +
+      (parts.trajectory_json.empty() ? "" : "<a href=\"#replay\">Replay</a>") + "</nav>\n";
+  html += "<section id=\"final\"><h2>Final best fitness</h2>\n" + Chart(parts, "fig5-final-best") +
+          FinalBestTable(report) + "</section>\n";
+  html += "<section id=\"curves\"><h2>Best fitness over evaluations</h2>\n" +
+          Chart(parts, "fig6-best-over-evaluations") + "</section>\n";
+  if (!report.collision_contrasts().empty()) {
+    html += "<section id=\"collisions\"><h2>Collision rule on and off</h2>\n" +
+            Chart(parts, "fig7-collisions") + "</section>\n";
+  }
+  if (parts.chart_svgs.count("lengths-chosen")) {
+    html += "<section id=\"lengths\"><h2>Lengths chosen</h2>\n" + Chart(parts, "lengths-chosen") +
+            "</section>\n";
+  }
+  html +=
+      "<section id=\"tests\"><h2>Pairwise comparisons of final best fitness</h2>\n<p "
+      "class=\"note\">Two-sample t-tests, two-sided; Student's pools the variances, Welch's "
+      "does not. Shaded: p &lt; 0.05.</p>\n" +
+      ComparisonTable(report) + "</section>\n";
+  html +=
+      "<section id=\"gallery\"><h2>The best robot of every run</h2>\n<p class=\"note\">As "
+      "folded, before the simulation; motors in red.</p>\n" +
+      Gallery(report);
+  if (!parts.folding_image.empty()) {
+    html +=
+        "<h3>Folding, segment by segment</h3>\n<figure class=\"folding\"><img alt=\"folding\" "
+        "src=\"" +
+        EscapeHtml(parts.folding_image) + "\" style=\"width:100%\"></figure>\n";
+  }
+  html += "</section>\n";
+  if (!parts.trajectory_json.empty()) {
+    html += "<section id=\"replay\"><h2>Replay: " + EscapeHtml(report.replay_treatment()) +
+            ", run " + std::to_string(report.replay_run()) +
+            "</h2>\n<div id=\"replay-view\"></div>\n<div id=\"replay-controls\"><button "
+            "id=\"replay-play\">pause</button> <input id=\"replay-step\" type=\"range\" min=\"0\" "
+            "value=\"0\"> <span id=\"replay-label\"></span></div>\n<p class=\"note\">Drag to turn "
+            "the view, scroll to zoom. Recorded by <code>ribo-worker replay</code>.</p>\n"
+            "<script id=\"replay-data\" type=\"application/json\">" +
+            ScriptSafe(parts.trajectory_json) + "</script>\n</section>\n";
+  }
+  if (!parts.viewer_script.empty()) html += "<script>" + parts.viewer_script + "</script>\n";
+  return html + "</body></html>\n";
+}
+
+}  // namespace ribo

@@ -1,0 +1,149 @@
+// The report page's replay: the robot's recorded body poses (ribo.v1.Trajectory, written by
+// `ribo-worker replay`) played back in a three.js scene with the ground, orbit controls, a
+// play/pause button and a step slider. Bundled with three.js into report-viewer.js by esbuild
+// and inlined into the page, so the page needs no network.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+
+const kStepsPerSecond = 100;  // ODE steps of 0.01 s: real time.
+
+// A 3x3 row-major rotation or a quaternion (w, x, y, z), as three.js's quaternion.
+function Orientation(values) {
+  const q = new THREE.Quaternion();
+  if (!values || values.length === 0) return q;
+  if (values.length === 4) return q.set(values[1], values[2], values[3], values[0]);
+  const m = new THREE.Matrix4().set(
+      values[0], values[1], values[2], 0, values[3], values[4], values[5], 0,
+      values[6], values[7], values[8], 0, 0, 0, 0, 1);
+  return q.setFromRotationMatrix(m);
+}
+
+function BuildRobot(trajectory, scene) {
+  const segmentMaterial = new THREE.MeshStandardMaterial({ color: 0xc8ccd4, roughness: 0.7 });
+  const motorMaterial = new THREE.MeshStandardMaterial({ color: 0xd62728, roughness: 0.5 });
+  const edges = new THREE.LineBasicMaterial({ color: 0x404040 });
+  const groups = (trajectory.bodies || []).map((body) => {
+    const group = new THREE.Group();
+    for (const box of body.boxes || []) {
+      const geometry = new THREE.BoxGeometry(box.size[0], box.size[1], box.size[2]);
+      const mesh = new THREE.Mesh(geometry, segmentMaterial);
+      mesh.position.fromArray(box.center);
+      mesh.quaternion.copy(Orientation(box.rotation));
+      mesh.add(new THREE.LineSegments(new THREE.EdgesGeometry(geometry), edges));
+      group.add(mesh);
+    }
+    scene.add(group);
+    return group;
+  });
+  for (const motor of trajectory.motors || []) {
+    const body = motor.first_body ?? motor.bodies?.[0] ?? 0;
+    const anchor = motor.anchor_in_first ?? motor.first_anchor ?? motor.anchor;
+    if (!groups[body] || !anchor) continue;
+    const mesh = new THREE.Mesh(new THREE.SphereGeometry(0.12, 16, 12), motorMaterial);
+    mesh.position.fromArray(anchor);
+    groups[body].add(mesh);
+  }
+  return groups;
+}
+
+function ShowFrame(trajectory, groups, index) {
+  const frame = trajectory.frames[index];
+  const poses = frame.poses || [];
+  groups.forEach((group, b) => {
+    const p = poses.slice(7 * b, 7 * b + 7);
+    if (p.length < 7) return;
+    group.position.set(p[0], p[1], p[2]);
+    group.quaternion.set(p[4], p[5], p[6], p[3]);
+  });
+  return frame.step ?? index;
+}
+
+function Start() {
+  const holder = document.getElementById('replay-view');
+  const data = document.getElementById('replay-data');
+  if (!holder || !data) return;
+  const status = { frames: 0, drawn: 0, error: null };
+  window.riboReplay = status;
+  try {
+    const trajectory = JSON.parse(data.textContent);
+    const frames = trajectory.frames || [];
+    status.frames = frames.length;
+    const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    renderer.setPixelRatio(window.devicePixelRatio);
+    renderer.setSize(holder.clientWidth, holder.clientHeight);
+    holder.appendChild(renderer.domElement);
+
+    const scene = new THREE.Scene();
+    scene.background = new THREE.Color(0xf4f6f8);
+    scene.add(new THREE.HemisphereLight(0xffffff, 0x8899aa, 1.6));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+    sun.position.set(20, -30, 40);
+    scene.add(sun);
+    const grid = new THREE.GridHelper(200, 200, 0x99a3ad, 0xd5dade);
+    grid.rotation.x = Math.PI / 2;  // The ground is z = 0.
+    scene.add(grid);
+
+    const groups = BuildRobot(trajectory, scene);
+    if (frames.length) ShowFrame(trajectory, groups, 0);
+    const bounds = new THREE.Box3().setFromObject(groups.length ? groups[0].parent : scene);
+    const centre = bounds.getCenter(new THREE.Vector3());
+    const size = Math.max(bounds.getSize(new THREE.Vector3()).length(), 5);
+
+    const camera = new THREE.PerspectiveCamera(40, holder.clientWidth / holder.clientHeight, 0.1, 2000);
+    camera.up.set(0, 0, 1);
+    camera.position.set(centre.x + 0.6 * size, centre.y - 1.0 * size, centre.z + 0.6 * size);
+    const controls = new OrbitControls(camera, renderer.domElement);
+    controls.target.copy(centre);
+    controls.update();
+
+    const slider = document.getElementById('replay-step');
+    const label = document.getElementById('replay-label');
+    const button = document.getElementById('replay-play');
+    if (slider) slider.max = String(Math.max(frames.length - 1, 0));
+    let playing = frames.length > 1;
+    let index = 0;
+    let last = performance.now();
+    const every = trajectory.every_steps || 1;
+    const show = (i) => {
+      index = i;
+      const step = frames.length ? ShowFrame(trajectory, groups, i) : 0;
+      if (slider) slider.value = String(i);
+      if (label) label.textContent = `step ${step} of ${frames.length ? frames[frames.length - 1].step : 0}`;
+    };
+    if (button) {
+      button.onclick = () => {
+        playing = !playing;
+        button.textContent = playing ? 'pause' : 'play';
+      };
+      button.textContent = playing ? 'pause' : 'play';
+    }
+    if (slider) slider.oninput = () => { playing = false; if (button) button.textContent = 'play'; show(Number(slider.value)); };
+    show(0);
+    const tick = (now) => {
+      if (playing && frames.length > 1 && now - last >= (1000 * every) / kStepsPerSecond) {
+        last = now;
+        show((index + 1) % frames.length);
+      }
+      controls.update();
+      renderer.render(scene, camera);
+      status.drawn += 1;
+      requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+    window.addEventListener('resize', () => {
+      camera.aspect = holder.clientWidth / holder.clientHeight;
+      camera.updateProjectionMatrix();
+      renderer.setSize(holder.clientWidth, holder.clientHeight);
+    });
+  } catch (error) {
+    status.error = String(error);
+    holder.textContent = `The 3D view could not start: ${error}`;
+    throw error;
+  }
+}
+
+if (document.readyState === 'loading') {
+  document.addEventListener('DOMContentLoaded', Start);
+} else {
+  Start();
+}

@@ -1,0 +1,261 @@
+// The report's files: numbers, figures through gnuplot, the replay through ribo-worker, the page.
+#include "master/report/write_report.h"
+
+#include <google/protobuf/text_format.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+#include "common/proto/message_io.h"
+#include "master/report/figures.h"
+#include "master/report/report_data.h"
+#include "master/report/report_page.h"
+#include "master/sweep/sweep_dir.h"
+#include "master/sweep/sweep_plan.h"
+
+namespace ribo {
+namespace {
+
+namespace fs = std::filesystem;
+namespace pb = ::ribo::v1;
+
+// Runs a program in `cwd` and waits for it; its output goes to `log`.
+Result<bool> RunTool(const std::vector<std::string>& argv, const std::string& cwd,
+                     const std::string& log) {
+  const pid_t pid = fork();
+  if (pid < 0) return Error{"cannot start " + argv[0]};
+  if (pid == 0) {
+    if (chdir(cwd.c_str()) != 0) _exit(126);
+    if (std::FILE* out = std::freopen(log.c_str(), "w", stdout)) {
+      (void)out;
+      dup2(fileno(stdout), fileno(stderr));
+    }
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execvp(args[0], args.data());
+    _exit(127);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return Error{"lost " + argv[0]};
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+    return Error{argv[0] + ": not found (is it installed? deploy/local/setup.sh installs it)"};
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::string tail = ReadFile(log).ok() ? *ReadFile(log) : "";
+    if (tail.size() > 600) tail = tail.substr(tail.size() - 600);
+    return Error{argv[0] + " failed; see " + log + ": " + tail};
+  }
+  return true;
+}
+
+Result<bool> Write(const std::string& path, const std::string& text) {
+  return WriteFileAtomically(path, text);
+}
+
+std::string Csv(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+Result<bool> WriteTables(const pb::Report& report, const std::string& out) {
+  std::string final_best = "treatment,ribbon,motors,runs,mean,sd,min,max\n";
+  std::string curves = "treatment,generation,evaluations,mean,sd,min,max\n";
+  std::string lengths = "treatment,segments,runs\n";
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    final_best += t.name() + ",\"" + t.ribbon() + "\"," + std::to_string(t.motors()) + "," +
+                  std::to_string(t.final_best().n()) + "," + Csv(t.final_best().mean()) + "," +
+                  Csv(t.final_best().sd()) + "," + Csv(t.final_best().min()) + "," +
+                  Csv(t.final_best().max()) + "\n";
+    for (int g = 0; g < t.curve().mean_size(); ++g) {
+      curves += t.name() + "," + std::to_string(g) + "," + Csv(t.curve().evaluations(g)) + "," +
+                Csv(t.curve().mean(g)) + "," + Csv(t.curve().sd(g)) + "," + Csv(t.curve().min(g)) +
+                "," + Csv(t.curve().max(g)) + "\n";
+    }
+    for (const pb::LengthCount& l : t.lengths()) {
+      lengths +=
+          t.name() + "," + std::to_string(l.segments()) + "," + std::to_string(l.runs()) + "\n";
+    }
+  }
+  std::string comparisons =
+      "first,second,difference_of_means,student_t,student_df,student_p,welch_t,welch_df,welch_p\n";
+  for (const pb::Comparison& c : report.comparisons()) {
+    comparisons += c.first() + "," + c.second() + "," + Csv(c.difference_of_means());
+    if (c.testable()) {
+      for (double v :
+           {c.student_t(), c.student_df(), c.student_p(), c.welch_t(), c.welch_df(), c.welch_p()}) {
+        comparisons += "," + Csv(v);
+      }
+    } else {
+      comparisons += ",,,,,,";
+    }
+    comparisons += "\n";
+  }
+  for (const auto& [name, text] :
+       {std::pair<std::string, std::string>{"final-best.csv", final_best},
+        {"curves.csv", curves},
+        {"comparisons.csv", comparisons},
+        {"lengths.csv", lengths},
+        {"report.json", ToJsonLine(report) + "\n"}}) {
+    if (auto written = Write(out + "/" + name, text); !written) return written;
+  }
+  return true;
+}
+
+// Writes each script beside its SVG and renders them all with one gnuplot process.
+Result<bool> Render(const std::vector<FigureScript>& scripts, const std::string& dir,
+                    const std::string& gnuplot) {
+  std::vector<std::string> argv = {gnuplot};
+  for (const FigureScript& s : scripts) {
+    if (auto written = Write(dir + "/" + s.name + ".gp", s.script); !written) return written;
+    argv.push_back(s.name + ".gp");
+  }
+  return RunTool(argv, dir, dir + "/gnuplot.log");
+}
+
+const pb::TreatmentResult* FindTreatment(const pb::Report& report, const std::string& name) {
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    if (t.name() == name) return &t;
+  }
+  return nullptr;
+}
+
+// `ribo-worker replay` of the sweep's best robot, with its treatment's ribbon and every
+// simulation setting passed as options.
+Result<std::string> RecordReplay(const ReportOptions& options, const SweepPlan& plan,
+                                 const pb::Report& report, const std::string& out) {
+  const TreatmentPlan* treatment = nullptr;
+  for (const TreatmentPlan& t : plan.treatments) {
+    if (t.name == report.replay_treatment()) treatment = &t;
+  }
+  const pb::TreatmentResult* result = FindTreatment(report, report.replay_treatment());
+  if (!treatment || !result) return Error{"no robot to replay"};
+  const pb::RunResult* run = nullptr;
+  for (const pb::RunResult& r : result->runs()) {
+    if (r.run() == report.replay_run()) run = &r;
+  }
+  if (!run) return Error{"no robot to replay"};
+  std::vector<std::string> argv = {options.worker_binary,
+                                   "replay",
+                                   "--folds",
+                                   run->best_robot().fold_pattern(),
+                                   "--spacing",
+                                   std::to_string(treatment->layout.motor_spacing),
+                                   "--every",
+                                   std::to_string(options.replay_every),
+                                   "--out",
+                                   out + "/replay.json"};
+  if (treatment->layout.collisions == CollisionMode::kOff) argv.push_back("--no-collisions");
+  const auto* reflection = treatment->simulation.GetReflection();
+  std::vector<const google::protobuf::FieldDescriptor*> fields;
+  reflection->ListFields(treatment->simulation, &fields);
+  for (const auto* field : fields) {
+    std::string flag = "--" + field->name();
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    std::string value;
+    google::protobuf::TextFormat::PrintFieldValueToString(treatment->simulation, field, -1, &value);
+    argv.push_back(flag);
+    argv.push_back(value);
+  }
+  if (auto ran = RunTool(argv, out, out + "/replay.log"); !ran) return Error{ran.error()};
+  return ReadFile(out + "/replay.json");
+}
+
+}  // namespace
+
+std::string DefaultViewerScript() {
+  std::error_code error;
+  const fs::path self = fs::read_symlink("/proc/self/exe", error);
+  if (error) return "report-viewer.js";
+  for (const fs::path& candidate : {self.parent_path() / "report-viewer.js",
+                                    self.parent_path() / "report" / "report-viewer.js"}) {
+    if (fs::exists(candidate)) return candidate.string();
+  }
+  return (self.parent_path() / "report-viewer.js").string();
+}
+
+Result<std::string> WriteReport(const ReportOptions& options) {
+  const auto say = [&options](const std::string& line) {
+    if (options.progress) options.progress(line);
+  };
+  Result<SweepDir> dir = SweepDir::Open(options.sweep_dir);
+  if (!dir) return Error{dir.error()};
+  Result<std::string> text = dir->SweepText();
+  if (!text) return Error{text.error()};
+  Result<SweepPlan> plan = ParseSweep(*text, options.sweep_dir + "/sweep.txtpb");
+  if (!plan) return Error{plan.error()};
+  auto checkpoints = dir->LoadCheckpoints();
+  if (!checkpoints) return Error{checkpoints.error()};
+  const pb::Report report = BuildReport(*plan, *checkpoints);
+
+  const std::string out = options.sweep_dir + "/report";
+  std::error_code error;
+  for (const std::string& d : {out, out + "/figures", out + "/gallery"}) {
+    fs::create_directories(d, error);
+    if (error) return Error{d + ": " + error.message()};
+  }
+  if (auto tables = WriteTables(report, out); !tables) return Error{tables.error()};
+  say("numbers: " + out + "/report.json and CSV files");
+
+  const std::vector<FigureScript> charts = ChartScripts(report);
+  if (auto rendered = Render(charts, out + "/figures", options.gnuplot); !rendered)
+    return Error{rendered.error()};
+  say("figures: " + std::to_string(charts.size()) + " charts in " + out + "/figures");
+
+  std::vector<FigureScript> robots;
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    for (const pb::RunResult& run : t.runs()) {
+      if (!run.has_best_robot()) continue;
+      robots.push_back(RobotScript(run.best_robot(), GalleryName(t.name(), run.run()),
+                                   t.name() + " run " + std::to_string(run.run()),
+                                   run.best_robot().segments(), 320, 260));
+    }
+  }
+  PageParts parts;
+  const pb::TreatmentResult* best = FindTreatment(report, report.replay_treatment());
+  if (best) {
+    for (const pb::RunResult& run : best->runs()) {
+      if (run.run() != report.replay_run()) continue;
+      FigureScript folding = FoldingScript(run.best_robot(), "fig9-folding", 5);
+      if (auto rendered = Render({folding}, out + "/figures", options.gnuplot); !rendered)
+        return Error{rendered.error()};
+      parts.folding_image = "figures/fig9-folding.svg";
+    }
+  }
+  if (!robots.empty()) {
+    if (auto rendered = Render(robots, out + "/gallery", options.gnuplot); !rendered)
+      return Error{rendered.error()};
+  }
+  say("robots: " + std::to_string(robots.size()) + " drawings in " + out + "/gallery");
+
+  for (const FigureScript& chart : charts) {
+    Result<std::string> svg = ReadFile(out + "/figures/" + chart.name + ".svg");
+    if (!svg) return Error{svg.error()};
+    parts.chart_svgs[chart.name] = *svg;
+    parts.chart_titles[chart.name] = chart.title;
+  }
+  if (options.replay && best) {
+    Result<std::string> trajectory = RecordReplay(options, *plan, report, out);
+    if (!trajectory) return Error{"replay: " + trajectory.error()};
+    parts.trajectory_json = *trajectory;
+    Result<std::string> viewer = ReadFile(options.viewer_script);
+    if (!viewer) {
+      return Error{options.viewer_script +
+                   ": the 3D viewer script is missing (the build makes it with npm; see README)"};
+    }
+    parts.viewer_script = *viewer;
+    say("replay: " + report.replay_treatment() + " run " + std::to_string(report.replay_run()) +
+        " recorded in " + out + "/replay.json");
+  }
+  const std::string page = out + "/index.html";
+  if (auto written = Write(page, RenderPage(report, parts)); !written)
+    return Error{written.error()};
+  return page;
+}
+
+}  // namespace ribo

@@ -1,0 +1,30 @@
+// WriteReport: DIR/report/ for a sweep's output directory: index.html (one page that opens
+// offline), the figures as SVG files with the gnuplot scripts that drew them, the numbers as
+// JSON and CSV, and a recorded replay of the sweep's best robot. Reads the sweep; changes nothing
+// outside DIR/report, so it also works while the sweep runs.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "common/util/result.h"
+
+namespace ribo {
+
+struct ReportOptions {
+  std::string sweep_dir;
+  std::string worker_binary;  // ribo-worker, for the replay.
+  std::string viewer_script;  // The bundled 3D viewer (report-viewer.js).
+  std::string gnuplot = "gnuplot";
+  std::uint32_t replay_every = 5;  // Record every n-th step of the replay.
+  bool replay = true;
+  std::function<void(const std::string&)> progress;  // One line per stage; may be empty.
+};
+
+// Returns the path of index.html.
+Result<std::string> WriteReport(const ReportOptions& options);
+
+// The viewer script beside this executable (or in the build tree's master/), if there is one.
+std::string DefaultViewerScript();
+
+}  // namespace ribo

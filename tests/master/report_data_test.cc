@@ -1,0 +1,148 @@
+// The report's numbers from hand-made checkpoints, and the figure scripts that carry them.
+#include "master/report/report_data.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "master/report/figures.h"
+#include "master/report/report_page.h"
+
+namespace ribo {
+namespace {
+
+namespace pb = ::ribo::v1;
+using ::testing::HasSubstr;
+
+constexpr char kSweep[] = R"(name: "r"
+generations: 2
+runs_per_treatment: 2
+treatment { name: "on" ribbon { segments: 60 motor_spacing: 30 } }
+treatment { name: "off" ribbon { segments: 60 motor_spacing: 30 collision_mode: COLLISIONS_OFF } }
+treatment { name: "var" ribbon { variable { min_segments: 60 max_segments: 120 } motor_spacing: 30 } }
+)";
+
+pb::RunCheckpoint Checkpoint(std::uint32_t treatment_run, std::vector<double> best_per_generation,
+                             std::uint32_t segments) {
+  pb::RunCheckpoint c;
+  c.set_run(treatment_run);
+  c.set_finished(true);
+  double best = 0;
+  for (std::size_t g = 0; g < best_per_generation.size(); ++g) {
+    pb::GenerationRecord* r = c.add_generations();
+    r->set_generation(static_cast<std::uint32_t>(g));
+    r->set_evaluations(10 * (g + 1));
+    r->set_best_fitness(best_per_generation[g]);
+    best = std::max(best, best_per_generation[g]);
+  }
+  c.set_best_fitness(best);
+  c.set_best_segments(segments);
+  c.set_best_motors(segments / 30 - 1);
+  std::string pattern(segments, '.');
+  pattern[5] = 'U';
+  c.set_best_fold_pattern(pattern);
+  return c;
+}
+
+class ReportDataTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto plan = ParseSweep(kSweep, "r.txtpb");
+    ASSERT_TRUE(plan.ok()) << plan.error();
+    plan_ = *plan;
+    // Runs are numbered treatment by treatment: 0, 1 "on"; 2, 3 "off"; 4, 5 "var".
+    checkpoints_[0] = Checkpoint(0, {3, 2}, 60);  // Best so far: 3, 3.
+    checkpoints_[1] = Checkpoint(1, {1, 5}, 60);  // 1, 5.
+    checkpoints_[2] = Checkpoint(0, {6, 7}, 60);
+    checkpoints_[3] = Checkpoint(1, {8, 9}, 60);
+    checkpoints_[4] = Checkpoint(0, {2, 4}, 60);
+    checkpoints_[5] = Checkpoint(1, {2, 4}, 120);
+  }
+  SweepPlan plan_;
+  std::map<std::uint32_t, pb::RunCheckpoint> checkpoints_;
+};
+
+TEST_F(ReportDataTest, FinalBestCurvesAndLengths) {
+  const pb::Report report = BuildReport(plan_, checkpoints_);
+  ASSERT_EQ(report.treatments_size(), 3);
+  const pb::TreatmentResult& on = report.treatments(0);
+  EXPECT_EQ(on.motors(), 1u);
+  EXPECT_TRUE(on.collisions());
+  EXPECT_EQ(on.final_best().n(), 2u);
+  EXPECT_DOUBLE_EQ(on.final_best().mean(), 4.0);  // Runs end at 3 and 5.
+  EXPECT_DOUBLE_EQ(on.final_best().sd(), std::sqrt(2.0));
+  ASSERT_EQ(on.curve().mean_size(), 2);
+  EXPECT_DOUBLE_EQ(on.curve().mean(0), 2.0);  // Best so far (3 + 1) / 2.
+  EXPECT_DOUBLE_EQ(on.curve().mean(1), 4.0);  // (3 + 5) / 2: the first run's 2 does not count.
+  EXPECT_DOUBLE_EQ(on.curve().evaluations(1), 20.0);
+  EXPECT_EQ(on.runs(0).best_robot().segments(), 60u);
+  EXPECT_EQ(on.runs(0).best_robot().motor_size(), 1);
+
+  const pb::TreatmentResult& var = report.treatments(2);
+  EXPECT_TRUE(var.variable_length());
+  ASSERT_EQ(var.lengths_size(), 2);
+  EXPECT_EQ(var.lengths(0).segments(), 60u);
+  EXPECT_EQ(var.lengths(0).runs(), 1u);
+  EXPECT_EQ(var.lengths(1).segments(), 120u);
+  EXPECT_TRUE(report.treatments(0).lengths().empty());
+}
+
+TEST_F(ReportDataTest, PairwiseTestsContrastsAndTheReplayedRobot) {
+  const pb::Report report = BuildReport(plan_, checkpoints_);
+  ASSERT_EQ(report.comparisons_size(), 3);
+  const pb::Comparison& c = report.comparisons(0);
+  EXPECT_EQ(c.first(), "on");
+  EXPECT_EQ(c.second(), "off");
+  EXPECT_DOUBLE_EQ(c.difference_of_means(), 4.0 - 8.0);
+  EXPECT_TRUE(c.testable());
+  EXPECT_LT(c.student_t(), 0.0);
+  EXPECT_GT(c.welch_p(), 0.0);
+  // "on" and "var" have the same mean: t = 0, p = 1.
+  EXPECT_EQ(report.comparisons(1).second(), "var");
+  EXPECT_DOUBLE_EQ(report.comparisons(1).student_t(), 0.0);
+  EXPECT_DOUBLE_EQ(report.comparisons(1).student_p(), 1.0);
+  ASSERT_EQ(report.collision_contrasts_size(), 1);
+  EXPECT_EQ(report.collision_contrasts(0).collisions_on(), "on");
+  EXPECT_EQ(report.collision_contrasts(0).collisions_off(), "off");
+  EXPECT_EQ(report.replay_treatment(), "off");
+  EXPECT_EQ(report.replay_run(), 1u);
+}
+
+TEST_F(ReportDataTest, RunsWithoutCheckpointsAreLeftOut) {
+  checkpoints_.erase(1);
+  const pb::Report report = BuildReport(plan_, checkpoints_);
+  EXPECT_EQ(report.treatments(0).runs_size(), 1);
+  EXPECT_EQ(report.treatments(0).runs_planned(), 2u);
+  EXPECT_FALSE(report.comparisons(0).testable());
+}
+
+TEST_F(ReportDataTest, FigureScriptsCarryTheNumbers) {
+  const pb::Report report = BuildReport(plan_, checkpoints_);
+  const std::vector<FigureScript> charts = ChartScripts(report);
+  ASSERT_EQ(charts.size(), 4u);  // Fig. 5, Fig. 6, collisions, lengths.
+  EXPECT_EQ(charts[0].name, "fig5-final-best");
+  EXPECT_THAT(charts[0].script, HasSubstr("\"on (1 motor)\" 4 1.41421"));
+  EXPECT_THAT(charts[0].script, HasSubstr("set output 'fig5-final-best.svg'"));
+  EXPECT_THAT(charts[2].script, HasSubstr("\"on / off\" 4 1.41421 8 1.41421"));
+  EXPECT_THAT(charts[3].script, HasSubstr("120 1"));
+  const FigureScript robot =
+      RobotScript(report.treatments(0).runs(0).best_robot(), "robot", "robot", 60, 300, 200);
+  // Six faces of four corners per segment, and a motor block.
+  EXPECT_EQ(std::count(robot.script.begin(), robot.script.end(), '\n') > 60 * 6 * 5, true);
+  EXPECT_THAT(robot.script, HasSubstr("fc rgb '#d62728'"));
+}
+
+TEST(ReportPage, EscapesAndLinksTheParts) {
+  pb::Report report;
+  report.set_sweep_name("<b>&");
+  PageParts parts;
+  parts.chart_svgs["fig5-final-best"] = "<?xml version=\"1.0\"?>\n<svg id=\"x\"></svg>";
+  parts.trajectory_json = R"({"a":"</script>"})";
+  const std::string html = RenderPage(report, parts);
+  EXPECT_THAT(html, HasSubstr("&lt;b&gt;&amp;"));
+  EXPECT_THAT(html, HasSubstr("<figure class=\"chart\" data-figure=\"fig5-final-best\"><svg"));
+  EXPECT_THAT(html, ::testing::Not(HasSubstr("<?xml")));
+  EXPECT_THAT(html, HasSubstr(R"({"a":"<\/script>"})"));
+}
+
+}  // namespace
+}  // namespace ribo

@@ -1,0 +1,9 @@
+# The report page in a real browser: a node script (playwright-core from the report viewer's npm
+# packages) that runs a small sweep, writes its report and opens it in headless Chromium.
+find_program(RIBO_NODE node REQUIRED)
+add_test(NAME ReportPage.OpensInHeadlessChromiumWithEveryFigure
+  COMMAND ${RIBO_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/report_page_test.mjs
+    --master $<TARGET_FILE:ribo-master>
+    --node-modules ${PROJECT_BINARY_DIR}/master/report-web/node_modules)
+set_tests_properties(ReportPage.OpensInHeadlessChromiumWithEveryFigure PROPERTIES
+  LABELS multiprocess TIMEOUT 300)

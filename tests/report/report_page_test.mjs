@@ -1,0 +1,170 @@
+// The report as a person sees it: a small real sweep, `ribo-master report`, and the page opened
+// in headless Chromium (Debian's chromium, started by the test through playwright-core). The page
+// must log no errors, show every figure with data and every robot drawing, and its 3D replay
+// must draw something: a screenshot of it that is not blank.
+//   node report_page_test.mjs --master PATH --node-modules DIR [--screenshots DIR]
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import { createRequire } from 'node:module';
+import os from 'node:os';
+import path from 'node:path';
+import { inflateSync } from 'node:zlib';
+
+function Argument(name, fallback) {
+  const i = process.argv.indexOf(name);
+  return i > 0 ? process.argv[i + 1] : fallback;
+}
+
+const master = Argument('--master');
+const nodeModules = Argument('--node-modules');
+const screenshots = Argument('--screenshots', null);
+const chromiumPath = process.env.RIBO_CHROMIUM || '/usr/bin/chromium';
+assert.ok(master && nodeModules, 'usage: --master PATH --node-modules DIR');
+assert.ok(fs.existsSync(chromiumPath), `${chromiumPath} is missing: apt-get install chromium`);
+const { chromium } = createRequire(path.join(nodeModules, 'x.js'))('playwright-core');
+
+// Distinct colours in a PNG (8-bit RGB or RGBA, not interlaced, as Chromium writes them).
+function DistinctColours(png) {
+  let offset = 8;
+  let width = 0;
+  let height = 0;
+  let channels = 0;
+  const idat = [];
+  while (offset < png.length) {
+    const length = png.readUInt32BE(offset);
+    const type = png.toString('latin1', offset + 4, offset + 8);
+    const data = png.subarray(offset + 8, offset + 8 + length);
+    if (type === 'IHDR') {
+      width = data.readUInt32BE(0);
+      height = data.readUInt32BE(4);
+      assert.equal(data[8], 8, 'bit depth');
+      channels = { 2: 3, 6: 4 }[data[9]];
+      assert.ok(channels, `colour type ${data[9]}`);
+    } else if (type === 'IDAT') {
+      idat.push(data);
+    }
+    offset += 12 + length;
+  }
+  const raw = inflateSync(Buffer.concat(idat));
+  const stride = width * channels;
+  const previous = Buffer.alloc(stride);
+  const row = Buffer.alloc(stride);
+  const colours = new Set();
+  for (let y = 0; y < height; ++y) {
+    const filter = raw[y * (stride + 1)];
+    const line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    for (let i = 0; i < stride; ++i) {
+      const a = i >= channels ? row[i - channels] : 0;
+      const b = previous[i];
+      const c = i >= channels ? previous[i - channels] : 0;
+      let v = line[i];
+      if (filter === 1) v += a;
+      else if (filter === 2) v += b;
+      else if (filter === 3) v += (a + b) >> 1;
+      else if (filter === 4) {
+        const p = a + b - c;
+        const pa = Math.abs(p - a);
+        const pb = Math.abs(p - b);
+        const pc = Math.abs(p - c);
+        v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+      }
+      row[i] = v & 0xff;
+    }
+    for (let x = 0; x < width; ++x) {
+      colours.add(row.readUIntBE(x * channels, 3));
+    }
+    row.copy(previous);
+  }
+  return colours.size;
+}
+
+const work = fs.mkdtempSync(path.join(os.tmpdir(), 'ribo-report-'));
+try {
+  // Two ribbons with the collision rule on and off (Fig. 7), a variable-length one (lengths).
+  const sweep = path.join(work, 'sweep.txtpb');
+  fs.writeFileSync(sweep, `name: "report-test"
+base_seed: 5
+generations: 3
+runs_per_treatment: 3
+defaults { neat { population_size: 12 } }
+treatment { name: "60x30" ribbon { segments: 60 motor_spacing: 30 } }
+treatment { name: "60x30-off" ribbon { segments: 60 motor_spacing: 30 collision_mode: COLLISIONS_OFF } }
+treatment { name: "var-x30" ribbon { variable { min_segments: 60 max_segments: 120 } motor_spacing: 30 } }
+`);
+  const out = path.join(work, 'out');
+  execFileSync(master, ['run', sweep, '--out', out, '--quiet', '--local-workers', '2'],
+               { stdio: 'inherit' });
+  const page = execFileSync(master, ['report', out], { encoding: 'utf8' }).trim();
+  assert.equal(page, path.join(out, 'report', 'index.html'));
+  for (const file of ['report.json', 'final-best.csv', 'curves.csv', 'comparisons.csv',
+                      'lengths.csv', 'replay.json', 'figures/fig5-final-best.svg',
+                      'figures/fig6-best-over-evaluations.svg', 'figures/fig7-collisions.svg',
+                      'figures/lengths-chosen.svg', 'figures/fig9-folding.svg']) {
+    assert.ok(fs.existsSync(path.join(out, 'report', file)), `report/${file} is missing`);
+  }
+
+  const browser = await chromium.launch({
+    executablePath: chromiumPath,
+    args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+  });
+  try {
+    const tab = await browser.newPage({ viewport: { width: 1200, height: 900 } });
+    const problems = [];
+    tab.on('console', (message) => {
+      if (message.type() === 'error') problems.push(`console: ${message.text()}`);
+    });
+    tab.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
+    tab.on('requestfailed', (request) => problems.push(`failed to load ${request.url()}`));
+    tab.on('request', (request) => {
+      if (!request.url().startsWith('file:') && !request.url().startsWith('data:')) {
+        problems.push(`network fetch: ${request.url()}`);
+      }
+    });
+    await tab.goto(`file://${page}`, { waitUntil: 'load' });
+    await tab.waitForFunction(() => window.riboReplay && window.riboReplay.drawn > 10,
+                              null, { timeout: 60000 });
+
+    // Every chart is an inline SVG with plotted data (gnuplot draws data as paths).
+    const charts = await tab.$$eval('figure.chart', (figures) => figures.map((f) => ({
+      name: f.dataset.figure, paths: f.querySelectorAll('svg path').length })));
+    const names = charts.map((c) => c.name).sort();
+    assert.deepEqual(names, ['fig5-final-best', 'fig6-best-over-evaluations', 'fig7-collisions',
+                             'lengths-chosen']);
+    for (const chart of charts) assert.ok(chart.paths > 10, `${chart.name}: no data drawn`);
+
+    // Every run's best robot is drawn, and the folding figure too.
+    const images = await tab.$$eval('img', (all) => all.map((i) => ({
+      src: i.getAttribute('src'), width: i.naturalWidth })));
+    assert.equal(images.filter((i) => i.src.startsWith('gallery/')).length, 9);
+    for (const image of images) assert.ok(image.width > 0, `${image.src} did not load`);
+    assert.ok(images.some((i) => i.src === 'figures/fig9-folding.svg'));
+
+    const rows = await tab.$$eval('#comparisons tr', (r) => r.length);
+    assert.equal(rows, 1 + 3, 'one row per pair of treatments');
+    const replay = await tab.evaluate(() => window.riboReplay);
+    assert.equal(replay.error, null);
+    assert.ok(replay.frames > 100, `replay has ${replay.frames} frames`);
+
+    const view = await tab.$('#replay-view');
+    await view.scrollIntoViewIfNeeded();
+    const shot = await view.screenshot();
+    const colours = DistinctColours(shot);
+    assert.ok(colours > 50, `the 3D view looks blank (${colours} colours)`);
+    assert.deepEqual(problems, []);
+
+    if (screenshots) {
+      fs.mkdirSync(screenshots, { recursive: true });
+      fs.writeFileSync(path.join(screenshots, 'replay.png'), shot);
+      await tab.setViewportSize({ width: 1200, height: 1500 });
+      await tab.evaluate(() => window.scrollTo(0, 0));
+      await tab.screenshot({ path: path.join(screenshots, 'report.png') });
+    }
+    console.log(`report page: ${charts.length} charts, ${images.length} images, ` +
+                `${replay.frames} replay frames, 3D view with ${colours} colours; no errors`);
+  } finally {
+    await browser.close();
+  }
+} finally {
+  fs.rmSync(work, { recursive: true, force: true });
+}
