@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, and runs the quick sweep with one local
-# worker per core, into out/quick-DATE (or the directory given). Prints the summary at the end.
+# worker per core, into out/quick-DATE (or the directory given). Prints the summary at the end
+# and writes the sweep's report (DIR/report/index.html).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 
@@ -9,3 +10,4 @@ out=${1:-$ribo_root/out/quick-$(date +%Y%m%d-%H%M%S)}
   --log-file "$out.log"
 echo "== $out/summary.csv"
 column -s, -t <"$out/summary.csv" 2>/dev/null || cat "$out/summary.csv"
+"$ribo_build/master/ribo-master" report "$out" 2>>"$out.log" | sed 's/^/== report: /'
