@@ -13,7 +13,14 @@ SweepCore::SweepCore(const SweepPlan& plan, const SweepOptions& options)
     : plan_(plan),
       options_(options),
       final_best_(plan.runs.size()),
-      cache_(plan.treatments.size()) {}
+      cache_(plan.treatments.size()) {
+  for (const TreatmentPlan& treatment : plan_.treatments) {
+    pb::EvaluationJob tail;
+    *tail.mutable_ribbon() = treatment.ribbon;
+    *tail.mutable_simulation() = treatment.simulation;
+    job_tail_.push_back(tail.SerializeAsString());
+  }
+}
 
 Result<SweepCore> SweepCore::Create(const SweepPlan& plan,
                                     const std::map<std::uint32_t, pb::RunCheckpoint>& checkpoints,
@@ -94,10 +101,10 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
   for (const Job& job : jobs) {
     scratch_->Reset();
     auto& message = *google::protobuf::Arena::CreateMessage<pb::EvaluationJob>(scratch_->get());
-    if (!options_.cache) {
-      // Without a cache the master need not know the pattern: the worker decodes the genome.
-      GenomeToProto(job.genome, message.mutable_genome());
-    } else {
+    message.mutable_key()->set_run(run);
+    message.mutable_key()->set_generation(job.key.generation);
+    message.mutable_key()->set_individual(job.key.individual);
+    if (options_.cache) {
       Result<Network> network = Network::Compile(job.genome);
       std::optional<std::string> problem =
           network ? CheckRibbonNetwork(*network, treatment.layout) : network.error();
@@ -120,13 +127,14 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
       }
       message.set_fold_pattern(std::move(pattern));
     }
-    message.mutable_key()->set_run(run);
-    message.mutable_key()->set_generation(job.key.generation);
-    message.mutable_key()->set_individual(job.key.individual);
-    *message.mutable_ribbon() = treatment.ribbon;
-    *message.mutable_simulation() = treatment.simulation;
-    ready_.push_back(
-        OutgoingJob{run, job.key.generation, job.key.individual, message.SerializeAsString()});
+    // Fields in number order, as the generated serializer writes them: key (3), then the genome
+    // (5) or the pattern (6), then ribbon and simulation (7, 8).
+    std::string bytes = message.SerializeAsString();
+    // Without a cache the master need not know the pattern: the worker decodes the genome.
+    if (!options_.cache)
+      AppendGenomeField(pb::EvaluationJob::kGenomeFieldNumber, job.genome, &bytes);
+    bytes += job_tail_[t];
+    ready_.push_back(OutgoingJob{run, job.key.generation, job.key.individual, std::move(bytes)});
   }
 }
 

@@ -92,6 +92,9 @@ class SweepCore {
   std::deque<OutgoingJob> ready_;
   // Each job is built here, serialised, and cleared (held by pointer: arenas do not move).
   std::unique_ptr<ReusableArena> scratch_ = std::make_unique<ReusableArena>();
+  // Per treatment, the ribbon and simulation fields of its jobs, serialised once: they close
+  // every job's bytes (the highest field numbers come last, so the bytes stay canonical).
+  std::vector<std::string> job_tail_;
   std::vector<std::unordered_map<std::string, JobOutcome>> cache_;  // Per treatment; lookups only.
   std::map<std::uint32_t, std::pair<std::uint64_t, std::uint64_t>>
       generation_cache_;  // Lookups, hits.

@@ -6,6 +6,7 @@
 
 #include "common/proto/message_io.h"
 #include "common/ribbon/seed_genome.h"
+#include "common/util/rng.h"
 
 namespace ribo {
 namespace {
@@ -20,6 +21,31 @@ TEST(Convert, GenomeRoundTrips) {
   Result<Genome> back = GenomeFromProto(GenomeToProto(genome));
   ASSERT_TRUE(back.ok()) << back.error();
   EXPECT_EQ(*back, genome);
+}
+
+TEST(Convert, GenomeWireBytesAreTheSerializersBytes) {
+  // Random genomes, large ids and innovations, negative and non-integral weights, every
+  // activation and kind: the bytes must equal what the generated code writes.
+  Rng rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    Genome genome = RibbonSeedGenome(trial % 2 == 0, rng.Uniform(-3, 3));
+    genome.id = rng.NextU64() >> (trial % 64);
+    for (int h = 0; h < trial % 7; ++h) {
+      const auto id = static_cast<std::uint32_t>(6 + rng.Below(1u << (h * 4)));
+      genome.nodes.push_back(
+          {id, NodeKind::kHidden, kHiddenActivations[rng.Below(kHiddenActivations.size())]});
+      genome.connections.push_back(
+          {rng.NextU64() >> rng.Below(64), 0, id, rng.Normal() * 1e3, rng.Chance(0.5)});
+    }
+    pb::EvaluationJob job;
+    job.mutable_key()->set_run(3);
+    GenomeToProto(genome, job.mutable_genome());
+    pb::EvaluationJob key_only;
+    key_only.mutable_key()->set_run(3);
+    std::string bytes = key_only.SerializeAsString();
+    AppendGenomeField(pb::EvaluationJob::kGenomeFieldNumber, genome, &bytes);
+    ASSERT_EQ(bytes, job.SerializeAsString()) << "trial " << trial;
+  }
 }
 
 TEST(Convert, HiddenNodeWithoutActivationIsRejected) {
