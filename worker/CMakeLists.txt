@@ -19,8 +19,17 @@ add_library(ribo_worker_serve STATIC serve/evaluator_thread.cc serve/serve.cc)
 target_link_libraries(ribo_worker_serve PUBLIC ribo_worker_job ribo_envelope cppzmq spdlog::spdlog
   PRIVATE ribo_warnings)
 
+# Recording a simulation's poses for replays (ribo.v1.Trajectory).
+add_library(ribo_worker_replay STATIC replay/trajectory_recorder.cc)
+target_link_libraries(ribo_worker_replay PUBLIC ribo_sim ribo_proto PRIVATE ribo_warnings)
+
+# Folded robots as triangle meshes (STL, OBJ); pure, bytes in memory.
+add_library(ribo_export STATIC export/mesh.cc)
+target_link_libraries(ribo_export PUBLIC ribo_sim PRIVATE ribo_warnings)
+
 add_executable(ribo-worker main.cc cli/robot_options.cc)
-target_link_libraries(ribo-worker PRIVATE ribo_worker_serve ribo_common_cli ribo_warnings)
+target_link_libraries(ribo-worker PRIVATE ribo_worker_serve ribo_worker_replay ribo_export
+  ribo_common_cli ribo_warnings)
 
 if(RIBO_BUILD_BENCHMARKS)
   add_executable(ribo-bench-eval bench/eval_bench.cc)

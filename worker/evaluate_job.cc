@@ -114,6 +114,15 @@ Result<EvaluationRequest> RequestFromJob(const pb::EvaluationJob& job) {
   return request;
 }
 
+Result<FoldedJob> FoldJob(const pb::EvaluationJob& job) {
+  Result<EvaluationRequest> request = RequestFromJob(job);
+  if (!request) return Error{request.error()};
+  Result<FoldPattern> pattern = ResolveFoldPattern(*request);
+  if (!pattern) return Error{pattern.error()};
+  FoldedRibbon ribbon = FoldRibbon(*pattern, request->layout.motor_spacing, request->folding);
+  return FoldedJob{std::move(request).value(), std::move(pattern).value(), std::move(ribbon)};
+}
+
 pb::EvaluationResult ResultToProto(const Evaluation& e, const pb::EvaluationJob& job,
                                    double compute_time_s) {
   pb::EvaluationResult result;
@@ -138,12 +147,12 @@ pb::EvaluationResult ResultToProto(const Evaluation& e, const pb::EvaluationJob&
   return result;
 }
 
-pb::EvaluationResult EvaluateJob(const pb::EvaluationJob& job) {
+pb::EvaluationResult EvaluateJob(const pb::EvaluationJob& job, StepObserver* steps) {
   const auto begin = std::chrono::steady_clock::now();
   Result<EvaluationRequest> request = RequestFromJob(job);
   Evaluation evaluation;
   if (request) {
-    evaluation = Evaluate(*request);
+    evaluation = Evaluate(*request, nullptr, steps);
   } else {
     evaluation.status = EvaluationStatus::kInvalidInput;
     evaluation.reason = request.error();

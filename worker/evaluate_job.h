@@ -3,6 +3,7 @@
 // message that names the job.
 #pragma once
 
+#include "common/ribbon/geometry.h"
 #include "common/util/result.h"
 #include "ribo/v1/ribo.pb.h"
 #include "worker/sim/evaluate.h"
@@ -18,12 +19,21 @@ void PhysicsToProto(const PhysicsConfig& c, pb::SimulationSpec* m);
 // Everything a job asks for, or why it cannot be evaluated.
 Result<EvaluationRequest> RequestFromJob(const pb::EvaluationJob& job);
 
+// A job's robot folded, before the fold check and the simulation.
+struct FoldedJob {
+  EvaluationRequest request;
+  FoldPattern pattern;
+  FoldedRibbon ribbon;
+};
+Result<FoldedJob> FoldJob(const pb::EvaluationJob& job);
+
 // The result message for `evaluation` of `job`: the job's identity copied, every outcome field.
 pb::EvaluationResult ResultToProto(const Evaluation& evaluation, const pb::EvaluationJob& job,
                                    double compute_time_s);
 
 // Evaluates a job; invalid jobs give INVALID_INPUT results, never exceptions. Measures its own
-// wall time into compute_time_s, the one field that differs between identical runs.
-pb::EvaluationResult EvaluateJob(const pb::EvaluationJob& job);
+// wall time into compute_time_s, the one field that differs between identical runs. `steps`, if
+// given, watches the simulation (see Evaluate) without changing the result.
+pb::EvaluationResult EvaluateJob(const pb::EvaluationJob& job, StepObserver* steps = nullptr);
 
 }  // namespace ribo

@@ -1,10 +1,11 @@
-// ribo-worker: evaluates ribbon robots. `--connect ENDPOINT` serves a master; `eval` and
-// `fold` work on files and patterns given on the command line.
+// ribo-worker: evaluates ribbon robots. `--connect ENDPOINT` serves a master; `eval`, `fold`,
+// `replay` and `export` work on files and patterns given on the command line.
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
+#include <fstream>
 #include <functional>
 #include <iostream>
 
@@ -14,6 +15,8 @@
 #include "common/ribbon/geometry.h"
 #include "worker/cli/robot_options.h"
 #include "worker/evaluate_job.h"
+#include "worker/export/mesh.h"
+#include "worker/replay/trajectory_recorder.h"
 #include "worker/serve/serve.h"
 
 namespace {
@@ -60,14 +63,93 @@ ribo::Result<std::string> EvalLine(const ribo::v1::EvaluationJob& job) {
 
 // The folded geometry of a robot, with its collision verdict.
 ribo::Result<std::string> FoldLine(const ribo::v1::EvaluationJob& job) {
-  const auto request = ribo::RequestFromJob(job);
-  if (!request) return ribo::Error{request.error()};
-  const auto pattern = ribo::ResolveFoldPattern(*request);
-  if (!pattern) return ribo::Error{pattern.error()};
-  const ribo::FoldedRibbon ribbon =
-      ribo::FoldRibbon(*pattern, request->layout.motor_spacing, request->folding);
-  const auto collision = ribo::FindFoldCollision(ribbon, request->folding.overlap_tolerance_m);
-  return ribo::ToJsonLine(ribo::FoldedRobotToProto(*pattern, ribbon, collision));
+  const auto folded = ribo::FoldJob(job);
+  if (!folded) return ribo::Error{folded.error()};
+  const auto collision =
+      ribo::FindFoldCollision(folded->ribbon, folded->request.folding.overlap_tolerance_m);
+  return ribo::ToJsonLine(ribo::FoldedRobotToProto(folded->pattern, folded->ribbon, collision));
+}
+
+// Writes `bytes` to `path`, or to stdout for "-".
+ribo::Result<bool> WriteOutput(const std::string& path, const std::string& bytes) {
+  if (path == "-") {
+    std::cout << bytes << std::flush;
+    return static_cast<bool>(std::cout);
+  }
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << bytes;
+  out.close();
+  if (!out) return ribo::Error{"--out " + path + ": cannot write the file"};
+  return true;
+}
+
+struct ReplayOptions {
+  std::uint32_t every_steps = 5;
+  std::string out = "-";
+};
+
+// The robot simulated as `eval` simulates it, with its poses: one JSON object.
+int Replay(const ReplayOptions& replay, const ribo::RobotOptions& options) {
+  const auto job = options.OneJob();
+  if (!job) {
+    PrintError("replay", job.error());
+    return kExitBadInput;
+  }
+  ribo::TrajectoryRecorder recorder(replay.every_steps);
+  const ribo::v1::EvaluationResult result = ribo::EvaluateJob(*job, &recorder);
+  if (result.status() == ribo::v1::INVALID_INPUT) {
+    PrintError("replay", options.Labels().front() + ": " + result.reason());
+    return kExitBadInput;
+  }
+  const ribo::v1::Trajectory trajectory =
+      std::move(recorder).Finish(result, job->simulation().time_step_s());
+  const auto written = WriteOutput(replay.out, ribo::ToJsonLine(trajectory) + "\n");
+  if (!written) {
+    PrintError("replay", written.error());
+    return kExitBadInput;
+  }
+  return 0;
+}
+
+struct ExportOptions {
+  std::string format;
+  std::string units = "m";
+  std::string out;
+  bool per_segment = false;
+};
+
+// The folded robot as a triangle mesh file.
+int Export(const ExportOptions& mesh_options, const ribo::RobotOptions& options) {
+  const auto fail = [](const std::string& message) {
+    PrintError("export", message);
+    return kExitBadInput;
+  };
+  if (mesh_options.format != "stl" && mesh_options.format != "obj") {
+    return fail("--format " + mesh_options.format + ": expected stl or obj");
+  }
+  if (mesh_options.units != "m" && mesh_options.units != "mm") {
+    return fail("--units " + mesh_options.units + ": expected m or mm");
+  }
+  const auto job = options.OneJob();
+  if (!job) return fail(job.error());
+  const auto folded = ribo::FoldJob(*job);
+  if (!folded) return fail(options.Labels().front() + ": " + folded.error());
+
+  const std::vector<ribo::PartBox> boxes = ribo::PlanBoxes(
+      folded->ribbon, mesh_options.per_segment ? ribo::BoxPlan::kOnePerSegment
+                                               : ribo::BoxPlan::kStraightRunsMerged);
+  const double scale = mesh_options.units == "mm" ? 1000.0 : 1.0;
+  const ribo::TriangleMesh mesh = ribo::BoxesToMesh(boxes, scale);
+  const std::string title =
+      "ribo folded robot, " + std::to_string(folded->pattern.size()) + " segments, a motor every " +
+      std::to_string(folded->request.layout.motor_spacing) + ", units " + mesh_options.units;
+  const std::string bytes =
+      mesh_options.format == "stl"
+          ? ribo::BinaryStl(mesh, title)
+          : ribo::ObjText(mesh, title + ", folds " + ribo::FormatFoldPattern(folded->pattern));
+  const auto written = WriteOutput(mesh_options.out, bytes);
+  if (!written) return fail(written.error());
+  return 0;
 }
 
 int Main(int argc, char** argv) {
@@ -92,15 +174,58 @@ int Main(int argc, char** argv) {
       "fold", "Print the folded geometry as JSON: segments, motors, collision verdict");
   const ribo::RobotOptions fold_options(*fold);
 
+  CLI::App* replay = app.add_subcommand(
+      "replay",
+      "Simulate one robot as eval does and record every body's pose: one JSON object "
+      "(ribo.v1.Trajectory) with the result, the bodies' boxes, the motors and the frames");
+  const ribo::RobotOptions replay_options(*replay);
+  ReplayOptions replay_settings;
+  replay
+      ->add_option("--every", replay_settings.every_steps,
+                   "Record every N-th step (step 0 and the last step always)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber)
+      ->group("Output");
+  replay->add_option("--out", replay_settings.out, "Write to FILE; - is stdout")
+      ->type_name("FILE")
+      ->capture_default_str()
+      ->group("Output");
+
+  CLI::App* mesh = app.add_subcommand(
+      "export",
+      "Write one folded robot (as folded, before simulation) as a triangle mesh for 3D "
+      "printing: a closed box shell per straight run of segments; overlapping shells intersect "
+      "and slicers take their union");
+  const ribo::RobotOptions export_options(*mesh);
+  ExportOptions export_settings;
+  mesh->add_option("--format", export_settings.format,
+                   "stl (binary STL) or obj (Wavefront OBJ, one object per box)")
+      ->required()
+      ->group("Output");
+  mesh->add_option("--units", export_settings.units, "m or mm (coordinates times 1000)")
+      ->capture_default_str()
+      ->group("Output");
+  mesh->add_option("--out", export_settings.out, "The mesh file to write; - is stdout")
+      ->type_name("FILE")
+      ->required()
+      ->group("Output");
+  mesh->add_flag("--per-segment", export_settings.per_segment,
+                 "One box per segment instead of one per straight run")
+      ->group("Output");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;  // --help is not an error; anything else is input.
   }
   if (eval->parsed()) return ForEachJob("eval", eval_options, EvalLine);
   if (fold->parsed()) return ForEachJob("fold", fold_options, FoldLine);
+  if (replay->parsed()) return Replay(replay_settings, replay_options);
+  if (mesh->parsed()) return Export(export_settings, export_options);
   if (serve.endpoint.empty()) {
-    std::cerr << "ribo-worker: give --connect ENDPOINT, or a command (eval, fold); see --help\n";
+    std::cerr << "ribo-worker: give --connect ENDPOINT, or a command (eval, fold, replay, "
+                 "export); see --help\n";
     return kExitBadInput;
   }
   spdlog::set_level(spdlog::level::from_str(log_level));

@@ -5,9 +5,20 @@ ribo_add_test(worker_sim_tests LABEL unit
 ribo_add_test(worker_job_tests LABEL unit
   SOURCES evaluate_job_test.cc
   LIBS ribo_worker_job)
+ribo_add_test(worker_replay_tests LABEL unit
+  SOURCES trajectory_recorder_test.cc
+  LIBS ribo_worker_replay ribo_worker_job)
+
+# Reading meshes back and checking them (closed, outward), for the export tests.
+add_library(ribo_mesh_check STATIC mesh_check.cc)
+target_link_libraries(ribo_mesh_check PUBLIC ribo_common PRIVATE ribo_warnings)
+ribo_add_test(worker_export_tests LABEL unit
+  SOURCES mesh_test.cc
+  LIBS ribo_export ribo_mesh_check)
+
 ribo_add_test(worker_cli_tests LABEL multiprocess
-  SOURCES worker_cli_test.cc
-  LIBS ribo_test_support)
+  SOURCES worker_cli_test.cc replay_export_cli_test.cc
+  LIBS ribo_test_support ribo_mesh_check ribo_common_proto)
 add_dependencies(worker_cli_tests ribo-worker)
 ribo_add_test(engine_comparison_tests LABEL integration
   SOURCES engine_comparison_test.cc

@@ -86,6 +86,16 @@ Result<std::vector<pb::EvaluationJob>> RobotOptions::Jobs() const {
   return jobs;
 }
 
+Result<pb::EvaluationJob> RobotOptions::OneJob() const {
+  Result<std::vector<pb::EvaluationJob>> jobs = Jobs();
+  if (!jobs) return Error{jobs.error()};
+  if (jobs->size() != 1) {
+    return Error{"one robot at a time: give one genome file or one --folds PATTERN, not " +
+                 std::to_string(jobs->size())};
+  }
+  return std::move(jobs->front());
+}
+
 std::vector<std::string> RobotOptions::Labels() const {
   std::vector<std::string> labels = genome_files_;
   for (std::size_t i = 0; i < folds_.size(); ++i)

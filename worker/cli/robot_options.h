@@ -1,5 +1,5 @@
-// The options `ribo-worker eval` and `fold` share: which robots, on which ribbon, with which
-// model numbers.
+// The options `ribo-worker eval`, `fold`, `replay` and `export` share: which robots, on which
+// ribbon, with which model numbers.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -20,6 +20,9 @@ class RobotOptions {
   // One job per genome file and per --folds pattern, in the order given. Fails with a one-line
   // message on an unreadable genome file or a bad option value.
   Result<std::vector<::ribo::v1::EvaluationJob>> Jobs() const;
+
+  // The one robot of a command that writes one file; fails unless exactly one is given.
+  Result<::ribo::v1::EvaluationJob> OneJob() const;
 
   // A label per job for messages: the genome file or "--folds #i".
   std::vector<std::string> Labels() const;

@@ -57,7 +57,8 @@ Result<FoldPattern> ResolveFoldPattern(const EvaluationRequest& request) {
   return pattern;
 }
 
-Evaluation Evaluate(const EvaluationRequest& request, PhaseObserver* observer) {
+Evaluation Evaluate(const EvaluationRequest& request, PhaseObserver* observer,
+                    StepObserver* steps) {
   if (auto problem = ValidatePhysics(request.physics)) return Invalid(*problem);
   Result<FoldPattern> resolved = ResolveFoldPattern(request);
   if (!resolved) return Invalid(resolved.error());
@@ -76,12 +77,13 @@ Evaluation Evaluate(const EvaluationRequest& request, PhaseObserver* observer) {
       result.status = EvaluationStatus::kFoldCollision;
       result.reason = "segments " + std::to_string(result.collision->first) + " and " +
                       std::to_string(result.collision->second) + " overlap";
+      if (steps) ShowStartPose(ribbon, request.layout.collisions, request.physics, *steps);
       return result;
     }
   }
 
   const SimulationOutcome sim =
-      Simulate(ribbon, request.layout.collisions, request.physics, observer);
+      Simulate(ribbon, request.layout.collisions, request.physics, observer, steps);
   result.status =
       sim.status == SimulationStatus::kOk ? EvaluationStatus::kOk : EvaluationStatus::kUnstable;
   if (sim.status == SimulationStatus::kUnstable) {

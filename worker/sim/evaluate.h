@@ -45,8 +45,11 @@ struct Evaluation {
 };
 
 // Expected failures are statuses, never exceptions. Deterministic: the same request gives the
-// same Evaluation bit for bit. One evaluation at a time per process (see simulate.h).
-Evaluation Evaluate(const EvaluationRequest& request, PhaseObserver* observer = nullptr);
+// same Evaluation bit for bit. One evaluation at a time per process (see simulate.h). `steps`,
+// if given, watches the simulation; for a robot the fold check rejects it sees the start pose
+// only (step 0), and for invalid input nothing.
+Evaluation Evaluate(const EvaluationRequest& request, PhaseObserver* observer = nullptr,
+                    StepObserver* steps = nullptr);
 
 // The fold pattern a request describes: the CPPN decoded for its layout, or the given pattern
 // checked against the layout. Fails with the reason on invalid input of any kind.

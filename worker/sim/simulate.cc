@@ -126,14 +126,40 @@ bool IsUnstable(const std::vector<dBodyID>& bodies, double limit) {
   return false;
 }
 
-}  // namespace
-
-double WalkingFitness(const Eigen::Vector3d& start, const Eigen::Vector3d& end) {
-  return std::hypot(start.x() - end.x(), start.y() - end.y()) - std::fabs(start.z() - end.z());
+// The robot as built, in body frames, for a step observer. Bodies start unrotated, so a point's
+// body-frame coordinates are its world coordinates minus the body's position.
+BuiltRobot DescribeRobot(const FoldedRibbon& ribbon, const std::vector<PartBox>& boxes,
+                         const Eigen::Vector3d& lift, const std::vector<dBodyID>& bodies) {
+  const auto position = [&bodies](std::uint32_t b) {
+    const dReal* p = dBodyGetPosition(bodies[b]);
+    return Eigen::Vector3d(p[0], p[1], p[2]);
+  };
+  BuiltRobot robot;
+  robot.boxes = boxes;
+  for (PartBox& box : robot.boxes) box.center += lift - position(box.part);
+  for (std::uint32_t j = 0; j < ribbon.motors.size(); ++j) {
+    const Eigen::Vector3d anchor = ribbon.motors[j].anchor + lift;
+    robot.hinges.push_back(
+        {j, j + 1, anchor - position(j), anchor - position(j + 1), ribbon.motors[j].axis});
+  }
+  return robot;
 }
 
-SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,
-                           const PhysicsConfig& physics, PhaseObserver* observer) {
+void ReportPoses(const std::vector<dBodyID>& bodies, std::uint32_t step,
+                 std::vector<BodyPose>& poses, StepObserver& observer) {
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const dReal* p = dBodyGetPosition(bodies[b]);
+    const dReal* q = dBodyGetQuaternion(bodies[b]);
+    poses[b].position = Eigen::Vector3d(p[0], p[1], p[2]);
+    poses[b].quaternion = {q[0], q[1], q[2], q[3]};
+  }
+  observer.Stepped(step, poses);
+}
+
+// Simulate, for `steps` steps (0: build and observe only).
+SimulationOutcome Run(const FoldedRibbon& ribbon, CollisionMode collisions,
+                      const PhysicsConfig& physics, std::uint32_t steps, PhaseObserver* observer,
+                      StepObserver* step_observer) {
   const auto enter = [observer](SimulationPhase phase) {
     if (observer) observer->Enter(phase);
   };
@@ -217,8 +243,14 @@ SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,
   BroadPhaseContacts broad(boxes, geoms, scene.ground(), parts_collide);
   SimulationOutcome outcome;
   outcome.start_com = CenterOfMass(bodies, body_mass);
+  std::vector<BodyPose> poses;
+  if (step_observer) {
+    step_observer->Built(DescribeRobot(ribbon, boxes, lift, bodies));
+    poses.resize(bodies.size());
+    ReportPoses(bodies, 0, poses, *step_observer);
+  }
   const double limit = physics.target_limit_deg * kDegree;
-  for (std::uint32_t step = 0; step < physics.steps; ++step) {
+  for (std::uint32_t step = 0; step < steps; ++step) {
     // Servo every hinge towards its sine target.
     for (std::uint32_t j = 0; j < hinges.size(); ++j) {
       const double phase =
@@ -237,6 +269,7 @@ SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,
     dWorldQuickStep(scene.world(), physics.time_step_s);
     dJointGroupEmpty(scene.contacts());
     outcome.steps_simulated = step + 1;
+    if (step_observer) ReportPoses(bodies, step + 1, poses, *step_observer);
     if (IsUnstable(bodies, physics.instability_limit_m)) {
       outcome.status = SimulationStatus::kUnstable;
       break;
@@ -248,6 +281,23 @@ SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,
                         : 0.0;
   enter(SimulationPhase::kDone);
   return outcome;
+}
+
+}  // namespace
+
+double WalkingFitness(const Eigen::Vector3d& start, const Eigen::Vector3d& end) {
+  return std::hypot(start.x() - end.x(), start.y() - end.y()) - std::fabs(start.z() - end.z());
+}
+
+SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,
+                           const PhysicsConfig& physics, PhaseObserver* observer,
+                           StepObserver* steps) {
+  return Run(ribbon, collisions, physics, physics.steps, observer, steps);
+}
+
+void ShowStartPose(const FoldedRibbon& ribbon, CollisionMode collisions,
+                   const PhysicsConfig& physics, StepObserver& steps) {
+  (void)Run(ribbon, collisions, physics, /*steps=*/0, nullptr, &steps);
 }
 
 }  // namespace ribo

@@ -4,10 +4,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
+#include <vector>
 
 #include "common/ribbon/geometry.h"
 #include "common/ribbon/ribbon_config.h"
+#include "worker/sim/body_plan.h"
 #include "worker/sim/physics_config.h"
 
 namespace ribo {
@@ -34,12 +37,53 @@ class PhaseObserver {
   virtual void Enter(SimulationPhase phase) = 0;
 };
 
+// A hinge as built, for observers: the bodies it joins and where, in each body's own frame.
+struct BuiltHinge {
+  std::uint32_t first_body = 0;                             // Part j.
+  std::uint32_t second_body = 0;                            // Part j + 1.
+  Eigen::Vector3d first_anchor = Eigen::Vector3d::Zero();   // In the first body's frame. m.
+  Eigen::Vector3d second_anchor = Eigen::Vector3d::Zero();  // In the second body's frame. m.
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitY();          // In the first body's frame.
+};
+
+// The robot as the simulation built it: body b is part b, its origin at the part's centre of
+// mass, its frame aligned with the world's at the start (ODE's identity rotation).
+struct BuiltRobot {
+  std::vector<PartBox> boxes;  // The geoms the engine simulates, `center` in its body's frame.
+  std::vector<BuiltHinge> hinges;
+};
+
+// A body's pose in the world frame, as ODE reports it.
+struct BodyPose {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // Of the body's origin. m.
+  std::array<double, 4> quaternion = {1, 0, 0, 0};     // w, x, y, z (ODE's order).
+};
+
+// Watches the robot move, for replays. The simulation only reads its state for the observer, so
+// a run with an observer gives the same outcome bit for bit as one without.
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  // Once, after the robot is built and before the first step.
+  virtual void Built(const BuiltRobot& robot) = 0;
+  // After `step` steps, every body's pose: step 0 is the start, then every step up to and
+  // including the last simulated (also the one that found the robot unstable).
+  virtual void Stepped(std::uint32_t step, const std::vector<BodyPose>& poses) = 0;
+};
+
 // Builds one rigid body per part, hinge motors at the part boundaries, places the robot with its
 // lowest point drop_height above the ground, and steps it. With CollisionMode::kOn segments of
 // different parts collide (except the two that meet at a hinge); with kOff only the ground does.
 // REQUIRES: ValidatePhysics(physics) passes.
 SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,
-                           const PhysicsConfig& physics, PhaseObserver* observer = nullptr);
+                           const PhysicsConfig& physics, PhaseObserver* observer = nullptr,
+                           StepObserver* steps = nullptr);
+
+// Builds the robot as Simulate does and shows it to `steps` at step 0 without stepping: the
+// start pose of a robot that is not simulated (one the fold check rejects).
+// REQUIRES: ValidatePhysics(physics) passes.
+void ShowStartPose(const FoldedRibbon& ribbon, CollisionMode collisions,
+                   const PhysicsConfig& physics, StepObserver& steps);
 
 // Eq. (1): horizontal distance between start and end minus the change in height.
 double WalkingFitness(const Eigen::Vector3d& start, const Eigen::Vector3d& end);
