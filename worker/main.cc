@@ -184,7 +184,7 @@ int Main(int argc, char** argv) {
       ->add_option("--every", replay_settings.every_steps,
                    "Record every N-th step (step 0 and the last step always)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, 1000000))
       ->group("Output");
   replay->add_option("--out", replay_settings.out, "Write to FILE; - is stdout")
       ->type_name("FILE")
