@@ -5,13 +5,11 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
-const kStepsPerSecond = 100;  // ODE steps of 0.01 s: real time.
 
-// A 3x3 row-major rotation or a quaternion (w, x, y, z), as three.js's quaternion.
+// A box's 3x3 row-major rotation in its body's frame, as three.js's quaternion.
 function Orientation(values) {
   const q = new THREE.Quaternion();
-  if (!values || values.length === 0) return q;
-  if (values.length === 4) return q.set(values[1], values[2], values[3], values[0]);
+  if (!values || values.length !== 9) return q;
   const m = new THREE.Matrix4().set(
       values[0], values[1], values[2], 0, values[3], values[4], values[5], 0,
       values[6], values[7], values[8], 0, 0, 0, 0, 1);
@@ -36,8 +34,8 @@ function BuildRobot(trajectory, scene) {
     return group;
   });
   for (const motor of trajectory.motors || []) {
-    const body = motor.first_body ?? motor.bodies?.[0] ?? 0;
-    const anchor = motor.anchor_in_first ?? motor.first_anchor ?? motor.anchor;
+    const body = motor.first_body ?? 0;
+    const anchor = motor.first_anchor;
     if (!groups[body] || !anchor) continue;
     const mesh = new THREE.Mesh(new THREE.SphereGeometry(0.12, 16, 12), motorMaterial);
     mesh.position.fromArray(anchor);
@@ -104,6 +102,7 @@ function Start() {
     let index = 0;
     let last = performance.now();
     const every = trajectory.every_steps || 1;
+    const stepSeconds = trajectory.time_step_s || 0.01;  // Played in simulated real time.
     const show = (i) => {
       index = i;
       const step = frames.length ? ShowFrame(trajectory, groups, i) : 0;
@@ -120,7 +119,7 @@ function Start() {
     if (slider) slider.oninput = () => { playing = false; if (button) button.textContent = 'play'; show(Number(slider.value)); };
     show(0);
     const tick = (now) => {
-      if (playing && frames.length > 1 && now - last >= (1000 * every) / kStepsPerSecond) {
+      if (playing && frames.length > 1 && now - last >= 1000 * every * stepSeconds) {
         last = now;
         show((index + 1) % frames.length);
       }
