@@ -29,3 +29,7 @@ target_link_libraries(ribo_common_cli PUBLIC ribo_common_proto CLI11::CLI11 PRIV
 # The protocol's framing, shared by master and worker (bytes <-> envelopes; no sockets).
 add_library(ribo_envelope STATIC net/envelope.cc)
 target_link_libraries(ribo_envelope PUBLIC ribo_common ribo_proto PRIVATE ribo_warnings)
+
+# CURVE key files, key pairs and allow-lists (over libzmq's Z85 and CURVE functions).
+add_library(ribo_curve STATIC net/curve_keys.cc)
+target_link_libraries(ribo_curve PUBLIC ribo_common PRIVATE cppzmq ribo_warnings)

@@ -33,14 +33,16 @@ target_link_libraries(ribo_sweep_core PUBLIC ribo_neat_proto ribo_worker_job rib
 # The shells: the dispatcher socket, local workers, the sweep directory, the main loop.
 add_library(ribo_sweep STATIC
   cluster/dispatcher.cc
+  cluster/endpoint_policy.cc
   cluster/local_workers.cc
+  cluster/zap_handler.cc
   sweep/progress_line.cc
   sweep/run_sweep.cc
   sweep/sweep_dir.cc)
-target_link_libraries(ribo_sweep PUBLIC ribo_sweep_core ribo_envelope cppzmq spdlog::spdlog
+target_link_libraries(ribo_sweep PUBLIC ribo_sweep_core ribo_envelope ribo_curve cppzmq spdlog::spdlog
   PRIVATE ribo_warnings)
 
-add_executable(ribo-master main.cc cli/sweep_commands.cc)
+add_executable(ribo-master main.cc cli/keygen_command.cc cli/sweep_commands.cc)
 target_link_libraries(ribo-master PRIVATE ribo_sweep ribo_domains ribo_neat_proto ribo_common_cli
   ribo_warnings)
 

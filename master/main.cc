@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "common/cli/message_options.h"
+#include "master/cli/keygen_command.h"
 #include "master/cli/sweep_commands.h"
 #include "master/domains/fold_target.h"
 #include "master/domains/trials.h"
@@ -78,6 +79,7 @@ int Main(int argc, char** argv) {
       "fold-target", "Evolve a ribbon CPPN to fold a known target pattern, many times");
   const TrialOptions fold_options(*fold_command);
   ribo::SweepCommands sweeps(app);
+  const ribo::KeygenCommand keygen(app);
 
   try {
     app.parse(argc, argv);
@@ -86,6 +88,7 @@ int Main(int argc, char** argv) {
   }
 
   if (sweeps.parsed()) return sweeps.Run();
+  if (keygen.parsed()) return keygen.Run();
   if (xor_command->parsed()) return RunTrialCommand("xor", ribo::XorProblem(), xor_options);
   return RunTrialCommand("fold-target", ribo::FoldTargetProblem(ribo::DefaultFoldTarget()),
                          fold_options);

@@ -14,7 +14,7 @@ target_link_libraries(ribo_worker_job PUBLIC ribo_sim ribo_common_proto PRIVATE 
 
 # The socket loop: connect, hello, jobs in, results out, heartbeats, reconnection.
 add_library(ribo_worker_serve STATIC serve/evaluator_thread.cc serve/serve.cc)
-target_link_libraries(ribo_worker_serve PUBLIC ribo_worker_job ribo_envelope cppzmq spdlog::spdlog
+target_link_libraries(ribo_worker_serve PUBLIC ribo_worker_job ribo_envelope ribo_curve cppzmq spdlog::spdlog
   PRIVATE ribo_warnings)
 
 add_executable(ribo-worker main.cc cli/robot_options.cc)

@@ -84,6 +84,14 @@ int Main(int argc, char** argv) {
                "Exit when the master ends its sweep (for workers a master starts itself)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
       ->capture_default_str();
+  std::string curve_secret;
+  std::string master_key;
+  app.add_option("--curve-secret", curve_secret,
+                 "This worker's CURVE secret key (ribo-master keygen); needs --master-key")
+      ->type_name("FILE");
+  app.add_option("--master-key", master_key,
+                 "The master's CURVE public key (its .pub file): talk only to that master")
+      ->type_name("FILE");
 
   CLI::App* eval =
       app.add_subcommand("eval", "Evaluate genomes or fold patterns; one JSON line each");
@@ -102,6 +110,27 @@ int Main(int argc, char** argv) {
   if (serve.endpoint.empty()) {
     std::cerr << "ribo-worker: give --connect ENDPOINT, or a command (eval, fold); see --help\n";
     return kExitBadInput;
+  }
+  if (curve_secret.empty() != master_key.empty()) {
+    std::cerr << "ribo-worker: --curve-secret and --master-key go together\n";
+    return kExitBadInput;
+  }
+  if (!curve_secret.empty()) {
+    if (!ribo::CurveAvailable()) {
+      std::cerr << "ribo-worker: this libzmq was built without CURVE\n";
+      return kExitBadInput;
+    }
+    ribo::Result<ribo::CurveKeyPair> own = ribo::ReadSecretKeyFile(curve_secret);
+    if (!own) {
+      std::cerr << "ribo-worker: --curve-secret " << own.error() << "\n";
+      return kExitBadInput;
+    }
+    ribo::Result<std::string> master = ribo::ReadPublicKeyFile(master_key);
+    if (!master) {
+      std::cerr << "ribo-worker: --master-key " << master.error() << "\n";
+      return kExitBadInput;
+    }
+    serve.curve = ribo::ServeOptions::Curve{std::move(own).value(), std::move(master).value()};
   }
   spdlog::set_level(spdlog::level::from_str(log_level));
   spdlog::set_pattern("%Y-%m-%d %H:%M:%S.%e [worker %P] %l: %v");

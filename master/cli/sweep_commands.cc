@@ -71,6 +71,19 @@ void SweepCommands::AddShared(CLI::App& command) {
       ->capture_default_str()
       ->check(CLI::Range(1U, 100000U));
   command.add_flag("--no-cache", no_cache_, "Evaluate repeated fold patterns again");
+  command
+      .add_option("--curve-secret", options_.curve_secret_file,
+                  "The master's CURVE secret key (ribo-master keygen): encrypt, and admit only "
+                  "workers listed in --authorized-keys")
+      ->type_name("FILE");
+  command
+      .add_option("--authorized-keys", options_.authorized_keys,
+                  "Public keys of the workers allowed to join: a file of keys, one a line, or a "
+                  "directory of *.pub files")
+      ->type_name("FILE_OR_DIR");
+  command.add_flag("--insecure-bind", options_.insecure_bind,
+                   "Allow --bind on a non-loopback address without keys (anyone who reaches it "
+                   "can join)");
 }
 
 int SweepCommands::Run() {

@@ -22,6 +22,13 @@ constexpr std::uint64_t kMalformedLogLimit = 10;
 Dispatcher::Dispatcher(zmq::context_t& context, const std::string& endpoint,
                        DispatcherConfig config)
     : config_(std::move(config)), socket_(context, zmq::socket_type::router) {
+  if (config_.curve) {
+    // The handler first: a socket that binds before it exists admits everyone.
+    zap_.emplace(context, config_.curve->authorized);
+    socket_.set(zmq::sockopt::curve_server, 1);
+    socket_.set(zmq::sockopt::curve_secretkey, config_.curve->server.secret_key);
+    socket_.set(zmq::sockopt::zap_domain, "ribo");
+  }
   socket_.set(zmq::sockopt::linger, 0);
   socket_.set(zmq::sockopt::router_mandatory, 1);
   socket_.set(zmq::sockopt::sndhwm, 100000);
@@ -31,14 +38,20 @@ Dispatcher::Dispatcher(zmq::context_t& context, const std::string& endpoint,
 }
 
 void Dispatcher::Poll(std::chrono::milliseconds timeout, JobSource& source) {
-  zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
+  zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0},
+                             {zap_ ? zap_->socket().handle() : nullptr, 0, ZMQ_POLLIN, 0}};
   try {
-    zmq::poll(&item, 1, timeout);
+    zmq::poll(items, zap_ ? 2 : 1, timeout);
   } catch (const zmq::error_t& e) {
     if (e.num() != EINTR) throw;
     return;  // A signal: the caller decides whether to go on.
   }
-  if (item.revents & ZMQ_POLLIN) Receive(source);
+  // Authentication first: connecting workers wait on it, and it costs little.
+  if (zap_ && (items[1].revents & ZMQ_POLLIN)) {
+    zap_->HandlePending();
+    counters_.keys_refused = zap_->counters().refused;
+  }
+  if (items[0].revents & ZMQ_POLLIN) Receive(source);
   Expire();
   Dispatch(source);
 }
@@ -61,11 +74,20 @@ void Dispatcher::Receive(JobSource& source) {
       }
       continue;
     }
-    Handle(frames[0].to_string(), frames[1].to_string_view(), source);
+    // Under CURVE, libzmq labels each message with the name the ZAP handler gave its key.
+    std::string_view key_name;
+    if (zap_) {
+      try {
+        key_name = frames[1].gets("User-Id");
+      } catch (const zmq::error_t&) {
+      }
+    }
+    Handle(frames[0].to_string(), frames[1].to_string_view(), key_name, source);
   }
 }
 
-void Dispatcher::Handle(const std::string& peer, std::string_view bytes, JobSource& source) {
+void Dispatcher::Handle(const std::string& peer, std::string_view bytes, std::string_view key_name,
+                        JobSource& source) {
   struct ResetArena {
     ReusableArena& arena;
     ~ResetArena() { arena.Reset(); }
@@ -106,7 +128,8 @@ void Dispatcher::Handle(const std::string& peer, std::string_view bytes, JobSour
     welcome.mutable_welcome()->set_epoch(config_.epoch);
     welcome.mutable_welcome()->set_heartbeat_interval_s(config_.heartbeat_interval_s);
     Send(peer, welcome);
-    spdlog::info("worker {} joined (credit {}); {} workers", worker.name, worker.credit,
+    spdlog::info("worker {} joined (credit {}{}); {} workers", worker.name, worker.credit,
+                 key_name.empty() ? std::string() : ", key " + std::string(key_name),
                  workers_.size());
     return;
   }

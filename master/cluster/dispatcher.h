@@ -17,8 +17,10 @@
 #include <tuple>
 #include <zmq.hpp>
 
+#include "common/net/curve_keys.h"
 #include "common/net/envelope.h"
 #include "common/util/result.h"
+#include "master/cluster/zap_handler.h"
 #include "ribo/v1/protocol.pb.h"
 
 namespace ribo {
@@ -38,6 +40,12 @@ struct DispatcherConfig {
   double heartbeat_interval_s = 1.0;
   std::uint32_t missed_beats = 3;  // Silent this many beats: the worker is lost.
   double job_deadline_s = 120.0;   // A job unanswered this long is sent to another worker too.
+  // Set: CURVE encryption, and only workers whose public keys are listed may connect.
+  struct Curve {
+    CurveKeyPair server;  // The master's key pair.
+    AllowList authorized;
+  };
+  std::optional<Curve> curve;
 };
 
 struct DispatcherCounters {
@@ -49,6 +57,7 @@ struct DispatcherCounters {
   std::uint64_t malformed = 0;   // Bytes that were not a protocol message.
   std::uint64_t refused = 0;     // Workers of another protocol version.
   std::uint64_t workers_lost = 0;
+  std::uint64_t keys_refused = 0;  // Connections refused for an unlisted key (CURVE only).
 };
 
 class Dispatcher {
@@ -91,7 +100,8 @@ class Dispatcher {
   };
 
   void Receive(JobSource& source);
-  void Handle(const std::string& peer, std::string_view bytes, JobSource& source);
+  void Handle(const std::string& peer, std::string_view bytes, std::string_view key_name,
+              JobSource& source);
   void HandleResult(const std::string& peer, const ::ribo::v1::EvaluationResult& result,
                     JobSource& source);
   void Dispatch(JobSource& source);
@@ -102,6 +112,7 @@ class Dispatcher {
   void SendJob(const std::string& peer, const Key& key, InFlight& flight, bool resend);
 
   DispatcherConfig config_;
+  std::optional<ZapHandler> zap_;  // Before the socket, which it authenticates.
   zmq::socket_t socket_;
   std::string endpoint_;
   std::map<std::string, Worker> workers_;  // By routing id.

@@ -29,11 +29,12 @@ std::string DefaultWorkerBinary() {
 }
 
 Result<LocalWorkers> LocalWorkers::Start(int count, const std::string& binary,
-                                         const std::string& endpoint, const std::string& log_dir) {
+                                         const std::string& endpoint, const std::string& log_dir,
+                                         std::vector<std::string> extra_args) {
   if (count > 0 && binary.find('/') != std::string::npos && access(binary.c_str(), X_OK) != 0) {
     return Error{binary + ": no worker binary there; give --worker-binary PATH"};
   }
-  LocalWorkers workers(binary, endpoint, log_dir);
+  LocalWorkers workers(binary, endpoint, log_dir, std::move(extra_args));
   std::error_code error;
   fs::create_directories(log_dir, error);
   if (error) return Error{log_dir + ": cannot create: " + error.message()};
@@ -49,6 +50,7 @@ LocalWorkers::LocalWorkers(LocalWorkers&& other) noexcept
     : binary_(std::move(other.binary_)),
       endpoint_(std::move(other.endpoint_)),
       log_dir_(std::move(other.log_dir_)),
+      extra_args_(std::move(other.extra_args_)),
       pids_(std::move(other.pids_)) {
   other.pids_.clear();
 }
@@ -70,9 +72,11 @@ Result<pid_t> LocalWorkers::Spawn(std::size_t index) const {
       dup2(out, 1);
       dup2(out, 2);
     }
-    const char* argv[] = {binary_.c_str(), "--connect", endpoint_.c_str(), "--exit-with-master",
-                          nullptr};
-    execvp(argv[0], const_cast<char* const*>(argv));
+    std::vector<const char*> argv = {binary_.c_str(), "--connect", endpoint_.c_str(),
+                                     "--exit-with-master"};
+    for (const std::string& arg : extra_args_) argv.push_back(arg.c_str());
+    argv.push_back(nullptr);
+    execvp(argv[0], const_cast<char* const*>(argv.data()));
     std::fprintf(stderr, "cannot run %s: %s\n", binary_.c_str(), std::strerror(errno));
     _exit(127);
   }

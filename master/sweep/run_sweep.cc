@@ -7,7 +7,9 @@
 #include <thread>
 #include <zmq.hpp>
 
+#include "common/net/curve_keys.h"
 #include "master/cluster/dispatcher.h"
+#include "master/cluster/endpoint_policy.h"
 #include "master/cluster/local_workers.h"
 #include "master/sweep/progress_line.h"
 #include "master/sweep/sweep_core.h"
@@ -52,9 +54,58 @@ void LogGeneration(const SweepPlan& plan, const CompletedGeneration& done) {
       r.best_segments(), done.cache_hits, done.cache_lookups);
 }
 
+// The master's keys and the allow-list, read from the files given; unset without keys.
+Result<std::optional<DispatcherConfig::Curve>> LoadCurve(const SweepRunOptions& options) {
+  if (options.curve_secret_file.empty() && options.authorized_keys.empty()) {
+    return std::optional<DispatcherConfig::Curve>();
+  }
+  if (options.curve_secret_file.empty() || options.authorized_keys.empty()) {
+    return Error{"--curve-secret and --authorized-keys go together"};
+  }
+  if (!CurveAvailable()) return Error{"this libzmq was built without CURVE"};
+  Result<CurveKeyPair> server = ReadSecretKeyFile(options.curve_secret_file);
+  if (!server) return Error{"--curve-secret " + server.error()};
+  Result<AllowList> authorized = ReadAuthorizedKeys(options.authorized_keys);
+  if (!authorized) return Error{"--authorized-keys " + authorized.error()};
+  return std::optional<DispatcherConfig::Curve>(
+      DispatcherConfig::Curve{std::move(server).value(), std::move(authorized).value()});
+}
+
+// Local workers under CURVE get a key pair made for this master alone, added to its allow-list
+// and written under state/ (secret mode 0600); the arguments that give them their keys.
+Result<std::vector<std::string>> LocalWorkerKeys(const SweepDir& dir,
+                                                 DispatcherConfig::Curve& curve) {
+  Result<CurveKeyPair> pair = GenerateCurveKeyPair();
+  if (!pair) return Error{pair.error()};
+  const std::string prefix = dir.path() + "/state/local-worker";
+  if (Result<bool> written = WriteKeyPair(prefix, *pair, /*overwrite=*/true); !written) {
+    return Error{written.error()};
+  }
+  const std::string master_key = dir.path() + "/state/master.pub";
+  if (Result<bool> written = WriteFileAtomically(master_key, curve.server.public_key + " master\n");
+      !written) {
+    return Error{written.error()};
+  }
+  curve.authorized.Add(AuthorizedKey{pair->public_key, "local workers", prefix + ".pub"});
+  return std::vector<std::string>{"--curve-secret", prefix + ".key", "--master-key", master_key};
+}
+
 }  // namespace
 
 int RunSweep(const SweepRunOptions& options, const std::atomic<bool>& stop) {
+  // Keys, and where the master may listen without them, before anything is written.
+  Result<std::optional<DispatcherConfig::Curve>> curve = LoadCurve(options);
+  if (!curve) {
+    spdlog::error("{}", curve.error());
+    return kSweepBadInput;
+  }
+  if (const std::string refusal =
+          BindRefusal(options.bind, curve->has_value(), options.insecure_bind);
+      !options.bind.empty() && !refusal.empty()) {
+    spdlog::error("{}", refusal);
+    return kSweepBadInput;
+  }
+
   // The directory and the plan.
   std::optional<SweepDir> dir;
   std::string text;
@@ -123,12 +174,43 @@ int RunSweep(const SweepRunOptions& options, const std::atomic<bool>& stop) {
     if (Result<std::string> previous = dir->ReadEndpoint(); previous) bind = *previous;
   }
   if (bind.empty()) bind = "tcp://127.0.0.1:*";
+  if (const std::string refusal = BindRefusal(bind, curve->has_value(), options.insecure_bind);
+      !refusal.empty()) {
+    spdlog::error("{} (the endpoint of the previous master; --bind picks another)", refusal);
+    return kSweepBadInput;
+  }
+  if (!curve->has_value() && !IsLoopbackEndpoint(bind)) {
+    spdlog::warn(
+        "listening on {} without keys (--insecure-bind): any machine that reaches it can join "
+        "the sweep and send it results",
+        bind);
+  }
+  const int local = options.local_workers >= 0
+                        ? options.local_workers
+                        : (options.bind.empty()
+                               ? static_cast<int>(std::max(1U, std::thread::hardware_concurrency()))
+                               : 0);
+  std::vector<std::string> local_worker_args;
+  if (curve->has_value() && local > 0) {
+    Result<std::vector<std::string>> args = LocalWorkerKeys(*dir, **curve);
+    if (!args) {
+      spdlog::error("{}", args.error());
+      return kSweepFailed;
+    }
+    local_worker_args = std::move(args).value();
+  }
   zmq::context_t context(1);
   DispatcherConfig config;
   config.sweep_id = plan->sweep_id;
   config.epoch = *epoch;
   config.heartbeat_interval_s = options.heartbeat_interval_s;
   config.job_deadline_s = options.job_deadline_s;
+  const std::size_t authorized = curve->has_value() ? (*curve)->authorized.size() : 0;
+  if (curve->has_value()) {
+    spdlog::info("CURVE on: master public key {}, {} authorized worker keys",
+                 (*curve)->server.public_key, authorized);
+  }
+  config.curve = std::move(*curve);
   std::optional<Dispatcher> dispatcher;
   try {
     dispatcher.emplace(context, bind, config);
@@ -145,14 +227,9 @@ int RunSweep(const SweepRunOptions& options, const std::atomic<bool>& stop) {
                plan->generations, plan->treatments.size(), *epoch, dispatcher->endpoint(),
                resumed ? ", resuming " + std::to_string(resumed) + " runs" : std::string());
 
-  const int local = options.local_workers >= 0
-                        ? options.local_workers
-                        : (options.bind.empty()
-                               ? static_cast<int>(std::max(1U, std::thread::hardware_concurrency()))
-                               : 0);
   Result<LocalWorkers> workers = LocalWorkers::Start(
       local, options.worker_binary.empty() ? DefaultWorkerBinary() : options.worker_binary,
-      dispatcher->endpoint(), dir->path() + "/state/logs");
+      dispatcher->endpoint(), dir->path() + "/state/logs", local_worker_args);
   if (!workers) {
     spdlog::error("{}", workers.error());
     return kSweepFailed;
@@ -178,9 +255,9 @@ int RunSweep(const SweepRunOptions& options, const std::atomic<bool>& stop) {
   const DispatcherCounters& c = dispatcher->counters();
   spdlog::info(
       "jobs sent {}, results {}, resent {}, stale {}, duplicates {}, malformed {}, "
-      "refused {}, workers lost {}, cache hits {}",
+      "refused {}, keys refused {}, workers lost {}, cache hits {}",
       c.jobs_sent, c.results, c.resent, c.stale, c.duplicates, c.malformed, c.refused,
-      c.workers_lost, core->Progress().cache_hits);
+      c.keys_refused, c.workers_lost, core->Progress().cache_hits);
   if (source.failed()) return kSweepFailed;
   if (!core->Done()) {
     spdlog::warn("stopped; `ribo-master resume {}` continues the sweep", dir->path());

@@ -21,6 +21,11 @@ struct SweepRunOptions {
   double job_deadline_s = 120.0;
   std::uint32_t max_active_runs = 64;
   bool cache = true;
+  // CURVE: the master's secret key file and the workers' public keys (a file or a directory of
+  // *.pub files). Both set: encrypted, and only listed workers may join; both empty: no keys.
+  std::string curve_secret_file;
+  std::string authorized_keys;
+  bool insecure_bind = false;  // Allow a non-loopback --bind without keys (with a warning).
 };
 
 inline constexpr int kSweepDone = 0;

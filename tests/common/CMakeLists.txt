@@ -9,3 +9,6 @@ ribo_add_test(common_proto_tests LABEL unit
 ribo_add_test(common_envelope_test LABEL unit
   SOURCES envelope_test.cc
   LIBS ribo_envelope)
+ribo_add_test(common_curve_keys_test LABEL unit
+  SOURCES curve_keys_test.cc
+  LIBS ribo_curve ribo_test_support)

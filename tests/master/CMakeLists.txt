@@ -14,7 +14,14 @@ ribo_add_test(sweep_core_test LABEL unit
 ribo_add_test(dispatcher_test LABEL integration
   SOURCES dispatcher_test.cc
   LIBS ribo_sweep)
+ribo_add_test(cluster_policy_test LABEL unit
+  SOURCES cluster_policy_test.cc
+  LIBS ribo_sweep)
 ribo_add_test(sweep_process_test LABEL multiprocess TIMEOUT 300
-  SOURCES sweep_process_test.cc
+  SOURCES sweep_process_test.cc reference_sweep.cc
   LIBS ribo_sweep ribo_test_support)
 add_dependencies(sweep_process_test ribo-master ribo-worker)
+ribo_add_test(cluster_security_test LABEL multiprocess TIMEOUT 300
+  SOURCES cluster_security_test.cc reference_sweep.cc
+  LIBS ribo_sweep ribo_test_support)
+add_dependencies(cluster_security_test ribo-master ribo-worker)

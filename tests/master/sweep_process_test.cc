@@ -11,10 +11,8 @@
 #include <zmq.hpp>
 
 #include "common/net/envelope.h"
-#include "master/sweep/sweep_core.h"
-#include "master/sweep/sweep_dir.h"
+#include "tests/master/reference_sweep.h"
 #include "tests/support/subprocess.h"
-#include "worker/evaluate_job.h"
 
 namespace ribo {
 namespace {
@@ -23,10 +21,13 @@ namespace fs = std::filesystem;
 namespace pb = ::ribo::v1;
 using std::chrono::milliseconds;
 using std::chrono::seconds;
+using testing::Checkpoints;
 using testing::ChildProcess;
 using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
 using testing::ReadWholeFile;
+using testing::ReferenceFiles;
+using testing::ResultFiles;
 using testing::RunProcess;
 using testing::TempDir;
 using testing::WaitFor;
@@ -34,59 +35,7 @@ using testing::WaitFor;
 const std::string kMaster = testing::BinaryPath("master/ribo-master");
 const std::string kWorker = testing::BinaryPath("worker/ribo-worker");
 
-constexpr char kSweep[] = R"(name: "multiprocess"
-base_seed: 3
-generations: 6
-runs_per_treatment: 2
-defaults { simulation { steps: 600 } neat { population_size: 16 } }
-treatment { name: "a" ribbon { segments: 60 motor_spacing: 10 } }
-treatment { name: "b" ribbon { segments: 60 motor_spacing: 30 } }
-)";
-
-// Every result file of a sweep directory (not its state or endpoint), by relative path.
-std::map<std::string, std::string> ResultFiles(const std::string& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
-    const std::string relative = fs::relative(entry.path(), dir).string();
-    if (!entry.is_regular_file() || relative.starts_with("state") || relative == "endpoint")
-      continue;
-    files[relative] = ReadWholeFile(entry.path().string());
-  }
-  return files;
-}
-
-// The sweep evaluated in this process, written as the master writes it.
-std::map<std::string, std::string> ReferenceFiles() {
-  static const std::map<std::string, std::string> files = [] {
-    TempDir dir;
-    const std::string path = dir.path() + "/reference";
-    Result<SweepDir> sweep_dir = SweepDir::Create(path, kSweep);
-    Result<SweepPlan> plan = ParseSweep(kSweep, "sweep");
-    Result<SweepCore> core = SweepCore::Create(*plan, {}, SweepOptions{});
-    while (!core->Done()) {
-      while (auto job = core->NextJob()) {
-        pb::EvaluationJob message;
-        message.ParseFromString(job->job);
-        (void)core->Accept(EvaluateJob(message));
-        for (const CompletedGeneration& done : core->TakeCompleted()) {
-          (void)sweep_dir->WriteGeneration(*plan, done.run, *done.checkpoint);
-        }
-      }
-    }
-    (void)sweep_dir->WriteSummary(*plan, core->final_best());
-    return ResultFiles(path);
-  }();
-  return files;
-}
-
-std::size_t Checkpoints(const std::string& dir) {
-  std::size_t n = 0;
-  std::error_code error;
-  for (const auto& entry : fs::directory_iterator(dir + "/state", error)) {
-    n += entry.path().extension() == ".pb";
-  }
-  return n;
-}
+constexpr const char* kSweep = testing::kSmallSweep;
 
 class SweepProcessTest : public ::testing::Test {
  protected:

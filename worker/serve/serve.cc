@@ -3,10 +3,13 @@
 
 #include <spdlog/spdlog.h>
 #include <unistd.h>
+#include <zmq.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <optional>
 #include <thread>
 #include <zmq.hpp>
@@ -35,6 +38,21 @@ class Connection {
         socket_(context, zmq::socket_type::dealer),
         heartbeat_(Seconds(options.heartbeat_interval_s)) {
     socket_.set(zmq::sockopt::linger, 0);
+    if (options.curve) {
+      socket_.set(zmq::sockopt::curve_serverkey, options.curve->master_key);
+      socket_.set(zmq::sockopt::curve_publickey, options.curve->own.public_key);
+      socket_.set(zmq::sockopt::curve_secretkey, options.curve->own.secret_key);
+      // Failed handshakes are only visible as monitor events.
+      static std::atomic<int> monitors{0};
+      const std::string monitor = "inproc://ribo-worker-monitor-" + std::to_string(monitors++);
+      if (zmq_socket_monitor(socket_.handle(), monitor.c_str(),
+                             ZMQ_EVENT_HANDSHAKE_FAILED_AUTH | ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL |
+                                 ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL) == 0) {
+        monitor_ = zmq::socket_t(context, zmq::socket_type::pair);
+        monitor_.set(zmq::sockopt::linger, 0);
+        monitor_.connect(monitor);
+      }
+    }
     socket_.connect(options.endpoint);
     pb::Envelope hello;
     hello.mutable_hello()->set_credit(options.credit);
@@ -45,6 +63,23 @@ class Connection {
   }
 
   zmq::socket_t& socket() { return socket_; }
+  // The monitor of failed handshakes (CURVE only), or nullptr.
+  void* monitor_handle() { return monitor_.handle(); }
+  // The next failed handshake reported: event and value (the ZAP status for an auth failure).
+  std::optional<std::pair<std::uint16_t, std::uint32_t>> ReadMonitorEvent() {
+    zmq::message_t event;
+    zmq::message_t address;
+    if (monitor_.handle() == nullptr || !monitor_.recv(event, zmq::recv_flags::dontwait)) {
+      return std::nullopt;
+    }
+    if (event.more()) (void)monitor_.recv(address, zmq::recv_flags::dontwait);
+    if (event.size() < 6) return std::nullopt;
+    std::uint16_t id = 0;
+    std::uint32_t value = 0;
+    std::memcpy(&id, event.data(), sizeof(id));
+    std::memcpy(&value, static_cast<const char*>(event.data()) + sizeof(id), sizeof(value));
+    return std::make_pair(id, value);
+  }
   bool welcomed() const { return welcomed_; }
   void Welcome(const pb::Welcome& welcome) {
     welcomed_ = true;
@@ -73,6 +108,7 @@ class Connection {
  private:
   const ServeOptions& options_;
   zmq::socket_t socket_;
+  zmq::socket_t monitor_;  // Of failed handshakes (CURVE only); no handle without.
   std::chrono::duration<double> heartbeat_;
   bool welcomed_ = false;
   Clock::time_point last_heard_;
@@ -92,7 +128,9 @@ int Serve(const ServeOptions& options, const std::atomic<bool>& stop) {
   EvaluatorThread evaluator(context);
   double backoff = options.min_backoff_s;
   std::uint64_t malformed = 0;
-  spdlog::info("worker {} pid {}: connecting to {}", HostName(), getpid(), options.endpoint);
+  std::uint64_t failed_handshakes = 0;
+  spdlog::info("worker {} pid {}: connecting to {}{}", HostName(), getpid(), options.endpoint,
+               options.curve ? " with CURVE key " + options.curve->own.public_key : "");
 
   while (!stop) {
     std::optional<Connection> connection;
@@ -100,12 +138,31 @@ int Serve(const ServeOptions& options, const std::atomic<bool>& stop) {
     bool reconnect = false;
     while (!stop && !reconnect) {
       zmq::pollitem_t items[] = {{connection->socket().handle(), 0, ZMQ_POLLIN, 0},
-                                 {evaluator.results().handle(), 0, ZMQ_POLLIN, 0}};
+                                 {evaluator.results().handle(), 0, ZMQ_POLLIN, 0},
+                                 {connection->monitor_handle(), 0, ZMQ_POLLIN, 0}};
       try {
-        zmq::poll(items, 2, std::chrono::milliseconds(100));
+        zmq::poll(items, connection->monitor_handle() ? 3 : 2, std::chrono::milliseconds(100));
       } catch (const zmq::error_t& e) {
         if (e.num() != EINTR) throw;
         continue;  // A signal: `stop` says whether to go on.
+      }
+
+      // A handshake the master refused: said once clearly, then counted (libzmq retries).
+      if (items[2].revents & ZMQ_POLLIN) {
+        while (auto event = connection->ReadMonitorEvent()) {
+          if (++failed_handshakes > 1) continue;
+          if (event->first == ZMQ_EVENT_HANDSHAKE_FAILED_AUTH) {
+            spdlog::error(
+                "the master refused this worker's key (ZAP status {}): add its public key {} to "
+                "the master's --authorized-keys; retrying",
+                event->second, options.curve->own.public_key);
+          } else {
+            spdlog::error(
+                "the CURVE handshake with the master failed (error {:#x}): is --master-key the "
+                "master's public key? retrying",
+                event->second);
+          }
+        }
       }
 
       // Results of finished jobs go to the master (of a welcomed connection only).
@@ -169,8 +226,13 @@ int Serve(const ServeOptions& options, const std::atomic<bool>& stop) {
       if (reconnect) break;
 
       if (connection->MasterLost()) {
-        spdlog::warn("no word from the master for {:.1f} s; reconnecting",
-                     (connection->heartbeat() * static_cast<double>(options.missed_beats)).count());
+        spdlog::warn("no word from the master for {:.1f} s; reconnecting{}",
+                     (connection->heartbeat() * static_cast<double>(options.missed_beats)).count(),
+                     connection->welcomed() ? ""
+                     : options.curve
+                         ? " (with keys, check --master-key and that this worker's key is listed "
+                           "in the master's --authorized-keys)"
+                         : " (a master with keys needs --curve-secret and --master-key)");
         const std::size_t dropped = evaluator.ClearQueue();
         if (dropped > 0) spdlog::info("dropped {} queued jobs of the lost master", dropped);
         reconnect = true;

@@ -5,7 +5,10 @@
 
 #include <atomic>
 #include <cstdint>
+#include <optional>
 #include <string>
+
+#include "common/net/curve_keys.h"
 
 namespace ribo {
 
@@ -17,6 +20,12 @@ struct ServeOptions {
   double min_backoff_s = 0.1;       // Between reconnection attempts, doubling up to the max.
   double max_backoff_s = 5;
   bool exit_on_goodbye = false;  // Local workers end with their master's sweep.
+  // Set: CURVE, with this worker's key pair, talking only to the master holding `master_key`.
+  struct Curve {
+    CurveKeyPair own;
+    std::string master_key;  // Z85 public key.
+  };
+  std::optional<Curve> curve;
 };
 
 // Exit codes of Serve.
