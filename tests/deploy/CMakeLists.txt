@@ -1,0 +1,6 @@
+# Tests of deploy/: Slurm for real on a one-node cluster started by the test, and the files for
+# containers, Kubernetes and systemd parsed and checked against the binaries' options.
+add_test(NAME slurm_sweep
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${PROJECT_BINARY_DIR})
+# Alone: it starts daemons and sweeps of its own, and times them.
+set_tests_properties(slurm_sweep PROPERTIES LABELS "multiprocess;slurm" TIMEOUT 600 RUN_SERIAL TRUE)
