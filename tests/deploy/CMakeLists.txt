@@ -4,3 +4,8 @@ add_test(NAME slurm_sweep
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${PROJECT_BINARY_DIR})
 # Alone: it starts daemons and sweeps of its own, and times them.
 set_tests_properties(slurm_sweep PROPERTIES LABELS "multiprocess;slurm" TIMEOUT 600 RUN_SERIAL TRUE)
+# Needs python3-yaml (deploy/debian-packages.txt); Debian's python3, not one on a user's PATH.
+add_test(NAME deploy_files
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/deploy_files_test.py
+          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(deploy_files PROPERTIES LABELS multiprocess TIMEOUT 120)

@@ -1,0 +1,29 @@
+# ribo-master and ribo-worker in one image: built on Debian 12 with the project's package list,
+# run on Debian 12 slim as an unprivileged user. From the checkout:
+#   docker build -f deploy/container/Dockerfile -t ribo:latest .
+# Masters and workers must run the same image: fitness is compared bit for bit across processes.
+
+FROM debian:12 AS build
+COPY deploy/debian-packages.txt /tmp/debian-packages.txt
+RUN apt-get update \
+ && grep -v '^#' /tmp/debian-packages.txt | xargs apt-get install -y --no-install-recommends \
+ && rm -rf /var/lib/apt/lists/*
+COPY . /src
+RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRIBO_WERROR=ON \
+      -DRIBO_BUILD_TESTS=OFF -DRIBO_BUILD_BENCHMARKS=OFF \
+ && cmake --build /build --target ribo-master ribo-worker \
+ && strip --strip-debug /build/master/ribo-master /build/worker/ribo-worker
+
+FROM debian:12-slim
+# The shared libraries the two binaries link (their own dependencies come with them).
+RUN apt-get update \
+ && apt-get install -y --no-install-recommends libode8 libzmq5 libprotobuf32 libspdlog1.10 libfmt9 \
+ && rm -rf /var/lib/apt/lists/* \
+ && useradd --system --uid 10001 --user-group --home-dir /data --create-home ribo
+COPY --from=build /build/master/ribo-master /build/worker/ribo-worker /usr/local/bin/
+COPY --from=build /src/deploy/sweeps /usr/local/share/ribo/sweeps
+USER 10001:10001
+WORKDIR /data
+# The master listens here (give --bind tcp://0.0.0.0:5555 with keys).
+EXPOSE 5555
+CMD ["ribo-master", "--help"]

@@ -1,0 +1,157 @@
+# ribo on Kubernetes: the master as a Job (output on a persistent volume, restarted pods resume),
+# a Service in front of it, and the workers as a Deployment to scale. Keys come from two Secrets
+# (see README.md); the sweep file from a ConfigMap (here deploy/sweeps/quick.txtpb, as a test
+# checks; put your own there). Apply with: kubectl apply -f ribo.yaml
+apiVersion: v1
+kind: ConfigMap
+metadata:
+  name: ribo-sweep
+data:
+  sweep.txtpb: |
+    # A small sweep that finishes in a few minutes on a 2-core laptop: three ribbons, 4 runs each,
+    # 15 generations of 30 robots (the paper: 40 runs, 500 generations of 100).
+    #   ribo-master run deploy/sweeps/quick.txtpb --out out/quick
+    name: "quick"
+    base_seed: 1
+    generations: 15
+    runs_per_treatment: 4
+    defaults {
+      neat { population_size: 30 }
+    }
+    treatment { name: "60x30" ribbon { segments: 60 motor_spacing: 30 } }
+    treatment { name: "60x10" ribbon { segments: 60 motor_spacing: 10 } }
+    treatment { name: "150x10" ribbon { segments: 150 motor_spacing: 10 } }
+---
+apiVersion: v1
+kind: PersistentVolumeClaim
+metadata:
+  name: ribo-out
+spec:
+  accessModes: ["ReadWriteOnce"]
+  resources:
+    requests:
+      storage: 10Gi
+---
+apiVersion: batch/v1
+kind: Job
+metadata:
+  name: ribo-master
+spec:
+  backoffLimit: 20  # Each retry resumes from the checkpoints.
+  template:
+    metadata:
+      labels:
+        app: ribo-master
+    spec:
+      restartPolicy: OnFailure
+      securityContext:
+        runAsNonRoot: true
+        runAsUser: 10001
+        runAsGroup: 10001
+        fsGroup: 10001  # The volume and the key files are readable by the ribo group.
+      containers:
+        - name: master
+          image: ribo:latest
+          # The first start runs the sweep; a restarted pod resumes it.
+          command: ["/bin/sh", "-c"]
+          args:
+            - >-
+              if [ -f /out/sweep/sweep.txtpb ]; then set -- resume /out/sweep;
+              else set -- run /config/sweep.txtpb --out /out/sweep; fi;
+              exec ribo-master "$@" --bind tcp://0.0.0.0:5555 --quiet
+              --curve-secret /keys/master.key --authorized-keys /keys/authorized
+          ports:
+            - name: workers
+              containerPort: 5555
+          resources:
+            requests:
+              cpu: "1"
+              memory: 1Gi
+          volumeMounts:
+            - name: out
+              mountPath: /out
+            - name: sweep
+              mountPath: /config
+              readOnly: true
+            - name: keys
+              mountPath: /keys
+              readOnly: true
+      volumes:
+        - name: out
+          persistentVolumeClaim:
+            claimName: ribo-out
+        - name: sweep
+          configMap:
+            name: ribo-sweep
+        - name: keys
+          secret:
+            secretName: ribo-master-keys
+            defaultMode: 0440
+            items:
+              - key: master.key
+                path: master.key
+              - key: worker.pub
+                path: authorized/worker.pub
+---
+apiVersion: v1
+kind: Service
+metadata:
+  name: ribo-master
+spec:
+  selector:
+    app: ribo-master
+  ports:
+    - name: workers
+      port: 5555
+      targetPort: workers
+---
+apiVersion: apps/v1
+kind: Deployment
+metadata:
+  name: ribo-worker
+spec:
+  replicas: 4  # kubectl scale deployment/ribo-worker --replicas=N; one worker per core.
+  selector:
+    matchLabels:
+      app: ribo-worker
+  template:
+    metadata:
+      labels:
+        app: ribo-worker
+    spec:
+      securityContext:
+        runAsNonRoot: true
+        runAsUser: 10001
+        runAsGroup: 10001
+        fsGroup: 10001
+      containers:
+        - name: worker
+          image: ribo:latest
+          command: ["ribo-worker"]
+          args:
+            - --connect
+            - tcp://ribo-master:5555
+            - --curve-secret
+            - /keys/worker.key
+            - --master-key
+            - /keys/master.pub
+          resources:
+            requests:
+              cpu: "1"
+              memory: 256Mi
+            limits:
+              cpu: "1"
+          volumeMounts:
+            - name: keys
+              mountPath: /keys
+              readOnly: true
+      volumes:
+        - name: keys
+          secret:
+            secretName: ribo-worker-keys
+            defaultMode: 0440
+            items:
+              - key: worker.key
+                path: worker.key
+              - key: master.pub
+                path: master.pub
