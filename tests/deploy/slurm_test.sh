@@ -147,6 +147,11 @@ same_as_reference() {
 }
 checkpoints() { ls "$1"/state/run-*.pb 2>/dev/null | wc -l; }
 submit() { (cd "$T" && RIBO_ROOT=$root RIBO_BUILD=$build sbatch --parsable "$@"); }
+# Workers connect to the master node's hostname; where it does not resolve, to loopback.
+if ! getent hosts "$(hostname)" >/dev/null; then
+  say "$(hostname) does not resolve; workers connect to 127.0.0.1"
+  export RIBO_MASTER_HOST=127.0.0.1
+fi
 
 # 1. One sweep, one master and two workers.
 start=$SECONDS
