@@ -205,10 +205,9 @@ int RunSweep(const SweepRunOptions& options, const std::atomic<bool>& stop) {
   config.epoch = *epoch;
   config.heartbeat_interval_s = options.heartbeat_interval_s;
   config.job_deadline_s = options.job_deadline_s;
-  const std::size_t authorized = curve->has_value() ? (*curve)->authorized.size() : 0;
   if (curve->has_value()) {
     spdlog::info("CURVE on: master public key {}, {} authorized worker keys",
-                 (*curve)->server.public_key, authorized);
+                 (*curve)->server.public_key, (*curve)->authorized.size());
   }
   config.curve = std::move(*curve);
   std::optional<Dispatcher> dispatcher;
