@@ -1,0 +1,36 @@
+// `ribo-master report`: options, progress on stderr, the page's path on stdout.
+#include "master/cli/report_command.h"
+
+#include <iostream>
+
+#include "master/cluster/local_workers.h"
+
+namespace ribo {
+
+ReportCommand::ReportCommand(CLI::App& app) {
+  command_ = app.add_subcommand(
+      "report", "Write DIR/report/index.html: figures, t-tests, robots and a replay of a sweep");
+  command_->add_option("dir", options_.sweep_dir, "The sweep's output directory")->required();
+  command_->add_option("--replay-every", options_.replay_every, "Record every n-th step")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 1500u));
+  command_->add_flag("--no-replay", no_replay_, "Leave out the replay and the 3D viewer");
+  command_->add_option("--worker-binary", options_.worker_binary,
+                       "The ribo-worker for the replay (default: beside ribo-master)");
+}
+
+int ReportCommand::Run() {
+  options_.replay = !no_replay_;
+  if (options_.worker_binary.empty()) options_.worker_binary = DefaultWorkerBinary();
+  options_.viewer_script = DefaultViewerScript();
+  options_.progress = [](const std::string& line) { std::cerr << "report: " << line << "\n"; };
+  const Result<std::string> page = WriteReport(options_);
+  if (!page) {
+    std::cerr << "ribo-master report: " << page.error() << "\n";
+    return 2;
+  }
+  std::cout << *page << "\n";
+  return 0;
+}
+
+}  // namespace ribo
