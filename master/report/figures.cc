@@ -60,7 +60,7 @@ FigureScript FinalBestChart(const pb::Report& report) {
           Header("fig5-final-best", 900, 420) + data +
               "set style fill solid 0.6 border -1\nset boxwidth 0.6\nset grid ytics\n"
               "set ylabel 'final best fitness'\nset xtics rotate by -30 left noenhanced\n"
-              "set yrange [0:*]\nset key off\nset bmargin 7\n"
+              "set yrange [0:*]\nset offsets 0.6, 0.6, 0, 0\nset key off\nset bmargin 7\n"
               "plot $final using 0:2:3:xtic(1) with boxerrorbars lc rgb '#4c72b0'\n"};
 }
 

@@ -16,8 +16,8 @@ function Argument(name, fallback) {
   return i > 0 ? process.argv[i + 1] : fallback;
 }
 
-const master = Argument('--master');
-const nodeModules = Argument('--node-modules');
+const master = path.resolve(Argument('--master', ''));
+const nodeModules = path.resolve(Argument('--node-modules', ''));
 const screenshots = Argument('--screenshots', null);
 const chromiumPath = process.env.RIBO_CHROMIUM || '/usr/bin/chromium';
 assert.ok(master && nodeModules, 'usage: --master PATH --node-modules DIR');
@@ -149,13 +149,15 @@ treatment { name: "var-x30" ribbon { variable { min_segments: 60 max_segments: 1
     const view = await tab.$('#replay-view');
     await view.scrollIntoViewIfNeeded();
     const shot = await view.screenshot();
+    if (screenshots) {
+      fs.mkdirSync(screenshots, { recursive: true });
+      fs.writeFileSync(path.join(screenshots, 'replay.png'), shot);
+    }
     const colours = DistinctColours(shot);
     assert.ok(colours > 50, `the 3D view looks blank (${colours} colours)`);
     assert.deepEqual(problems, []);
 
     if (screenshots) {
-      fs.mkdirSync(screenshots, { recursive: true });
-      fs.writeFileSync(path.join(screenshots, 'replay.png'), shot);
       await tab.setViewportSize({ width: 1200, height: 1500 });
       await tab.evaluate(() => window.scrollTo(0, 0));
       await tab.screenshot({ path: path.join(screenshots, 'report.png') });

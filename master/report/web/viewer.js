@@ -77,13 +77,15 @@ function Start() {
     const sun = new THREE.DirectionalLight(0xffffff, 1.6);
     sun.position.set(20, -30, 40);
     scene.add(sun);
-    const grid = new THREE.GridHelper(200, 200, 0x99a3ad, 0xd5dade);
+    const grid = new THREE.GridHelper(100, 100, 0x99a3ad, 0xd5dade);  // 1 m squares.
     grid.rotation.x = Math.PI / 2;  // The ground is z = 0.
     scene.add(grid);
 
     const groups = BuildRobot(trajectory, scene);
     if (frames.length) ShowFrame(trajectory, groups, 0);
-    const bounds = new THREE.Box3().setFromObject(groups.length ? groups[0].parent : scene);
+    const bounds = new THREE.Box3();
+    for (const group of groups) bounds.expandByObject(group);
+    if (bounds.isEmpty()) bounds.set(new THREE.Vector3(-1, -1, 0), new THREE.Vector3(1, 1, 1));
     const centre = bounds.getCenter(new THREE.Vector3());
     const size = Math.max(bounds.getSize(new THREE.Vector3()).length(), 5);
 
