@@ -27,7 +27,7 @@ Figures Measure(std::uint32_t population, std::uint32_t generations, std::uint64
   double total_us = 0.0;
   for (std::uint32_t g = 0; g < generations; ++g) {
     for (const ribo::Job& job : run.PendingJobs()) {
-      (void)run.Report(job.key, problem.score(job.genome).value().fitness).value();
+      (void)run.Report(job.key, problem.score(*job.genome).value().fitness).value();
     }
     const auto start = std::chrono::steady_clock::now();
     (void)run.Advance().value();

@@ -162,7 +162,7 @@ std::vector<Job> Neat::PendingJobs() const {
   std::vector<Job> jobs;
   for (std::uint32_t i = 0; i < state_.population.size(); ++i) {
     const Individual& individual = state_.population[i];
-    if (!individual.fitness) jobs.push_back({{state_.generation, i}, individual.genome});
+    if (!individual.fitness) jobs.push_back({{state_.generation, i}, &individual.genome});
   }
   return jobs;
 }

@@ -23,11 +23,11 @@ struct JobKey {
   bool operator==(const JobKey&) const = default;
 };
 
+// A job names its individual's genome in the population, which stays put until Advance or a
+// Restore: jobs are handed out and serialised at once, so copying every genome would be waste.
 struct Job {
   JobKey key;
-  Genome genome;
-
-  bool operator==(const Job&) const = default;
+  const Genome* genome = nullptr;
 };
 
 enum class ReportOutcome : std::uint8_t {
@@ -53,7 +53,8 @@ class Neat {
   const RunState& state() const { return state_; }
   std::uint32_t generation() const { return state_.generation; }
 
-  // The jobs of the current generation whose results are not in yet, in individual order.
+  // The jobs of the current generation whose results are not in yet, in individual order. Their
+  // genome pointers hold until the next Advance.
   std::vector<Job> PendingJobs() const;
 
   // Records the fitness of a job of the current generation. Fails on a job of a later

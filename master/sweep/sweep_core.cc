@@ -95,6 +95,9 @@ void SweepCore::Refill() {
   }
 }
 
+// Each job's genome lives in its run's population. A cache hit records a result at once, and
+// the last one may complete the generation and replace the population; that is always the
+// last job of the list, and nothing reads its genome after Record.
 void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
   const std::uint32_t t = plan_.runs[run].treatment;
   const TreatmentPlan& treatment = plan_.treatments[t];
@@ -105,7 +108,7 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
     message.mutable_key()->set_generation(job.key.generation);
     message.mutable_key()->set_individual(job.key.individual);
     if (options_.cache) {
-      Result<Network> network = Network::Compile(job.genome);
+      Result<Network> network = Network::Compile(*job.genome);
       std::optional<std::string> problem =
           network ? CheckRibbonNetwork(*network, treatment.layout) : network.error();
       if (problem) {
@@ -132,7 +135,7 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
     std::string bytes = message.SerializeAsString();
     // Without a cache the master need not know the pattern: the worker decodes the genome.
     if (!options_.cache)
-      AppendGenomeField(pb::EvaluationJob::kGenomeFieldNumber, job.genome, &bytes);
+      AppendGenomeField(pb::EvaluationJob::kGenomeFieldNumber, *job.genome, &bytes);
     bytes += job_tail_[t];
     ready_.push_back(OutgoingJob{run, job.key.generation, job.key.individual, std::move(bytes)});
   }

@@ -89,7 +89,7 @@ TEST(RunStateProto, SavesAGenerationHalfEvaluated) {
   }
   const std::vector<Job> jobs = interrupted.PendingJobs();
   for (std::size_t i = 0; i < jobs.size(); i += 2) {
-    ASSERT_TRUE(interrupted.Report(jobs[i].key, XorFitness(jobs[i].genome).value()).ok());
+    ASSERT_TRUE(interrupted.Report(jobs[i].key, XorFitness(*jobs[i].genome).value()).ok());
   }
   Result<Neat> restored = SaveAndRestore(interrupted);
   ASSERT_TRUE(restored.ok()) << restored.error();

@@ -90,7 +90,7 @@ TEST(NeatReport, RecordsOnceAndRefusesWhatDoesNotFit) {
   Neat run = StartXor(1);
   EXPECT_EQ(run.PendingJobs().size(), 100U);
   EXPECT_EQ(run.PendingJobs()[7].key, (JobKey{0, 7}));
-  EXPECT_EQ(run.PendingJobs()[7].genome, run.state().population[7].genome);
+  EXPECT_EQ(run.PendingJobs()[7].genome, &run.state().population[7].genome);
 
   EXPECT_EQ(run.Report({0, 7}, 2.5).value(), ReportOutcome::kRecorded);
   EXPECT_EQ(run.Report({0, 7}, 2.5).value(), ReportOutcome::kAlreadyRecorded);
@@ -291,8 +291,8 @@ TEST(NeatReplay, ResultsMayArriveInAnyOrder) {
     std::vector<Job> jobs = shuffled.PendingJobs();
     for (std::size_t i = jobs.size(); i > 1; --i) std::swap(jobs[i - 1], jobs[order_rng.Below(i)]);
     for (const Job& job : jobs) {
-      ASSERT_TRUE(shuffled.Report(job.key, XorFitness(job.genome).value()).ok());
-      ASSERT_TRUE(shuffled.Report(job.key, XorFitness(job.genome).value()).ok());  // Repeats.
+      ASSERT_TRUE(shuffled.Report(job.key, XorFitness(*job.genome).value()).ok());
+      ASSERT_TRUE(shuffled.Report(job.key, XorFitness(*job.genome).value()).ok());  // Repeats.
     }
     ASSERT_TRUE(shuffled.Advance().ok());
   }
