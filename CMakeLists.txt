@@ -22,6 +22,12 @@ find_package(Protobuf REQUIRED)
 find_package(cppzmq CONFIG REQUIRED)
 find_package(spdlog CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+# The master allocates and frees small objects at a high rate (NEAT's genomes, protobuf arenas,
+# the dispatcher's maps); gperftools' tcmalloc does that with a fifth fewer instructions per job
+# than glibc (docs/performance.md). Sanitizers bring their own allocator, so not with them.
+if(NOT RIBO_SANITIZE)
+  pkg_check_modules(TCMALLOC REQUIRED IMPORTED_TARGET libtcmalloc_minimal)
+endif()
 
 # Warnings and sanitizers are attached per target through this interface library.
 add_library(ribo_warnings INTERFACE)

@@ -82,10 +82,16 @@ add_executable(ribo-master main.cc cli/keygen_command.cc cli/report_command.cc
 target_link_libraries(ribo-master PRIVATE ribo_sweep ribo_report ribo_domains ribo_neat_proto
   ribo_common_cli ribo_warnings)
 add_dependencies(ribo-master report_viewer)
+if(TARGET PkgConfig::TCMALLOC)
+  target_link_libraries(ribo-master PRIVATE PkgConfig::TCMALLOC)
+endif()
 
 if(RIBO_BUILD_BENCHMARKS)
   add_executable(ribo-neat-bench bench/neat_bench.cc)
   target_link_libraries(ribo-neat-bench PRIVATE ribo_domains CLI11::CLI11 ribo_warnings)
   add_executable(ribo-bench-dispatch bench/dispatch_bench.cc)
   target_link_libraries(ribo-bench-dispatch PRIVATE ribo_sweep CLI11::CLI11 ribo_warnings)
+  if(TARGET PkgConfig::TCMALLOC)
+    target_link_libraries(ribo-bench-dispatch PRIVATE PkgConfig::TCMALLOC)
+  endif()
 endif()

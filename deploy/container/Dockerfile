@@ -15,12 +15,15 @@ RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRIBO_WE
  && strip --strip-debug /build/master/ribo-master /build/worker/ribo-worker
 
 FROM debian:12-slim
-# The shared libraries the two binaries link (their own dependencies come with them).
+# The shared libraries the two binaries link (their own dependencies come with them), and
+# gnuplot, which `ribo-master report` runs.
 RUN apt-get update \
  && apt-get install -y --no-install-recommends libode8 libzmq5 libprotobuf32 libspdlog1.10 libfmt9 \
+      libtcmalloc-minimal4 gnuplot-nox \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 --user-group --home-dir /data --create-home ribo
-COPY --from=build /build/master/ribo-master /build/worker/ribo-worker /usr/local/bin/
+COPY --from=build /build/master/ribo-master /build/master/report-viewer.js /build/worker/ribo-worker \
+     /usr/local/bin/
 COPY --from=build /src/deploy/sweeps /usr/local/share/ribo/sweeps
 USER 10001:10001
 WORKDIR /data
