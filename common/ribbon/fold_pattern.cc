@@ -83,4 +83,14 @@ FoldPattern MirrorLeftRight(const FoldPattern& pattern) {
   return mirrored;
 }
 
+FoldPattern RandomFoldPattern(Rng& rng, std::uint32_t segments, std::uint32_t motor_spacing,
+                              double fold_chance) {
+  FoldPattern pattern(segments, Fold::kNone);
+  for (std::uint32_t p = 1; p < segments; ++p) {
+    if (p % motor_spacing != 0 && rng.Chance(fold_chance))
+      pattern[p] = static_cast<Fold>(1 + rng.Below(4));
+  }
+  return pattern;
+}
+
 }  // namespace ribo

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/util/result.h"
+#include "common/util/rng.h"
 
 namespace ribo {
 
@@ -27,5 +28,10 @@ Result<FoldPattern> ParseFoldPattern(std::string_view text, std::uint32_t motor_
 // The same pattern with left and right exchanged: the mirror image through the ribbon's plane
 // of symmetry (the f-n plane of the first segment).
 FoldPattern MirrorLeftRight(const FoldPattern& pattern);
+
+// A random legal pattern for benchmarks and tests: each position that may fold (not 0, not a
+// motor boundary) folds with probability `fold_chance`, in one of the four directions.
+FoldPattern RandomFoldPattern(Rng& rng, std::uint32_t segments, std::uint32_t motor_spacing,
+                              double fold_chance);
 
 }  // namespace ribo

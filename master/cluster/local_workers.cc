@@ -13,19 +13,16 @@
 #include <filesystem>
 #include <thread>
 
+#include "common/util/beside_executable.h"
+
 namespace ribo {
 
 namespace fs = std::filesystem;
 
 std::string DefaultWorkerBinary() {
-  std::error_code error;
-  const fs::path self = fs::read_symlink("/proc/self/exe", error);
-  if (error) return "ribo-worker";
-  for (const fs::path& candidate : {self.parent_path() / "ribo-worker",
-                                    self.parent_path().parent_path() / "worker" / "ribo-worker"}) {
-    if (fs::exists(candidate)) return candidate.string();
-  }
-  return "ribo-worker";  // Found on PATH by execvp.
+  // Beside ribo-master when installed; in the build tree, worker/ beside master/.
+  return FindBesideExecutable({"ribo-worker", "../worker/ribo-worker"})
+      .value_or("ribo-worker");  // Found on PATH by execvp.
 }
 
 Result<LocalWorkers> LocalWorkers::Start(int count, const std::string& binary,

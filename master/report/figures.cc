@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <string>
 
+#include "master/report/report_data.h"
+
 namespace ribo {
 namespace {
 
@@ -94,18 +96,11 @@ FigureScript CurvesChart(const pb::Report& report) {
                        "center\nplot NaN notitle\n")};
 }
 
-const pb::TreatmentResult* Find(const pb::Report& report, const std::string& name) {
-  for (const pb::TreatmentResult& t : report.treatments()) {
-    if (t.name() == name) return &t;
-  }
-  return nullptr;
-}
-
 FigureScript CollisionChart(const pb::Report& report) {
   std::string data = "$pairs << EOD\n";
   for (const pb::CollisionContrast& c : report.collision_contrasts()) {
-    const pb::TreatmentResult* on = Find(report, c.collisions_on());
-    const pb::TreatmentResult* off = Find(report, c.collisions_off());
+    const pb::TreatmentResult* on = FindTreatment(report, c.collisions_on());
+    const pb::TreatmentResult* off = FindTreatment(report, c.collisions_off());
     data += DataString(c.collisions_on() + " / " + c.collisions_off()) + " " +
             Number(on->final_best().mean()) + " " + Number(on->final_best().sd()) + " " +
             Number(off->final_best().mean()) + " " + Number(off->final_best().sd()) + "\n";

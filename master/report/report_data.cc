@@ -122,6 +122,13 @@ bool SameRibbonButCollisions(const TreatmentPlan& a, const TreatmentPlan& b) {
 
 }  // namespace
 
+const pb::TreatmentResult* FindTreatment(const pb::Report& report, const std::string& name) {
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    if (t.name() == name) return &t;
+  }
+  return nullptr;
+}
+
 pb::Report BuildReport(const SweepPlan& plan,
                        const std::map<std::uint32_t, pb::RunCheckpoint>& checkpoints) {
   pb::Report report;

@@ -16,4 +16,8 @@ namespace ribo {
 ::ribo::v1::Report BuildReport(
     const SweepPlan& plan, const std::map<std::uint32_t, ::ribo::v1::RunCheckpoint>& checkpoints);
 
+// The treatment of that name, or null.
+const ::ribo::v1::TreatmentResult* FindTreatment(const ::ribo::v1::Report& report,
+                                                 const std::string& name);
+
 }  // namespace ribo

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/proto/message_io.h"
+#include "common/util/beside_executable.h"
 #include "master/report/figures.h"
 #include "master/report/report_data.h"
 #include "master/report/report_page.h"
@@ -46,15 +47,12 @@ Result<bool> RunTool(const std::vector<std::string>& argv, const std::string& cw
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
     return Error{argv[0] + ": not found (is it installed? deploy/local/setup.sh installs it)"};
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::string tail = ReadFile(log).ok() ? *ReadFile(log) : "";
+    const Result<std::string> output = ReadFile(log);
+    std::string tail = output ? *output : "";
     if (tail.size() > 600) tail = tail.substr(tail.size() - 600);
     return Error{argv[0] + " failed; see " + log + ": " + tail};
   }
   return true;
-}
-
-Result<bool> Write(const std::string& path, const std::string& text) {
-  return WriteFileAtomically(path, text);
 }
 
 std::string Csv(double v) {
@@ -102,7 +100,7 @@ Result<bool> WriteTables(const pb::Report& report, const std::string& out) {
         {"comparisons.csv", comparisons},
         {"lengths.csv", lengths},
         {"report.json", ToJsonLine(report) + "\n"}}) {
-    if (auto written = Write(out + "/" + name, text); !written) return written;
+    if (auto written = WriteFileAtomically(out + "/" + name, text); !written) return written;
   }
   return true;
 }
@@ -112,17 +110,11 @@ Result<bool> Render(const std::vector<FigureScript>& scripts, const std::string&
                     const std::string& gnuplot) {
   std::vector<std::string> argv = {gnuplot};
   for (const FigureScript& s : scripts) {
-    if (auto written = Write(dir + "/" + s.name + ".gp", s.script); !written) return written;
+    if (auto written = WriteFileAtomically(dir + "/" + s.name + ".gp", s.script); !written)
+      return written;
     argv.push_back(s.name + ".gp");
   }
   return RunTool(argv, dir, dir + "/gnuplot.log");
-}
-
-const pb::TreatmentResult* FindTreatment(const pb::Report& report, const std::string& name) {
-  for (const pb::TreatmentResult& t : report.treatments()) {
-    if (t.name() == name) return &t;
-  }
-  return nullptr;
 }
 
 // `ribo-worker replay` of the sweep's best robot, with its treatment's ribbon and every
@@ -169,14 +161,7 @@ Result<std::string> RecordReplay(const ReportOptions& options, const SweepPlan& 
 }  // namespace
 
 std::string DefaultViewerScript() {
-  std::error_code error;
-  const fs::path self = fs::read_symlink("/proc/self/exe", error);
-  if (error) return "report-viewer.js";
-  for (const fs::path& candidate : {self.parent_path() / "report-viewer.js",
-                                    self.parent_path() / "report" / "report-viewer.js"}) {
-    if (fs::exists(candidate)) return candidate.string();
-  }
-  return (self.parent_path() / "report-viewer.js").string();
+  return FindBesideExecutable({"report-viewer.js"}).value_or("report-viewer.js beside ribo-master");
 }
 
 Result<std::string> WriteReport(const ReportOptions& options) {
@@ -253,7 +238,7 @@ Result<std::string> WriteReport(const ReportOptions& options) {
         " recorded in " + out + "/replay.json");
   }
   const std::string page = out + "/index.html";
-  if (auto written = Write(page, RenderPage(report, parts)); !written)
+  if (auto written = WriteFileAtomically(page, RenderPage(report, parts)); !written)
     return Error{written.error()};
   return page;
 }

@@ -127,7 +127,7 @@ TEST_F(ReportDataTest, FigureScriptsCarryTheNumbers) {
   const FigureScript robot =
       RobotScript(report.treatments(0).runs(0).best_robot(), "robot", "robot", 60, 300, 200);
   // Six faces of four corners per segment, and a motor block.
-  EXPECT_EQ(std::count(robot.script.begin(), robot.script.end(), '\n') > 60 * 6 * 5, true);
+  EXPECT_GT(std::count(robot.script.begin(), robot.script.end(), '\n'), 60 * 6 * 5);
   EXPECT_THAT(robot.script, HasSubstr("fc rgb '#d62728'"));
 }
 

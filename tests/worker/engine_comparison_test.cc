@@ -32,15 +32,6 @@ struct Layout {
   std::uint32_t spacing;
 };
 
-FoldPattern RandomLegalPattern(Rng& rng, const Layout& layout, double fold_chance) {
-  FoldPattern pattern(layout.segments, Fold::kNone);
-  for (std::uint32_t p = 1; p < layout.segments; ++p) {
-    if (p % layout.spacing != 0 && rng.Chance(fold_chance))
-      pattern[p] = static_cast<Fold>(1 + rng.Below(4));
-  }
-  return pattern;
-}
-
 Evaluation EvaluateWith(const FoldPattern& pattern, const Layout& layout, SimulationEngine engine,
                         std::uint32_t ode_seed, std::uint32_t steps = 1500) {
   EvaluationRequest request;
@@ -110,7 +101,8 @@ TEST(EngineComparison, FastAgreesWithTheReferenceAsWellAsTheReferenceWithItself)
   int rejected = 0;
   for (const Layout& layout : layouts) {
     for (int i = 0; i < 50; ++i) {
-      const FoldPattern pattern = RandomLegalPattern(rng, layout, i % 2 ? 0.9 : 0.1);
+      const FoldPattern pattern =
+          RandomFoldPattern(rng, layout.segments, layout.spacing, i % 2 ? 0.9 : 0.1);
       const Evaluation r = EvaluateWith(pattern, layout, SimulationEngine::kReference, 0);
       const Evaluation f = EvaluateWith(pattern, layout, SimulationEngine::kFast, 0);
       ASSERT_EQ(f.status, r.status) << FormatFoldPattern(pattern);  // Same fold verdicts.

@@ -59,17 +59,6 @@ class InstructionMarks {
   bool on_;
 };
 
-// A pattern folding at each allowed position with probability `fold_chance`.
-FoldPattern RandomPattern(Rng& rng, std::uint32_t segments, std::uint32_t spacing,
-                          double fold_chance) {
-  FoldPattern pattern(segments, Fold::kNone);
-  for (std::uint32_t p = 1; p < segments; ++p) {
-    if (p % spacing != 0 && rng.Chance(fold_chance))
-      pattern[p] = static_cast<Fold>(1 + rng.Below(4));
-  }
-  return pattern;
-}
-
 // The seed CPPN with random weights, links from x and two hidden nodes: folds all along the
 // ribbon, so that most long ribbons collide.
 Genome RandomCppn(Rng& rng) {
@@ -132,7 +121,7 @@ void BenchPassing(std::uint32_t segments, std::uint32_t spacing, const BenchOpti
   int rejected = 0;
   while (static_cast<int>(pass_ms.size()) < options.patterns && attempts < 100 * options.patterns) {
     ++attempts;
-    request.robot = RandomPattern(rng, segments, spacing, options.fold_chance);
+    request.robot = RandomFoldPattern(rng, segments, spacing, options.fold_chance);
     // The fold check on its own, as the evaluation runs it first.
     const Clock::time_point check_start = Clock::now();
     const FoldedRibbon ribbon = FoldRibbon(std::get<FoldPattern>(request.robot), spacing, folding);
