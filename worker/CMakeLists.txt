@@ -34,4 +34,6 @@ target_link_libraries(ribo-worker PRIVATE ribo_worker_serve ribo_worker_replay r
 if(RIBO_BUILD_BENCHMARKS)
   add_executable(ribo-bench-eval bench/eval_bench.cc)
   target_link_libraries(ribo-bench-eval PRIVATE ribo_sim CLI11::CLI11 ribo_warnings)
+  add_executable(ribo-bench-agreement bench/agreement_bench.cc)
+  target_link_libraries(ribo-bench-agreement PRIVATE ribo_sim CLI11::CLI11 ribo_warnings)
 endif()

@@ -17,6 +17,7 @@
 #include <zmq.hpp>
 
 #include "common/net/envelope.h"
+#include "common/util/sample_statistics.h"
 #include "master/cluster/dispatcher.h"
 #include "master/sweep/sweep_core.h"
 
@@ -123,11 +124,6 @@ struct Window {
   double jobs_per_s;      // Wall clock.
   double jobs_per_cpu_s;  // Per second of the master thread's CPU time.
 };
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
-}
 
 // Jobs per second over `windows` windows of `seconds`, after the swarm has joined.
 template <class Source>

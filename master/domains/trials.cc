@@ -5,24 +5,12 @@
 #include <optional>
 
 #include "common/util/rng.h"
+#include "common/util/sample_statistics.h"
 #include "master/neat/in_process.h"
 #include "master/neat/neat.h"
 
 namespace ribo {
 namespace {
-
-double Mean(const std::vector<double>& values) {
-  double sum = 0.0;
-  for (double v : values) sum += v;
-  return values.empty() ? 0.0 : sum / static_cast<double>(values.size());
-}
-
-double Median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const std::size_t mid = values.size() / 2;
-  return values.size() % 2 == 1 ? values[mid] : (values[mid - 1] + values[mid]) / 2.0;
-}
 
 std::uint32_t CountHidden(const Genome& genome) {
   return static_cast<std::uint32_t>(
@@ -84,6 +72,7 @@ TrialSummary Summarize(const std::vector<TrialOutcome>& outcomes) {
     generations.push_back(outcome.generations);
     hidden.push_back(outcome.hidden_nodes);
   }
+  if (summary.solved == 0) return summary;  // The figures of solutions stay 0.
   summary.mean_evaluations = Mean(evaluations);
   summary.median_evaluations = Median(evaluations);
   summary.mean_generations = Mean(generations);

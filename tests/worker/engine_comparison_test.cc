@@ -18,10 +18,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numeric>
 #include <vector>
 
 #include "common/util/rng.h"
+#include "common/util/sample_statistics.h"
 #include "worker/sim/evaluate.h"
 
 namespace ribo {
@@ -44,49 +44,7 @@ Evaluation EvaluateWith(const FoldPattern& pattern, const Layout& layout, Simula
   return Evaluate(request);
 }
 
-std::vector<double> Ranks(const std::vector<double>& v) {
-  std::vector<std::size_t> order(v.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&v](std::size_t a, std::size_t b) { return v[a] < v[b]; });
-  std::vector<double> rank(v.size());
-  for (std::size_t i = 0; i < order.size(); ++i) rank[order[i]] = static_cast<double>(i);
-  return rank;
-}
-
-double Spearman(const std::vector<double>& a, const std::vector<double>& b) {
-  const std::vector<double> ra = Ranks(a);
-  const std::vector<double> rb = Ranks(b);
-  const double mean = (static_cast<double>(a.size()) - 1) / 2;
-  double num = 0;
-  double den = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    num += (ra[i] - mean) * (rb[i] - mean);
-    den += (ra[i] - mean) * (ra[i] - mean);
-  }
-  return num / den;
-}
-
-double Mean(const std::vector<double>& v) {
-  return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-}
-
 constexpr std::uint32_t kEarlySteps = 100;
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
-}
-
-double Quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
-}
-
-double MedianAbsDifference(const std::vector<double>& a, const std::vector<double>& b) {
-  std::vector<double> d(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) d[i] = std::fabs(a[i] - b[i]);
-  return Median(d);
-}
 
 TEST(EngineComparison, FastAgreesWithTheReferenceAsWellAsTheReferenceWithItself) {
   // 50 patterns for each layout, every other one folded densely so that the fold check rejects

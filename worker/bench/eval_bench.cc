@@ -16,6 +16,7 @@
 #include "common/ribbon/geometry.h"
 #include "common/ribbon/seed_genome.h"
 #include "common/util/rng.h"
+#include "common/util/sample_statistics.h"
 #include "worker/sim/evaluate.h"
 
 namespace ribo {
@@ -81,12 +82,6 @@ Genome RandomCppn(Rng& rng) {
     genome.connections.push_back({innovation++, kNodeX, out, weight(), true});
   }
   return genome;
-}
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
 double Seconds(Clock::time_point from) {
@@ -206,6 +201,10 @@ int Main(int argc, char** argv) {
   app.add_option("--config", configs, "SEGMENTSxSPACING, repeatable")->capture_default_str();
   app.add_option("--engine", engine, "fast or reference")
       ->check(CLI::IsMember({"fast", "reference"}))
+      ->capture_default_str();
+  app.add_option("--quickstep-iterations", options.physics.quickstep_iterations,
+                 "QuickStep iterations (changes the physics; see ribo-bench-agreement)")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_flag("--rejected", rejected, "Also measure rejected designs decoded from random CPPNs");
   app.add_flag("--instructions", instructions,

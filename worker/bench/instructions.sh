@@ -4,6 +4,7 @@
 # ribo-bench-eval twice on the same seeded random patterns: once under callgrind, which counts
 # each marked evaluation on its own, and once natively for the time.
 #   worker/bench/instructions.sh [--engine fast|reference] [--patterns N] [--config SxK ...]
+#                                [--quickstep-iterations N]
 # Defaults: fast, 15 patterns, the four configurations of the targets (60x30 150x30 300x30
 # 300x10). Rejected designs (random CPPNs that the fold check discards) are counted too.
 set -euo pipefail
@@ -12,11 +13,13 @@ bench=${RIBO_BUILD_DIR:-$root/build}/worker/ribo-bench-eval
 engine=fast
 patterns=15
 configs=()
+extra=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --engine) engine=$2; shift 2 ;;
     --patterns) patterns=$2; shift 2 ;;
     --config) configs+=("$2"); shift 2 ;;
+    --quickstep-iterations) extra+=("$1" "$2"); shift 2 ;;
     *) echo "instructions.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -34,7 +37,7 @@ trap 'rm -rf "$work"' EXIT
 printf '%-7s %-9s %11s %9s %9s %11s %12s %12s\n' config engine "M instr" anchor target "ms" \
   "eval/s/core" "reject M"
 for config in "${configs[@]}"; do
-  args=(--engine "$engine" --patterns "$patterns" --config "$config" --rejected)
+  args=(--engine "$engine" --patterns "$patterns" --config "$config" --rejected "${extra[@]}")
   valgrind --tool=callgrind --dump-instr=no --callgrind-out-file="$work/cg.$config.%p" \
     "$bench" "${args[@]}" --instructions >/dev/null 2>"$work/valgrind.$config.log" ||
     { cat "$work/valgrind.$config.log" >&2; exit 1; }
