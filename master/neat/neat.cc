@@ -130,12 +130,35 @@ Result<Neat> Neat::Restore(const NeatConfig& config, RunState state) {
     return std::nullopt;
   };
 
+  // This generation's innovation records must lie below the counters, or a later change would
+  // be numbered twice.
+  for (const auto& [link, innovation] : records.links) {
+    if (innovation >= records.next_innovation || link.first >= records.next_node_id ||
+        link.second >= records.next_node_id) {
+      return Error{"run state: link record " + std::to_string(link.first) + " -> " +
+                   std::to_string(link.second) + " not below the counters"};
+    }
+  }
+  for (const auto& [split, numbers] : records.splits) {
+    if (split >= records.next_innovation || numbers.node >= records.next_node_id ||
+        numbers.in_innovation >= records.next_innovation ||
+        numbers.out_innovation >= records.next_innovation) {
+      return Error{"run state: split record of innovation " + std::to_string(split) +
+                   " not below the counters"};
+    }
+  }
+
   std::map<std::uint32_t, std::size_t> members;  // By species id.
   for (std::size_t s = 0; s < state.species.size(); ++s) {
     const Species& species = state.species[s];
     const std::string where = "run state: species " + std::to_string(species.id);
     if (s > 0 && species.id <= state.species[s - 1].id) return Error{where + ": out of id order"};
     if (species.id >= state.next_species_id) return Error{where + ": id not below its counter"};
+    if (species.last_improvement_generation > state.generation) {
+      return Error{where + ": last improved at generation " +
+                   std::to_string(species.last_improvement_generation) + ", after the run's " +
+                   std::to_string(state.generation)};
+    }
     if (const auto problem = check(species.representative, where)) return Error{*problem};
     members[species.id] = 0;
   }
@@ -212,15 +235,16 @@ Result<GenerationStats> Neat::Advance() {
   }
   const Individual& best = population[champion];
   state_.evaluations += population.size();
-  const GenerationStats stats{state_.generation,
-                              *best.fitness,
-                              sum / static_cast<double>(population.size()),
-                              static_cast<std::uint32_t>(state_.species.size()),
-                              state_.threshold,
-                              best.genome.id,
-                              CountHidden(best.genome),
-                              CountEnabled(best.genome),
-                              state_.evaluations};
+  GenerationStats stats;
+  stats.generation = state_.generation;
+  stats.best_fitness = *best.fitness;
+  stats.mean_fitness = sum / static_cast<double>(population.size());
+  stats.species = static_cast<std::uint32_t>(state_.species.size());
+  stats.threshold = state_.threshold;
+  stats.champion_id = best.genome.id;
+  stats.champion_hidden_nodes = CountHidden(best.genome);
+  stats.champion_enabled_connections = CountEnabled(best.genome);
+  stats.evaluations = state_.evaluations;
   if (!state_.best_genome || *best.fitness > state_.best_fitness) {
     state_.best_genome = best.genome;
     state_.best_fitness = *best.fitness;
@@ -228,7 +252,7 @@ Result<GenerationStats> Neat::Advance() {
 
   // The next generation, speciated by the threshold moved towards the target count.
   state_.innovations.StartGeneration();
-  std::vector<Individual> next = Reproduce(champion);
+  std::vector<Individual> next = Reproduce(champion, stats);
   state_.threshold = AdjustThreshold(state_.threshold, stats.species, config_);
   state_.population = std::move(next);
   ++state_.generation;
@@ -238,7 +262,7 @@ Result<GenerationStats> Neat::Advance() {
   return stats;
 }
 
-std::vector<Individual> Neat::Reproduce(std::size_t champion) {
+std::vector<Individual> Neat::Reproduce(std::size_t champion, GenerationStats& bred) {
   const std::vector<Individual>& population = state_.population;
   std::vector<Species>& species = state_.species;
   const std::uint32_t generation = state_.generation;
@@ -257,31 +281,42 @@ std::vector<Individual> Neat::Reproduce(std::size_t champion) {
     });
   }
 
-  // Shared fitness: fitness raised so that the lowest is not negative, over the species size.
+  // Selection weights: fitness raised so that the lowest is not negative.
   double lowest = 0.0;
   for (const Individual& individual : population) lowest = std::min(lowest, *individual.fitness);
   const auto raised = [&](std::size_t i) { return *population[i].fitness - lowest; };
 
-  // Species progress, and the offspring each one is allotted.
+  // Species progress, and the offspring each one is allotted by shared fitness.
   const std::size_t champion_species = position.at(population[champion].species);
-  std::vector<double> shares(species.size(), 0.0);
+  std::vector<std::vector<double>> member_fitness(species.size());
   std::vector<bool> eligible(species.size(), false);
   for (std::size_t s = 0; s < species.size(); ++s) {
-    const double top = *population[members[s].front()].fitness;
+    for (std::size_t i : members[s]) member_fitness[s].push_back(*population[i].fitness);
+    const double top = member_fitness[s].front();
     if (!species[s].best_fitness || top > *species[s].best_fitness) {
       species[s].best_fitness = top;
       species[s].last_improvement_generation = generation;
     }
-    for (std::size_t i : members[s]) shares[s] += raised(i);
-    shares[s] /= static_cast<double>(members[s].size());
     eligible[s] = s == champion_species || generation - species[s].last_improvement_generation <
                                                config_.stagnation_generations;
   }
-  const std::vector<std::uint32_t> offspring =
-      AllotOffspring(shares, eligible, config_.population_size, champion_species);
+  const std::vector<std::uint32_t> offspring = AllotOffspring(
+      SharedFitness(member_fitness), eligible, config_.population_size, champion_species);
+
+  // A species of one crosses its member with a mate from the whole population.
+  std::vector<double> everyone(population.size());
+  for (std::size_t i = 0; i < population.size(); ++i) everyone[i] = raised(i);
 
   std::vector<Individual> next;
   next.reserve(config_.population_size);
+  const auto breed = [&](const Individual& a, const Individual& b) {
+    // The fitter parent; between equals the smaller, then the first drawn.
+    const bool a_fitter = *a.fitness != *b.fitness
+                              ? *a.fitness > *b.fitness
+                              : a.genome.connections.size() <= b.genome.connections.size();
+    return a_fitter ? Crossover(a.genome, b.genome, config_.reenable_probability, rng)
+                    : Crossover(b.genome, a.genome, config_.reenable_probability, rng);
+  };
   for (std::size_t s = 0; s < species.size(); ++s) {
     const std::vector<std::size_t>& list = members[s];
     const std::uint32_t count = offspring[s];
@@ -294,30 +329,32 @@ std::vector<Individual> Neat::Reproduce(std::size_t champion) {
     for (std::uint32_t e = 0; e < elites; ++e) {
       next.push_back({population[list[e]].genome, 0, std::nullopt});
     }
+    bred.elites += elites;
 
-    // Parents: the best share of the species, chosen by raised fitness.
-    const auto pool_size = std::clamp<std::size_t>(
+    // Parents: the best share of the species, at least two (so that crossover stays within the
+    // species), and every member tied with the last of them, chosen by raised fitness.
+    std::size_t pool_size = std::clamp<std::size_t>(
         static_cast<std::size_t>(
             std::ceil(config_.survival_share * static_cast<double>(list.size()))),
-        1, list.size());
+        std::min<std::size_t>(2, list.size()), list.size());
+    const double cut = *population[list[pool_size - 1]].fitness;
+    while (pool_size < list.size() && *population[list[pool_size]].fitness == cut) ++pool_size;
     std::vector<double> weight(pool_size);
     for (std::size_t p = 0; p < pool_size; ++p) weight[p] = raised(list[p]);
     for (std::uint32_t k = elites; k < count; ++k) {
       Genome child;
-      if (pool_size >= 2 && rng.Chance(config_.crossover_share)) {
+      if (rng.Chance(config_.crossover_share)) {
         // Crossover of two different parents, without mutation.
         const std::size_t first = Select(weight, pool_size, rng);
         const Individual& a = population[list[first]];
-        const Individual& b = population[list[Select(weight, first, rng)]];
-        // The fitter parent; between equals the smaller, then the first drawn.
-        const bool a_fitter = *a.fitness != *b.fitness
-                                  ? *a.fitness > *b.fitness
-                                  : a.genome.connections.size() <= b.genome.connections.size();
-        child = a_fitter ? Crossover(a.genome, b.genome, config_.reenable_probability, rng)
-                         : Crossover(b.genome, a.genome, config_.reenable_probability, rng);
+        const Individual& b = pool_size >= 2 ? population[list[Select(weight, first, rng)]]
+                                             : population[Select(everyone, list[first], rng)];
+        child = breed(a, b);
+        ++bred.crossover_offspring;
       } else {
         child = population[list[Select(weight, pool_size, rng)]].genome;
         MutateAsexual(child, state_.innovations, config_, rng);
+        ++bred.mutation_offspring;
       }
       child.id = state_.next_genome_id++;
       next.push_back({std::move(child), 0, std::nullopt});

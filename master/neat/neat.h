@@ -72,8 +72,8 @@ class Neat {
  private:
   Neat(const NeatConfig& config, RunState state) : config_(config), state_(std::move(state)) {}
 
-  // Breeds the next population from the evaluated current one.
-  std::vector<Individual> Reproduce(std::size_t champion);
+  // Breeds the next population from the evaluated current one, counting in `bred` how.
+  std::vector<Individual> Reproduce(std::size_t champion, GenerationStats& bred);
 
   NeatConfig config_;
   RunState state_;

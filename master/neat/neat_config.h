@@ -16,7 +16,10 @@ struct NeatConfig {
   // `crossover_share` comes from crossover without mutation, the rest from mutation only.
   double elitism = 0.1;
   double crossover_share = 0.5;
-  double survival_share = 0.2;  // The best share of a species (at least one) that may breed.
+  // The best share of a species that may breed: at least two members when the species has two,
+  // and every member tied with the last one in (so a species whose fitness is all equal breeds
+  // from all of it). A species of one takes its crossover mate from the rest of the population.
+  double survival_share = 0.2;
 
   // Asexual offspring: each mutation is drawn independently with its probability.
   double weight_mutation_probability = 0.75;
@@ -35,11 +38,15 @@ struct NeatConfig {
   double reenable_probability = 0.25;
 
   // Compatibility distance: excess * E / n + disjoint * D / n + weight * W, with W the mean
-  // absolute weight difference of matching genes and n the larger gene count, or 1 when both
-  // genomes have fewer than normalization_min_genes connection genes.
+  // absolute weight difference of matching genes. n is 1 (Stanley's NEAT code) unless
+  // normalize_distance: then n is the larger connection gene count once either genome has
+  // normalization_min_genes genes (the NEAT paper's rule). Normalised distances shrink as
+  // genomes grow, below what threshold_step and min_threshold can follow: the species merge
+  // into one.
   double excess_coefficient = 1.0;
   double disjoint_coefficient = 1.0;
   double weight_coefficient = 0.1;
+  bool normalize_distance = false;
   std::uint32_t normalization_min_genes = 20;
 
   // The compatibility threshold starts at initial_threshold and moves by threshold_step each

@@ -26,14 +26,27 @@ pb::GenerationStats StatsToProto(const GenerationStats& s) {
   m.set_champion_hidden_nodes(s.champion_hidden_nodes);
   m.set_champion_enabled_connections(s.champion_enabled_connections);
   m.set_evaluations(s.evaluations);
+  m.set_elites(s.elites);
+  m.set_crossover_offspring(s.crossover_offspring);
+  m.set_mutation_offspring(s.mutation_offspring);
   return m;
 }
 
 GenerationStats StatsFromProto(const pb::GenerationStats& m) {
-  return {
-      m.generation(), m.best_fitness(), m.mean_fitness(),          m.species(),
-      m.threshold(),  m.champion_id(),  m.champion_hidden_nodes(), m.champion_enabled_connections(),
-      m.evaluations()};
+  GenerationStats s;
+  s.generation = m.generation();
+  s.best_fitness = m.best_fitness();
+  s.mean_fitness = m.mean_fitness();
+  s.species = m.species();
+  s.threshold = m.threshold();
+  s.champion_id = m.champion_id();
+  s.champion_hidden_nodes = m.champion_hidden_nodes();
+  s.champion_enabled_connections = m.champion_enabled_connections();
+  s.evaluations = m.evaluations();
+  s.elites = m.elites();
+  s.crossover_offspring = m.crossover_offspring();
+  s.mutation_offspring = m.mutation_offspring();
+  return s;
 }
 
 }  // namespace
@@ -56,6 +69,7 @@ Result<NeatConfig> NeatConfigFromProto(const pb::NeatConfig& m) {
   config.excess_coefficient = m.excess_coefficient();
   config.disjoint_coefficient = m.disjoint_coefficient();
   config.weight_coefficient = m.weight_coefficient();
+  config.normalize_distance = m.normalize_distance();
   config.normalization_min_genes = m.normalization_min_genes();
   config.initial_threshold = m.initial_threshold();
   config.threshold_step = m.threshold_step();
@@ -84,6 +98,7 @@ pb::NeatConfig NeatConfigToProto(const NeatConfig& c) {
   m.set_excess_coefficient(c.excess_coefficient);
   m.set_disjoint_coefficient(c.disjoint_coefficient);
   m.set_weight_coefficient(c.weight_coefficient);
+  m.set_normalize_distance(c.normalize_distance);
   m.set_normalization_min_genes(c.normalization_min_genes);
   m.set_initial_threshold(c.initial_threshold);
   m.set_threshold_step(c.threshold_step);

@@ -40,6 +40,10 @@ struct GenerationStats {
   std::uint32_t champion_hidden_nodes = 0;
   std::uint32_t champion_enabled_connections = 0;
   std::uint64_t evaluations = 0;  // Since the start of the run, this generation included.
+  // How the next generation was bred from this one.
+  std::uint32_t elites = 0;               // Copied unchanged.
+  std::uint32_t crossover_offspring = 0;  // Crossover without mutation.
+  std::uint32_t mutation_offspring = 0;   // A copy of one parent, mutated.
 
   bool operator==(const GenerationStats&) const = default;
 };

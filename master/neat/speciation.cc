@@ -35,7 +35,9 @@ Alignment AlignGenes(const Genome& a, const Genome& b) {
 double CompatibilityDistance(const Genome& a, const Genome& b, const NeatConfig& config) {
   const Alignment alignment = AlignGenes(a, b);
   const std::size_t larger = std::max(a.connections.size(), b.connections.size());
-  const double n = larger < config.normalization_min_genes ? 1.0 : static_cast<double>(larger);
+  const double n = config.normalize_distance && larger >= config.normalization_min_genes
+                       ? static_cast<double>(larger)
+                       : 1.0;
   const double mean_weight_difference =
       alignment.matching == 0 ? 0.0 : alignment.weight_difference / alignment.matching;
   return config.excess_coefficient * alignment.excess / n +
@@ -74,6 +76,21 @@ double AdjustThreshold(double threshold, std::size_t species_count, const NeatCo
     return std::max(config.min_threshold, threshold - config.threshold_step);
   }
   return threshold;
+}
+
+std::vector<double> SharedFitness(const std::vector<std::vector<double>>& member_fitness) {
+  double lowest = 0.0;
+  for (const auto& list : member_fitness) {
+    for (double f : list) lowest = std::min(lowest, f);
+  }
+  std::vector<double> shares;
+  shares.reserve(member_fitness.size());
+  for (const auto& list : member_fitness) {
+    double sum = 0.0;
+    for (double f : list) sum += f - lowest;
+    shares.push_back(sum / static_cast<double>(list.size()));
+  }
+  return shares;
 }
 
 std::vector<std::uint32_t> AllotOffspring(const std::vector<double>& shares,

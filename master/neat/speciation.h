@@ -39,6 +39,12 @@ void Speciate(std::vector<Individual>& population, std::vector<Species>& species
 // when fewer, never below min_threshold.
 double AdjustThreshold(double threshold, std::size_t species_count, const NeatConfig& config);
 
+// Explicit fitness sharing: each species' share of the offspring, the sum over its members of
+// (fitness - lowest) divided by the species size, where lowest = min(0, the smallest fitness of
+// all) so that no share is negative. member_fitness[s] lists species s's fitness values.
+// REQUIRES: every list non-empty.
+std::vector<double> SharedFitness(const std::vector<std::vector<double>>& member_fitness);
+
 // Offspring per species, summing exactly to `total`: in proportion to `shares` (each species'
 // adjusted fitness sum) among the species with `eligible` set, by largest remainder (ties to the
 // lower index); equal shares when every eligible share is 0. Species `keep` gets at least one,

@@ -63,6 +63,33 @@ TEST(FoldTarget, EvolutionClimbsTowardsTheTarget) {
   EXPECT_GT(run.state().best_fitness, run.state().history.front().best_fitness + 3.0 / 58);
 }
 
+TEST(FoldTarget, TheThresholdKeepsTheSpeciesCountNearItsTargetAsGenomesGrow) {
+  // Genomes grow past 20 genes in this run; the species must not merge into one.
+  const Problem problem = FoldTargetProblem(DefaultFoldTarget());
+  const NeatConfig config;
+  Neat run = Neat::Start(config, problem.seed, 1).value();
+  for (int g = 0; g < 250; ++g) {
+    ASSERT_TRUE(EvaluateGeneration(run, [&](const Genome& genome) -> Result<double> {
+                  return problem.score(genome).value().fitness;
+                }).ok());
+  }
+  std::size_t genes = 0;
+  for (const Individual& individual : run.state().population) {
+    genes += individual.genome.connections.size();
+  }
+  EXPECT_GT(genes, 20U * run.state().population.size());
+  double late = 0;
+  std::uint32_t fewest = config.population_size;
+  for (std::size_t g = 150; g < 250; ++g) {
+    late += run.state().history[g].species;
+    fewest = std::min(fewest, run.state().history[g].species);
+  }
+  late /= 100;
+  EXPECT_GT(late, 0.5 * config.target_species);
+  EXPECT_LT(late, 2.0 * config.target_species);
+  EXPECT_GE(fewest, 2U);
+}
+
 TEST(Trials, SummarizesSolvedRunsOnly) {
   const std::vector<TrialOutcome> outcomes = {
       {true, 10, 1000, 1}, {false, 500, 50000, 0}, {true, 30, 3000, 2}, {true, 20, 2000, 4}};

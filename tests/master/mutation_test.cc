@@ -196,5 +196,29 @@ TEST(MutateWeights, PerturbsReplacesAndClamps) {
   for (const ConnectionGene& gene : genome.connections) EXPECT_LE(std::fabs(gene.weight), 0.25);
 }
 
+TEST(MutateAsexual, DrawsEachMutationWithItsProbability) {
+  // Two inputs and a bias, one output linked only from the bias: links can always be added.
+  const Genome parent = MakeGenome({}, {{0, 2, 3, 0.5}});
+  const NeatConfig config;  // 0.75 weights, 0.05 node, 0.1 link.
+  Rng rng(31);
+  const int n = 4000;
+  int weights = 0;
+  int nodes = 0;
+  int links = 0;
+  for (int i = 0; i < n; ++i) {
+    InnovationRecords records = RecordsAbove(1, 4);
+    Genome child = parent;
+    MutateAsexual(child, records, config, rng);
+    weights += child.connections[0].weight != parent.connections[0].weight;
+    const bool node = child.nodes.size() > parent.nodes.size();
+    nodes += node;
+    links += child.connections.size() > parent.connections.size() + (node ? 2 : 0);
+  }
+  const auto sd = [n](double p) { return std::sqrt(p * (1 - p) / n); };
+  EXPECT_NEAR(weights / double{n}, 0.75, 4 * sd(0.75));
+  EXPECT_NEAR(nodes / double{n}, 0.05, 4 * sd(0.05));
+  EXPECT_NEAR(links / double{n}, 0.1, 4 * sd(0.1));
+}
+
 }  // namespace
 }  // namespace ribo

@@ -47,6 +47,7 @@ TEST(NeatConfigProto, RoundTripsEveryFieldAndRejectsBadValues) {
   config.population_size = 17;
   config.elitism = 0.3;
   config.stagnation_generations = 4;
+  config.normalize_distance = true;
   config.normalization_min_genes = 3;
   config.target_species = 2;
   config.weight_coefficient = 0.7;
@@ -126,6 +127,26 @@ TEST(RunStateProto, RefusesAnInconsistentState) {
   pb::RunState bad_genome = good;
   bad_genome.mutable_population(2)->mutable_genome()->mutable_nodes(0)->clear_kind();
   EXPECT_FALSE(RestoreRun(bad_genome).ok());
+
+  // A record of this generation numbered at or above the counter would be given out twice.
+  ASSERT_GT(good.link_innovations_size(), 0);
+  pb::RunState stale_link = good;
+  stale_link.mutable_link_innovations(0)->set_innovation(good.next_innovation());
+  const Result<Neat> link_refused = RestoreRun(stale_link);
+  ASSERT_FALSE(link_refused.ok());
+  EXPECT_NE(link_refused.error().find("link record"), std::string::npos) << link_refused.error();
+
+  ASSERT_GT(good.split_innovations_size(), 0);
+  pb::RunState stale_split = good;
+  stale_split.mutable_split_innovations(0)->set_node(good.next_node_id());
+  EXPECT_FALSE(RestoreRun(stale_split).ok());
+
+  pb::RunState future_improvement = good;
+  future_improvement.mutable_species(0)->set_last_improvement_generation(good.generation() + 1);
+  const Result<Neat> future_refused = RestoreRun(future_improvement);
+  ASSERT_FALSE(future_refused.ok());
+  EXPECT_NE(future_refused.error().find("last improved"), std::string::npos)
+      << future_refused.error();
 }
 
 }  // namespace

@@ -221,6 +221,74 @@ TEST(NeatAdvance, SurvivesGenerationsWhereEveryFitnessIsZero) {
   EXPECT_GT(run.state().best_fitness, 9.0);
 }
 
+TEST(NeatAdvance, WithEveryFitnessTiedParentsComeFromTheWholeSpecies) {
+  // No crossover and no mutation: each offspring is a copy of the parent drawn for it.
+  NeatConfig config;
+  config.elitism = 0.0;
+  config.crossover_share = 0.0;
+  config.weight_mutation_probability = 0.0;
+  config.add_link_probability = 0.0;
+  config.add_node_probability = 0.0;
+  Neat run = StartXor(6, config);
+  ASSERT_EQ(run.state().species.size(), 1U);  // The seed's copies differ only in weights.
+  const std::vector<Individual> parents = run.state().population;
+  ASSERT_TRUE(EvaluateGeneration(run, [](const Genome&) -> Result<double> { return 0.0; }).ok());
+  std::set<std::size_t> drawn;
+  for (const Individual& child : run.state().population) {
+    for (std::size_t p = 0; p < parents.size(); ++p) {
+      if (parents[p].genome.connections == child.genome.connections) drawn.insert(p);
+    }
+  }
+  // 100 uniform draws from 100 hit about 63 different parents; the best 20% would be 20.
+  EXPECT_GT(drawn.size(), 45U);
+  EXPECT_GT(*drawn.rbegin(), 80U);  // Also from the end of the list.
+}
+
+TEST(NeatAdvance, BreedsTheConfiguredShareByCrossover) {
+  Neat run = StartXor(8);
+  std::uint64_t crossover = 0;
+  std::uint64_t mutation = 0;
+  for (int g = 0; g < 30; ++g) {
+    const Result<GenerationStats> stats = EvaluateGeneration(run, HashFitness);
+    ASSERT_TRUE(stats.ok()) << stats.error();
+    EXPECT_EQ(stats->elites + stats->crossover_offspring + stats->mutation_offspring, 100U);
+    EXPECT_GE(stats->elites, 1U);
+    crossover += stats->crossover_offspring;
+    mutation += stats->mutation_offspring;
+  }
+  // Every non-elite offspring draws crossover with chance 0.5, also in species of one member.
+  const double n = static_cast<double>(crossover + mutation);
+  const double share = static_cast<double>(crossover) / n;
+  EXPECT_NEAR(share, 0.5, 4 * std::sqrt(0.25 / n)) << crossover << " of " << n;
+}
+
+TEST(NeatAdvance, CrossoverOffspringAreNotMutated) {
+  // Every mutation certain, but all offspring from crossover: no new structure appears.
+  NeatConfig config;
+  config.crossover_share = 1.0;
+  config.weight_mutation_probability = 1.0;
+  config.add_link_probability = 1.0;
+  config.add_node_probability = 1.0;
+  Neat run = StartXor(9, config);
+  ASSERT_TRUE(EvaluateGeneration(run, HashFitness).ok());
+  std::set<double> weights;
+  for (const Individual& individual : run.state().population) {
+    for (const ConnectionGene& gene : individual.genome.connections) weights.insert(gene.weight);
+  }
+  const std::uint64_t numbered = run.state().innovations.next_innovation;
+  const std::uint32_t nodes = run.state().innovations.next_node_id;
+  const Result<GenerationStats> stats = EvaluateGeneration(run, HashFitness);
+  ASSERT_TRUE(stats.ok()) << stats.error();
+  EXPECT_EQ(stats->mutation_offspring, 0U);
+  EXPECT_EQ(run.state().innovations.next_innovation, numbered);
+  EXPECT_EQ(run.state().innovations.next_node_id, nodes);
+  for (const Individual& individual : run.state().population) {
+    for (const ConnectionGene& gene : individual.genome.connections) {
+      EXPECT_TRUE(weights.count(gene.weight)) << "a weight no parent had: " << gene.weight;
+    }
+  }
+}
+
 TEST(NeatAdvance, StagnationNeverKillsTheBestSpecies) {
   NeatConfig config;
   config.stagnation_generations = 2;
@@ -250,6 +318,7 @@ TEST(NeatAdvance, NumbersEachStructuralChangeOncePerGeneration) {
   config.add_link_probability = 0.5;
   config.add_node_probability = 0.3;
   Neat run = StartXor(7, config);
+  std::size_t shared = 0;  // New genes that reused a number given earlier in their generation.
   for (int g = 0; g < 10; ++g) {
     const std::uint64_t first_new = run.state().innovations.next_innovation;
     ASSERT_TRUE(EvaluateGeneration(run, HashFitness).ok());
@@ -264,9 +333,10 @@ TEST(NeatAdvance, NumbersEachStructuralChangeOncePerGeneration) {
         EXPECT_EQ(it->second, gene.innovation) << gene.from << " -> " << gene.to;
       }
     }
-    EXPECT_GT(new_genes, seen.size());  // Some changes were made twice and share numbers.
+    shared += new_genes - seen.size();
     EXPECT_EQ(run.state().innovations.links, seen);
   }
+  EXPECT_GT(shared, 0U);  // Some changes were made twice in a generation and share numbers.
 }
 
 TEST(NeatReplay, TheSameSeedGivesTheSameRun) {

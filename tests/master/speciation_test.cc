@@ -45,10 +45,15 @@ TEST(CompatibilityDistance, UsesTheSpecCoefficients) {
   EXPECT_DOUBLE_EQ(CompatibilityDistance(A(), A(), NeatConfig{}), 0.0);
 }
 
-TEST(CompatibilityDistance, NormalisesByTheLargerGenomeFromTheGivenSize) {
+TEST(CompatibilityDistance, NormalisesByTheLargerGenomeFromTheGivenSizeWhenAsked) {
   NeatConfig config;
-  config.normalization_min_genes = 6;  // b has 6 genes: n = 6.
+  config.normalization_min_genes = 6;                                            // b has 6 genes.
+  EXPECT_DOUBLE_EQ(CompatibilityDistance(A(), B(), config), 2.0 + 5.0 + 0.125);  // n = 1.
+  config.normalize_distance = true;                                              // n = 6.
   EXPECT_DOUBLE_EQ(CompatibilityDistance(A(), B(), config), 2.0 / 6 + 5.0 / 6 + 0.125);
+  config.normalization_min_genes = 7;  // Both below: n = 1.
+  EXPECT_DOUBLE_EQ(CompatibilityDistance(A(), B(), config), 2.0 + 5.0 + 0.125);
+  config.normalization_min_genes = 6;
   config.excess_coefficient = 2.0;
   config.disjoint_coefficient = 0.5;
   config.weight_coefficient = 1.0;
@@ -93,6 +98,19 @@ TEST(AdjustThreshold, StepsTowardsTheTargetCountAndStaysAboveTheMinimum) {
 
 std::uint32_t Sum(const std::vector<std::uint32_t>& v) {
   return std::accumulate(v.begin(), v.end(), 0U);
+}
+
+TEST(SharedFitness, DividesEachSpeciesSumByItsSize) {
+  // Eight members at 1 and two at 1 earn the same share: a big species is not favoured.
+  const std::vector<double> shares = SharedFitness({std::vector<double>(8, 1.0), {1.0, 1.0}});
+  EXPECT_EQ(shares, (std::vector<double>{1.0, 1.0}));
+}
+
+TEST(SharedFitness, RaisesEveryFitnessByTheLowestWhenItIsNegative) {
+  // lowest = -2: (0 + 2) / 2 = 1, and (2 + 2) / 1 = 4.
+  EXPECT_EQ(SharedFitness({{-2.0, 0.0}, {2.0}}), (std::vector<double>{1.0, 4.0}));
+  // No negative fitness: nothing is raised.
+  EXPECT_EQ(SharedFitness({{0.5, 1.5}, {3.0}}), (std::vector<double>{1.0, 3.0}));
 }
 
 TEST(AllotOffspring, IsProportionalToSharesByLargestRemainder) {
