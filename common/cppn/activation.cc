@@ -4,16 +4,13 @@
 #include <cmath>
 
 namespace ribo {
-namespace {
-constexpr double kSigmoidSlope = 4.9;  // NEAT's slope: near-linear over [-1, 1].
-}  // namespace
 
-double Activate(Activation activation, double x) {
+double Activate(Activation activation, double x, double slope) {
   switch (activation) {
     case Activation::kIdentity:
       return x;
     case Activation::kSigmoid:
-      return 1.0 / (1.0 + std::exp(-kSigmoidSlope * x));
+      return 1.0 / (1.0 + std::exp(-slope * x));
     case Activation::kGaussian:
       return std::exp(-x * x);
     case Activation::kAbs:
@@ -23,7 +20,7 @@ double Activate(Activation activation, double x) {
     case Activation::kSin:
       return std::sin(x);
     case Activation::kBipolarSigmoid:
-      return 2.0 / (1.0 + std::exp(-kSigmoidSlope * x)) - 1.0;
+      return 2.0 / (1.0 + std::exp(-slope * x)) - 1.0;
   }
   return x;
 }
@@ -31,19 +28,19 @@ double Activate(Activation activation, double x) {
 std::string_view ActivationName(Activation activation) {
   switch (activation) {
     case Activation::kIdentity:
-      return "identity";
+      return "IDENTITY";
     case Activation::kSigmoid:
-      return "sigmoid";
+      return "SIGMOID";
     case Activation::kGaussian:
-      return "gaussian";
+      return "GAUSSIAN";
     case Activation::kAbs:
-      return "abs";
+      return "ABS";
     case Activation::kCos:
-      return "cos";
+      return "COS";
     case Activation::kSin:
-      return "sin";
+      return "SIN";
     case Activation::kBipolarSigmoid:
-      return "bipolar_sigmoid";
+      return "BIPOLAR_SIGMOID";
   }
   return "unknown";
 }

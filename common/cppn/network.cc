@@ -148,7 +148,8 @@ Result<Network> Network::Compile(const Genome& genome) {
     const std::uint32_t i = ready.top();
     ready.pop();
     slot_of[i] = slots++;
-    Unit unit{slot_of[i], nodes[i]->activation, static_cast<std::uint32_t>(net.links_.size()), 0};
+    Unit unit{slot_of[i], nodes[i]->activation, nodes[i]->kind == NodeKind::kOutput,
+              static_cast<std::uint32_t>(net.links_.size()), 0};
     for (std::uint32_t k = in_start[i]; k < in_start[i + 1]; ++k) {
       const Edge& e = enabled[in_list[k]];
       net.links_.push_back(Link{slot_of[e.from], e.gene->weight});
@@ -173,13 +174,16 @@ Result<Network> Network::Compile(const Genome& genome) {
   }
 
   for (std::size_t i = 0; i < n; ++i) {
-    if (nodes[i]->kind == NodeKind::kOutput) net.output_slots_.push_back(slot_of[i]);
+    if (nodes[i]->kind != NodeKind::kOutput) continue;
+    net.output_slots_.push_back(slot_of[i]);
+    net.output_nodes_.push_back(*nodes[i]);
   }
   net.values_.assign(n, 0.0);
   return net;
 }
 
-void Network::Activate(std::span<const double> inputs, std::span<double> outputs) {
+void Network::Activate(std::span<const double> inputs, std::span<double> outputs,
+                       double output_slope) {
   std::copy(inputs.begin(), inputs.end(), values_.begin());
   std::fill_n(values_.begin() + static_cast<std::ptrdiff_t>(num_inputs_), num_bias_, 1.0);
   for (const Unit& unit : units_) {
@@ -187,7 +191,8 @@ void Network::Activate(std::span<const double> inputs, std::span<double> outputs
     for (std::uint32_t i = unit.first_link; i < unit.end_link; ++i) {
       sum += links_[i].weight * values_[links_[i].source];
     }
-    values_[unit.slot] = ribo::Activate(unit.activation, sum);
+    const double slope = unit.output ? output_slope : kNeatSigmoidSlope;
+    values_[unit.slot] = ribo::Activate(unit.activation, sum, slope);
   }
   for (std::size_t i = 0; i < output_slots_.size(); ++i) outputs[i] = values_[output_slots_[i]];
 }

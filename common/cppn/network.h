@@ -22,10 +22,15 @@ class Network {
   std::size_t num_inputs() const { return num_inputs_; }
   std::size_t num_outputs() const { return output_slots_.size(); }
 
+  // The output node genes, in node id order.
+  std::span<const NodeGene> output_nodes() const { return output_nodes_; }
+
   // Sets the inputs (in node id order), the bias nodes to 1, and computes every node once in
-  // topological order. REQUIRES: inputs.size() == num_inputs(), outputs.size() == num_outputs().
-  // Not thread-safe: uses the network's own scratch values.
-  void Activate(std::span<const double> inputs, std::span<double> outputs);
+  // topological order. The output nodes' sigmoids have slope `output_slope`, the hidden nodes'
+  // kNeatSigmoidSlope. REQUIRES: inputs.size() == num_inputs(), outputs.size() ==
+  // num_outputs(). Not thread-safe: uses the network's own scratch values.
+  void Activate(std::span<const double> inputs, std::span<double> outputs,
+                double output_slope = kNeatSigmoidSlope);
 
  private:
   struct Link {
@@ -35,6 +40,7 @@ class Network {
   struct Unit {  // A hidden or output node, in topological order.
     std::uint32_t slot;
     Activation activation;
+    bool output;               // An output node: its sigmoid takes the output slope.
     std::uint32_t first_link;  // Its incoming links are links_[first_link, end_link).
     std::uint32_t end_link;
   };
@@ -46,6 +52,7 @@ class Network {
   std::vector<Unit> units_;
   std::vector<Link> links_;
   std::vector<std::uint32_t> output_slots_;  // In output node id order.
+  std::vector<NodeGene> output_nodes_;       // The same order.
   std::vector<double> values_;               // One slot per node: inputs, biases, then units.
 };
 

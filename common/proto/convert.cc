@@ -246,6 +246,7 @@ Result<FoldingConfig> FoldingFromProto(const pb::SimulationSpec& message) {
   folding.fold_angle_deg = message.fold_angle_deg();
   folding.fold_threshold = message.fold_threshold();
   folding.overlap_tolerance_m = message.overlap_tolerance_m();
+  folding.output_sigmoid_slope = message.output_sigmoid_slope();
   if (auto problem = ValidateFolding(folding)) return Error{"simulation." + *problem};
   return folding;
 }

@@ -7,6 +7,9 @@
 
 namespace ribo {
 
+static_assert(FoldingConfig{}.output_sigmoid_slope == kNeatSigmoidSlope,
+              "DecodeRibbon's default slope is the configuration's default");
+
 CppnInputs InputsAt(std::uint32_t position, std::uint32_t segments) {
   const double half = static_cast<double>(segments) / 2.0;
   const double x = (static_cast<double>(position) - half) / half;
@@ -42,16 +45,25 @@ std::optional<std::string> CheckRibbonNetwork(const Network& network, const Ribb
            std::to_string(network.num_inputs()) + " inputs and " +
            std::to_string(network.num_outputs()) + " outputs";
   }
+  constexpr std::array<const char*, kVariableLengthOutputs> kNames = {"ud", "lr", "m"};
+  for (std::size_t i = 0; i < outputs; ++i) {
+    const NodeGene& node = network.output_nodes()[i];
+    if (node.activation == Activation::kBipolarSigmoid) continue;
+    return "node gene " + std::to_string(node.id) + " (output " + kNames[i] + ") has activation " +
+           std::string(ActivationName(node.activation)) + "; outputs use " +
+           std::string(ActivationName(Activation::kBipolarSigmoid));
+  }
   return std::nullopt;
 }
 
-FoldPattern DecodeRibbon(Network& network, const RibbonLayout& layout, double fold_threshold) {
+FoldPattern DecodeRibbon(Network& network, const RibbonLayout& layout, double fold_threshold,
+                         double output_slope) {
   std::array<double, kVariableLengthOutputs> out{};
   const std::span<double> outputs(out.data(), network.num_outputs());
   std::uint32_t segments = layout.segments;
   if (layout.variable) {
     const std::array<double, kRibbonInputs> origin{0.0, 0.0};
-    network.Activate(origin, outputs);
+    network.Activate(origin, outputs, output_slope);
     segments = LengthFromOutput(out[2], *layout.variable, layout.motor_spacing);
   }
   FoldPattern pattern(segments, Fold::kNone);
@@ -59,7 +71,7 @@ FoldPattern DecodeRibbon(Network& network, const RibbonLayout& layout, double fo
     if (p % layout.motor_spacing == 0) continue;  // Control elements are never bent.
     const CppnInputs in = InputsAt(p, segments);
     const std::array<double, kRibbonInputs> inputs{in.x, in.d};
-    network.Activate(inputs, outputs);
+    network.Activate(inputs, outputs, output_slope);
     pattern[p] = FoldFromOutputs(out[0], out[1], fold_threshold);
   }
   return pattern;

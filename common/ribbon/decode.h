@@ -33,12 +33,15 @@ Fold FoldFromOutputs(double ud, double lr, double threshold);
 // shortest length. REQUIRES: ValidateLayout passes for this range and spacing.
 std::uint32_t LengthFromOutput(double m, const LengthRange& range, std::uint32_t motor_spacing);
 
-// Checks that the network has the ribbon CPPN's inputs and outputs for this layout.
+// Checks that the network has the ribbon CPPN's inputs and outputs for this layout, and that
+// every output is a bipolar sigmoid (SPEC.md); the problem names the offending node gene.
 std::optional<std::string> CheckRibbonNetwork(const Network& network, const RibbonLayout& layout);
 
 // Decodes the whole ribbon: its length (queried once at x = d = 0 for variable length), then a
-// fold for every position p >= 1 that is not a motor boundary.
+// fold for every position p >= 1 that is not a motor boundary. The outputs' sigmoids have slope
+// `output_slope` (FoldingConfig::output_sigmoid_slope).
 // REQUIRES: ValidateLayout(layout) and CheckRibbonNetwork(network, layout) pass.
-FoldPattern DecodeRibbon(Network& network, const RibbonLayout& layout, double fold_threshold);
+FoldPattern DecodeRibbon(Network& network, const RibbonLayout& layout, double fold_threshold,
+                         double output_slope = kNeatSigmoidSlope);
 
 }  // namespace ribo

@@ -4,12 +4,23 @@
 #include <cmath>
 
 namespace ribo {
+namespace {
+
+std::string AboveLimit(const std::string& field, std::uint32_t segments) {
+  return field + " " + std::to_string(segments) + " exceeds the limit of " +
+         std::to_string(kMaxSegments) + " segments";
+}
+
+}  // namespace
 
 std::optional<std::string> ValidateLayout(const RibbonLayout& layout) {
   const std::uint32_t k = layout.motor_spacing;
   if (k == 0) return "ribbon.motor_spacing must be at least 1";
   if (layout.variable) {
     const LengthRange& range = *layout.variable;
+    if (range.max_segments > kMaxSegments) {
+      return AboveLimit("ribbon.variable.max_segments", range.max_segments);
+    }
     if (range.min_segments > range.max_segments) {
       return "ribbon.variable: min_segments " + std::to_string(range.min_segments) +
              " exceeds max_segments " + std::to_string(range.max_segments);
@@ -22,6 +33,7 @@ std::optional<std::string> ValidateLayout(const RibbonLayout& layout) {
     }
     return std::nullopt;
   }
+  if (layout.segments > kMaxSegments) return AboveLimit("ribbon.segments", layout.segments);
   if (layout.segments == 0 || layout.segments % k != 0) {
     return "ribbon.segments " + std::to_string(layout.segments) +
            " must be a positive multiple of motor_spacing " + std::to_string(k);
@@ -43,6 +55,7 @@ std::optional<std::string> ValidateFolding(const FoldingConfig& folding) {
   if (!(std::isfinite(folding.overlap_tolerance_m) && folding.overlap_tolerance_m >= 0.0)) {
     return "overlap_tolerance_m must be >= 0";
   }
+  if (!positive(folding.output_sigmoid_slope)) return "output_sigmoid_slope must be > 0";
   return std::nullopt;
 }
 

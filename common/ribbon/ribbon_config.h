@@ -13,6 +13,11 @@ enum class CollisionMode : std::uint8_t {
   kOff,  // No fold check; parts pass through each other; only ground contacts.
 };
 
+// The longest ribbon a layout may ask for. An input sanity limit, not a model number: 33 times
+// the paper's longest ribbon (300 segments), so that a mistyped length is an error instead of
+// an allocation that fails or a decode that never ends.
+inline constexpr std::uint32_t kMaxSegments = 10000;
+
 struct LengthRange {
   std::uint32_t min_segments = 60;
   std::uint32_t max_segments = 300;
@@ -37,14 +42,17 @@ struct FoldingConfig {
   double fold_angle_deg = 45.0;
   double fold_threshold = 0.4;         // An output folds only when its magnitude exceeds this.
   double overlap_tolerance_m = 0.001;  // Boxes that only touch (or overlap less) don't collide.
+  double output_sigmoid_slope = 4.9;   // s of the outputs' bipolar sigmoid 2/(1+e^(-s x)) - 1.
 
   bool operator==(const FoldingConfig&) const = default;
 };
 
 // Checks the layout alone: a positive spacing, a fixed length that is a positive multiple of
-// it, a variable range that holds one. Returns the problem, or nothing when valid.
+// it, a variable range that holds one, and no length above kMaxSegments. Returns the problem,
+// or nothing when valid.
 std::optional<std::string> ValidateLayout(const RibbonLayout& layout);
-// Checks that lengths are positive, the angle in (0, 180) and the threshold in [0, 1).
+// Checks that lengths and the output slope are positive, the angle in (0, 180) and the
+// threshold in [0, 1).
 std::optional<std::string> ValidateFolding(const FoldingConfig& folding);
 
 // Number of motors of a ribbon of `segments` segments: hinges at k, 2k, ..., N - k.

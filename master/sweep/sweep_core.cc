@@ -118,8 +118,9 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
         (void)Record(run, job.key, invalid);
         continue;
       }
-      std::string pattern = FormatFoldPattern(
-          DecodeRibbon(network.value(), treatment.layout, treatment.folding.fold_threshold));
+      std::string pattern = FormatFoldPattern(DecodeRibbon(network.value(), treatment.layout,
+                                                           treatment.folding.fold_threshold,
+                                                           treatment.folding.output_sigmoid_slope));
       auto& [lookups, hits] = generation_cache_[run];
       ++lookups;
       if (auto hit = cache_[t].find(pattern); hit != cache_[t].end()) {

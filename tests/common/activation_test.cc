@@ -23,6 +23,16 @@ TEST(Activation, BipolarSigmoidIsOddAndBoundedByOne) {
   EXPECT_LT(Activate(Activation::kBipolarSigmoid, 100.0), 1.0 + 1e-15);
 }
 
+TEST(Activation, SlopeSteepensBothSigmoids) {
+  EXPECT_DOUBLE_EQ(Activate(Activation::kBipolarSigmoid, 0.5, 2.0),
+                   2.0 / (1.0 + std::exp(-1.0)) - 1.0);
+  EXPECT_DOUBLE_EQ(Activate(Activation::kSigmoid, 0.5, 2.0), 1.0 / (1.0 + std::exp(-1.0)));
+  // The default is NEAT's slope, bit for bit.
+  EXPECT_EQ(Activate(Activation::kBipolarSigmoid, 0.37),
+            Activate(Activation::kBipolarSigmoid, 0.37, 4.9));
+  EXPECT_EQ(Activate(Activation::kGaussian, 0.5, 2.0), Activate(Activation::kGaussian, 0.5));
+}
+
 TEST(Activation, SymmetricAndPeriodicFunctions) {
   EXPECT_DOUBLE_EQ(Activate(Activation::kGaussian, 0.0), 1.0);
   EXPECT_DOUBLE_EQ(Activate(Activation::kGaussian, 1.0), std::exp(-1.0));

@@ -66,6 +66,18 @@ TEST(Convert, SchemaDefaultsAreTheStructDefaults) {
   EXPECT_EQ(*layout, RibbonLayout{});
 }
 
+TEST(Convert, FoldingFieldsAreReadAndValidated) {
+  pb::SimulationSpec spec;
+  spec.set_fold_threshold(0.25);
+  spec.set_output_sigmoid_slope(2.5);
+  Result<FoldingConfig> folding = FoldingFromProto(spec);
+  ASSERT_TRUE(folding.ok()) << folding.error();
+  EXPECT_EQ(folding->fold_threshold, 0.25);
+  EXPECT_EQ(folding->output_sigmoid_slope, 2.5);
+  spec.set_output_sigmoid_slope(0.0);
+  EXPECT_EQ(FoldingFromProto(spec).error(), "simulation.output_sigmoid_slope must be > 0");
+}
+
 TEST(Convert, LayoutRoundTripsAndIsValidated) {
   RibbonLayout layout;
   layout.variable = LengthRange{60, 300};

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "common/ribbon/seed_genome.h"
@@ -65,6 +66,23 @@ TEST(Decode, StrongBiasFoldsEveryPositionExceptTheBoundaries) {
             ".UUUUUUUUU.UUUUUUUUU.UUUUUUUUU");
 }
 
+TEST(Decode, OutputSlopeDecidesWhetherAWeakOutputFolds) {
+  Genome genome = RibbonSeedGenome(false, 0.0);
+  genome.connections[1].weight = 0.1;  // bias -> ud: ud = 2 / (1 + e^(-0.1 s)) - 1.
+  Result<Network> net = Network::Compile(genome);
+  ASSERT_TRUE(net.ok()) << net.error();
+  RibbonLayout layout;
+  layout.segments = 30;
+  layout.motor_spacing = 10;
+  // s = 4.9: ud = 0.240, under the threshold; s = 10: ud = 0.462, over it.
+  ASSERT_LT(2.0 / (1.0 + std::exp(-0.49)) - 1.0, 0.4);
+  ASSERT_GT(2.0 / (1.0 + std::exp(-1.0)) - 1.0, 0.4);
+  EXPECT_EQ(FormatFoldPattern(DecodeRibbon(net.value(), layout, 0.4)), std::string(30, '.'));
+  EXPECT_EQ(FormatFoldPattern(DecodeRibbon(net.value(), layout, 0.4, 4.9)), std::string(30, '.'));
+  EXPECT_EQ(FormatFoldPattern(DecodeRibbon(net.value(), layout, 0.4, 10.0)),
+            ".UUUUUUUUU.UUUUUUUUU.UUUUUUUUU");
+}
+
 TEST(Decode, DistanceInputMakesSymmetricPatterns) {
   Genome genome = RibbonSeedGenome(false, 0.0);
   genome.connections[2].weight = 2.0;   // d -> lr
@@ -91,6 +109,31 @@ TEST(Decode, VariableLengthQueriesOutputM) {
   layout.motor_spacing = 15;
   ASSERT_FALSE(CheckRibbonNetwork(*net, layout).has_value());
   EXPECT_EQ(DecodeRibbon(net.value(), layout, 0.4).size(), 300u);
+}
+
+TEST(Decode, OutputsMustBeBipolarSigmoids) {
+  for (const bool variable : {false, true}) {
+    Genome genome = RibbonSeedGenome(variable, 0.0);
+    RibbonLayout layout;
+    if (variable) layout.variable = LengthRange{};
+    Result<Network> seed = Network::Compile(genome);
+    ASSERT_TRUE(seed.ok()) << seed.error();
+    EXPECT_FALSE(CheckRibbonNetwork(*seed, layout).has_value());
+    genome.nodes.back().activation = Activation::kSigmoid;  // The last output: lr or m.
+    Result<Network> net = Network::Compile(genome);
+    ASSERT_TRUE(net.ok()) << net.error();
+    EXPECT_EQ(CheckRibbonNetwork(*net, layout).value_or(""),
+              variable
+                  ? "node gene 5 (output m) has activation SIGMOID; outputs use BIPOLAR_SIGMOID"
+                  : "node gene 4 (output lr) has activation SIGMOID; outputs use "
+                    "BIPOLAR_SIGMOID");
+  }
+  Genome genome = RibbonSeedGenome(false, 0.0);
+  genome.nodes[3].activation = Activation::kIdentity;  // ud.
+  Result<Network> net = Network::Compile(genome);
+  ASSERT_TRUE(net.ok()) << net.error();
+  EXPECT_EQ(CheckRibbonNetwork(*net, RibbonLayout{}).value_or(""),
+            "node gene 3 (output ud) has activation IDENTITY; outputs use BIPOLAR_SIGMOID");
 }
 
 TEST(Decode, NetworkMustMatchTheLayout) {

@@ -90,13 +90,23 @@ TEST(Geometry, MirroredPatternGivesMirroredGeometry) {
   const FoldedRibbon a = FoldRibbon(pattern, 10, FoldingConfig{});
   const FoldedRibbon b = FoldRibbon(MirrorLeftRight(pattern), 10, FoldingConfig{});
   const Eigen::Vector3d flip(1, -1, 1);
+  // Reflected in the xz plane, the right-handed frame (f, l, n) becomes (M f, -M l, M n): the
+  // width axis, and with it every hinge axis, changes sign so that the frame stays right-handed.
+  const Eigen::Matrix3d mirror = flip.asDiagonal();
   for (std::size_t s = 0; s < a.segments.size(); ++s) {
     EXPECT_LT((a.segments[s].center.cwiseProduct(flip) - b.segments[s].center).norm(), 1e-12)
         << "segment " << s;
+    EXPECT_LT((mirror * a.segments[s].axes * mirror - b.segments[s].axes).norm(), 1e-12)
+        << "segment " << s;
   }
+  ASSERT_EQ(a.motors.size(), 5u);
+  int tilted = 0;  // Hinges whose axis the folds turned away from +y, so the check has teeth.
   for (std::size_t j = 0; j < a.motors.size(); ++j) {
     EXPECT_LT((a.motors[j].anchor.cwiseProduct(flip) - b.motors[j].anchor).norm(), 1e-12);
+    EXPECT_LT((-(mirror * a.motors[j].axis) - b.motors[j].axis).norm(), 1e-12) << "motor " << j;
+    if (!a.motors[j].axis.isApprox(Eigen::Vector3d::UnitY())) ++tilted;
   }
+  EXPECT_GT(tilted, 0);
 }
 
 TEST(Geometry, SegmentSizeComesFromTheConfig) {

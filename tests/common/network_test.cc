@@ -65,6 +65,29 @@ TEST(Network, OutputsFollowNodeIdOrder) {
   EXPECT_DOUBLE_EQ(out[1], 5.0);  // Node 7: the input.
 }
 
+TEST(Network, OutputSlopeAppliesToOutputNodesOnly) {
+  // x -> hidden sigmoid -> output bipolar sigmoid, and x -> a second bipolar output.
+  Genome g;
+  g.nodes = {Node(0, NodeKind::kInput), Node(1, NodeKind::kBias),
+             Node(2, NodeKind::kOutput, Activation::kBipolarSigmoid),
+             Node(3, NodeKind::kOutput, Activation::kBipolarSigmoid),
+             Node(4, NodeKind::kHidden, Activation::kSigmoid)};
+  g.connections = {{0, 0, 4, 1.0, true}, {1, 4, 2, 0.5, true}, {2, 0, 3, 0.25, true}};
+  Result<Network> net = Network::Compile(g);
+  ASSERT_TRUE(net.ok()) << net.error();
+  ASSERT_EQ(net->output_nodes().size(), 2u);
+  EXPECT_EQ(net->output_nodes()[1].id, 3u);
+  const double x = 0.3;
+  const double in[1] = {x};
+  double out[2] = {};
+  net.value().Activate(in, out, 2.0);
+  const double hidden = 1.0 / (1.0 + std::exp(-4.9 * x));  // Hidden: NEAT's slope regardless.
+  EXPECT_DOUBLE_EQ(out[0], 2.0 / (1.0 + std::exp(-2.0 * 0.5 * hidden)) - 1.0);
+  EXPECT_DOUBLE_EQ(out[1], 2.0 / (1.0 + std::exp(-2.0 * 0.25 * x)) - 1.0);
+  net.value().Activate(in, out);
+  EXPECT_DOUBLE_EQ(out[1], 2.0 / (1.0 + std::exp(-4.9 * 0.25 * x)) - 1.0);
+}
+
 TEST(Network, RejectsACycleNamingAGeneOnIt) {
   Genome g = ChainGenome();
   g.connections.push_back({6, 5, 9, 1.0, true});  // 9 -> 5 -> 9.

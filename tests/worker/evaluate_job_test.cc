@@ -77,6 +77,48 @@ TEST(EvaluateJob, BadJobsAreInvalidInputWithReason) {
   EXPECT_THAT(EvaluateJob(job).reason(), HasSubstr("collision_mode"));
 }
 
+TEST(EvaluateJob, OutputSigmoidSlopeComesFromTheJob) {
+  pb::EvaluationJob job = PatternJob(std::string(30, '.'), 10);
+  Genome genome = RibbonSeedGenome(false, 0.0);
+  genome.connections[1].weight = 0.1;  // bias -> ud: 0.240 at slope 4.9, 0.462 at slope 10.
+  *job.mutable_genome() = GenomeToProto(genome);
+  job.mutable_ribbon()->set_collision_mode(pb::COLLISIONS_OFF);  // Up everywhere curls over.
+  EXPECT_EQ(EvaluateJob(job).fold_pattern(), std::string(30, '.'));
+  job.mutable_simulation()->set_output_sigmoid_slope(10.0);
+  const pb::EvaluationResult result = EvaluateJob(job);
+  EXPECT_EQ(result.status(), pb::OK) << result.reason();
+  EXPECT_EQ(result.fold_pattern(), ".UUUUUUUUU.UUUUUUUUU.UUUUUUUUU");
+  job.mutable_simulation()->set_output_sigmoid_slope(-1.0);
+  EXPECT_THAT(EvaluateJob(job).reason(), HasSubstr("simulation.output_sigmoid_slope must be > 0"));
+}
+
+TEST(EvaluateJob, OutputThatIsNotABipolarSigmoidIsInvalidInput) {
+  pb::EvaluationJob job = PatternJob(std::string(30, '.'), 10);
+  *job.mutable_genome() = GenomeToProto(RibbonSeedGenome(false, 0.0));
+  job.mutable_genome()->set_id(12);
+  job.mutable_genome()->mutable_nodes(4)->set_activation(pb::SIGMOID);  // Node 4: lr.
+  const pb::EvaluationResult result = EvaluateJob(job);
+  EXPECT_EQ(result.status(), pb::INVALID_INPUT);
+  EXPECT_EQ(result.reason(),
+            "genome 12: node gene 4 (output lr) has activation SIGMOID; outputs use "
+            "BIPOLAR_SIGMOID");
+}
+
+TEST(EvaluateJob, RibbonAboveTheLengthLimitIsInvalidInput) {
+  pb::EvaluationJob job = PatternJob(std::string(30, '.'), 10);
+  *job.mutable_genome() = GenomeToProto(RibbonSeedGenome(false, 0.0));
+  job.mutable_ribbon()->set_segments(4294967280u);  // A multiple of 10; only the limit stops it.
+  const pb::EvaluationResult result = EvaluateJob(job);
+  EXPECT_EQ(result.status(), pb::INVALID_INPUT);
+  EXPECT_THAT(result.reason(), HasSubstr("ribbon.segments 4294967280 exceeds the limit of 10000"));
+  EXPECT_THAT(FoldJob(job).error(), HasSubstr("exceeds the limit of 10000"));
+
+  *job.mutable_genome() = GenomeToProto(RibbonSeedGenome(true, 0.0));
+  job.mutable_ribbon()->mutable_variable()->set_max_segments(10010);
+  EXPECT_THAT(EvaluateJob(job).reason(),
+              HasSubstr("ribbon.variable.max_segments 10010 exceeds the limit of 10000"));
+}
+
 TEST(EvaluateJob, SchemaDefaultsAreTheStructDefaults) {
   Result<PhysicsConfig> physics = PhysicsFromProto(pb::SimulationSpec());
   ASSERT_TRUE(physics.ok()) << physics.error();

@@ -2,6 +2,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "common/ribbon/seed_genome.h"
 #include "tests/common/test_patterns.h"
 #include "worker/sim/evaluate.h"
@@ -113,6 +116,21 @@ TEST_P(Simulate, RunawayPositionIsUnstableWithFitnessZero) {
   EXPECT_EQ(e.status, EvaluationStatus::kUnstable);
   EXPECT_EQ(e.fitness, 0.0);
   EXPECT_EQ(e.steps_simulated, 1u);
+}
+
+TEST_P(Simulate, InfinitePositionIsUnstableWithFitnessZero) {
+  // No finite limit would stop this run: the largest double is the limit, and a time step of
+  // 1e200 s sends the ribbon to z = -inf in one step. Fitness must be 0, not -inf or NaN.
+  // (A NaN in a body's state cannot be provoked this way: ODE asserts on the NaN quaternion and
+  // aborts the process inside dWorldQuickStep before the step returns.)
+  EvaluationRequest request = Request(std::string(60, '.'), 30);
+  request.physics.time_step_s = 1e200;
+  request.physics.instability_limit_m = std::numeric_limits<double>::max();
+  const Evaluation e = Evaluate(request);
+  EXPECT_EQ(e.status, EvaluationStatus::kUnstable);
+  EXPECT_EQ(e.fitness, 0.0);
+  EXPECT_EQ(e.steps_simulated, 1u);
+  EXPECT_TRUE(std::isinf(e.end_com.z())) << e.end_com.transpose();
 }
 
 TEST_P(Simulate, SameRequestSameResultBitForBit) {

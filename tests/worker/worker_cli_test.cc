@@ -94,6 +94,92 @@ TEST(WorkerCli, BadInputIsOneLineAndNonZeroExit) {
   EXPECT_THAT(missing.err, HasSubstr("absent.txtpb: cannot open file"));
 }
 
+// The nodes of a fixed-length ribbon CPPN in text format, with `ud`'s and `lr`'s activations.
+std::string RibbonNodes(const std::string& ud = "BIPOLAR_SIGMOID",
+                        const std::string& lr = "BIPOLAR_SIGMOID") {
+  return "nodes { id: 0 kind: INPUT } nodes { id: 1 kind: INPUT } nodes { id: 2 kind: BIAS }\n"
+         "nodes { id: 3 kind: OUTPUT activation: " +
+         ud + " }\nnodes { id: 4 kind: OUTPUT activation: " + lr + " }\n";
+}
+
+// Runs `ribo-worker eval FILE` and checks the failure: exit code 2 and one line naming `what`.
+void ExpectBadGenome(const std::string& file, const std::string& what) {
+  const auto run = RunProcess({kWorker, "eval", file, "--steps", "10"});
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_EQ(CountLines(run.err), 1) << run.err;
+  EXPECT_THAT(run.err, HasSubstr(what));
+  EXPECT_EQ(run.out, "");
+}
+
+TEST(WorkerCli, BadGenesAreNamedInOneLineWithExitCodeTwo) {
+  testing::TempDir dir;
+  ExpectBadGenome(
+      dir.Write("dangling.txtpb", RibbonNodes() + "connections { innovation: 6 from_node: 9 "
+                                                  "to_node: 3 weight: 1 }\n"),
+      "dangling.txtpb: genome 0: connection gene 6 (9 -> 3) refers to node 9");
+  ExpectBadGenome(
+      dir.Write(
+          "nan.txtpb",
+          RibbonNodes() + "connections { innovation: 7 from_node: 1 to_node: 4 weight: nan }\n"),
+      "nan.txtpb: genome 0: connection gene 7 (1 -> 4) has a non-finite weight");
+  ExpectBadGenome(dir.Write("sigmoid.txtpb", "id: 3\n" + RibbonNodes("BIPOLAR_SIGMOID", "SIGMOID")),
+                  "sigmoid.txtpb: genome 3: node gene 4 (output lr) has activation SIGMOID; "
+                  "outputs use BIPOLAR_SIGMOID");
+}
+
+TEST(WorkerCli, GenomeFileInJson) {
+  testing::TempDir dir;
+  const std::string nodes =
+      R"({"id": 5, "nodes": [{"id": 0, "kind": "INPUT"}, {"id": 1, "kind": "INPUT"},)"
+      R"( {"id": 2, "kind": "BIAS"}, {"id": 3, "kind": "OUTPUT", "activation": "BIPOLAR_SIGMOID"},)"
+      R"( {"id": 4, "kind": "OUTPUT", "activation": "BIPOLAR_SIGMOID"}],)";
+  const std::string good = dir.Write(
+      "good.json", nodes + R"( "connections": [{"fromNode": 2, "toNode": 4, "weight": 1}]})");
+  const auto run =
+      RunProcess({kWorker, "eval", good, "--segments", "30", "--spacing", "10", "--steps", "20"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr(R"("fold_pattern":".LLLLLLLLL.LLLLLLLLL.LLLLLLLLL")"));
+  ExpectBadGenome(
+      dir.Write("dangling.json", nodes + R"( "connections": [{"innovation": 2, "fromNode": 9,)"
+                                         R"( "toNode": 3, "weight": 0.5}]})"),
+      "dangling.json: genome 5: connection gene 2 (9 -> 3) refers to node 9");
+}
+
+TEST(WorkerCli, OutputSigmoidSlopeIsAnOption) {
+  testing::TempDir dir;
+  // bias -> ud with weight 0.1: ud = 0.240 at the default slope 4.9, 0.462 at slope 10.
+  const std::string genome =
+      dir.Write("weak.txtpb", RibbonNodes() +
+                                  "connections { innovation: 0 from_node: 2 to_node: 3 "
+                                  "weight: 0.1 }\n");
+  const std::vector<std::string> args = {kWorker,   "eval",      genome, "--segments",
+                                         "30",      "--spacing", "10",   "--no-collisions",
+                                         "--steps", "10"};
+  const auto plain = RunProcess(args);
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_THAT(plain.out, HasSubstr(R"("fold_pattern":"..............................")"));
+  std::vector<std::string> steep = args;
+  steep.insert(steep.end(), {"--output-sigmoid-slope", "10"});
+  const auto run = RunProcess(steep);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr(R"("fold_pattern":".UUUUUUUUU.UUUUUUUUU.UUUUUUUUU")"));
+}
+
+TEST(WorkerCli, RibbonAboveTheLengthLimitFailsAtOnce) {
+  testing::TempDir dir;
+  const std::string genome = dir.Write("seed.txtpb", RibbonNodes());
+  for (const char* command : {"eval", "fold"}) {
+    // 4294967280 is a multiple of 10: without the limit, an allocation of ~4e9 segments.
+    const auto run =
+        RunProcess({kWorker, command, genome, "--segments", "4294967280", "--spacing", "10"},
+                   std::chrono::seconds(20));
+    EXPECT_FALSE(run.timed_out) << command;
+    EXPECT_EQ(run.exit_code, 2) << command << ": " << run.err;
+    EXPECT_EQ(CountLines(run.err), 1) << run.err;
+    EXPECT_THAT(run.err, HasSubstr("ribbon.segments 4294967280 exceeds the limit of 10000"));
+  }
+}
+
 TEST(WorkerCli, FoldPrintsGeometryAndTheFirstOffendingPair) {
   const auto run =
       RunProcess({kWorker, "fold", "--folds", testing::CrossingPattern(), "--spacing", "10"});

@@ -48,9 +48,11 @@ Result<FoldPattern> ResolveFoldPattern(const EvaluationRequest& request) {
   if (auto problem = ValidateFolding(request.folding)) return Error{*problem};
   if (const auto* genome = std::get_if<Genome>(&request.robot)) {
     Result<Network> network = Network::Compile(*genome);
-    if (!network) return Error{"genome " + std::to_string(genome->id) + ": " + network.error()};
-    if (auto problem = CheckRibbonNetwork(*network, request.layout)) return Error{*problem};
-    return DecodeRibbon(network.value(), request.layout, request.folding.fold_threshold);
+    const std::string where = "genome " + std::to_string(genome->id) + ": ";
+    if (!network) return Error{where + network.error()};
+    if (auto problem = CheckRibbonNetwork(*network, request.layout)) return Error{where + *problem};
+    return DecodeRibbon(network.value(), request.layout, request.folding.fold_threshold,
+                        request.folding.output_sigmoid_slope);
   }
   const auto& pattern = std::get<FoldPattern>(request.robot);
   if (auto problem = CheckPatternFits(pattern, request.layout)) return Error{*problem};
