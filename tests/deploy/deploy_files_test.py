@@ -291,5 +291,32 @@ class Slurm(unittest.TestCase):
             self.assertLessEqual(set(directives), known, script)
 
 
+class CiEntryPoint(unittest.TestCase):
+    """.ci/run runs the README's test command with CI=true unless the CI service set CI."""
+
+    def run_ci(self, env):
+        with tempfile.TemporaryDirectory() as tmp:
+            os.makedirs(os.path.join(tmp, ".ci"))
+            os.makedirs(os.path.join(tmp, "deploy", "local"))
+            shutil.copy(os.path.join(SOURCE, ".ci", "run"), os.path.join(tmp, ".ci", "run"))
+            # A stand-in for the test command that reports what it was given.
+            with open(os.path.join(tmp, "deploy", "local", "test.sh"), "w", encoding="utf-8") as f:
+                f.write('echo "test.sh CI=${CI:-unset}"\n')
+            result = subprocess.run(["bash", os.path.join(tmp, ".ci", "run")], env=env,
+                                    capture_output=True, text=True, check=True)
+            return result.stdout.strip()
+
+    def test_sets_ci_when_unset(self):
+        env = {k: v for k, v in os.environ.items() if k != "CI"}
+        self.assertEqual(self.run_ci(env), "test.sh CI=true")
+
+    def test_keeps_the_services_value(self):
+        self.assertEqual(self.run_ci(dict(os.environ, CI="false")), "test.sh CI=false")
+
+    def test_readme_names_the_same_command(self):
+        self.assertIn("bash deploy/local/test.sh", read("README.md"))
+        self.assertRegex(read(".ci/run"), r"(?m)^exec bash deploy/local/test.sh$")
+
+
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1], verbosity=2)
