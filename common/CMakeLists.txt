@@ -13,10 +13,14 @@ add_library(ribo_common STATIC
   ribbon/ribbon_config.cc
   ribbon/seed_genome.cc
   util/sample_statistics.cc
-  util/beside_executable.cc
   util/rng.cc)
 target_include_directories(ribo_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ribo_common PUBLIC Eigen3::Eigen PRIVATE ribo_warnings)
+
+# Finding the project's programs and files beside the running executable (std::filesystem and
+# /proc/self/exe): for the tools' shells, so it stays out of the pure core.
+add_library(ribo_beside_executable STATIC util/beside_executable.cc)
+target_link_libraries(ribo_beside_executable PUBLIC ribo_common PRIVATE ribo_warnings)
 
 # Schema messages <-> structs, and reading messages from text.
 add_library(ribo_common_proto STATIC

@@ -40,7 +40,7 @@ add_library(ribo_sweep STATIC
   sweep/run_sweep.cc
   sweep/sweep_dir.cc)
 target_link_libraries(ribo_sweep PUBLIC ribo_sweep_core ribo_envelope ribo_curve cppzmq spdlog::spdlog
-  PRIVATE ribo_warnings)
+  PRIVATE ribo_beside_executable ribo_warnings)
 
 # The report of a sweep: its numbers (pure), figures as gnuplot scripts (pure), the page (pure),
 # and the shell that writes them and runs gnuplot and ribo-worker replay.
@@ -51,7 +51,8 @@ add_library(ribo_report_core STATIC
   report/statistics.cc)
 target_link_libraries(ribo_report_core PUBLIC ribo_sweep_core PRIVATE ribo_warnings)
 add_library(ribo_report STATIC report/write_report.cc)
-target_link_libraries(ribo_report PUBLIC ribo_report_core ribo_sweep PRIVATE ribo_warnings)
+target_link_libraries(ribo_report PUBLIC ribo_report_core ribo_sweep
+  PRIVATE ribo_beside_executable ribo_warnings)
 
 # The report's 3D viewer: report/web/viewer.js and three.js bundled by esbuild into
 # report-viewer.js beside ribo-master, which inlines it into the page. The npm packages are
