@@ -121,8 +121,6 @@ TEST_P(Simulate, RunawayPositionIsUnstableWithFitnessZero) {
 TEST_P(Simulate, InfinitePositionIsUnstableWithFitnessZero) {
   // No finite limit would stop this run: the largest double is the limit, and a time step of
   // 1e200 s sends the ribbon to z = -inf in one step. Fitness must be 0, not -inf or NaN.
-  // (A NaN in a body's state cannot be provoked this way: ODE asserts on the NaN quaternion and
-  // aborts the process inside dWorldQuickStep before the step returns.)
   EvaluationRequest request = Request(std::string(60, '.'), 30);
   request.physics.time_step_s = 1e200;
   request.physics.instability_limit_m = std::numeric_limits<double>::max();
@@ -131,6 +129,28 @@ TEST_P(Simulate, InfinitePositionIsUnstableWithFitnessZero) {
   EXPECT_EQ(e.fitness, 0.0);
   EXPECT_EQ(e.steps_simulated, 1u);
   EXPECT_TRUE(std::isinf(e.end_com.z())) << e.end_com.transpose();
+}
+
+TEST_P(Simulate, NumbersThatBreakOdeAreUnstableNotAnAbortAndLeaveNoTrace) {
+  // ODE fails its own checks on these and would abort the process: an infinite CFM breaks the
+  // quaternion normalisation inside the first step, an infinite mass the body's mass check while
+  // the robot is built.
+  const EvaluationRequest normal = Request(testing::CrossingPattern(), 10, CollisionMode::kOff);
+  const Evaluation before = Evaluate(normal);
+  ASSERT_EQ(before.status, EvaluationStatus::kOk);
+  EvaluationRequest soft = normal;
+  soft.physics.cfm = 1e308;
+  EvaluationRequest heavy = normal;
+  heavy.physics.density_kg_per_m3 = 1e308;
+  for (const EvaluationRequest& request : {soft, heavy}) {
+    const Evaluation e = Evaluate(request);
+    EXPECT_EQ(e.status, EvaluationStatus::kUnstable);
+    EXPECT_EQ(e.fitness, 0.0);
+    EXPECT_NE(e.reason.find("ODE error"), std::string::npos) << e.reason;
+    EXPECT_EQ(e.steps_simulated, 0u) << e.reason;
+  }
+  // ODE's state is whole again: the same robot gives the same result bit for bit.
+  ExpectSameEvaluation(before, Evaluate(normal));
 }
 
 TEST_P(Simulate, SameRequestSameResultBitForBit) {

@@ -89,7 +89,11 @@ Evaluation Evaluate(const EvaluationRequest& request, PhaseObserver* observer,
   result.status =
       sim.status == SimulationStatus::kOk ? EvaluationStatus::kOk : EvaluationStatus::kUnstable;
   if (sim.status == SimulationStatus::kUnstable) {
-    result.reason = "unstable at step " + std::to_string(sim.steps_simulated);
+    // ODE fails inside the step after the last one simulated (or while the robot is built).
+    result.reason =
+        sim.ode_error.empty()
+            ? "unstable at step " + std::to_string(sim.steps_simulated)
+            : "unstable after step " + std::to_string(sim.steps_simulated) + ": " + sim.ode_error;
   }
   result.fitness = sim.fitness;
   result.start_com = sim.start_com;

@@ -2,10 +2,50 @@
 #include "worker/sim/ode_scene.h"
 
 #include <cstdarg>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <unordered_set>
 
 namespace ribo {
 namespace {
+
 void IgnoreOdeMessage(int /*num*/, const char* /*msg*/, va_list /*ap*/) {}
+
+// For dError and dDebug, which abort the process once the handler returns.
+[[noreturn]] void ThrowOdeError(int num, const char* msg, va_list ap) {
+  char text[512];
+  std::vsnprintf(text, sizeof text, msg, ap);
+  throw OdeError("ODE error " + std::to_string(num) + ": " + text);
+}
+
+// The worlds' step memory, tracked so that the arena a step holds when ODE throws out of it,
+// which ODE never gets back, is freed with the last scene. Process-wide like ODE's own state.
+std::unordered_set<void*>& StepBlocks() {
+  static std::unordered_set<void*> blocks;
+  return blocks;
+}
+int live_scenes = 0;
+
+void* AllocStepBlock(dsizeint size) {
+  void* block = std::malloc(size);
+  if (block) StepBlocks().insert(block);
+  return block;
+}
+void* ShrinkStepBlock(void* block, dsizeint /*size*/, dsizeint smaller) {
+  void* shrunk = std::realloc(block, smaller);
+  if (!shrunk) return block;  // Still valid, and as large as before.
+  StepBlocks().erase(block);
+  StepBlocks().insert(shrunk);
+  return shrunk;
+}
+void FreeStepBlock(void* block, dsizeint /*size*/) {
+  StepBlocks().erase(block);
+  std::free(block);
+}
+const dWorldStepMemoryFunctionsInfo kTrackedStepMemory = {
+    sizeof(dWorldStepMemoryFunctionsInfo), &AllocStepBlock, &ShrinkStepBlock, &FreeStepBlock};
+
 }  // namespace
 
 void EnsureOdeInitialized() {
@@ -13,6 +53,8 @@ void EnsureOdeInitialized() {
     dInitODE2(0);
     dAllocateODEDataForThread(dAllocateMaskAll);
     dSetMessageHandler(&IgnoreOdeMessage);
+    dSetErrorHandler(&ThrowOdeError);
+    dSetDebugHandler(&ThrowOdeError);
     return true;
   }();
   (void)initialized;
@@ -21,6 +63,8 @@ void EnsureOdeInitialized() {
 OdeScene::OdeScene(bool with_space) {
   EnsureOdeInitialized();
   world_ = dWorldCreate();
+  dWorldSetStepMemoryManager(world_, &kTrackedStepMemory);
+  ++live_scenes;
   space_ = with_space ? dHashSpaceCreate(nullptr) : nullptr;
   ground_ = dCreatePlane(space_, 0, 0, 1, 0);
   if (!space_) standalone_.push_back(ground_);
@@ -37,7 +81,11 @@ OdeScene::~OdeScene() {
   dJointGroupDestroy(contacts_);
   for (dGeomID geom : standalone_) dGeomDestroy(geom);
   if (space_) dSpaceDestroy(space_);  // Destroys the geoms it holds.
-  dWorldDestroy(world_);              // Destroys bodies and joints.
+  dWorldDestroy(world_);              // Destroys bodies and joints, frees its step memory.
+  if (--live_scenes == 0) {
+    for (void* block : StepBlocks()) std::free(block);  // Left by a step ODE threw out of.
+    StepBlocks().clear();
+  }
 }
 
 }  // namespace ribo

@@ -4,12 +4,23 @@
 
 #include <ode/ode.h>
 
+#include <stdexcept>
 #include <vector>
 
 namespace ribo {
 
-// Initialises ODE once per process (idempotent) and silences its informational messages;
-// numerical trouble is detected from the state instead.
+// ODE's own error or failed internal check (for instance a quaternion that cannot be normalised
+// once the numbers have overflowed). ODE would abort the process; the handlers that
+// EnsureOdeInitialized installs throw this instead, from inside the ODE call. The step memory
+// ODE then never gets back is freed with the last scene; 80 bytes of its threading bookkeeping
+// stay lost per failure, so it is for the rare numbers that break ODE, not a way of running.
+class OdeError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Initialises ODE once per process (idempotent), silences its informational messages (numerical
+// trouble is detected from the state instead) and turns its errors into OdeError.
 void EnsureOdeInitialized();
 
 class OdeScene {

@@ -157,9 +157,10 @@ void ReportPoses(const std::vector<dBodyID>& bodies, std::uint32_t step,
 }
 
 // Simulate, for `steps` steps (0: build and observe only).
-SimulationOutcome Run(const FoldedRibbon& ribbon, CollisionMode collisions,
-                      const PhysicsConfig& physics, std::uint32_t steps, PhaseObserver* observer,
-                      StepObserver* step_observer) {
+// Fills `outcome` as it goes, so that what was reached is known when ODE throws.
+void Run(const FoldedRibbon& ribbon, CollisionMode collisions, const PhysicsConfig& physics,
+         std::uint32_t steps, PhaseObserver* observer, StepObserver* step_observer,
+         SimulationOutcome& outcome) {
   const auto enter = [observer](SimulationPhase phase) {
     if (observer) observer->Enter(phase);
   };
@@ -241,7 +242,6 @@ SimulationOutcome Run(const FoldedRibbon& ribbon, CollisionMode collisions,
   ContactMaker contacts(scene.world(), scene.contacts(), physics);
   SpaceCallbackContext space_ctx{&contacts, scene.ground(), parts_collide};
   BroadPhaseContacts broad(boxes, geoms, scene.ground(), parts_collide);
-  SimulationOutcome outcome;
   outcome.start_com = CenterOfMass(bodies, body_mass);
   std::vector<BodyPose> poses;
   if (step_observer) {
@@ -280,6 +280,21 @@ SimulationOutcome Run(const FoldedRibbon& ribbon, CollisionMode collisions,
                         ? WalkingFitness(outcome.start_com, outcome.end_com)
                         : 0.0;
   enter(SimulationPhase::kDone);
+}
+
+// Run, with ODE's own failures as an unstable outcome (fitness 0) instead of an abort.
+SimulationOutcome RunGuarded(const FoldedRibbon& ribbon, CollisionMode collisions,
+                             const PhysicsConfig& physics, std::uint32_t steps,
+                             PhaseObserver* observer, StepObserver* step_observer) {
+  SimulationOutcome outcome;
+  try {
+    Run(ribbon, collisions, physics, steps, observer, step_observer, outcome);
+  } catch (const OdeError& e) {
+    outcome.status = SimulationStatus::kUnstable;
+    outcome.fitness = 0.0;
+    outcome.ode_error = e.what();
+    if (observer) observer->Enter(SimulationPhase::kDone);
+  }
   return outcome;
 }
 
@@ -292,12 +307,12 @@ double WalkingFitness(const Eigen::Vector3d& start, const Eigen::Vector3d& end) 
 SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,
                            const PhysicsConfig& physics, PhaseObserver* observer,
                            StepObserver* steps) {
-  return Run(ribbon, collisions, physics, physics.steps, observer, steps);
+  return RunGuarded(ribbon, collisions, physics, physics.steps, observer, steps);
 }
 
 void ShowStartPose(const FoldedRibbon& ribbon, CollisionMode collisions,
                    const PhysicsConfig& physics, StepObserver& steps) {
-  (void)Run(ribbon, collisions, physics, /*steps=*/0, nullptr, &steps);
+  (void)RunGuarded(ribbon, collisions, physics, /*steps=*/0, nullptr, &steps);
 }
 
 }  // namespace ribo

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "common/ribbon/geometry.h"
@@ -17,7 +18,7 @@ namespace ribo {
 
 enum class SimulationStatus : std::uint8_t {
   kOk,
-  kUnstable,  // A body position became NaN or left the instability limit.
+  kUnstable,  // A body position became NaN or left the instability limit, or ODE failed.
 };
 
 struct SimulationOutcome {
@@ -26,6 +27,7 @@ struct SimulationOutcome {
   Eigen::Vector3d start_com{0, 0, 0};  // Mass-weighted centre of mass at step 0. m.
   Eigen::Vector3d end_com{0, 0, 0};    // After the last step simulated. m.
   std::uint32_t steps_simulated = 0;
+  std::string ode_error;  // ODE's message when ODE itself failed (kUnstable); else empty.
 };
 
 // Where the simulation spends its time, for benchmarks: the simulation calls Enter as it moves
