@@ -24,8 +24,12 @@ namespace fs = std::filesystem;
 namespace pb = ::ribo::v1;
 
 // Runs a program in `cwd` and waits for it; its output goes to `log`.
-Result<bool> RunTool(const std::vector<std::string>& argv, const std::string& cwd,
-                     const std::string& log) {
+// Runs argv in directory cwd, its output into `log`. Relative paths in the tool's name and the
+// log are the caller's, so they are made absolute before the child changes directory.
+Result<bool> RunTool(std::vector<std::string> argv, const std::string& cwd,
+                     const std::string& relative_log) {
+  if (argv[0].find('/') != std::string::npos) argv[0] = std::filesystem::absolute(argv[0]);
+  const std::string log = std::filesystem::absolute(relative_log);
   const pid_t pid = fork();
   if (pid < 0) return Error{"cannot start " + argv[0]};
   if (pid == 0) {
@@ -141,7 +145,7 @@ Result<std::string> RecordReplay(const ReportOptions& options, const SweepPlan& 
                                    "--every",
                                    std::to_string(options.replay_every),
                                    "--out",
-                                   out + "/replay.json"};
+                                   std::filesystem::absolute(out + "/replay.json")};
   if (treatment->layout.collisions == CollisionMode::kOff) argv.push_back("--no-collisions");
   const auto* reflection = treatment->simulation.GetReflection();
   std::vector<const google::protobuf::FieldDescriptor*> fields;

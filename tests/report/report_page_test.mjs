@@ -95,7 +95,10 @@ treatment { name: "var-x30" ribbon { variable { min_segments: 60 max_segments: 1
   const out = path.join(work, 'out');
   execFileSync(master, ['run', sweep, '--out', out, '--quiet', '--local-workers', '2'],
                { stdio: 'inherit' });
-  const page = execFileSync(master, ['report', out], { encoding: 'utf8' }).trim();
+  // A relative sweep directory, as the README writes it: the tools the report runs (gnuplot,
+  // the replay) work in other directories and must still find their files.
+  const printed = execFileSync(master, ['report', 'out'], { cwd: work, encoding: 'utf8' }).trim();
+  const page = path.resolve(work, printed);
   assert.equal(page, path.join(out, 'report', 'index.html'));
   for (const file of ['report.json', 'final-best.csv', 'curves.csv', 'comparisons.csv',
                       'lengths.csv', 'replay.json', 'figures/fig5-final-best.svg',
