@@ -13,6 +13,7 @@
 
 #include "common/util/rng.h"
 #include "common/util/sample_statistics.h"
+#include "worker/bench/pattern_set.h"
 #include "worker/sim/evaluate.h"
 
 namespace ribo {
@@ -48,9 +49,7 @@ struct Samples {
 };
 
 struct Options {
-  int patterns = 50;
-  double fold_chance = 0.1;
-  std::uint64_t seed = 2013;
+  PatternSet set{50, 0.1, 2013, {"60x30", "60x10", "150x10", "300x10"}};
   PhysicsConfig candidate;
 };
 
@@ -66,13 +65,13 @@ Evaluation Run(const FoldPattern& pattern, std::uint32_t segments, std::uint32_t
 }
 
 Samples Collect(std::uint32_t segments, std::uint32_t spacing, const Options& options) {
-  Rng rng(options.seed);
+  Rng rng(options.set.seed);
   const PhysicsConfig baseline;
   PhysicsConfig yardstick;
   yardstick.ode_seed = baseline.ode_seed + 1;
   Samples samples;
-  for (int i = 0; i < options.patterns; ++i) {
-    const FoldPattern pattern = RandomFoldPattern(rng, segments, spacing, options.fold_chance);
+  for (int i = 0; i < options.set.patterns; ++i) {
+    const FoldPattern pattern = RandomFoldPattern(rng, segments, spacing, options.set.fold_chance);
     const std::uint32_t steps = baseline.steps;
     const Evaluation b = Run(pattern, segments, spacing, baseline, steps);
     const Evaluation c = Run(pattern, segments, spacing, options.candidate, steps);
@@ -139,17 +138,9 @@ int Main(int argc, char** argv) {
       "ribo-bench-agreement: how far a change of the simulation moves fitness, next to how far "
       "another ode_seed moves it (candidate vs yardstick, both against the default simulation)"};
   Options options;
-  std::vector<std::string> configs = {"60x30", "60x10", "150x10", "300x10"};
   std::string engine = "fast";
-  app.add_option("--patterns", options.patterns, "Random legal patterns per configuration")
-      ->capture_default_str();
-  app.add_option("--fold-chance", options.fold_chance, "Chance of a fold at each allowed position")
-      ->capture_default_str();
-  app.add_option("--seed", options.seed, "Seed of the random patterns")->capture_default_str();
-  app.add_option("--config", configs, "SEGMENTSxSPACING, repeatable")->capture_default_str();
-  app.add_option("--engine", engine, "The candidate's engine: fast or reference")
-      ->check(CLI::IsMember({"fast", "reference"}))
-      ->capture_default_str();
+  AddPatternSetOptions(app, options.set, "Random legal patterns per configuration");
+  AddEngineOption(app, engine, "The candidate's engine: fast or reference");
   app.add_option("--quickstep-iterations", options.candidate.quickstep_iterations,
                  "The candidate's QuickStep iterations")
       ->check(CLI::PositiveNumber)
@@ -159,30 +150,25 @@ int Main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  options.candidate.engine =
-      engine == "reference" ? SimulationEngine::kReference : SimulationEngine::kFast;
+  const Result<std::vector<BenchLayout>> layouts = ParseLayouts(options.set.layouts);
+  if (!layouts) {
+    std::fprintf(stderr, "ribo-bench-agreement: %s\n", layouts.error().c_str());
+    return 2;
+  }
+  options.candidate.engine = EngineNamed(engine);
   std::printf(
       "candidate: engine %s, %u QuickStep iterations, %u contacts per pair; yardstick: "
       "the default with ode_seed %u\n",
       engine.c_str(), options.candidate.quickstep_iterations,
       options.candidate.max_contacts_per_pair, PhysicsConfig{}.ode_seed + 1);
   Samples pooled;
-  for (const std::string& config : configs) {
-    unsigned segments = 0;
-    unsigned spacing = 0;
-    if (std::sscanf(config.c_str(), "%ux%u", &segments, &spacing) != 2 || spacing == 0 ||
-        segments % spacing != 0) {
-      std::fprintf(stderr,
-                   "ribo-bench-agreement: --config %s: expected SEGMENTSxSPACING, e.g. 60x30\n",
-                   config.c_str());
-      return 2;
-    }
-    const Samples samples = Collect(segments, spacing, options);
-    Print(config, samples);
+  for (const BenchLayout& layout : *layouts) {
+    const Samples samples = Collect(layout.segments, layout.spacing, options);
+    Print(layout.name, samples);
     std::fflush(stdout);  // Progress: one configuration can take minutes.
     pooled.Append(samples);
   }
-  if (configs.size() > 1) Print("pooled", pooled);
+  if (layouts->size() > 1) Print("pooled", pooled);
   return 0;
 }
 

@@ -17,6 +17,7 @@
 #include "common/ribbon/seed_genome.h"
 #include "common/util/rng.h"
 #include "common/util/sample_statistics.h"
+#include "worker/bench/pattern_set.h"
 #include "worker/sim/evaluate.h"
 
 namespace ribo {
@@ -89,15 +90,13 @@ double Seconds(Clock::time_point from) {
 }
 
 struct BenchOptions {
-  int patterns = 15;
-  double fold_chance = 0.1;
-  std::uint64_t seed = 1;
+  PatternSet set{15, 0.1, 1, {"60x30", "150x10", "300x10"}};
   PhysicsConfig physics;
   InstructionMarks marks{false};
 };
 
 void BenchPassing(std::uint32_t segments, std::uint32_t spacing, const BenchOptions& options) {
-  Rng rng(options.seed);
+  Rng rng(options.set.seed);
   const FoldingConfig folding;
   EvaluationRequest request;
   request.layout.segments = segments;
@@ -114,9 +113,10 @@ void BenchPassing(std::uint32_t segments, std::uint32_t spacing, const BenchOpti
   double total_s = 0;
   int attempts = 0;
   int rejected = 0;
-  while (static_cast<int>(pass_ms.size()) < options.patterns && attempts < 100 * options.patterns) {
+  const int patterns = options.set.patterns;
+  while (static_cast<int>(pass_ms.size()) < patterns && attempts < 100 * patterns) {
     ++attempts;
-    request.robot = RandomFoldPattern(rng, segments, spacing, options.fold_chance);
+    request.robot = RandomFoldPattern(rng, segments, spacing, options.set.fold_chance);
     // The fold check on its own, as the evaluation runs it first.
     const Clock::time_point check_start = Clock::now();
     const FoldedRibbon ribbon = FoldRibbon(std::get<FoldPattern>(request.robot), spacing, folding);
@@ -157,7 +157,7 @@ void BenchPassing(std::uint32_t segments, std::uint32_t spacing, const BenchOpti
 
 // Designs decoded from random CPPNs that the fold check rejects: decoding, folding and the check.
 void BenchRejected(std::uint32_t segments, std::uint32_t spacing, const BenchOptions& options) {
-  Rng rng(options.seed);
+  Rng rng(options.set.seed);
   EvaluationRequest request;
   request.layout.segments = segments;
   request.layout.motor_spacing = spacing;
@@ -166,8 +166,8 @@ void BenchRejected(std::uint32_t segments, std::uint32_t spacing, const BenchOpt
       "ribo reject " + std::to_string(segments) + "x" + std::to_string(spacing);
   std::vector<double> reject_us;
   int attempts = 0;
-  while (static_cast<int>(reject_us.size()) < options.patterns &&
-         attempts < 100 * options.patterns) {
+  const int patterns = options.set.patterns;
+  while (static_cast<int>(reject_us.size()) < patterns && attempts < 100 * patterns) {
     ++attempts;
     request.robot = RandomCppn(rng);
     // A passing design would be simulated: only rejected ones are measured and marked.
@@ -189,19 +189,11 @@ void BenchRejected(std::uint32_t segments, std::uint32_t spacing, const BenchOpt
 int Main(int argc, char** argv) {
   CLI::App app{"ribo-bench-eval: cost of one evaluation on random legal fold patterns"};
   BenchOptions options;
-  std::vector<std::string> configs = {"60x30", "150x10", "300x10"};
   std::string engine = "fast";
   bool instructions = false;
   bool rejected = false;
-  app.add_option("--patterns", options.patterns, "Measured evaluations per configuration")
-      ->capture_default_str();
-  app.add_option("--fold-chance", options.fold_chance, "Chance of a fold at each allowed position")
-      ->capture_default_str();
-  app.add_option("--seed", options.seed, "Seed of the random patterns")->capture_default_str();
-  app.add_option("--config", configs, "SEGMENTSxSPACING, repeatable")->capture_default_str();
-  app.add_option("--engine", engine, "fast or reference")
-      ->check(CLI::IsMember({"fast", "reference"}))
-      ->capture_default_str();
+  AddPatternSetOptions(app, options.set, "Measured evaluations per configuration");
+  AddEngineOption(app, engine, "fast or reference");
   app.add_option("--quickstep-iterations", options.physics.quickstep_iterations,
                  "QuickStep iterations (changes the physics; see ribo-bench-agreement)")
       ->check(CLI::PositiveNumber)
@@ -216,20 +208,16 @@ int Main(int argc, char** argv) {
                  "worker/bench/instructions.sh runs it so\n");
     return 2;
   }
+  const Result<std::vector<BenchLayout>> layouts = ParseLayouts(options.set.layouts);
+  if (!layouts) {
+    std::fprintf(stderr, "ribo-bench-eval: %s\n", layouts.error().c_str());
+    return 2;
+  }
   options.marks = InstructionMarks(instructions);
-  options.physics.engine =
-      engine == "reference" ? SimulationEngine::kReference : SimulationEngine::kFast;
-  for (const std::string& config : configs) {
-    unsigned segments = 0;
-    unsigned spacing = 0;
-    if (std::sscanf(config.c_str(), "%ux%u", &segments, &spacing) != 2 || spacing == 0 ||
-        segments % spacing != 0) {
-      std::fprintf(stderr, "ribo-bench-eval: --config %s: expected SEGMENTSxSPACING, e.g. 60x30\n",
-                   config.c_str());
-      return 2;
-    }
-    BenchPassing(segments, spacing, options);
-    if (rejected) BenchRejected(segments, spacing, options);
+  options.physics.engine = EngineNamed(engine);
+  for (const BenchLayout& layout : *layouts) {
+    BenchPassing(layout.segments, layout.spacing, options);
+    if (rejected) BenchRejected(layout.segments, layout.spacing, options);
   }
   return 0;
 }
