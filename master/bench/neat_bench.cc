@@ -1,6 +1,7 @@
 // The master's own cost per generation (speciation and reproduction, without evaluation) at
 // several population sizes, on the fold-target problem so that genomes grow as in real runs.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <vector>
@@ -15,6 +16,10 @@ struct Figures {
   double max_us = 0.0;
   double mean_connections = 0.0;  // Per genome, in the last generation.
   std::size_t species = 0;        // In the last generation.
+  // Species in the second half of the run, where the genomes have grown.
+  double late_species_mean = 0.0;
+  std::uint32_t late_species_min = 0;
+  std::uint32_t late_species_max = 0;
 };
 
 Figures Measure(std::uint32_t population, std::uint32_t generations, std::uint64_t seed) {
@@ -42,6 +47,15 @@ Figures Measure(std::uint32_t population, std::uint32_t generations, std::uint64
   }
   figures.mean_connections = connections / population;
   figures.species = run.state().species.size();
+  const auto& history = run.state().history;
+  const std::size_t half = history.size() / 2;
+  figures.late_species_min = history[half].species;
+  for (std::size_t g = half; g < history.size(); ++g) {
+    figures.late_species_mean += history[g].species;
+    figures.late_species_min = std::min(figures.late_species_min, history[g].species);
+    figures.late_species_max = std::max(figures.late_species_max, history[g].species);
+  }
+  figures.late_species_mean /= static_cast<double>(history.size() - half);
   return figures;
 }
 
@@ -55,12 +69,17 @@ int Main(int argc, char** argv) {
   app.add_option("--seed", seed, "Seed of the runs")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
-  std::printf("%-10s %-11s %14s %14s %16s %8s\n", "population", "generations", "mean us/gen",
-              "max us/gen", "genes/genome", "species");
+  if (generations == 0) {
+    std::fprintf(stderr, "ribo-neat-bench: --generations must be at least 1\n");
+    return 2;
+  }
+  std::printf("%-10s %-11s %14s %14s %16s %8s %24s\n", "population", "generations", "mean us/gen",
+              "max us/gen", "genes/genome", "species", "2nd half: species (range)");
   for (std::uint32_t population : populations) {
     const Figures f = Measure(population, generations, seed);
-    std::printf("%-10u %-11u %14.1f %14.1f %16.1f %8zu\n", population, generations, f.mean_us,
-                f.max_us, f.mean_connections, f.species);
+    std::printf("%-10u %-11u %14.1f %14.1f %16.1f %8zu %15.1f (%u-%u)\n", population, generations,
+                f.mean_us, f.max_us, f.mean_connections, f.species, f.late_species_mean,
+                f.late_species_min, f.late_species_max);
   }
   return 0;
 }

@@ -48,6 +48,14 @@ const dWorldStepMemoryFunctionsInfo kTrackedStepMemory = {
 
 }  // namespace
 
+#if defined(__SANITIZE_ADDRESS__)
+// LeakSanitizer: the 80 bytes of ODE's threading bookkeeping that a step ODE threw out of keeps
+// (see OdeError) are known and bounded; any other leak still fails.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:dxtemplateThreadingImplementation\n";
+}
+#endif
+
 void EnsureOdeInitialized() {
   static const bool initialized = [] {
     dInitODE2(0);
