@@ -20,6 +20,8 @@ struct Figures {
   double late_species_mean = 0.0;
   std::uint32_t late_species_min = 0;
   std::uint32_t late_species_max = 0;
+  double elite_share = 0.0;      // Of all offspring bred, over the run.
+  double crossover_share = 0.0;  // Of the non-elite offspring.
 };
 
 Figures Measure(std::uint32_t population, std::uint32_t generations, std::uint64_t seed) {
@@ -56,6 +58,16 @@ Figures Measure(std::uint32_t population, std::uint32_t generations, std::uint64
     figures.late_species_max = std::max(figures.late_species_max, history[g].species);
   }
   figures.late_species_mean /= static_cast<double>(history.size() - half);
+  double elites = 0;
+  double crossover = 0;
+  double mutation = 0;
+  for (const ribo::GenerationStats& stats : history) {
+    elites += stats.elites;
+    crossover += stats.crossover_offspring;
+    mutation += stats.mutation_offspring;
+  }
+  figures.elite_share = elites / (elites + crossover + mutation);
+  figures.crossover_share = crossover / (crossover + mutation);
   return figures;
 }
 
@@ -73,13 +85,15 @@ int Main(int argc, char** argv) {
     std::fprintf(stderr, "ribo-neat-bench: --generations must be at least 1\n");
     return 2;
   }
-  std::printf("%-10s %-11s %14s %14s %16s %8s %24s\n", "population", "generations", "mean us/gen",
-              "max us/gen", "genes/genome", "species", "2nd half: species (range)");
+  std::printf("%-10s %-11s %14s %14s %16s %8s %24s %8s %10s\n", "population", "generations",
+              "mean us/gen", "max us/gen", "genes/genome", "species", "2nd half: species (range)",
+              "elites", "crossover");
   for (std::uint32_t population : populations) {
     const Figures f = Measure(population, generations, seed);
-    std::printf("%-10u %-11u %14.1f %14.1f %16.1f %8zu %15.1f (%u-%u)\n", population, generations,
-                f.mean_us, f.max_us, f.mean_connections, f.species, f.late_species_mean,
-                f.late_species_min, f.late_species_max);
+    std::printf("%-10u %-11u %14.1f %14.1f %16.1f %8zu %15.1f (%u-%u) %7.1f%% %9.1f%%\n",
+                population, generations, f.mean_us, f.max_us, f.mean_connections, f.species,
+                f.late_species_mean, f.late_species_min, f.late_species_max, 100 * f.elite_share,
+                100 * f.crossover_share);
   }
   return 0;
 }
