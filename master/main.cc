@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "common/cli/guarded_main.h"
 #include "common/cli/message_options.h"
 #include "master/cli/keygen_command.h"
 #include "master/cli/report_command.h"
@@ -99,11 +100,4 @@ int Main(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return Main(argc, argv);
-  } catch (const std::exception& e) {  // Third-party failures (allocation, sockets).
-    std::cerr << "ribo-master: " << e.what() << "\n";
-    return kExitFailure;
-  }
-}
+int main(int argc, char** argv) { return ribo::GuardedMain("ribo-master", &Main, argc, argv); }

@@ -9,6 +9,7 @@
 #include <functional>
 #include <iostream>
 
+#include "common/cli/guarded_main.h"
 #include "common/proto/convert.h"
 #include "common/proto/message_io.h"
 #include "common/ribbon/fold_collision.h"
@@ -266,11 +267,4 @@ int Main(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return Main(argc, argv);
-  } catch (const std::exception& e) {  // Third-party failures (allocation, protobuf, ODE).
-    std::cerr << "ribo-worker: " << e.what() << "\n";
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return ribo::GuardedMain("ribo-worker", &Main, argc, argv); }

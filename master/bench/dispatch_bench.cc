@@ -16,6 +16,7 @@
 #include <vector>
 #include <zmq.hpp>
 
+#include "common/cli/guarded_main.h"
 #include "common/net/envelope.h"
 #include "common/util/sample_statistics.h"
 #include "master/cluster/dispatcher.h"
@@ -217,10 +218,5 @@ int Main(int argc, char** argv) {
 }  // namespace ribo
 
 int main(int argc, char** argv) {
-  try {
-    return ribo::Main(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ribo-bench-dispatch: %s\n", e.what());
-    return 1;
-  }
+  return ribo::GuardedMain("ribo-bench-dispatch", &ribo::Main, argc, argv);
 }

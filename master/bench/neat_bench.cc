@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "common/cli/guarded_main.h"
 #include "master/domains/fold_target.h"
 #include "master/neat/neat.h"
 
@@ -100,11 +101,4 @@ int Main(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return Main(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ribo-neat-bench: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return ribo::GuardedMain("ribo-neat-bench", &Main, argc, argv); }

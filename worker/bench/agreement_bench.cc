@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/cli/guarded_main.h"
 #include "common/util/rng.h"
 #include "common/util/sample_statistics.h"
 #include "worker/bench/pattern_set.h"
@@ -176,10 +177,5 @@ int Main(int argc, char** argv) {
 }  // namespace ribo
 
 int main(int argc, char** argv) {
-  try {
-    return ribo::Main(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ribo-bench-agreement: %s\n", e.what());
-    return 1;
-  }
+  return ribo::GuardedMain("ribo-bench-agreement", &ribo::Main, argc, argv);
 }

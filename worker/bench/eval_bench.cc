@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "common/cli/guarded_main.h"
 #include "common/ribbon/fold_collision.h"
 #include "common/ribbon/geometry.h"
 #include "common/ribbon/seed_genome.h"
@@ -226,10 +227,5 @@ int Main(int argc, char** argv) {
 }  // namespace ribo
 
 int main(int argc, char** argv) {
-  try {
-    return ribo::Main(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ribo-bench-eval: %s\n", e.what());
-    return 1;
-  }
+  return ribo::GuardedMain("ribo-bench-eval", &ribo::Main, argc, argv);
 }
