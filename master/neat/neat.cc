@@ -281,10 +281,12 @@ std::vector<Individual> Neat::Reproduce(std::size_t champion, GenerationStats& b
     });
   }
 
-  // Selection weights: fitness raised so that the lowest is not negative.
+  // Selection weights: fitness raised so that the lowest is not negative. A species of one
+  // draws its crossover mate from all of them.
   double lowest = 0.0;
   for (const Individual& individual : population) lowest = std::min(lowest, *individual.fitness);
-  const auto raised = [&](std::size_t i) { return *population[i].fitness - lowest; };
+  std::vector<double> raised(population.size());
+  for (std::size_t i = 0; i < population.size(); ++i) raised[i] = *population[i].fitness - lowest;
 
   // Species progress, and the offspring each one is allotted by shared fitness.
   const std::size_t champion_species = position.at(population[champion].species);
@@ -302,10 +304,6 @@ std::vector<Individual> Neat::Reproduce(std::size_t champion, GenerationStats& b
   }
   const std::vector<std::uint32_t> offspring = AllotOffspring(
       SharedFitness(member_fitness), eligible, config_.population_size, champion_species);
-
-  // A species of one crosses its member with a mate from the whole population.
-  std::vector<double> everyone(population.size());
-  for (std::size_t i = 0; i < population.size(); ++i) everyone[i] = raised(i);
 
   std::vector<Individual> next;
   next.reserve(config_.population_size);
@@ -340,7 +338,7 @@ std::vector<Individual> Neat::Reproduce(std::size_t champion, GenerationStats& b
     const double cut = *population[list[pool_size - 1]].fitness;
     while (pool_size < list.size() && *population[list[pool_size]].fitness == cut) ++pool_size;
     std::vector<double> weight(pool_size);
-    for (std::size_t p = 0; p < pool_size; ++p) weight[p] = raised(list[p]);
+    for (std::size_t p = 0; p < pool_size; ++p) weight[p] = raised[list[p]];
     for (std::uint32_t k = elites; k < count; ++k) {
       Genome child;
       if (rng.Chance(config_.crossover_share)) {
@@ -348,7 +346,7 @@ std::vector<Individual> Neat::Reproduce(std::size_t champion, GenerationStats& b
         const std::size_t first = Select(weight, pool_size, rng);
         const Individual& a = population[list[first]];
         const Individual& b = pool_size >= 2 ? population[list[Select(weight, first, rng)]]
-                                             : population[Select(everyone, list[first], rng)];
+                                             : population[Select(raised, list[first], rng)];
         child = breed(a, b);
         ++bred.crossover_offspring;
       } else {
