@@ -48,10 +48,10 @@ void LogGeneration(const SweepPlan& plan, const CompletedGeneration& done) {
   const pb::GenerationRecord& r = *done.checkpoint->generations().rbegin();
   spdlog::info(
       "{} generation {}: best {:.4f} mean {:.4f} species {} fold collisions {:.0f}% best CPPN {} "
-      "hidden {} links, {} segments | cache {}/{} hits",
+      "hidden {} links, {} segments | cache {}/{} hits, {:.1f} worker s",
       RunName(plan, plan.runs[done.run]), r.generation(), r.best_fitness(), r.mean_fitness(),
       r.species(), 100 * r.fold_collision_share(), r.best_hidden_nodes(), r.best_connections(),
-      r.best_segments(), done.cache_hits, done.cache_lookups);
+      r.best_segments(), done.cache_hits, done.cache_lookups, done.compute_seconds);
 }
 
 // The master's keys and the allow-list, read from the files given; unset without keys.

@@ -1,6 +1,8 @@
 // The sweep's job source: run scheduling, decoding, the fitness cache.
 #include "master/sweep/sweep_core.h"
 
+#include <cmath>
+
 #include "common/cppn/network.h"
 #include "common/proto/convert.h"
 #include "common/ribbon/decode.h"
@@ -148,6 +150,8 @@ Result<bool> SweepCore::Accept(const pb::EvaluationResult& result) {
   JobOutcome outcome{result.status(), result.status() == pb::OK ? result.fitness() : 0.0,
                      result.segments(), result.motors(), result.fold_pattern()};
   const std::uint32_t t = plan_.runs[run].treatment;
+  if (active_.count(run) && std::isfinite(result.compute_time_s()))
+    generation_compute_[run] += result.compute_time_s();
   if (options_.cache && result.status() != pb::INVALID_INPUT) {
     if (cache_[t].size() >= options_.cache_capacity) cache_[t].clear();
     cache_[t].emplace(result.fold_pattern(), outcome);
@@ -179,6 +183,8 @@ Result<bool> SweepCore::Record(std::uint32_t run, const JobKey& key, const JobOu
   done.cache_lookups = lookups;
   done.cache_hits = hits;
   generation_cache_.erase(run);
+  done.compute_seconds = generation_compute_[run];
+  generation_compute_.erase(run);
   completed_.push_back(std::move(done));
   if (driver.finished()) {
     final_best_[run] = driver.best_fitness();

@@ -39,6 +39,9 @@ struct CompletedGeneration {
   ::ribo::v1::RunCheckpoint* checkpoint = nullptr;
   std::uint64_t cache_lookups = 0;  // Of that generation.
   std::uint64_t cache_hits = 0;
+  // Seconds the workers reported computing the generation's evaluated robots (cache misses);
+  // what the generation cost, whatever the number of workers.
+  double compute_seconds = 0.0;
 };
 
 struct SweepProgress {
@@ -97,7 +100,8 @@ class SweepCore {
   std::vector<std::string> job_tail_;
   std::vector<std::unordered_map<std::string, JobOutcome>> cache_;  // Per treatment; lookups only.
   std::map<std::uint32_t, std::pair<std::uint64_t, std::uint64_t>>
-      generation_cache_;  // Lookups, hits.
+      generation_cache_;                                // Lookups, hits.
+  std::map<std::uint32_t, double> generation_compute_;  // Worker seconds of the generation.
   std::vector<CompletedGeneration> completed_;
   std::uint64_t evaluations_ = 0;
   std::uint64_t cache_hits_ = 0;
