@@ -45,6 +45,7 @@ target_link_libraries(ribo_sweep PUBLIC ribo_sweep_core ribo_envelope ribo_curve
 # The report of a sweep: its numbers (pure), figures as gnuplot scripts (pure), the page (pure),
 # and the shell that writes them and runs gnuplot and ribo-worker replay.
 add_library(ribo_report_core STATIC
+  report/claims.cc
   report/figures.cc
   report/report_data.cc
   report/report_page.cc
@@ -77,6 +78,10 @@ add_custom_command(
   DEPENDS ${ribo_web_src}/viewer.js ${ribo_web}/node_modules/.package-lock.json
   COMMENT "Bundling the report viewer")
 add_custom_target(report_viewer ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/report-viewer.js)
+
+# The paper's claims, which the report checks by default, beside ribo-master.
+configure_file(${PROJECT_SOURCE_DIR}/deploy/claims/ribosomal-robots.txtpb
+  ${CMAKE_CURRENT_BINARY_DIR}/claims/ribosomal-robots.txtpb COPYONLY)
 
 add_executable(ribo-master main.cc cli/keygen_command.cc cli/report_command.cc
   cli/sweep_commands.cc)

@@ -5,6 +5,7 @@
 #include <google/protobuf/text_format.h>
 #include <google/protobuf/util/json_util.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -55,6 +56,24 @@ Result<bool> ParseMessage(std::string_view text, std::string_view source,
   parser.RecordErrorsTo(&errors);
   if (!parser.ParseFromString(std::string(text), message)) return Error{errors.Describe(source)};
   return true;
+}
+
+Result<bool> ParseTextWithLocations(std::string_view text, std::string_view source,
+                                    google::protobuf::Message* message,
+                                    google::protobuf::TextFormat::ParseInfoTree* locations) {
+  google::protobuf::TextFormat::Parser parser;
+  FirstError errors;
+  parser.RecordErrorsTo(&errors);
+  parser.WriteLocationsTo(locations);
+  if (!parser.ParseFromString(std::string(text), message)) return Error{errors.Describe(source)};
+  return true;
+}
+
+bool IsPlainName(std::string_view name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+           c == '_' || c == '.';
+  });
 }
 
 Result<bool> ReadMessageFile(const std::string& path, google::protobuf::Message* message) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <google/protobuf/message.h>
+#include <google/protobuf/text_format.h>
 
 #include <string>
 #include <string_view>
@@ -15,6 +16,16 @@ namespace ribo {
 // format otherwise. `source` names the input in errors ("genome.txtpb:3:7: ...").
 Result<bool> ParseMessage(std::string_view text, std::string_view source,
                           google::protobuf::Message* message);
+
+// Parses protobuf text format, recording where each field was written into `locations`, so
+// that later checks can name the line of a bad value.
+Result<bool> ParseTextWithLocations(std::string_view text, std::string_view source,
+                                    google::protobuf::Message* message,
+                                    google::protobuf::TextFormat::ParseInfoTree* locations);
+
+// Whether `name` is non-empty letters, digits, '-', '_' and '.': names that become file names
+// and identifiers (treatments, claims).
+bool IsPlainName(std::string_view name);
 
 // Reads and parses a file; a missing or unreadable file is an error naming it.
 Result<bool> ReadMessageFile(const std::string& path, google::protobuf::Message* message);

@@ -15,6 +15,10 @@ ReportCommand::ReportCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1u, 1500u));
   command_->add_flag("--no-replay", no_replay_, "Leave out the replay and the 3D viewer");
+  command_->add_option("--claims", options_.claims_file,
+                       "A claims file (ribo.v1.Claims) to check against the sweep (default: the "
+                       "paper's, claims/ribosomal-robots.txtpb beside ribo-master)");
+  command_->add_flag("--no-claims", no_claims_, "Check no claims")->excludes("--claims");
   command_->add_option("--worker-binary", options_.worker_binary,
                        "The ribo-worker for the replay (default: beside ribo-master)");
 }
@@ -23,6 +27,11 @@ int ReportCommand::Run() {
   options_.replay = !no_replay_;
   if (options_.worker_binary.empty()) options_.worker_binary = DefaultWorkerBinary();
   options_.viewer_script = DefaultViewerScript();
+  if (no_claims_) {
+    options_.claims_file.clear();
+  } else if (options_.claims_file.empty()) {
+    options_.claims_file = DefaultClaimsFile();
+  }
   options_.progress = [](const std::string& line) { std::cerr << "report: " << line << "\n"; };
   const Result<std::string> page = WriteReport(options_);
   if (!page) {

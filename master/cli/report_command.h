@@ -18,6 +18,7 @@ class ReportCommand {
   CLI::App* command_ = nullptr;
   ReportOptions options_;
   bool no_replay_ = false;
+  bool no_claims_ = false;
 };
 
 }  // namespace ribo

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <string>
 
+#include "master/report/claims.h"
 #include "master/report/report_data.h"
 
 namespace ribo {
@@ -200,8 +201,69 @@ std::string RobotPlot(const std::string& tag, bool has_motors) {
 
 }  // namespace
 
+// One panel per claim that the sweep can check: p of each of its tests against the generation
+// at which every run's best so far is taken, on a log scale, with the claim's level dashed.
+FigureScript ClaimsBudgetChart(const pb::ClaimsReport& claims) {
+  constexpr double kFloor = 1e-8;  // p below this (or 0) is drawn at it.
+  std::string data;
+  std::vector<std::string> panels;
+  int block = 0;
+  std::uint32_t last = 1;
+  for (const pb::ClaimResult& claim : claims.claims()) {
+    if (claim.budget().empty()) continue;
+    last = std::max(last, claim.final().generation());
+    std::vector<std::pair<std::string, std::string>> lines;  // Block name, title.
+    const int items = claim.budget(0).comparisons_size();
+    for (int i = 0; i < std::max(items, 1); ++i) {
+      const std::string name = "$p" + std::to_string(block++);
+      data += name + " << EOD\n";
+      for (const pb::ClaimCheck& check : claim.budget()) {
+        double p = check.p();
+        if (items > 0) {
+          const pb::ClaimComparisonResult& c = check.comparisons(i);
+          const bool student = claim.test() != pb::WELCH;
+          if (student ? !c.has_student_p() : !c.has_welch_p()) continue;
+          p = student ? c.student_p() : c.welch_p();
+        }
+        data += std::to_string(check.generation()) + " " + Number(std::max(p, kFloor)) + "\n";
+      }
+      data += "EOD\n";
+      lines.emplace_back(name, items > 0 ? DescribeComparison(claim.budget(0).comparisons(i))
+                                         : std::string("share test"));
+    }
+    std::string panel =
+        "set title " + Quoted(claim.id() + ": " + VerdictName(claim.final().verdict())) +
+        "\nplot " + Number(claim.level()) + " with lines dt 2 lw 2 lc rgb '#c44e52' notitle";
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      panel += ", " + lines[i].first + " using 1:2 with lines lw 1.5 lc " + std::to_string(i + 1) +
+               (lines.size() <= 4 ? " title " + Quoted(lines[i].second) : " notitle");
+    }
+    panels.push_back(panel + "\n");
+  }
+  const int columns = 3;
+  const int rows = std::max(1, (static_cast<int>(panels.size()) + columns - 1) / columns);
+  // Earlier figures of the same gnuplot process leave their settings: start afresh.
+  std::string script = Header("claims-budget", 1200, 300 * rows) + "reset\n" + data +
+                       "set xrange [0:" + std::to_string(last) + "]\nset logscale y\nset yrange [" +
+                       Number(kFloor) +
+                       ":1.5]\nset format y '10^{%L}'\nset grid\nset xlabel "
+                       "'generation'\nset ylabel 'p'\nset key top right noenhanced font "
+                       "',9'\nset title noenhanced\nset multiplot layout " +
+                       std::to_string(rows) + "," + std::to_string(columns) + "\n";
+  for (const std::string& panel : panels) script += panel;
+  if (panels.empty())
+    script += "set label 'no claim can be checked' at graph 0.5,0.5 center\nplot NaN notitle\n";
+  // One gnuplot process draws every figure: the log scale and titles must not reach the next.
+  script += "unset multiplot\nreset\n";
+  return {"claims-budget",
+          "The claims' p-values against the budget: each run's best so far up to each generation "
+          "(dashed: the claim's level; a claim with many comparisons draws them unlabelled)",
+          script};
+}
+
 std::vector<FigureScript> ChartScripts(const pb::Report& report) {
   std::vector<FigureScript> scripts = {FinalBestChart(report), CurvesChart(report)};
+  if (report.has_claims()) scripts.push_back(ClaimsBudgetChart(report.claims()));
   if (!report.collision_contrasts().empty()) scripts.push_back(CollisionChart(report));
   const bool variable = std::any_of(report.treatments().begin(), report.treatments().end(),
                                     [](const auto& t) { return t.variable_length(); });
@@ -232,7 +294,8 @@ FigureScript FoldingScript(const pb::FoldedRobot& robot, const std::string& name
                                     [shown](const auto& m) { return m.boundary() < shown; });
     script += RobotPlot(tag, motors);
   }
-  script += "unset multiplot\n";
+  // One gnuplot process draws every figure: the log scale and titles must not reach the next.
+  script += "unset multiplot\nreset\n";
   return {name, "Folding the best robot, segment by segment", script};
 }
 

@@ -18,7 +18,8 @@ struct FigureScript {
 
 // Fig. 5 (final best fitness per treatment), Fig. 6 (best fitness over evaluations), Fig. 7
 // (collisions on and off, when the sweep has such pairs), lengths chosen by variable-length
-// treatments (when it has them).
+// treatments (when it has them), and the claims' p-values against the budget (when the report
+// has claims).
 std::vector<FigureScript> ChartScripts(const ::ribo::v1::Report& report);
 
 // A robot drawn in 3D as folded: grey segments, red motors (the paper's Fig. 8), to NAME.svg.

@@ -53,11 +53,18 @@ void AddRun(const TreatmentPlan& treatment, const pb::RunCheckpoint& checkpoint,
   out->set_final_best_fitness(checkpoint.best_fitness());
   out->set_best_segments(checkpoint.best_segments());
   out->set_best_motors(checkpoint.best_motors());
+  // As the run keeps its best robot: the first generation's champion, then any strictly better.
   double best = -std::numeric_limits<double>::infinity();
+  std::uint32_t best_segments = 0;
   for (const pb::GenerationRecord& g : checkpoint.generations()) {
-    best = std::max(best, g.best_fitness());
+    if (g.best_fitness() > best || out->best_so_far().empty()) {
+      best = g.best_fitness();
+      best_segments = g.best_segments();
+    }
     out->add_evaluations(g.evaluations());
     out->add_best_so_far(best);
+    out->add_best_segments_so_far(best_segments);
+    out->add_fold_collision_share(g.fold_collision_share());
   }
   AddBestRobot(treatment, checkpoint, out);
 }

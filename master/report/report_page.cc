@@ -2,6 +2,9 @@
 #include "master/report/report_page.h"
 
 #include <cstdio>
+#include <map>
+
+#include "master/report/claims.h"
 
 namespace ribo {
 namespace {
@@ -56,6 +59,11 @@ table { border-collapse: collapse; margin: 1em 0; font-size: 0.9em; }
 th, td { border: 1px solid #ccc; padding: 0.25em 0.6em; text-align: right; }
 th:first-child, td:first-child { text-align: left; }
 td.significant { background: #e8f3e8; }
+#claims td { text-align: left; vertical-align: top; }
+td.holds { background: #e8f3e8; }
+td.contradicted { background: #f6dede; }
+td.not-significant { background: #f3f0e0; }
+td.not-in-sweep { color: #777; }
 .gallery { display: grid; grid-template-columns: repeat(auto-fill, minmax(220px, 1fr));
            gap: 0.8em; }
 .gallery figure { margin: 0; border: 1px solid #ddd; padding: 0.3em; }
@@ -101,6 +109,54 @@ std::string ComparisonTable(const pb::Report& report) {
     html += "<td>" + Fixed(c.student_t(), 3) + "</td><td>" + Fixed(c.student_df(), 0) + "</td>" +
             p_cell(c.student_p()) + "<td>" + Fixed(c.welch_t(), 3) + "</td><td>" +
             Fixed(c.welch_df(), 1) + "</td>" + p_cell(c.welch_p()) + "</tr>\n";
+  }
+  return html + "</table>\n";
+}
+
+std::string VerdictClass(pb::ClaimVerdict verdict) {
+  std::string name = VerdictName(verdict);
+  for (char& c : name) c = c == ' ' ? '-' : c;
+  return name;
+}
+
+// One row per claim: the statement, the paper's figures, this sweep's, the tests and a verdict.
+std::string ClaimsTable(const pb::ClaimsReport& claims) {
+  std::string html =
+      "<table id=\"claims\"><tr><th>claim</th><th>the paper</th><th>this sweep (best so far: "
+      "mean, sd, runs, generation)</th><th>tests (Student's p, Welch's "
+      "p)</th><th>verdict</th></tr>\n";
+  for (const pb::ClaimResult& claim : claims.claims()) {
+    const pb::ClaimCheck& last = claim.final();
+    std::string figures;
+    for (const pb::ClaimTreatmentResult& t : claim.treatments()) {
+      figures += EscapeHtml(t.id()) + ": " + Fixed(t.final_best().mean(), 2) + " (sd " +
+                 Fixed(t.final_best().sd(), 2) + ", " + std::to_string(t.final_best().n()) +
+                 " runs, generation " + std::to_string(t.generation()) + ")<br>";
+    }
+    std::string tests;
+    for (const pb::ClaimComparisonResult& c : last.comparisons()) {
+      tests += "<span class=\"" + VerdictClass(c.verdict()) + "\">" +
+               EscapeHtml(DescribeComparison(c)) + ": " +
+               (c.has_student_p() ? PValue(c.student_p()) : "-") + ", " +
+               (c.has_welch_p() ? PValue(c.welch_p()) : "-") + " (" + VerdictName(c.verdict()) +
+               ")</span><br>";
+    }
+    if (claim.has_final() && last.comparisons().empty() && !claim.treatments().empty()) {
+      tests += std::to_string(last.count()) + " of " + std::to_string(last.total()) +
+               " runs; mean share " + Fixed(last.share(), 3) + "; one-sided p " + PValue(last.p());
+    }
+    std::string verdict = VerdictName(last.verdict());
+    if (!claim.missing().empty()) {
+      verdict += ": ";
+      for (int i = 0; i < claim.missing_size(); ++i) verdict += (i ? ", " : "") + claim.missing(i);
+    }
+    html += "<tr data-claim=\"" + EscapeHtml(claim.id()) + "\"><td><b>" + EscapeHtml(claim.id()) +
+            "</b>: " + EscapeHtml(claim.statement()) + " <span class=\"note\">(" +
+            EscapeHtml(claim.source()) + "; level " + PValue(claim.level()) + ", " +
+            (claim.test() == pb::WELCH ? "Welch" : "Student") + ")</span></td><td>" +
+            EscapeHtml(claim.paper()) + "</td><td>" + figures + "</td><td>" + tests +
+            "</td><td class=\"" + VerdictClass(last.verdict()) + "\">" + EscapeHtml(verdict) +
+            "</td></tr>\n";
   }
   return html + "</table>\n";
 }
@@ -182,11 +238,16 @@ std::string RenderPage(const pb::Report& report, const PageParts& parts) {
           std::to_string(report.generations()) +
           " generations each. Numbers: <a href=\"report.json\">report.json</a>, "
           "<a href=\"final-best.csv\">final-best.csv</a>, <a href=\"curves.csv\">curves.csv</a>, "
-          "<a href=\"comparisons.csv\">comparisons.csv</a>.</p></header>\n";
+          "<a href=\"comparisons.csv\">comparisons.csv</a>" +
+          (report.has_claims() ? std::string(", <a href=\"claims.csv\">claims.csv</a>, "
+                                             "<a href=\"claims-budget.csv\">claims-budget.csv</a>")
+                               : std::string()) +
+          ".</p></header>\n";
   html +=
       "<nav><a href=\"#final\">Final fitness</a><a href=\"#curves\">Over evaluations</a>" +
       std::string(report.collision_contrasts().empty() ? ""
                                                        : "<a href=\"#collisions\">Collisions</a>") +
+      (report.has_claims() ? "<a href=\"#claims-section\">Claims</a>" : "") +
       "<a href=\"#tests\">t-tests</a><a href=\"#gallery\">Robots</a>" +
       (parts.trajectory_json.empty() ? "" : "<a href=\"#replay\">Replay</a>") + "</nav>\n";
   html += "<section id=\"final\"><h2>Final best fitness</h2>\n" + Chart(parts, "fig5-final-best") +
@@ -200,6 +261,14 @@ std::string RenderPage(const pb::Report& report, const PageParts& parts) {
   if (parts.chart_svgs.count("lengths-chosen")) {
     html += "<section id=\"lengths\"><h2>Lengths chosen</h2>\n" + Chart(parts, "lengths-chosen") +
             "</section>\n";
+  }
+  if (report.has_claims()) {
+    html += "<section id=\"claims-section\"><h2>Claims</h2>\n<p class=\"note\">From " +
+            EscapeHtml(report.claims().file()) +
+            ". Each claim is checked on every run's best fitness so far at the last generation all "
+            "its runs reached. Verdicts: holds; contradicted (the opposite is significant); not "
+            "significant (neither is); not in this sweep (names the treatments it lacks).</p>\n" +
+            ClaimsTable(report.claims()) + Chart(parts, "claims-budget") + "</section>\n";
   }
   html +=
       "<section id=\"tests\"><h2>Pairwise comparisons of final best fitness</h2>\n<p "

@@ -89,6 +89,25 @@ double TwoSidedTPValue(double t, double df) {
   return RegularizedIncompleteBeta(df / (df + t * t), df / 2.0, 0.5);
 }
 
+double UpperTPValue(double t, double df) {
+  const double two_sided = TwoSidedTPValue(t, df);
+  return t >= 0.0 ? two_sided / 2.0 : 1.0 - two_sided / 2.0;
+}
+
+double BinomialUpperTail(std::uint32_t k, std::uint32_t n, double p) {
+  if (k == 0) return 1.0;
+  if (k > n) return 0.0;
+  // P(X >= k) = I_p(k, n - k + 1).
+  return RegularizedIncompleteBeta(p, k, static_cast<double>(n - k) + 1.0);
+}
+
+std::optional<TTest> OneSampleTTest(const std::vector<double>& sample, double mu) {
+  if (sample.size() < 2) return std::nullopt;
+  const double n = static_cast<double>(sample.size());
+  const double mean = Mean(sample);
+  return MakeTest(mean - mu, std::sqrt(Variance(sample, mean) / n), n - 1);
+}
+
 std::optional<TTest> StudentTTest(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.size() < 2 || b.size() < 2) return std::nullopt;
   const double na = static_cast<double>(a.size());

@@ -2,6 +2,7 @@
 // pooled variance, and Welch's), with two-sided p-values from the t distribution. Pure math.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -28,8 +29,16 @@ struct TTest {
 std::optional<TTest> StudentTTest(const std::vector<double>& a, const std::vector<double>& b);
 std::optional<TTest> WelchTTest(const std::vector<double>& a, const std::vector<double>& b);
 
+// One-sample t-test of the mean against `mu`; nullopt for fewer than two values or no spread.
+std::optional<TTest> OneSampleTTest(const std::vector<double>& sample, double mu);
+
 // P(|T| >= |t|) for Student's t distribution with df degrees of freedom (df > 0).
 double TwoSidedTPValue(double t, double df);
+// P(T >= t), one-sided.
+double UpperTPValue(double t, double df);
+
+// P(X >= k) for X binomial with n trials of probability p (k <= n, p in [0, 1]).
+double BinomialUpperTail(std::uint32_t k, std::uint32_t n, double p);
 
 // The regularized incomplete beta function I_x(a, b), for a, b > 0 and x in [0, 1].
 double RegularizedIncompleteBeta(double x, double a, double b);

@@ -11,6 +11,7 @@
 
 #include "common/proto/message_io.h"
 #include "common/util/beside_executable.h"
+#include "master/report/claims.h"
 #include "master/report/figures.h"
 #include "master/report/report_data.h"
 #include "master/report/report_page.h"
@@ -65,6 +66,61 @@ std::string Csv(double v) {
   return buffer;
 }
 
+std::string OptionalCsv(bool has, double v) { return has ? Csv(v) : ""; }
+
+// claims.csv: a row per claim and test at the final budget; claims-budget.csv: the same at
+// every generation.
+std::pair<std::string, std::string> ClaimTables(const pb::ClaimsReport& claims) {
+  std::string final_rows =
+      "claim,verdict,generation,test,first,second,first_mean,first_sd,first_runs,second_mean,"
+      "second_sd,second_runs,difference_of_means,student_p,welch_p,count,total,share,p,"
+      "test_verdict,missing\n";
+  std::string budget = "claim,generation,verdict,test,student_p,welch_p,p,test_verdict\n";
+  for (const pb::ClaimResult& claim : claims.claims()) {
+    std::map<std::string, const pb::ClaimTreatmentResult*> treatments;
+    for (const pb::ClaimTreatmentResult& t : claim.treatments()) treatments[t.id()] = &t;
+    const pb::ClaimCheck& last = claim.final();
+    const std::string head = claim.id() + "," + VerdictName(last.verdict()) + "," +
+                             (claim.treatments().empty() ? "" : std::to_string(last.generation()));
+    const auto summary = [&](const std::string& id) {
+      const auto it = treatments.find(id);
+      if (it == treatments.end()) return std::string(",,");
+      const pb::SampleSummary& s = it->second->final_best();
+      return Csv(s.mean()) + "," + Csv(s.sd()) + "," + std::to_string(s.n());
+    };
+    std::string missing;
+    for (const std::string& m : claim.missing()) missing += (missing.empty() ? "" : "; ") + m;
+    if (last.comparisons().empty()) {
+      final_rows += head + (claim.treatments().empty() ? "," : ",share") + ",,,,,,,,,,,," +
+                    (claim.treatments().empty()
+                         ? ",,,,"
+                         : std::to_string(last.count()) + "," + std::to_string(last.total()) + "," +
+                               Csv(last.share()) + "," + Csv(last.p()) + ",") +
+                    VerdictName(last.verdict()) + ",\"" + missing + "\"\n";
+    }
+    for (const pb::ClaimComparisonResult& c : last.comparisons()) {
+      final_rows +=
+          head + ",\"" + DescribeComparison(c) + "\"," + c.first() + "," + c.second() + "," +
+          summary(c.first()) + "," + summary(c.second()) + "," + Csv(c.difference_of_means()) +
+          "," + OptionalCsv(c.has_student_p(), c.student_p()) + "," +
+          OptionalCsv(c.has_welch_p(), c.welch_p()) + ",,,,," + VerdictName(c.verdict()) + ",\n";
+    }
+    for (const pb::ClaimCheck& check : claim.budget()) {
+      const std::string row = claim.id() + "," + std::to_string(check.generation()) + "," +
+                              VerdictName(check.verdict());
+      if (check.comparisons().empty())
+        budget += row + ",share,,," + Csv(check.p()) + "," + VerdictName(check.verdict()) + "\n";
+      for (const pb::ClaimComparisonResult& c : check.comparisons()) {
+        budget += row + ",\"" + DescribeComparison(c) + "\"," +
+                  OptionalCsv(c.has_student_p(), c.student_p()) + "," +
+                  OptionalCsv(c.has_welch_p(), c.welch_p()) + ",," + VerdictName(c.verdict()) +
+                  "\n";
+      }
+    }
+  }
+  return {final_rows, budget};
+}
+
 Result<bool> WriteTables(const pb::Report& report, const std::string& out) {
   std::string final_best = "treatment,ribbon,motors,runs,mean,sd,min,max\n";
   std::string curves = "treatment,generation,evaluations,mean,sd,min,max\n";
@@ -98,12 +154,18 @@ Result<bool> WriteTables(const pb::Report& report, const std::string& out) {
     }
     comparisons += "\n";
   }
-  for (const auto& [name, text] :
-       {std::pair<std::string, std::string>{"final-best.csv", final_best},
-        {"curves.csv", curves},
-        {"comparisons.csv", comparisons},
-        {"lengths.csv", lengths},
-        {"report.json", ToJsonLine(report) + "\n"}}) {
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"final-best.csv", final_best},
+      {"curves.csv", curves},
+      {"comparisons.csv", comparisons},
+      {"lengths.csv", lengths},
+      {"report.json", ToJsonLine(report) + "\n"}};
+  if (report.has_claims()) {
+    auto [claims, budget] = ClaimTables(report.claims());
+    files.emplace_back("claims.csv", std::move(claims));
+    files.emplace_back("claims-budget.csv", std::move(budget));
+  }
+  for (const auto& [name, text] : files) {
     if (auto written = WriteFileAtomically(out + "/" + name, text); !written) return written;
   }
   return true;
@@ -164,6 +226,11 @@ Result<std::string> RecordReplay(const ReportOptions& options, const SweepPlan& 
 
 }  // namespace
 
+std::string DefaultClaimsFile() {
+  return FindBesideExecutable({"claims/ribosomal-robots.txtpb"})
+      .value_or("claims/ribosomal-robots.txtpb beside ribo-master");
+}
+
 std::string DefaultViewerScript() {
   return FindBesideExecutable({"report-viewer.js"}).value_or("report-viewer.js beside ribo-master");
 }
@@ -180,7 +247,14 @@ Result<std::string> WriteReport(const ReportOptions& options) {
   if (!plan) return Error{plan.error()};
   auto checkpoints = dir->LoadCheckpoints();
   if (!checkpoints) return Error{checkpoints.error()};
-  const pb::Report report = BuildReport(*plan, *checkpoints);
+  pb::Report report = BuildReport(*plan, *checkpoints);
+  if (!options.claims_file.empty()) {
+    Result<std::string> claims_text = ReadFile(options.claims_file);
+    if (!claims_text) return Error{"--claims: " + claims_text.error()};
+    Result<ClaimsPlan> claims = ParseClaims(*claims_text, options.claims_file);
+    if (!claims) return Error{claims.error()};
+    *report.mutable_claims() = CheckClaims(*claims, *plan, report);
+  }
 
   const std::string out = options.sweep_dir + "/report";
   std::error_code error;

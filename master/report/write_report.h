@@ -16,6 +16,7 @@ struct ReportOptions {
   std::string worker_binary;  // ribo-worker, for the replay.
   std::string viewer_script;  // The bundled 3D viewer (report-viewer.js).
   std::string gnuplot = "gnuplot";
+  std::string claims_file;         // A ribo.v1.Claims text file to check; empty for none.
   std::uint32_t replay_every = 5;  // Record every n-th step of the replay.
   bool replay = true;
   std::function<void(const std::string&)> progress;  // One line per stage; may be empty.
@@ -23,6 +24,10 @@ struct ReportOptions {
 
 // Returns the path of index.html.
 Result<std::string> WriteReport(const ReportOptions& options);
+
+// The paper's claims file beside this executable (claims/ribosomal-robots.txtpb, which the
+// build copies from deploy/claims/), or that path in words when there is none.
+std::string DefaultClaimsFile();
 
 // The viewer script beside this executable (or in the build tree's master/), if there is one.
 std::string DefaultViewerScript();

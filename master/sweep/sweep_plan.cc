@@ -1,7 +1,6 @@
 // Sweep files: parse with locations, merge defaults, validate, resolve.
 #include "master/sweep/sweep_plan.h"
 
-#include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>
 
 #include <algorithm>
@@ -9,6 +8,7 @@
 #include <set>
 
 #include "common/proto/convert.h"
+#include "common/proto/message_io.h"
 #include "common/util/rng.h"
 #include "master/neat/neat_proto.h"
 #include "worker/evaluate_job.h"
@@ -19,19 +19,6 @@ namespace {
 namespace pb = ::ribo::v1;
 using google::protobuf::TextFormat;
 
-class FirstError : public google::protobuf::io::ErrorCollector {
- public:
-  void AddError(int line, google::protobuf::io::ColumnNumber column,
-                const std::string& message) override {
-    if (message_.empty())
-      message_ = std::to_string(line + 1) + ":" + std::to_string(column + 1) + ": " + message;
-  }
-  const std::string& message() const { return message_; }
-
- private:
-  std::string message_;
-};
-
 std::uint64_t Fnv1a(std::string_view text) {
   std::uint64_t hash = 0xcbf29ce484222325ULL;
   for (const char c : text) {
@@ -39,13 +26,6 @@ std::uint64_t Fnv1a(std::string_view text) {
     hash *= 0x100000001b3ULL;
   }
   return hash;
-}
-
-bool ValidName(const std::string& name) {
-  return !name.empty() && std::ranges::all_of(name, [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
-           c == '_' || c == '.';
-  });
 }
 
 // Finds where a field was written: in treatment `index` if it set it, else in the defaults.
@@ -90,14 +70,9 @@ class Locator {
 
 Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source) {
   pb::Sweep sweep;
-  TextFormat::Parser parser;
   TextFormat::ParseInfoTree tree;
-  FirstError errors;
-  parser.RecordErrorsTo(&errors);
-  parser.WriteLocationsTo(&tree);
-  if (!parser.ParseFromString(std::string(text), &sweep)) {
-    return Error{std::string(source) + ":" + errors.message()};
-  }
+  if (Result<bool> parsed = ParseTextWithLocations(text, source, &sweep, &tree); !parsed)
+    return Error{parsed.error()};
   const Locator where(source, tree);
 
   SweepPlan plan;
@@ -121,7 +96,7 @@ Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source) {
     TreatmentPlan t;
     t.name = sweep.treatment(i).name();
     const std::string label = "treatment \"" + t.name + "\"";
-    if (!ValidName(t.name)) {
+    if (!IsPlainName(t.name)) {
       return Error{where.At(i, "name") + ": treatment " + std::to_string(i + 1) + ": name \"" +
                    t.name + "\" must be non-empty letters, digits, '-', '_' or '.'"};
     }

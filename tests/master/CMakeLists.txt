@@ -22,7 +22,7 @@ ribo_add_test(sweep_process_test LABEL multiprocess TIMEOUT 300
   LIBS ribo_sweep ribo_test_support)
 add_dependencies(sweep_process_test ribo-master ribo-worker)
 ribo_add_test(report_test LABEL unit
-  SOURCES statistics_test.cc report_data_test.cc
+  SOURCES statistics_test.cc report_data_test.cc claims_test.cc
   LIBS ribo_report_core)
 ribo_add_test(cluster_security_test LABEL multiprocess TIMEOUT 300
   SOURCES cluster_security_test.cc reference_sweep.cc

@@ -64,5 +64,30 @@ TEST(TTests, UndefinedCasesAreEmpty) {
   EXPECT_FALSE(WelchTTest({1.0, 1.0}, {2.0, 2.0}).has_value());
 }
 
+TEST(TPValue, UpperTailIsHalfTheTwoSidedOneOnItsSide) {
+  EXPECT_NEAR(UpperTPValue(2.306004, 8), 0.025, 1e-6);
+  EXPECT_NEAR(UpperTPValue(-2.306004, 8), 0.975, 1e-6);
+  EXPECT_NEAR(UpperTPValue(0.0, 8), 0.5, 1e-15);
+}
+
+TEST(OneSampleTTest, AgainstHandComputation) {
+  // Mean 5, sd sqrt(32/7), n 8: t = (5 - 4) / (sd / sqrt(8)).
+  const auto test = OneSampleTTest({2, 4, 4, 4, 5, 5, 7, 9}, 4.0);
+  ASSERT_TRUE(test.has_value());
+  EXPECT_NEAR(test->t, 1.0 / std::sqrt(32.0 / 7.0 / 8.0), 1e-12);
+  EXPECT_EQ(test->df, 7.0);
+  EXPECT_FALSE(OneSampleTTest({3.0}, 1.0).has_value());
+  EXPECT_FALSE(OneSampleTTest({3.0, 3.0}, 1.0).has_value());  // No spread: undefined.
+}
+
+TEST(BinomialUpperTail, SumsOfTheProbabilityMassFunction) {
+  // n = 10, p = 0.5: P(X >= 8) = (45 + 10 + 1) / 1024.
+  EXPECT_NEAR(BinomialUpperTail(8, 10, 0.5), 56.0 / 1024.0, 1e-14);
+  EXPECT_NEAR(BinomialUpperTail(1, 3, 0.2), 1 - 0.8 * 0.8 * 0.8, 1e-14);
+  EXPECT_EQ(BinomialUpperTail(0, 5, 0.3), 1.0);
+  EXPECT_EQ(BinomialUpperTail(6, 5, 0.3), 0.0);
+  EXPECT_NEAR(BinomialUpperTail(5, 5, 0.3), std::pow(0.3, 5), 1e-16);
+}
+
 }  // namespace
 }  // namespace ribo

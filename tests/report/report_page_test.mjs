@@ -92,20 +92,68 @@ treatment { name: "60x30" ribbon { segments: 60 motor_spacing: 30 } }
 treatment { name: "60x30-off" ribbon { segments: 60 motor_spacing: 30 collision_mode: COLLISIONS_OFF } }
 treatment { name: "var-x30" ribbon { variable { min_segments: 60 max_segments: 120 } motor_spacing: 30 } }
 `);
+  // Claims of this sweep's own: one of each kind, and one whose treatment it lacks.
+  fs.writeFileSync(path.join(work, 'claims.txtpb'), `name: "report-test-claims"
+treatment { id: "on" ribbon { segments: 60 motor_spacing: 30 } }
+treatment { id: "off" ribbon { segments: 60 motor_spacing: 30 collision_mode: COLLISIONS_OFF } }
+treatment { id: "var" ribbon { variable { min_segments: 60 max_segments: 120 } motor_spacing: 30 } }
+treatment { id: "long" ribbon { segments: 300 motor_spacing: 30 } }
+claim { id: "off-not-worse" statement: "collisions off is not worse"
+        comparisons { comparison { first: "off" second: "on" expect: NOT_LESS } } }
+claim { id: "var-picks-60" statement: "variable length builds 60 segments"
+        length_share { treatments: "var" segments: 60 } }
+claim { id: "on-rejects-few" statement: "the fold check rejects most of generation 0"
+        fold_collision_share { treatments: "on" } }
+claim { id: "long-below-on" statement: "300 segments is worse"
+        comparisons { comparison { first: "on" second: "long" expect: GREATER } } }
+`);
   const out = path.join(work, 'out');
   execFileSync(master, ['run', sweep, '--out', out, '--quiet', '--local-workers', '2'],
                { stdio: 'inherit' });
   // A relative sweep directory, as the README writes it: the tools the report runs (gnuplot,
   // the replay) work in other directories and must still find their files.
-  const printed = execFileSync(master, ['report', 'out'], { cwd: work, encoding: 'utf8' }).trim();
+  const printed = execFileSync(master, ['report', 'out', '--claims', 'claims.txtpb'],
+                               { cwd: work, encoding: 'utf8' }).trim();
   const page = path.resolve(work, printed);
   assert.equal(page, path.join(out, 'report', 'index.html'));
   for (const file of ['report.json', 'final-best.csv', 'curves.csv', 'comparisons.csv',
                       'lengths.csv', 'replay.json', 'figures/fig5-final-best.svg',
                       'figures/fig6-best-over-evaluations.svg', 'figures/fig7-collisions.svg',
-                      'figures/lengths-chosen.svg', 'figures/fig9-folding.svg']) {
+                      'figures/lengths-chosen.svg', 'figures/fig9-folding.svg', 'claims.csv',
+                      'claims-budget.csv', 'figures/claims-budget.svg',
+                      'figures/claims-budget.gp']) {
     assert.ok(fs.existsSync(path.join(out, 'report', file)), `report/${file} is missing`);
   }
+
+  // claims.csv: a row per test of each claim; the missing treatment named; the budget curve has
+  // a row per generation of each test.
+  const claimRows = fs.readFileSync(path.join(out, 'report', 'claims.csv'), 'utf8').trim()
+    .split('\n').slice(1);
+  assert.deepEqual(claimRows.map((r) => r.split(',')[0]),
+                   ['off-not-worse', 'var-picks-60', 'on-rejects-few', 'long-below-on']);
+  assert.ok(claimRows[3].startsWith('long-below-on,not in this sweep,'), claimRows[3]);
+  assert.ok(claimRows[3].includes('"long"'), claimRows[3]);
+  const budgetRows = fs.readFileSync(path.join(out, 'report', 'claims-budget.csv'), 'utf8').trim()
+    .split('\n').slice(1);
+  assert.equal(budgetRows.length, 3 * 3, 'three checkable claims at three generations');
+  // Without claims, none of their files or sections.
+  const bare = path.join(work, 'bare');
+  fs.cpSync(out, bare, { recursive: true });
+  fs.rmSync(path.join(bare, 'report'), { recursive: true });
+  execFileSync(master, ['report', bare, '--no-claims', '--no-replay'], { encoding: 'utf8' });
+  assert.ok(!fs.existsSync(path.join(bare, 'report', 'claims.csv')));
+  assert.ok(!fs.readFileSync(path.join(bare, 'report', 'index.html'), 'utf8').includes('id="claims"'));
+  // A claims file with a typo names its line.
+  let typo = '';
+  try {
+    fs.writeFileSync(path.join(work, 'typo.txtpb'), 'claim { id: "x" statment: "y" }\n');
+    execFileSync(master, ['report', bare, '--claims', path.join(work, 'typo.txtpb')],
+                 { encoding: 'utf8', stdio: 'pipe' });
+  } catch (error) {
+    typo = error.stderr;
+    assert.equal(error.status, 2);
+  }
+  assert.ok(typo.includes('typo.txtpb:1:') && typo.includes('statment'), typo);
 
   const browser = await chromium.launch({
     executablePath: chromiumPath,
@@ -132,8 +180,8 @@ treatment { name: "var-x30" ribbon { variable { min_segments: 60 max_segments: 1
     const charts = await tab.$$eval('figure.chart', (figures) => figures.map((f) => ({
       name: f.dataset.figure, paths: f.querySelectorAll('svg path').length })));
     const names = charts.map((c) => c.name).sort();
-    assert.deepEqual(names, ['fig5-final-best', 'fig6-best-over-evaluations', 'fig7-collisions',
-                             'lengths-chosen']);
+    assert.deepEqual(names, ['claims-budget', 'fig5-final-best', 'fig6-best-over-evaluations',
+                             'fig7-collisions', 'lengths-chosen']);
     for (const chart of charts) assert.ok(chart.paths > 10, `${chart.name}: no data drawn`);
 
     // Every run's best robot is drawn, and the folding figure too.
@@ -142,6 +190,12 @@ treatment { name: "var-x30" ribbon { variable { min_segments: 60 max_segments: 1
     assert.equal(images.filter((i) => i.src.startsWith('gallery/')).length, 9);
     for (const image of images) assert.ok(image.width > 0, `${image.src} did not load`);
     assert.ok(images.some((i) => i.src === 'figures/fig9-folding.svg'));
+
+    const claims = await tab.$$eval('#claims tr[data-claim]', (r) => r.map((row) => ({
+      id: row.dataset.claim, verdict: row.lastElementChild.className })));
+    assert.deepEqual(claims.map((c) => c.id),
+                     ['off-not-worse', 'var-picks-60', 'on-rejects-few', 'long-below-on']);
+    assert.equal(claims[3].verdict, 'not-in-this-sweep');
 
     const rows = await tab.$$eval('#comparisons tr', (r) => r.length);
     assert.equal(rows, 1 + 3, 'one row per pair of treatments');

@@ -1,0 +1,556 @@
+// Claims files read with locations, and claims checked against a report.
+#include "master/report/claims.h"
+
+#include <google/protobuf/text_format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <utility>
+
+#include "common/proto/convert.h"
+#include "common/proto/message_io.h"
+#include "master/report/statistics.h"
+
+namespace ribo {
+namespace {
+
+namespace pb = ::ribo::v1;
+using google::protobuf::Descriptor;
+using google::protobuf::FieldDescriptor;
+using google::protobuf::TextFormat;
+
+// One step of a path into the message: a field of the current message, and the element of a
+// repeated field (-1 for a singular one).
+struct Step {
+  const char* field;
+  int index = -1;
+};
+
+// "FILE:LINE:COLUMN: field a.b.c" for the deepest step of `path` that the file wrote.
+class Locator {
+ public:
+  Locator(std::string_view source, const TextFormat::ParseInfoTree& tree)
+      : source_(source), tree_(tree) {}
+
+  std::string At(std::initializer_list<Step> path) const {
+    const Descriptor* type = pb::Claims::descriptor();
+    const TextFormat::ParseInfoTree* tree = &tree_;
+    std::string where = std::string(source_);
+    std::string name;
+    for (const Step& step : path) {
+      const FieldDescriptor* field = type ? type->FindFieldByName(step.field) : nullptr;
+      if (!field) break;
+      name += (name.empty() ? "" : ".") + std::string(step.field);
+      if (step.index >= 0) name += "[" + std::to_string(step.index) + "]";
+      if (tree) {
+        const auto location = tree->GetLocation(field, step.index);
+        if (location.line >= 0) {
+          where = std::string(source_) + ":" + std::to_string(location.line + 1) + ":" +
+                  std::to_string(location.column + 1);
+        }
+        tree = field->message_type() ? tree->GetTreeForNested(field, step.index) : nullptr;
+      }
+      type = field->message_type();
+    }
+    return where + ": " + name;
+  }
+
+ private:
+  std::string_view source_;
+  const TextFormat::ParseInfoTree& tree_;
+};
+
+// The checks of one claim's treatments, comparisons and shares.
+Result<bool> CheckClaim(const pb::Claim& claim, int c, const std::set<std::string>& declared,
+                        const Locator& where) {
+  const std::string label = "claim \"" + claim.id() + "\"";
+  const auto known = [&](const std::string& id, std::initializer_list<Step> path) -> Result<bool> {
+    if (declared.count(id)) return true;
+    return Error{where.At(path) + ": " + label + " names treatment \"" + id +
+                 "\", which the file does not declare"};
+  };
+  const auto fail = [&](std::initializer_list<Step> path, const std::string& what) -> Result<bool> {
+    return Error{where.At(path) + ": " + label + what};
+  };
+  // The treatments and threshold of a share claim, `kind` naming its field.
+  const auto shares = [&](const char* kind, const auto& treatments,
+                          double min_share) -> Result<bool> {
+    if (treatments.empty()) return fail({{"claim", c}, {kind}}, " names no treatment");
+    for (int i = 0; i < treatments.size(); ++i) {
+      if (auto ok = known(treatments[i], {{"claim", c}, {kind}, {"treatments", i}}); !ok) return ok;
+    }
+    if (!(min_share >= 0.0 && min_share < 1.0))
+      return fail({{"claim", c}, {kind}, {"min_share"}}, ": min_share must be in [0, 1)");
+    return true;
+  };
+  if (claim.statement().empty())
+    return Error{where.At({{"claim", c}}) + ": " + label + " has no statement"};
+  if (!(claim.level() > 0.0 && claim.level() < 1.0))
+    return Error{where.At({{"claim", c}, {"level"}}) + ": " + label + ": level " +
+                 std::to_string(claim.level()) + " must be in (0, 1)"};
+  for (int p = 0; p < claim.paper_size(); ++p) {
+    if (auto ok = known(claim.paper(p).treatment(), {{"claim", c}, {"paper", p}, {"treatment"}});
+        !ok)
+      return ok;
+  }
+  switch (claim.kind_case()) {
+    case pb::Claim::kComparisons: {
+      const pb::Comparisons& comparisons = claim.comparisons();
+      const int n = comparisons.comparison_size();
+      if (n == 0)
+        return Error{where.At({{"claim", c}, {"comparisons"}}) + ": " + label +
+                     " compares nothing"};
+      for (int i = 0; i < n; ++i) {
+        const pb::TreatmentComparison& x = comparisons.comparison(i);
+        const auto at = [&](const char* field) {
+          return where.At({{"claim", c}, {"comparisons"}, {"comparison", i}, {field}});
+        };
+        if (auto ok =
+                known(x.first(), {{"claim", c}, {"comparisons"}, {"comparison", i}, {"first"}});
+            !ok)
+          return ok;
+        if (auto ok =
+                known(x.second(), {{"claim", c}, {"comparisons"}, {"comparison", i}, {"second"}});
+            !ok)
+          return ok;
+        if (x.first() == x.second())
+          return Error{at("second") + ": " + label + " compares \"" + x.first() + "\" with itself"};
+        if (x.expect() == pb::EXPECTATION_UNSPECIFIED)
+          return Error{at("expect") + ": " + label +
+                       " needs an expectation (GREATER, NOT_LESS, NO_DIFFERENCE, MEAN_GREATER)"};
+      }
+      if (comparisons.min_holding() > static_cast<std::uint32_t>(n))
+        return Error{where.At({{"claim", c}, {"comparisons"}, {"min_holding"}}) + ": " + label +
+                     ": min_holding " + std::to_string(comparisons.min_holding()) +
+                     " is more than its " + std::to_string(n) + " comparisons"};
+      if (comparisons.min_significant() > static_cast<std::uint32_t>(n))
+        return Error{where.At({{"claim", c}, {"comparisons"}, {"min_significant"}}) + ": " + label +
+                     ": min_significant " + std::to_string(comparisons.min_significant()) +
+                     " is more than its " + std::to_string(n) + " comparisons"};
+      return true;
+    }
+    case pb::Claim::kLengthShare: {
+      const pb::LengthShare& share = claim.length_share();
+      if (auto ok = shares("length_share", share.treatments(), share.min_share()); !ok) return ok;
+      if (share.segments() == 0)
+        return fail({{"claim", c}, {"length_share"}, {"segments"}},
+                    ": segments must be at least 1");
+      if (share.paper_count() > share.paper_total())
+        return fail({{"claim", c}, {"length_share"}, {"paper_count"}},
+                    ": paper_count is more than paper_total");
+      return true;
+    }
+    case pb::Claim::kFoldCollisionShare: {
+      const pb::FoldCollisionShare& share = claim.fold_collision_share();
+      if (auto ok = shares("fold_collision_share", share.treatments(), share.min_share()); !ok)
+        return ok;
+      if (share.generations() == 0)
+        return fail({{"claim", c}, {"fold_collision_share"}, {"generations"}},
+                    ": generations must be at least 1");
+      return true;
+    }
+    case pb::Claim::KIND_NOT_SET:
+      break;
+  }
+  return Error{where.At({{"claim", c}}) + ": " + label +
+               " states no test (comparisons, length_share or fold_collision_share)"};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Checking
+// ---------------------------------------------------------------------------------------------
+
+// The sweep's treatment for each claim treatment, or why there is none.
+struct Match {
+  const pb::TreatmentResult* result = nullptr;
+  std::string missing;  // "60x10 (...)" when result is null.
+};
+
+Match MatchTreatment(const pb::ClaimTreatment& wanted, const RibbonLayout& layout,
+                     const SweepPlan& plan, const pb::Report& report) {
+  Match match;
+  const TreatmentPlan* found = nullptr;
+  for (const TreatmentPlan& t : plan.treatments) {
+    if (t.name == wanted.id()) found = &t;
+  }
+  if (found && !(found->layout == layout)) {
+    match.missing = wanted.id() + " (the sweep's " + wanted.id() + " has another ribbon)";
+    return match;
+  }
+  if (!found) {
+    int candidates = 0;
+    for (const TreatmentPlan& t : plan.treatments) {
+      if (t.layout == layout) {
+        found = &t;
+        ++candidates;
+      }
+    }
+    if (candidates > 1) {
+      match.missing =
+          wanted.id() + " (several treatments have its ribbon; name one " + wanted.id() + ")";
+      return match;
+    }
+  }
+  if (!found) {
+    match.missing = wanted.id();
+    return match;
+  }
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    if (t.name() == found->name) match.result = &t;
+  }
+  if (!match.result || match.result->runs().empty()) {
+    match.result = nullptr;
+    match.missing = wanted.id() + " (no run of " + found->name + " has finished a generation)";
+  }
+  return match;
+}
+
+// The last generation every run of the treatment reached.
+int LastCommonGeneration(const pb::TreatmentResult& t) {
+  int generations = std::numeric_limits<int>::max();
+  for (const pb::RunResult& run : t.runs())
+    generations = std::min(generations, run.best_so_far_size());
+  return generations - 1;
+}
+
+std::vector<double> BestAt(const pb::TreatmentResult& t, int g) {
+  std::vector<double> best;
+  for (const pb::RunResult& run : t.runs()) {
+    if (run.best_so_far_size() > g) best.push_back(run.best_so_far(g));
+  }
+  return best;
+}
+
+// -1, 0 or +1: whether a is significantly below, not, or significantly above b; nothing when a
+// sample has fewer than two runs. Two samples without spread and with different means differ
+// for certain.
+std::optional<int> Significance(const std::vector<double>& a, const std::vector<double>& b,
+                                pb::ClaimTest test, double level, std::optional<double>* student_p,
+                                std::optional<double>* welch_p) {
+  if (a.size() < 2 || b.size() < 2) return std::nullopt;
+  const auto student = StudentTTest(a, b);
+  const auto welch = WelchTTest(a, b);
+  if (student) *student_p = student->p;
+  if (welch) *welch_p = welch->p;
+  const double difference = Summarize(a).mean - Summarize(b).mean;
+  const int direction = difference > 0 ? 1 : (difference < 0 ? -1 : 0);
+  const auto& chosen = test == pb::WELCH ? welch : student;
+  if (chosen) return chosen->p < level ? direction : 0;
+  return direction;  // Both without spread.
+}
+
+// What a comparison's outcome means for its expectation; an untestable one says nothing.
+pb::ClaimVerdict ComparisonVerdict(pb::Expectation expect, std::optional<int> significance,
+                                   double difference) {
+  if (!significance) return pb::NOT_SIGNIFICANT;
+  const int sign = *significance;
+  switch (expect) {
+    case pb::GREATER:
+      return sign > 0 ? pb::HOLDS : (sign < 0 ? pb::CONTRADICTED : pb::NOT_SIGNIFICANT);
+    case pb::NOT_LESS:
+      return sign < 0 ? pb::CONTRADICTED : pb::HOLDS;
+    case pb::NO_DIFFERENCE:
+      return sign != 0 ? pb::CONTRADICTED : pb::HOLDS;
+    case pb::MEAN_GREATER:
+      if (sign < 0) return pb::CONTRADICTED;
+      return difference > 0 ? pb::HOLDS : pb::NOT_SIGNIFICANT;
+    case pb::EXPECTATION_UNSPECIFIED:
+      break;
+  }
+  return pb::NOT_SIGNIFICANT;
+}
+
+using Matches = std::map<std::string, const pb::TreatmentResult*>;
+
+pb::ClaimCheck CheckComparisons(const pb::Claim& claim, const Matches& matches, int g) {
+  pb::ClaimCheck check;
+  check.set_generation(static_cast<std::uint32_t>(g));
+  int contradicted = 0;
+  int holding = 0;
+  int significant = 0;
+  for (const pb::TreatmentComparison& x : claim.comparisons().comparison()) {
+    const std::vector<double> a = BestAt(*matches.at(x.first()), g);
+    const std::vector<double> b = BestAt(*matches.at(x.second()), g);
+    std::optional<double> student_p;
+    std::optional<double> welch_p;
+    const std::optional<int> sign =
+        Significance(a, b, claim.test(), claim.level(), &student_p, &welch_p);
+    pb::ClaimComparisonResult* r = check.add_comparisons();
+    r->set_first(x.first());
+    r->set_second(x.second());
+    r->set_expect(x.expect());
+    r->set_difference_of_means(Summarize(a).mean - Summarize(b).mean);
+    if (student_p) r->set_student_p(*student_p);
+    if (welch_p) r->set_welch_p(*welch_p);
+    r->set_verdict(ComparisonVerdict(x.expect(), sign, r->difference_of_means()));
+    contradicted += r->verdict() == pb::CONTRADICTED;
+    holding += r->verdict() == pb::HOLDS;
+    significant += sign.value_or(0) > 0 && x.expect() != pb::NO_DIFFERENCE;
+  }
+  const int n = claim.comparisons().comparison_size();
+  const int required =
+      claim.comparisons().min_holding() ? static_cast<int>(claim.comparisons().min_holding()) : n;
+  if (contradicted > 0) {
+    check.set_verdict(pb::CONTRADICTED);
+  } else if (holding >= required &&
+             significant >= static_cast<int>(claim.comparisons().min_significant())) {
+    check.set_verdict(pb::HOLDS);
+  } else {
+    check.set_verdict(pb::NOT_SIGNIFICANT);
+  }
+  check.set_count(
+      static_cast<std::uint32_t>(claim.comparisons().min_significant() ? significant : holding));
+  check.set_total(static_cast<std::uint32_t>(n));
+  return check;
+}
+
+// The length of the run's best robot so far at generation g.
+std::optional<std::uint32_t> BestLengthAt(const pb::RunResult& run, int g) {
+  if (run.best_segments_so_far_size() <= g) return std::nullopt;
+  return run.best_segments_so_far(g);
+}
+
+pb::ClaimCheck CheckLengthShare(const pb::Claim& claim, const Matches& matches, int g) {
+  const pb::LengthShare& share = claim.length_share();
+  pb::ClaimCheck check;
+  check.set_generation(static_cast<std::uint32_t>(g));
+  std::uint32_t count = 0;
+  std::uint32_t total = 0;
+  for (const std::string& id : share.treatments()) {
+    for (const pb::RunResult& run : matches.at(id)->runs()) {
+      const auto length = BestLengthAt(run, g);
+      if (!length) continue;
+      ++total;
+      count += *length == share.segments();
+    }
+  }
+  check.set_count(count);
+  check.set_total(total);
+  check.set_share(total ? static_cast<double>(count) / total : 0.0);
+  const double above = BinomialUpperTail(count, total, share.min_share());
+  const double below = 1.0 - BinomialUpperTail(count + 1, total, share.min_share());
+  check.set_p(above);
+  check.set_verdict(above < claim.level()
+                        ? pb::HOLDS
+                        : (below < claim.level() ? pb::CONTRADICTED : pb::NOT_SIGNIFICANT));
+  return check;
+}
+
+pb::ClaimCheck CheckFoldCollisionShare(const pb::Claim& claim, const Matches& matches, int g) {
+  const pb::FoldCollisionShare& share = claim.fold_collision_share();
+  pb::ClaimCheck check;
+  check.set_generation(static_cast<std::uint32_t>(g));
+  const int generations = std::min(static_cast<int>(share.generations()), g + 1);
+  std::vector<double> shares;
+  for (const std::string& id : share.treatments()) {
+    for (const pb::RunResult& run : matches.at(id)->runs()) {
+      if (run.fold_collision_share_size() < generations) continue;
+      double sum = 0.0;
+      for (int i = 0; i < generations; ++i) sum += run.fold_collision_share(i);
+      shares.push_back(sum / generations);
+    }
+  }
+  const SampleSummary s = Summarize(shares);
+  check.set_total(static_cast<std::uint32_t>(shares.size()));
+  check.set_count(static_cast<std::uint32_t>(
+      std::ranges::count_if(shares, [&](double x) { return x > share.min_share(); })));
+  check.set_share(s.mean);
+  const auto test = OneSampleTTest(shares, share.min_share());
+  if (test) {
+    check.set_p(UpperTPValue(test->t, test->df));
+    const double below = UpperTPValue(-test->t, test->df);
+    check.set_verdict(check.p() < claim.level()
+                          ? pb::HOLDS
+                          : (below < claim.level() ? pb::CONTRADICTED : pb::NOT_SIGNIFICANT));
+  } else if (shares.size() >= 2 && s.mean != share.min_share()) {
+    // Every run the same share: certainly above or below.
+    check.set_p(s.mean > share.min_share() ? 0.0 : 1.0);
+    check.set_verdict(s.mean > share.min_share() ? pb::HOLDS : pb::CONTRADICTED);
+  } else {
+    check.set_verdict(pb::NOT_SIGNIFICANT);
+  }
+  return check;
+}
+
+pb::ClaimCheck CheckAt(const pb::Claim& claim, const Matches& matches, int g) {
+  switch (claim.kind_case()) {
+    case pb::Claim::kComparisons:
+      return CheckComparisons(claim, matches, g);
+    case pb::Claim::kLengthShare:
+      return CheckLengthShare(claim, matches, g);
+    case pb::Claim::kFoldCollisionShare:
+      return CheckFoldCollisionShare(claim, matches, g);
+    case pb::Claim::KIND_NOT_SET:
+      break;
+  }
+  return {};
+}
+
+// The claim treatment ids a claim uses, in order of first use.
+std::vector<std::string> UsedTreatments(const pb::Claim& claim) {
+  std::vector<std::string> ids;
+  const auto add = [&ids](const std::string& id) {
+    if (std::ranges::find(ids, id) == ids.end()) ids.push_back(id);
+  };
+  for (const pb::TreatmentComparison& x : claim.comparisons().comparison()) {
+    add(x.first());
+    add(x.second());
+  }
+  for (const std::string& id : claim.length_share().treatments()) add(id);
+  for (const std::string& id : claim.fold_collision_share().treatments()) add(id);
+  return ids;
+}
+
+std::string Number(double v, int digits) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
+  return buffer;
+}
+
+std::string PaperLine(const pb::Claim& claim) {
+  std::string line;
+  for (const pb::PaperFigures& f : claim.paper()) {
+    if (!line.empty()) line += "; ";
+    line += f.treatment() + ":";
+    if (f.has_mean()) line += " " + Number(f.mean(), 2);
+    if (f.has_sd()) line += " (sd " + Number(f.sd(), 2) + ")";
+    if (f.has_runs()) line += ", " + std::to_string(f.runs()) + " runs";
+    if (f.has_motors())
+      line += ", " + std::to_string(f.motors()) + (f.motors() == 1 ? " motor" : " motors");
+  }
+  if (claim.has_paper_note()) line += (line.empty() ? "" : "; ") + claim.paper_note();
+  return line;
+}
+
+}  // namespace
+
+Result<ClaimsPlan> ParseClaims(std::string_view text, std::string_view source) {
+  ClaimsPlan plan;
+  plan.source = std::string(source);
+  TextFormat::ParseInfoTree tree;
+  if (Result<bool> parsed = ParseTextWithLocations(text, source, &plan.claims, &tree); !parsed)
+    return Error{parsed.error()};
+  const Locator where(source, tree);
+  const pb::Claims& claims = plan.claims;
+  if (claims.claim().empty()) return Error{std::string(source) + ": the file states no claim"};
+
+  std::set<std::string> declared;
+  for (int i = 0; i < claims.treatment_size(); ++i) {
+    const pb::ClaimTreatment& t = claims.treatment(i);
+    if (!IsPlainName(t.id())) {
+      return Error{where.At({{"treatment", i}, {"id"}}) + ": treatment id \"" + t.id() +
+                   "\" must be non-empty letters, digits, '-', '_' or '.'"};
+    }
+    if (!declared.insert(t.id()).second)
+      return Error{where.At({{"treatment", i}, {"id"}}) + ": treatment \"" + t.id() +
+                   "\" is declared more than once"};
+    Result<RibbonLayout> layout = LayoutFromProto(t.ribbon());
+    if (!layout)
+      return Error{where.At({{"treatment", i}, {"ribbon"}}) + ": treatment \"" + t.id() +
+                   "\": " + layout.error()};
+    plan.layouts.push_back(*layout);
+  }
+  std::set<std::string> ids;
+  for (int c = 0; c < claims.claim_size(); ++c) {
+    const pb::Claim& claim = claims.claim(c);
+    if (!IsPlainName(claim.id())) {
+      return Error{where.At({{"claim", c}, {"id"}}) + ": claim id \"" + claim.id() +
+                   "\" must be non-empty letters, digits, '-', '_' or '.'"};
+    }
+    if (!ids.insert(claim.id()).second)
+      return Error{where.At({{"claim", c}, {"id"}}) + ": claim \"" + claim.id() +
+                   "\" appears more than once"};
+    if (auto checked = CheckClaim(claim, c, declared, where); !checked)
+      return Error{checked.error()};
+  }
+  return plan;
+}
+
+pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
+                             const pb::Report& report) {
+  pb::ClaimsReport out;
+  out.set_name(plan.claims.name());
+  out.set_file(plan.source);
+  std::map<std::string, Match> matched;
+  for (int i = 0; i < plan.claims.treatment_size(); ++i) {
+    const pb::ClaimTreatment& t = plan.claims.treatment(i);
+    matched[t.id()] = MatchTreatment(t, plan.layouts[i], sweep, report);
+  }
+  for (const pb::Claim& claim : plan.claims.claim()) {
+    pb::ClaimResult* r = out.add_claims();
+    r->set_id(claim.id());
+    r->set_statement(claim.statement());
+    r->set_source(claim.source());
+    r->set_paper(PaperLine(claim));
+    r->set_test(claim.test());
+    r->set_level(claim.level());
+    Matches matches;
+    int last = std::numeric_limits<int>::max();
+    for (const std::string& id : UsedTreatments(claim)) {
+      const Match& m = matched.at(id);
+      if (!m.result) {
+        r->add_missing(m.missing);
+        continue;
+      }
+      matches[id] = m.result;
+      last = std::min(last, LastCommonGeneration(*m.result));
+    }
+    if (r->missing_size() > 0 || last < 0) {
+      r->mutable_final()->set_verdict(pb::NOT_IN_SWEEP);
+      continue;
+    }
+    for (const std::string& id : UsedTreatments(claim)) {
+      pb::ClaimTreatmentResult* t = r->add_treatments();
+      t->set_id(id);
+      t->set_treatment(matches[id]->name());
+      t->set_generation(static_cast<std::uint32_t>(last));
+      const SampleSummary s = Summarize(BestAt(*matches[id], last));
+      t->mutable_final_best()->set_n(static_cast<std::uint32_t>(s.n));
+      t->mutable_final_best()->set_mean(s.mean);
+      t->mutable_final_best()->set_sd(s.sd);
+      t->mutable_final_best()->set_min(s.min);
+      t->mutable_final_best()->set_max(s.max);
+    }
+    for (int g = 0; g <= last; ++g) *r->add_budget() = CheckAt(claim, matches, g);
+    *r->mutable_final() = r->budget(last);
+  }
+  return out;
+}
+
+std::string VerdictName(pb::ClaimVerdict verdict) {
+  switch (verdict) {
+    case pb::HOLDS:
+      return "holds";
+    case pb::CONTRADICTED:
+      return "contradicted";
+    case pb::NOT_SIGNIFICANT:
+      return "not significant";
+    case pb::NOT_IN_SWEEP:
+      return "not in this sweep";
+    case pb::CLAIM_VERDICT_UNSPECIFIED:
+      break;
+  }
+  return "unknown";
+}
+
+std::string DescribeComparison(const pb::ClaimComparisonResult& c) {
+  switch (c.expect()) {
+    case pb::GREATER:
+      return c.first() + " > " + c.second();
+    case pb::NOT_LESS:
+      return c.first() + " >= " + c.second();
+    case pb::NO_DIFFERENCE:
+      return c.first() + " = " + c.second();
+    case pb::MEAN_GREATER:
+      return c.first() + " mean > " + c.second();
+    case pb::EXPECTATION_UNSPECIFIED:
+      break;
+  }
+  return c.first() + " ? " + c.second();
+}
+
+}  // namespace ribo

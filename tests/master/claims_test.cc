@@ -1,0 +1,316 @@
+// Claims files read and checked, and claims evaluated on synthetic sweeps: one that holds, one
+// contradicted, one not significant, one whose treatment is missing, and verdicts at a
+// generation that use only the rows up to it.
+#include "master/report/claims.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "master/report/report_data.h"
+
+namespace ribo {
+namespace {
+
+namespace pb = ::ribo::v1;
+using ::testing::HasSubstr;
+
+// Runs are numbered treatment by treatment: 0-3 "a", 4-7 "b", 8-11 "c", 12-15 "v".
+constexpr char kSweep[] = R"(name: "s"
+generations: 4
+runs_per_treatment: 4
+treatment { name: "a" ribbon { segments: 60 motor_spacing: 30 } }
+treatment { name: "b" ribbon { segments: 60 motor_spacing: 15 } }
+treatment { name: "c" ribbon { segments: 60 motor_spacing: 10 } }
+treatment { name: "v" ribbon { variable { min_segments: 60 max_segments: 120 } motor_spacing: 30 } }
+)";
+
+constexpr char kClaims[] = R"(name: "test"
+treatment { id: "a" ribbon { segments: 60 motor_spacing: 30 } }
+treatment { id: "b" ribbon { segments: 60 motor_spacing: 15 } }
+treatment { id: "ten" ribbon { segments: 60 motor_spacing: 10 } }
+treatment { id: "v" ribbon { variable { min_segments: 60 max_segments: 120 } motor_spacing: 30 } }
+treatment { id: "d" ribbon { segments: 300 motor_spacing: 30 } }
+claim { id: "a-above-b" statement: "a beats b"
+        comparisons { comparison { first: "a" second: "b" expect: GREATER } } }
+claim { id: "b-above-a" statement: "b beats a"
+        comparisons { comparison { first: "b" second: "a" expect: GREATER } } }
+claim { id: "a-above-ten" statement: "a beats c, found by its ribbon"
+        comparisons { comparison { first: "a" second: "ten" expect: GREATER } } }
+claim { id: "a-above-d" statement: "a beats d"
+        comparisons { comparison { first: "a" second: "d" expect: GREATER } } }
+claim { id: "v-picks-60" statement: "v builds 60 segments" level: 0.1
+        length_share { treatments: "v" segments: 60 min_share: 0.3 } }
+claim { id: "a-rejects" statement: "a's first generations are mostly rejected"
+        fold_collision_share { treatments: "a" generations: 2 min_share: 0.5 } }
+)";
+
+struct RunRows {
+  std::vector<double> best;  // Per generation: the champion's fitness.
+  std::vector<std::uint32_t> segments;
+  std::vector<double> rejected;  // Share of fold collisions.
+};
+
+pb::RunCheckpoint Checkpoint(std::uint32_t run, const RunRows& rows) {
+  pb::RunCheckpoint c;
+  c.set_run(run);
+  c.set_finished(true);
+  double best = -1;
+  for (std::size_t g = 0; g < rows.best.size(); ++g) {
+    pb::GenerationRecord* r = c.add_generations();
+    r->set_generation(static_cast<std::uint32_t>(g));
+    r->set_evaluations(100 * (g + 1));
+    r->set_best_fitness(rows.best[g]);
+    r->set_best_segments(rows.segments.empty() ? 60 : rows.segments[g]);
+    r->set_fold_collision_share(rows.rejected.empty() ? 0.0 : rows.rejected[g]);
+    if (rows.best[g] > best) {
+      best = rows.best[g];
+      c.set_best_segments(r->best_segments());
+    }
+  }
+  c.set_best_fitness(best);
+  return c;
+}
+
+class ClaimsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto plan = ParseSweep(kSweep, "s.txtpb");
+    ASSERT_TRUE(plan.ok()) << plan.error();
+    plan_ = *plan;
+    auto claims = ParseClaims(kClaims, "claims.txtpb");
+    ASSERT_TRUE(claims.ok()) << claims.error();
+    claims_ = *claims;
+    // a: flat at 1 for two generations, then far above b (from generation 2).
+    for (std::uint32_t r = 0; r < 4; ++r) {
+      rows_[r] = {{1, 1, 10.0 + r, 10.0 + r}, {}, {0.9, 0.7 + 0.05 * r, 0.1, 0.1}};
+    }
+    // b: steady between 1 and 2.5.
+    for (std::uint32_t r = 0; r < 4; ++r) rows_[4 + r] = {{1.0 + 0.5 * r, 1, 1, 1}, {}, {}};
+    // c: overlapping a's final values.
+    for (std::uint32_t r = 0; r < 4; ++r) rows_[8 + r] = {{10.5 + r, 0, 0, 0}, {}, {}};
+    // v: its best robot so far has 60 segments in 3 of 4 runs from generation 1 on.
+    rows_[12] = {{1, 2, 2, 2}, {120, 60, 120, 120}, {}};
+    rows_[13] = {{1, 2, 3, 4}, {120, 60, 60, 60}, {}};
+    rows_[14] = {{1, 2, 3, 4}, {120, 60, 60, 60}, {}};
+    rows_[15] = {{5, 2, 3, 4}, {120, 60, 60, 60}, {}};
+  }
+
+  pb::ClaimsReport Check() const {
+    std::map<std::uint32_t, pb::RunCheckpoint> checkpoints;
+    for (const auto& [index, rows] : rows_) checkpoints[index] = Checkpoint(index % 4, rows);
+    return CheckClaims(claims_, plan_, BuildReport(plan_, checkpoints));
+  }
+
+  static pb::ClaimResult Find(const pb::ClaimsReport& report, const std::string& id) {
+    for (const pb::ClaimResult& c : report.claims()) {
+      if (c.id() == id) return c;
+    }
+    ADD_FAILURE() << "no claim " << id;
+    return {};
+  }
+
+  SweepPlan plan_;
+  ClaimsPlan claims_;
+  std::map<std::uint32_t, RunRows> rows_;
+};
+
+TEST_F(ClaimsTest, AClaimThatHolds) {
+  const pb::ClaimResult c = Find(Check(), "a-above-b");
+  EXPECT_EQ(c.final().verdict(), pb::HOLDS);
+  EXPECT_EQ(c.final().generation(), 3u);
+  ASSERT_EQ(c.final().comparisons_size(), 1);
+  EXPECT_LT(c.final().comparisons(0).student_p(), 1e-4);
+  EXPECT_LT(c.final().comparisons(0).welch_p(), 1e-3);
+  EXPECT_DOUBLE_EQ(c.final().comparisons(0).difference_of_means(), 11.5 - 1.75);
+  ASSERT_EQ(c.treatments_size(), 2);
+  EXPECT_EQ(c.treatments(0).final_best().n(), 4u);
+  EXPECT_DOUBLE_EQ(c.treatments(0).final_best().mean(), 11.5);
+}
+
+TEST_F(ClaimsTest, AClaimWhoseOppositeIsSignificantIsContradicted) {
+  EXPECT_EQ(Find(Check(), "b-above-a").final().verdict(), pb::CONTRADICTED);
+}
+
+TEST_F(ClaimsTest, OverlappingSamplesAreNotSignificantEitherWay) {
+  const pb::ClaimResult c = Find(Check(), "a-above-ten");
+  EXPECT_EQ(c.final().verdict(), pb::NOT_SIGNIFICANT);
+  EXPECT_GT(c.final().comparisons(0).student_p(), 0.05);
+  // "ten" is no treatment's name: it was found by its ribbon.
+  EXPECT_EQ(c.treatments(1).treatment(), "c");
+}
+
+TEST_F(ClaimsTest, AClaimWhoseTreatmentIsMissingNamesIt) {
+  const pb::ClaimResult c = Find(Check(), "a-above-d");
+  EXPECT_EQ(c.final().verdict(), pb::NOT_IN_SWEEP);
+  ASSERT_EQ(c.missing_size(), 1);
+  EXPECT_EQ(c.missing(0), "d");
+  EXPECT_TRUE(c.budget().empty());
+}
+
+TEST_F(ClaimsTest, TheVerdictAtAGenerationUsesOnlyTheRowsUpToIt) {
+  const pb::ClaimsReport before = Check();
+  const pb::ClaimResult c = Find(before, "a-above-b");
+  ASSERT_EQ(c.budget_size(), 4);
+  // a has not yet left b behind at generations 0 and 1.
+  EXPECT_EQ(c.budget(0).verdict(), pb::NOT_SIGNIFICANT);
+  EXPECT_EQ(c.budget(1).verdict(), pb::NOT_SIGNIFICANT);
+  EXPECT_EQ(c.budget(2).verdict(), pb::HOLDS);
+
+  // b catches up at generation 3 only: generation 2 is checked exactly as before.
+  for (std::uint32_t r = 0; r < 4; ++r) rows_[4 + r].best[3] = 20.0 + r;
+  const pb::ClaimsReport after = Check();
+  const pb::ClaimResult d = Find(after, "a-above-b");
+  for (int g = 0; g < 3; ++g) {
+    EXPECT_EQ(d.budget(g).SerializeAsString(), c.budget(g).SerializeAsString()) << g;
+  }
+  EXPECT_EQ(d.budget(3).verdict(), pb::CONTRADICTED);
+  EXPECT_EQ(d.final().verdict(), pb::CONTRADICTED);
+}
+
+TEST_F(ClaimsTest, AClaimUsesTheGenerationEveryRunReached) {
+  rows_[5].best.resize(2);  // One run of b is at generation 1.
+  const pb::ClaimResult c = Find(Check(), "a-above-b");
+  EXPECT_EQ(c.final().generation(), 1u);
+  EXPECT_EQ(c.budget_size(), 2);
+  EXPECT_EQ(c.final().verdict(), pb::NOT_SIGNIFICANT);
+}
+
+TEST_F(ClaimsTest, LengthShareCountsTheBestRobotSoFar) {
+  const pb::ClaimResult c = Find(Check(), "v-picks-60");
+  // Generation 0: no run at 60 segments; from 1 on, each run's best so far has 60 segments but
+  // run 15's (its best is generation 0's robot).
+  EXPECT_EQ(c.budget(0).count(), 0u);
+  EXPECT_EQ(c.budget(0).verdict(), pb::NOT_SIGNIFICANT);  // P(X = 0) = 0.7^4 = 0.24.
+  EXPECT_EQ(c.final().count(), 3u);
+  EXPECT_EQ(c.final().total(), 4u);
+  EXPECT_DOUBLE_EQ(c.final().share(), 0.75);
+  // P(X >= 3) for 4 trials of 0.3: 4 * 0.3^3 * 0.7 + 0.3^4.
+  EXPECT_NEAR(c.final().p(), 4 * 0.027 * 0.7 + 0.0081, 1e-12);
+  EXPECT_EQ(c.final().verdict(), pb::HOLDS);
+}
+
+TEST_F(ClaimsTest, FoldCollisionShareAveragesTheFirstGenerations) {
+  const pb::ClaimResult c = Find(Check(), "a-rejects");
+  // Runs: mean of 0.9 and 0.7 + 0.05 r over generations 0 and 1.
+  EXPECT_NEAR(c.final().share(), 0.9 / 2 + (0.7 + 0.075) / 2, 1e-12);
+  EXPECT_EQ(c.final().total(), 4u);
+  EXPECT_EQ(c.final().verdict(), pb::HOLDS);
+  // At generation 0 alone every run has 0.9: certainly above one half.
+  EXPECT_EQ(c.budget(0).verdict(), pb::HOLDS);
+  EXPECT_DOUBLE_EQ(c.budget(0).share(), 0.9);
+}
+
+TEST_F(ClaimsTest, ATreatmentOfTheSameNameWithAnotherRibbonIsMissing) {
+  const std::string text = std::string(kClaims) +
+                           "treatment { id: \"c\" ribbon { segments: 150 motor_spacing: 10 } }\n"
+                           "claim { id: \"x\" statement: \"x\" comparisons { comparison { first: "
+                           "\"a\" second: \"c\" expect: GREATER } } }\n";
+  auto claims = ParseClaims(text, "claims.txtpb");
+  ASSERT_TRUE(claims.ok()) << claims.error();
+  claims_ = *claims;
+  const pb::ClaimResult c = Find(Check(), "x");
+  EXPECT_EQ(c.final().verdict(), pb::NOT_IN_SWEEP);
+  EXPECT_THAT(c.missing(0), HasSubstr("has another ribbon"));
+}
+
+// Errors name the file, line and field.
+std::string ParseError(const std::string& text) {
+  auto claims = ParseClaims(text, "mine.txtpb");
+  EXPECT_FALSE(claims.ok());
+  return claims.ok() ? "" : claims.error();
+}
+
+constexpr char kTreatments[] = R"(treatment { id: "a" ribbon { segments: 60 motor_spacing: 30 } }
+treatment { id: "b" ribbon { segments: 60 motor_spacing: 15 } }
+)";
+
+TEST(ParseClaims, ATypoNamesTheLineAndTheWord) {
+  const std::string error =
+      ParseError(std::string(kTreatments) + "claim { id: \"x\" statment: \"y\" }\n");
+  EXPECT_THAT(error, HasSubstr("mine.txtpb:3:"));
+  EXPECT_THAT(error, HasSubstr("statment"));
+}
+
+TEST(ParseClaims, AnUndeclaredTreatmentNamesTheField) {
+  const std::string error = ParseError(
+      std::string(kTreatments) +
+      "claim { id: \"x\" statement: \"y\"\n"
+      "  comparisons { comparison { first: \"a\" second: \"zz\" expect: GREATER } } }\n");
+  EXPECT_THAT(error, HasSubstr("mine.txtpb:4:"));
+  EXPECT_THAT(error, HasSubstr("claim[0].comparisons.comparison[0].second"));
+  EXPECT_THAT(error, HasSubstr("\"zz\", which the file does not declare"));
+}
+
+TEST(ParseClaims, ImpossibleComparisonsAreErrors) {
+  const std::string head = std::string(kTreatments) + "claim { id: \"x\" statement: \"y\"\n";
+  EXPECT_THAT(
+      ParseError(head +
+                 "  comparisons { comparison { first: \"a\" second: \"a\" expect: GREATER } } }\n"),
+      HasSubstr("compares \"a\" with itself"));
+  EXPECT_THAT(ParseError(head + "  comparisons { comparison { first: \"a\" second: \"b\" } } }\n"),
+              HasSubstr("needs an expectation"));
+  EXPECT_THAT(ParseError(head + "  level: 1.5 comparisons { comparison { first: \"a\" second: "
+                                "\"b\" expect: GREATER } } }\n"),
+              HasSubstr("mine.txtpb:4:3: claim[0].level"));
+  EXPECT_THAT(ParseError(head + "  comparisons { comparison { first: \"a\" second: \"b\" expect: "
+                                "GREATER } min_significant: 2 } }\n"),
+              HasSubstr("min_significant 2 is more than its 1 comparisons"));
+  EXPECT_THAT(ParseError(head + "}\n"), HasSubstr("states no test"));
+  EXPECT_THAT(
+      ParseError(head + "  length_share { treatments: \"a\" segments: 60 min_share: 1 } }\n"),
+      HasSubstr("claim[0].length_share.min_share"));
+  EXPECT_THAT(
+      ParseError(
+          std::string(kTreatments) +
+          "treatment { id: \"c\" ribbon { segments: 50 motor_spacing: 30 } }\n"
+          "claim { id: \"x\" statement: \"y\" fold_collision_share { treatments: \"a\" } }\n"),
+      HasSubstr("mine.txtpb:3:"));
+  EXPECT_THAT(
+      ParseError(
+          std::string(kTreatments) +
+          "claim { id: \"x\" statement: \"y\" fold_collision_share { treatments: \"a\" } }\n"
+          "claim { id: \"x\" statement: \"z\" fold_collision_share { treatments: \"b\" } }\n"),
+      HasSubstr("mine.txtpb:4:9: claim[1].id: claim \"x\" appears more than once"));
+}
+
+TEST(ParseClaims, ThePapersClaimsFileParsesWithEveryFinding) {
+  std::ifstream file(RIBO_SOURCE_DIR "/deploy/claims/ribosomal-robots.txtpb");
+  std::stringstream text;
+  text << file.rdbuf();
+  auto claims = ParseClaims(text.str(), "ribosomal-robots.txtpb");
+  ASSERT_TRUE(claims.ok()) << claims.error();
+  EXPECT_GE(claims->claims.claim_size(), 10);
+  EXPECT_EQ(claims->claims.treatment_size(), 15);
+}
+
+TEST(ParseClaims, TheReproductionSweepHasEveryTreatmentThePapersClaimsName) {
+  std::ifstream claims_file(RIBO_SOURCE_DIR "/deploy/claims/ribosomal-robots.txtpb");
+  std::ifstream sweep_file(RIBO_SOURCE_DIR "/deploy/sweeps/repro.txtpb");
+  std::stringstream claims_text, sweep_text;
+  claims_text << claims_file.rdbuf();
+  sweep_text << sweep_file.rdbuf();
+  auto claims = ParseClaims(claims_text.str(), "ribosomal-robots.txtpb");
+  auto sweep = ParseSweep(sweep_text.str(), "repro.txtpb");
+  ASSERT_TRUE(claims.ok() && sweep.ok());
+  pb::Report report;
+  for (const TreatmentPlan& t : sweep->treatments) {
+    pb::TreatmentResult* result = report.add_treatments();
+    result->set_name(t.name);
+    for (int r = 0; r < 2; ++r) {
+      pb::RunResult* run = result->add_runs();
+      run->add_best_so_far(r);
+      run->add_best_segments_so_far(60);
+      run->add_fold_collision_share(0.5);
+    }
+  }
+  const pb::ClaimsReport checked = CheckClaims(*claims, *sweep, report);
+  for (const pb::ClaimResult& c : checked.claims()) {
+    EXPECT_TRUE(c.missing().empty()) << c.id() << ": " << c.missing(0);
+  }
+}
+
+}  // namespace
+}  // namespace ribo
