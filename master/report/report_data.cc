@@ -65,6 +65,8 @@ void AddRun(const TreatmentPlan& treatment, const pb::RunCheckpoint& checkpoint,
     out->add_best_so_far(best);
     out->add_best_segments_so_far(best_segments);
     out->add_fold_collision_share(g.fold_collision_share());
+    if (g.best_fitness() > 0 && !out->has_first_viable_generation())
+      out->set_first_viable_generation(g.generation());
   }
   AddBestRobot(treatment, checkpoint, out);
 }

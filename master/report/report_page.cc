@@ -1,9 +1,12 @@
 // HTML for the report page.
 #include "master/report/report_page.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
+#include <vector>
 
+#include "common/util/sample_statistics.h"
 #include "master/report/claims.h"
 
 namespace ribo {
@@ -78,16 +81,29 @@ td.not-in-sweep { color: #777; }
 std::string FinalBestTable(const pb::Report& report) {
   std::string html =
       "<table id=\"final-best\"><tr><th>treatment</th><th>ribbon</th><th>motors</th><th>runs</th>"
-      "<th>mean</th><th>sd</th><th>min</th><th>max</th></tr>\n";
+      "<th>mean</th><th>sd</th><th>min</th><th>max</th><th>runs still at 0</th><th>first "
+      "viable generation (median, range)</th></tr>\n";
   for (const pb::TreatmentResult& t : report.treatments()) {
     std::uint32_t finished = 0;
-    for (const pb::RunResult& run : t.runs()) finished += run.finished() ? 1 : 0;
+    std::vector<double> first_viable;
+    for (const pb::RunResult& run : t.runs()) {
+      finished += run.finished() ? 1 : 0;
+      if (run.has_first_viable_generation()) first_viable.push_back(run.first_viable_generation());
+    }
+    const std::string viable =
+        first_viable.empty()
+            ? "-"
+            : Fixed(Median(first_viable), 0) + " (" +
+                  Fixed(*std::min_element(first_viable.begin(), first_viable.end()), 0) + "-" +
+                  Fixed(*std::max_element(first_viable.begin(), first_viable.end()), 0) + ")";
     html += "<tr><td>" + EscapeHtml(t.name()) + "</td><td>" + EscapeHtml(t.ribbon()) + "</td><td>" +
             (t.variable_length() ? "varies" : std::to_string(t.motors())) + "</td><td>" +
             std::to_string(finished) + " of " + std::to_string(t.runs_planned()) + "</td><td>" +
             Fixed(t.final_best().mean(), 3) + "</td><td>" + Fixed(t.final_best().sd(), 3) +
             "</td><td>" + Fixed(t.final_best().min(), 3) + "</td><td>" +
-            Fixed(t.final_best().max(), 3) + "</td></tr>\n";
+            Fixed(t.final_best().max(), 3) + "</td><td>" +
+            std::to_string(t.runs_size() - static_cast<int>(first_viable.size())) + "</td><td>" +
+            viable + "</td></tr>\n";
   }
   return html + "</table>\n";
 }

@@ -122,14 +122,26 @@ std::pair<std::string, std::string> ClaimTables(const pb::ClaimsReport& claims) 
 }
 
 Result<bool> WriteTables(const pb::Report& report, const std::string& out) {
-  std::string final_best = "treatment,ribbon,motors,runs,mean,sd,min,max\n";
+  std::string final_best =
+      "treatment,ribbon,motors,runs,mean,sd,min,max,runs_never_viable,first_viable_generations\n";
   std::string curves = "treatment,generation,evaluations,mean,sd,min,max\n";
   std::string lengths = "treatment,segments,runs\n";
   for (const pb::TreatmentResult& t : report.treatments()) {
     final_best += t.name() + ",\"" + t.ribbon() + "\"," + std::to_string(t.motors()) + "," +
                   std::to_string(t.final_best().n()) + "," + Csv(t.final_best().mean()) + "," +
                   Csv(t.final_best().sd()) + "," + Csv(t.final_best().min()) + "," +
-                  Csv(t.final_best().max()) + "\n";
+                  Csv(t.final_best().max()) + ",";
+    std::string first_viable;
+    int never = 0;
+    for (const pb::RunResult& run : t.runs()) {
+      if (!run.has_first_viable_generation()) {
+        ++never;
+        continue;
+      }
+      first_viable +=
+          (first_viable.empty() ? "" : " ") + std::to_string(run.first_viable_generation());
+    }
+    final_best += std::to_string(never) + "," + first_viable + "\n";
     for (int g = 0; g < t.curve().mean_size(); ++g) {
       curves += t.name() + "," + std::to_string(g) + "," + Csv(t.curve().evaluations(g)) + "," +
                 Csv(t.curve().mean(g)) + "," + Csv(t.curve().sd(g)) + "," + Csv(t.curve().min(g)) +

@@ -115,6 +115,20 @@ TEST_F(ReportDataTest, RunsWithoutCheckpointsAreLeftOut) {
   EXPECT_FALSE(report.comparisons(0).testable());
 }
 
+TEST_F(ReportDataTest, TheFirstViableGenerationAndTheBestSoFarPerGeneration) {
+  checkpoints_[0] = Checkpoint(0, {0, 0, 2, 1}, 60);
+  checkpoints_[1] = Checkpoint(1, {0, 0}, 60);
+  checkpoints_[1].mutable_generations(1)->set_fold_collision_share(0.25);
+  const pb::Report report = BuildReport(plan_, checkpoints_);
+  const pb::RunResult& viable = report.treatments(0).runs(0);
+  EXPECT_EQ(viable.first_viable_generation(), 2u);
+  EXPECT_THAT(viable.best_so_far(), ::testing::ElementsAre(0, 0, 2, 2));
+  EXPECT_EQ(viable.best_segments_so_far_size(), 4);
+  const pb::RunResult& stuck = report.treatments(0).runs(1);
+  EXPECT_FALSE(stuck.has_first_viable_generation());
+  EXPECT_THAT(stuck.fold_collision_share(), ::testing::ElementsAre(0, 0.25));
+}
+
 TEST_F(ReportDataTest, FigureScriptsCarryTheNumbers) {
   const pb::Report report = BuildReport(plan_, checkpoints_);
   const std::vector<FigureScript> charts = ChartScripts(report);
