@@ -12,6 +12,7 @@ add_library(ribo_common STATIC
   ribbon/geometry.cc
   ribbon/ribbon_config.cc
   ribbon/seed_genome.cc
+  util/log_limiter.cc
   util/sample_statistics.cc
   util/rng.cc)
 target_include_directories(ribo_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -10,6 +10,10 @@ std::string EncodeEnvelope(::ribo::v1::Envelope& envelope) {
 
 std::optional<std::string> DecodeEnvelopeInto(std::string_view bytes,
                                               ::ribo::v1::Envelope* envelope) {
+  if (bytes.size() > kMaxMessageBytes) {
+    return "message of " + std::to_string(bytes.size()) + " bytes is over the limit of " +
+           std::to_string(kMaxMessageBytes);
+  }
   if (!envelope->ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
     return "malformed message of " + std::to_string(bytes.size()) + " bytes";
   }

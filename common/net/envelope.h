@@ -15,6 +15,13 @@ namespace ribo {
 
 inline constexpr std::uint32_t kProtocolVersion = ::ribo::v1::PROTOCOL_VERSION_CURRENT;
 
+// The largest message either side accepts (ZMQ_MAXMSGSIZE on every socket, and checked again
+// before parsing). A job of the largest ribbon with a large genome is a few tens of KB.
+inline constexpr std::size_t kMaxMessageBytes = std::size_t{1} << 20;
+
+// The most jobs a master gives one worker at once, whatever credit it asks for.
+inline constexpr std::uint32_t kMaxCredit = 16;
+
 // Serialises with this build's protocol version stamped in (into `envelope` itself, which
 // spares a copy of a large body).
 std::string EncodeEnvelope(::ribo::v1::Envelope& envelope);

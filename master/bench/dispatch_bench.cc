@@ -39,7 +39,10 @@ class EndlessSource : public JobSource {
     job.set_fold_pattern(std::string(60, '.'));
     return ToOutgoing(job);
   }
-  void Accept(const pb::EvaluationResult& /*result*/) override { ++accepted; }
+  ResultVerdict Accept(const pb::EvaluationResult& /*result*/) override {
+    ++accepted;
+    return {};
+  }
   std::uint64_t accepted = 0;
 
  private:
@@ -51,9 +54,11 @@ class CoreSource : public JobSource {
  public:
   explicit CoreSource(SweepCore& core) : core_(core) {}
   std::optional<OutgoingJob> NextJob() override { return core_.NextJob(); }
-  void Accept(const pb::EvaluationResult& result) override {
+  ResultVerdict Accept(const pb::EvaluationResult& result) override {
     ++accepted;
-    (void)core_.Accept(result);
+    Result<Acceptance> verdict = core_.Accept(result);
+    if (!verdict) return {};
+    return {verdict->faulty, verdict->reason};
   }
   std::uint64_t accepted = 0;
 
@@ -101,7 +106,10 @@ void Swarm(const std::string& endpoint, int workers, std::uint32_t credit,
         result.set_status(pb::OK);
         result.set_fitness(
             static_cast<double>((job.key().individual() * 7919 + job.key().generation()) % 97));
-        result.set_segments(static_cast<std::uint32_t>(job.fold_pattern().size()));
+        const auto segments = static_cast<std::uint32_t>(job.fold_pattern().size());
+        result.set_segments(segments);
+        const std::uint32_t spacing = job.ribbon().motor_spacing();
+        result.set_motors(spacing > 0 && segments >= spacing ? segments / spacing - 1 : 0);
         result.set_fold_pattern(job.fold_pattern());
         const std::string bytes = EncodeEnvelope(std::move(reply));
         sockets[i]->send(zmq::buffer(bytes), zmq::send_flags::dontwait);

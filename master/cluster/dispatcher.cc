@@ -3,6 +3,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <vector>
 
@@ -15,8 +16,15 @@ namespace pb = ::ribo::v1;
 namespace {
 std::chrono::duration<double> Seconds(double s) { return std::chrono::duration<double>(s); }
 
-// Malformed input is logged in full only at first, so that a flood cannot fill the log.
-constexpr std::uint64_t kMalformedLogLimit = 10;
+// What a rate-limited line adds when lines before it were left out.
+std::string LeftOut(std::uint64_t suppressed) {
+  return suppressed ? " (" + std::to_string(suppressed) + " lines like it left out)" : "";
+}
+
+std::string KeyName(const std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>& key) {
+  return std::to_string(std::get<0>(key)) + "/" + std::to_string(std::get<1>(key)) + "/" +
+         std::to_string(std::get<2>(key));
+}
 }  // namespace
 
 Dispatcher::Dispatcher(zmq::context_t& context, const std::string& endpoint,
@@ -33,6 +41,8 @@ Dispatcher::Dispatcher(zmq::context_t& context, const std::string& endpoint,
   socket_.set(zmq::sockopt::router_mandatory, 1);
   socket_.set(zmq::sockopt::sndhwm, 100000);
   socket_.set(zmq::sockopt::rcvhwm, 100000);
+  // libzmq drops the connection of a peer that sends more.
+  socket_.set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(kMaxMessageBytes));
   socket_.bind(endpoint);
   endpoint_ = socket_.get(zmq::sockopt::last_endpoint);
 }
@@ -69,8 +79,10 @@ void Dispatcher::Receive(JobSource& source) {
     }
     if (frames.empty()) return;
     if (frames.size() != 2) {
-      if (++counters_.malformed <= kMalformedLogLimit) {
-        spdlog::warn("dropped a message of {} frames (expected 2)", frames.size());
+      ++counters_.malformed;
+      if (MayLog(frames[0].to_string())) {
+        spdlog::warn("dropped a message of {} frames (expected 2){}", frames.size(),
+                     LeftOut(log_suppressed_));
       }
       continue;
     }
@@ -94,8 +106,10 @@ void Dispatcher::Handle(const std::string& peer, std::string_view bytes, std::st
   } arena_guard{arena_};
   pb::Envelope& envelope = *google::protobuf::Arena::CreateMessage<pb::Envelope>(arena_.get());
   if (auto problem = DecodeEnvelopeInto(bytes, &envelope)) {
-    if (++counters_.malformed <= kMalformedLogLimit) {
-      spdlog::warn("dropped a message: {} ({} so far)", *problem, counters_.malformed);
+    ++counters_.malformed;
+    if (MayLog(peer)) {
+      spdlog::warn("dropped a message: {} ({} so far){}", *problem, counters_.malformed,
+                   LeftOut(log_suppressed_));
     }
     return;
   }
@@ -103,11 +117,13 @@ void Dispatcher::Handle(const std::string& peer, std::string_view bytes, std::st
     ++counters_.refused;
     const std::string reason = "protocol version " + std::to_string(envelope.protocol_version()) +
                                " is not this master's " + std::to_string(kProtocolVersion);
-    spdlog::warn("refused a worker{}: {}",
-                 envelope.has_hello() ? " on " + envelope.hello().host() + " pid " +
-                                            std::to_string(envelope.hello().pid())
-                                      : std::string(),
-                 reason);
+    if (MayLog(peer)) {
+      spdlog::warn("refused a worker{}: {}{}",
+                   envelope.has_hello() ? " on " + Printable(envelope.hello().host()) + " pid " +
+                                              std::to_string(envelope.hello().pid())
+                                        : std::string(),
+                   reason, LeftOut(log_suppressed_));
+    }
     pb::Envelope refusal;
     refusal.mutable_refusal()->set_reason(reason);
     Send(peer, refusal);
@@ -118,8 +134,8 @@ void Dispatcher::Handle(const std::string& peer, std::string_view bytes, std::st
   if (envelope.has_hello()) {
     if (workers_.contains(peer)) Lose(peer, "said hello again");
     Worker& worker = workers_[peer];
-    worker.name = envelope.hello().host() + ":" + std::to_string(envelope.hello().pid());
-    worker.credit = std::max(1U, envelope.hello().credit());
+    worker.name = Printable(envelope.hello().host()) + ":" + std::to_string(envelope.hello().pid());
+    worker.credit = std::clamp(envelope.hello().credit(), 1U, kMaxCredit);
     worker.last_heard = now;
     worker.last_sent = now;
     for (std::uint32_t i = 0; i < worker.credit; ++i) ready_.push_back(peer);
@@ -128,9 +144,11 @@ void Dispatcher::Handle(const std::string& peer, std::string_view bytes, std::st
     welcome.mutable_welcome()->set_epoch(config_.epoch);
     welcome.mutable_welcome()->set_heartbeat_interval_s(config_.heartbeat_interval_s);
     Send(peer, welcome);
-    spdlog::info("worker {} joined (credit {}{}); {} workers", worker.name, worker.credit,
-                 key_name.empty() ? std::string() : ", key " + std::string(key_name),
-                 workers_.size());
+    if (MayLog(peer)) {
+      spdlog::info("worker {} joined (credit {}{}); {} workers{}", worker.name, worker.credit,
+                   key_name.empty() ? std::string() : ", key " + Printable(key_name),
+                   workers_.size(), LeftOut(log_suppressed_));
+    }
     return;
   }
 
@@ -148,38 +166,97 @@ void Dispatcher::Handle(const std::string& peer, std::string_view bytes, std::st
 void Dispatcher::HandleResult(const std::string& peer, const pb::EvaluationResult& result,
                               JobSource& source) {
   const Key key{result.key().run(), result.key().generation(), result.key().individual()};
-  if (auto it = workers_.find(peer); it != workers_.end()) {
-    if (it->second.outstanding.erase(key) > 0) ready_.push_back(peer);  // Credit comes back.
-  }
+  // A worker of an earlier master (or another sweep) may still be answering its jobs.
   if (result.sweep_id() != config_.sweep_id || result.epoch() != config_.epoch) {
     ++counters_.stale;
     return;
   }
+  // Only the worker that holds this attempt of the job may answer it.
+  auto worker = workers_.find(peer);
+  auto held = worker == workers_.end() ? decltype(worker->second.outstanding)::iterator()
+                                       : worker->second.outstanding.find(key);
+  if (worker == workers_.end() || held == worker->second.outstanding.end() ||
+      held->second != result.attempt()) {
+    ++counters_.unsolicited;
+    if (MayLog(peer)) {
+      spdlog::warn("dropped a result of job {} attempt {} from {}, which does not hold it{}",
+                   KeyName(key), result.attempt(),
+                   worker == workers_.end() ? "an unknown peer" : worker->second.name,
+                   LeftOut(log_suppressed_));
+    }
+    return;
+  }
+  worker->second.outstanding.erase(held);
+  ready_.push_back(peer);  // Credit comes back.
   auto flight = in_flight_.find(key);
   if (flight == in_flight_.end()) {
     ++counters_.duplicates;
     return;
   }
+  flight->second.holders.erase(peer);
+  const ResultVerdict verdict = source.Accept(result);
+  if (verdict.faulty) {
+    ++counters_.faulty;
+    flight->second.avoid.insert(peer);
+    if (flight->second.holders.empty()) retry_.push_front(key);
+    if (MayLog(peer)) {
+      spdlog::warn(
+          "dropped an impossible result of job {} from worker {}: {}; the job goes to "
+          "another worker{}",
+          KeyName(key), worker->second.name, Printable(verdict.reason, 200),
+          LeftOut(log_suppressed_));
+    }
+    pb::Envelope fault;
+    *fault.mutable_fault()->mutable_key() = result.key();
+    fault.mutable_fault()->set_attempt(result.attempt());
+    fault.mutable_fault()->set_reason(verdict.reason);
+    Send(peer, fault);
+    return;
+  }
+  if (worker->second.misses > 0) {
+    // A good answer earns back a credit that missed deadlines cost.
+    --worker->second.misses;
+    ready_.push_back(peer);
+  }
   in_flight_.erase(flight);
   ++counters_.results;
-  source.Accept(result);
+}
+
+std::optional<Dispatcher::Key> Dispatcher::TakeRetry(const std::string& peer) {
+  for (auto it = retry_.begin(); it != retry_.end();) {
+    const auto flight = in_flight_.find(*it);
+    if (flight == in_flight_.end()) {  // Answered in the meantime.
+      it = retry_.erase(it);
+      continue;
+    }
+    const InFlight& f = flight->second;
+    const bool others = std::any_of(workers_.begin(), workers_.end(), [&](const auto& w) {
+      return w.first != peer && !f.avoid.contains(w.first);
+    });
+    if (f.holders.contains(peer) || (f.avoid.contains(peer) && others)) {
+      ++it;
+      continue;
+    }
+    const Key key = *it;
+    retry_.erase(it);
+    return key;
+  }
+  return std::nullopt;
 }
 
 void Dispatcher::Dispatch(JobSource& source) {
   while (!ready_.empty()) {
     const std::string peer = ready_.front();
     auto worker = workers_.find(peer);
-    if (worker == workers_.end() || worker->second.outstanding.size() >= worker->second.credit) {
+    if (worker == workers_.end() ||
+        worker->second.outstanding.size() >= worker->second.usable_credit()) {
       ready_.pop_front();  // A lost worker, or credit already used.
       continue;
     }
-    // Jobs to send again come first; skip those answered in the meantime.
-    while (!retry_.empty() && !in_flight_.contains(retry_.front())) retry_.pop_front();
-    if (!retry_.empty()) {
-      const Key key = retry_.front();
-      retry_.pop_front();
+    // Jobs to send again come first.
+    if (std::optional<Key> key = TakeRetry(peer)) {
       ready_.pop_front();
-      SendJob(peer, key, in_flight_.at(key), /*resend=*/true);
+      SendJob(peer, *key, in_flight_.at(*key), /*resend=*/true);
       continue;
     }
     std::optional<OutgoingJob> job = source.NextJob();
@@ -198,10 +275,10 @@ void Dispatcher::SendJob(const std::string& peer, const Key& key, InFlight& flig
     ++flight.attempt;
     ++counters_.resent;
   }
-  flight.holders.insert(peer);
+  flight.holders[peer] = flight.attempt;
   flight.deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(Seconds(config_.job_deadline_s));
-  workers_.at(peer).outstanding.insert(key);
+  workers_.at(peer).outstanding[key] = flight.attempt;
   ++counters_.jobs_sent;
   const std::string bytes =
       EncodeJobEnvelope(flight.job, config_.sweep_id, config_.epoch, flight.attempt);
@@ -227,8 +304,13 @@ void Dispatcher::Expire() {
   for (const std::string& peer : lost) Lose(peer, "fell silent");
   for (auto& [key, flight] : in_flight_) {
     if (flight.deadline < now) {
-      spdlog::debug("job {}/{}/{} passed its deadline; sending it again", std::get<0>(key),
-                    std::get<1>(key), std::get<2>(key));
+      spdlog::debug("job {} passed its deadline; sending it again", KeyName(key));
+      // Its holders lose a credit each until they answer, and it goes to someone else.
+      for (const auto& [holder, attempt] : flight.holders) {
+        ++counters_.deadlines_missed;
+        flight.avoid.insert(holder);
+        if (auto w = workers_.find(holder); w != workers_.end()) ++w->second.misses;
+      }
       flight.deadline =
           now + std::chrono::duration_cast<Clock::duration>(Seconds(config_.job_deadline_s));
       retry_.push_back(key);
@@ -240,7 +322,7 @@ void Dispatcher::Lose(const std::string& peer, const char* why) {
   auto it = workers_.find(peer);
   if (it == workers_.end()) return;
   std::size_t requeued = 0;
-  for (const Key& key : it->second.outstanding) {
+  for (const auto& [key, attempt] : it->second.outstanding) {
     auto flight = in_flight_.find(key);
     if (flight == in_flight_.end()) continue;
     flight->second.holders.erase(peer);
@@ -250,8 +332,10 @@ void Dispatcher::Lose(const std::string& peer, const char* why) {
     }
   }
   ++counters_.workers_lost;
-  spdlog::warn("worker {} {}; {} of its jobs go back to the queue; {} workers left",
-               it->second.name, why, requeued, workers_.size() - 1);
+  if (MayLog(peer)) {
+    spdlog::warn("worker {} {}; {} of its jobs go back to the queue; {} workers left{}",
+                 it->second.name, why, requeued, workers_.size() - 1, LeftOut(log_suppressed_));
+  }
   workers_.erase(it);
 }
 
@@ -270,6 +354,12 @@ bool Dispatcher::SendBytes(const std::string& peer, const std::string& bytes) {
   }
   if (auto it = workers_.find(peer); it != workers_.end()) it->second.last_sent = Clock::now();
   return true;
+}
+
+bool Dispatcher::MayLog(const std::string& peer) {
+  if (log_limiter_.Allow(peer, Clock::now(), &log_suppressed_)) return true;
+  ++counters_.log_lines_suppressed;
+  return false;
 }
 
 void Dispatcher::SayGoodbye() {

@@ -1,7 +1,10 @@
 // Dispatcher: the master's socket. Binds a ROUTER, welcomes workers, hands each job to the
 // worker that has waited longest with free credit, re-queues the jobs of workers that fall
 // silent, re-sends jobs past their deadline, and passes each job's first result to the job
-// source. Stale, duplicated, unknown and malformed messages are dropped and counted.
+// source. Every peer is treated as hostile: a result counts only from the worker that holds
+// that attempt of that job; an impossible one is dropped and its job sent to another worker; a
+// worker that misses deadlines loses credit; stale, duplicated, unsolicited and malformed
+// messages are dropped and counted, and the lines they cause are rate-limited.
 #pragma once
 
 #include <google/protobuf/arena.h>
@@ -19,19 +22,26 @@
 
 #include "common/net/curve_keys.h"
 #include "common/net/envelope.h"
+#include "common/util/log_limiter.h"
 #include "common/util/result.h"
 #include "master/cluster/zap_handler.h"
 #include "ribo/v1/protocol.pb.h"
 
 namespace ribo {
 
+// What the job source made of a result.
+struct ResultVerdict {
+  bool faulty = false;  // It cannot be true: dropped, and the job goes to another worker.
+  std::string reason;   // Why, when faulty.
+};
+
 // Where jobs come from and results go: the sweep, or a test's stand-in.
 class JobSource {
  public:
   virtual ~JobSource() = default;
   virtual std::optional<OutgoingJob> NextJob() = 0;
-  // The first result of a job handed out by NextJob.
-  virtual void Accept(const ::ribo::v1::EvaluationResult& result) = 0;
+  // The first result of a job handed out by NextJob from the worker that holds it.
+  virtual ResultVerdict Accept(const ::ribo::v1::EvaluationResult& result) = 0;
 };
 
 struct DispatcherConfig {
@@ -50,12 +60,16 @@ struct DispatcherConfig {
 
 struct DispatcherCounters {
   std::uint64_t jobs_sent = 0;
-  std::uint64_t results = 0;     // First results, passed on.
-  std::uint64_t resent = 0;      // Jobs sent again (lost worker or deadline).
-  std::uint64_t stale = 0;       // Results of another sweep or master epoch.
-  std::uint64_t duplicates = 0;  // Results of jobs already answered, or never sent.
-  std::uint64_t malformed = 0;   // Bytes that were not a protocol message.
-  std::uint64_t refused = 0;     // Workers of another protocol version.
+  std::uint64_t results = 0;           // First results, passed on.
+  std::uint64_t resent = 0;            // Jobs sent again (lost worker or deadline).
+  std::uint64_t stale = 0;             // Results of another sweep or master epoch.
+  std::uint64_t duplicates = 0;        // Results of jobs already answered, or never sent.
+  std::uint64_t unsolicited = 0;       // Results from a peer that does not hold that attempt.
+  std::uint64_t faulty = 0;            // Impossible results (see ResultVerdict).
+  std::uint64_t deadlines_missed = 0;  // Per worker and job.
+  std::uint64_t log_lines_suppressed = 0;
+  std::uint64_t malformed = 0;  // Bytes that were not a protocol message.
+  std::uint64_t refused = 0;    // Workers of another protocol version.
   std::uint64_t workers_lost = 0;
   std::uint64_t keys_refused = 0;  // Connections refused for an unlisted key (CURVE only).
 };
@@ -86,16 +100,20 @@ class Dispatcher {
       std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>;  // run, generation, individual
 
   struct Worker {
-    std::string name;  // host:pid, for logs.
-    std::uint32_t credit = 1;
-    std::set<Key> outstanding;  // Jobs sent to it and not answered by it.
+    std::string name;          // host:pid, for logs (printable, bounded).
+    std::uint32_t credit = 1;  // As asked in its hello, at most kMaxCredit.
+    // Deadlines missed since its last good result; each costs a credit until it answers.
+    std::uint32_t misses = 0;
+    std::map<Key, std::uint32_t> outstanding;  // Jobs sent to it and not answered: attempt.
     Clock::time_point last_heard;
     Clock::time_point last_sent;
+    std::uint32_t usable_credit() const { return credit > misses ? credit - misses : 0; }
   };
   struct InFlight {
-    std::string job;  // Serialised, as OutgoingJob::job.
-    std::uint32_t attempt = 0;
-    std::set<std::string> holders;  // Workers that have it.
+    std::string job;                               // Serialised, as OutgoingJob::job.
+    std::uint32_t attempt = 0;                     // Of the latest send.
+    std::map<std::string, std::uint32_t> holders;  // Workers that have it: the attempt each has.
+    std::set<std::string> avoid;  // Workers that missed its deadline or answered it impossibly.
     Clock::time_point deadline;
   };
 
@@ -105,6 +123,11 @@ class Dispatcher {
   void HandleResult(const std::string& peer, const ::ribo::v1::EvaluationResult& result,
                     JobSource& source);
   void Dispatch(JobSource& source);
+  // A job to send again that `peer` may take: not one it holds, nor one it failed while
+  // another worker could take it.
+  std::optional<Key> TakeRetry(const std::string& peer);
+  // Whether the line about `peer` may be logged now; counts those that may not.
+  bool MayLog(const std::string& peer);
   void Expire();
   void Lose(const std::string& peer, const char* why);
   bool Send(const std::string& peer, ::ribo::v1::Envelope& envelope);
@@ -122,6 +145,8 @@ class Dispatcher {
   DispatcherCounters counters_;
   Clock::time_point last_expire_;
   ReusableArena arena_;  // Holds each received envelope; reset after handling it.
+  LogLimiter log_limiter_{5, 50, std::chrono::seconds(60)};
+  std::uint64_t log_suppressed_ = 0;  // Lines left out since the last written, for its text.
 };
 
 }  // namespace ribo

@@ -26,22 +26,29 @@ class CoreSource : public JobSource {
  public:
   explicit CoreSource(SweepCore& core) : core_(core) {}
   std::optional<OutgoingJob> NextJob() override { return core_.NextJob(); }
-  void Accept(const pb::EvaluationResult& result) override {
-    if (result.status() == pb::INVALID_INPUT) {
-      spdlog::warn("a worker could not evaluate run {} generation {} individual {}: {}",
-                   result.key().run(), result.key().generation(), result.key().individual(),
-                   result.reason());
-    }
-    if (Result<bool> accepted = core_.Accept(result); !accepted) {
+  ResultVerdict Accept(const pb::EvaluationResult& result) override {
+    Result<Acceptance> accepted = core_.Accept(result);
+    if (!accepted) {
       spdlog::error("{}", accepted.error());
       failed_ = true;
+      return {};
     }
+    std::uint64_t left_out = 0;
+    if (!accepted->faulty && result.status() == pb::INVALID_INPUT &&
+        invalid_log_.Allow("", LogLimiter::Clock::now(), &left_out)) {
+      spdlog::warn("a worker could not evaluate run {} generation {} individual {}: {}{}",
+                   result.key().run(), result.key().generation(), result.key().individual(),
+                   Printable(result.reason(), 200),
+                   left_out ? " (" + std::to_string(left_out) + " lines like it left out)" : "");
+    }
+    return {accepted->faulty, accepted->reason};
   }
   bool failed() const { return failed_; }
 
  private:
   SweepCore& core_;
   bool failed_ = false;
+  LogLimiter invalid_log_{10, 10, std::chrono::seconds(60)};
 };
 
 void LogGeneration(const SweepPlan& plan, const CompletedGeneration& done) {
@@ -253,10 +260,12 @@ int RunSweep(const SweepRunOptions& options, const std::atomic<bool>& stop) {
   progress.Finish();
   const DispatcherCounters& c = dispatcher->counters();
   spdlog::info(
-      "jobs sent {}, results {}, resent {}, stale {}, duplicates {}, malformed {}, "
-      "refused {}, keys refused {}, workers lost {}, cache hits {}",
-      c.jobs_sent, c.results, c.resent, c.stale, c.duplicates, c.malformed, c.refused,
-      c.keys_refused, c.workers_lost, core->Progress().cache_hits);
+      "jobs sent {}, results {}, resent {}, stale {}, duplicates {}, unsolicited {}, faulty {}, "
+      "deadlines missed {}, malformed {}, refused {}, keys refused {}, workers lost {}, cache hits "
+      "{}, log lines left out {}",
+      c.jobs_sent, c.results, c.resent, c.stale, c.duplicates, c.unsolicited, c.faulty,
+      c.deadlines_missed, c.malformed, c.refused, c.keys_refused, c.workers_lost,
+      core->Progress().cache_hits, c.log_lines_suppressed);
   if (source.failed()) return kSweepFailed;
   if (!core->Done()) {
     spdlog::warn("stopped; `ribo-master resume {}` continues the sweep", dir->path());

@@ -6,6 +6,7 @@
 #include "common/cppn/network.h"
 #include "common/proto/convert.h"
 #include "common/ribbon/decode.h"
+#include "common/ribbon/fold_pattern.h"
 
 namespace ribo {
 
@@ -131,7 +132,10 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
         (void)Record(run, job.key, hit->second);
         continue;
       }
+      pending_[{run, job.key.generation, job.key.individual}] = pattern;
       message.set_fold_pattern(std::move(pattern));
+    } else {
+      pending_[{run, job.key.generation, job.key.individual}];
     }
     // Fields in number order, as the generated serializer writes them: key (3), then the genome
     // (5) or the pattern (6), then ribbon and simulation (7, 8).
@@ -144,19 +148,70 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
   }
 }
 
-Result<bool> SweepCore::Accept(const pb::EvaluationResult& result) {
+std::optional<std::string> SweepCore::Implausible(const pb::EvaluationResult& result,
+                                                  const std::string& pattern) const {
+  const TreatmentPlan& treatment = plan_.treatments[plan_.runs[result.key().run()].treatment];
+  const RibbonLayout& layout = treatment.layout;
+  switch (result.status()) {
+    case pb::OK: {
+      // Eq. (1) is at most a displacement of the centre of mass, and the simulation stops any
+      // body beyond the instability limit.
+      const double bound = 3.0 * treatment.simulation.instability_limit_m();
+      if (!std::isfinite(result.fitness()) || std::fabs(result.fitness()) > bound) {
+        return "fitness " + std::to_string(result.fitness()) +
+               " is impossible (|F| <= " + std::to_string(bound) + ")";
+      }
+      break;
+    }
+    case pb::FOLD_COLLISION:
+      if (layout.collisions == CollisionMode::kOff)
+        return "a fold collision, but the treatment has no fold check";
+      break;
+    case pb::UNSTABLE:
+    case pb::INVALID_INPUT:
+      break;
+    default:
+      return "status " + std::to_string(static_cast<int>(result.status())) + " is unknown";
+  }
+  if (result.status() == pb::INVALID_INPUT) return std::nullopt;  // Says nothing of a robot.
+  const std::uint32_t segments = result.segments();
+  const bool length_fits = layout.variable ? segments >= layout.variable->min_segments &&
+                                                 segments <= layout.variable->max_segments &&
+                                                 segments % layout.motor_spacing == 0
+                                           : segments == layout.segments;
+  if (!length_fits) return std::to_string(segments) + " segments do not fit the treatment's ribbon";
+  if (result.motors() != MotorCount(segments, layout.motor_spacing))
+    return std::to_string(result.motors()) + " motors on " + std::to_string(segments) + " segments";
+  if (!pattern.empty()) {
+    if (result.fold_pattern() != pattern) return "a fold pattern other than the job's";
+  } else if (!ParseFoldPattern(result.fold_pattern(), layout.motor_spacing) ||
+             result.fold_pattern().size() != segments) {
+    return "a fold pattern that is not one of " + std::to_string(segments) + " segments";
+  }
+  return std::nullopt;
+}
+
+Result<Acceptance> SweepCore::Accept(const pb::EvaluationResult& result) {
   const std::uint32_t run = result.key().run();
-  if (run >= plan_.runs.size()) return false;
+  const auto pending = pending_.find({run, result.key().generation(), result.key().individual()});
+  if (pending == pending_.end() || !active_.count(run)) return Acceptance{};
+  if (std::optional<std::string> problem = Implausible(result, pending->second))
+    return Acceptance{true, *problem};
+  // With the cache, the outcome is the pattern this core decoded.
+  const std::string pattern = options_.cache ? std::move(pending->second) : result.fold_pattern();
+  pending_.erase(pending);
   JobOutcome outcome{result.status(), result.status() == pb::OK ? result.fitness() : 0.0,
-                     result.segments(), result.motors(), result.fold_pattern()};
+                     result.segments(), result.motors(), pattern};
   const std::uint32_t t = plan_.runs[run].treatment;
-  if (active_.count(run) && std::isfinite(result.compute_time_s()))
-    generation_compute_[run] += result.compute_time_s();
+  if (std::isfinite(result.compute_time_s())) generation_compute_[run] += result.compute_time_s();
   if (options_.cache && result.status() != pb::INVALID_INPUT) {
     if (cache_[t].size() >= options_.cache_capacity) cache_[t].clear();
-    cache_[t].emplace(result.fold_pattern(), outcome);
+    cache_[t].emplace(pattern, outcome);
   }
-  return Record(run, JobKey{result.key().generation(), result.key().individual()}, outcome);
+  Result<bool> recorded =
+      Record(run, JobKey{result.key().generation(), result.key().individual()}, outcome);
+  if (!recorded) return Error{recorded.error()};
+  return Acceptance{};
 }
 
 Result<bool> SweepCore::Record(std::uint32_t run, const JobKey& key, const JobOutcome& outcome) {

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -55,6 +56,15 @@ struct SweepProgress {
   std::uint64_t generations_total = 0;
 };
 
+// What became of a result the core was given.
+struct Acceptance {
+  // The result cannot be true (a fitness that is not finite or beyond what the simulation can
+  // produce, a length or fold pattern other than the job's): it was dropped, and the job must be
+  // evaluated again, by another worker.
+  bool faulty = false;
+  std::string reason;  // Why, when faulty.
+};
+
 class SweepCore {
  public:
   // `checkpoints` maps run indices to their last saved state; other runs start fresh.
@@ -67,9 +77,12 @@ class SweepCore {
   // adds the sweep id, epoch and attempt.
   std::optional<OutgoingJob> NextJob();
 
-  // Takes the result of a job this core handed out. Results of jobs already answered are
-  // ignored. Fails only on a result NEAT refuses (a bug, reported with the job's key).
-  Result<bool> Accept(const ::ribo::v1::EvaluationResult& result);
+  // Takes the result of a job this core handed out and has not had answered; other results are
+  // ignored. An impossible result is refused as faulty (see Acceptance) and the job stays
+  // unanswered. With the cache on, the outcome is cached under the fold pattern this core
+  // decoded, whatever pattern the result names. Fails only on a result NEAT refuses (a bug,
+  // reported with the job's key).
+  Result<Acceptance> Accept(const ::ribo::v1::EvaluationResult& result);
 
   std::vector<CompletedGeneration> TakeCompleted();
   bool Done() const { return runs_done_ == plan_.runs.size(); }
@@ -83,6 +96,10 @@ class SweepCore {
   Result<bool> StartRun(std::uint32_t run);
   // Decodes, answers from the cache or queues the jobs a run hands out.
   void Enqueue(std::uint32_t run, const std::vector<Job>& jobs);
+  // Why `result` cannot be the outcome of the job whose pattern the core decoded (empty when
+  // the cache is off), or nothing.
+  std::optional<std::string> Implausible(const ::ribo::v1::EvaluationResult& result,
+                                         const std::string& pattern) const;
   Result<bool> Record(std::uint32_t run, const JobKey& key, const JobOutcome& outcome);
   void Refill();
 
@@ -93,6 +110,8 @@ class SweepCore {
   std::uint32_t runs_done_ = 0;
   std::vector<std::optional<double>> final_best_;
   std::deque<OutgoingJob> ready_;
+  // Jobs handed out and not answered, with the fold pattern the core decoded (with the cache).
+  std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>, std::string> pending_;
   // Each job is built here, serialised, and cleared (held by pointer: arenas do not move).
   std::unique_ptr<ReusableArena> scratch_ = std::make_unique<ReusableArena>();
   // Per treatment, the ribbon and simulation fields of its jobs, serialised once: they close

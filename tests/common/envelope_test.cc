@@ -44,5 +44,12 @@ TEST(Envelope, JobEnvelopeCarriesTheJobAndItsStamp) {
   EXPECT_EQ(envelope->job().SerializeAsString(), expected.SerializeAsString());
 }
 
+TEST(Envelope, BytesOverTheLimitAreRefusedBeforeParsing) {
+  const std::string huge(kMaxMessageBytes + 1, '\0');
+  auto decoded = DecodeEnvelope(huge);
+  ASSERT_FALSE(decoded.ok());
+  EXPECT_NE(decoded.error().find("over the limit"), std::string::npos) << decoded.error();
+}
+
 }  // namespace
 }  // namespace ribo

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
+#include <limits>
 #include <thread>
 
 #include "common/net/envelope.h"
@@ -26,7 +28,12 @@ class CountingSource : public JobSource {
     job.set_fold_pattern("..........");
     return ToOutgoing(job);
   }
-  void Accept(const pb::EvaluationResult& result) override { accepted.push_back(result); }
+  // A fitness that is not finite is impossible, as the sweep core says of it.
+  ResultVerdict Accept(const pb::EvaluationResult& result) override {
+    if (!std::isfinite(result.fitness())) return {true, "fitness is not finite"};
+    accepted.push_back(result);
+    return {};
+  }
   std::vector<pb::EvaluationResult> accepted;
 
  private:
@@ -83,7 +90,8 @@ class ScriptedWorker {
     }
     return std::nullopt;
   }
-  void Answer(const pb::EvaluationJob& job, std::uint64_t epoch_offset = 0) {
+  void Answer(const pb::EvaluationJob& job, std::uint64_t epoch_offset = 0,
+              std::optional<double> fitness = std::nullopt) {
     pb::Envelope envelope;
     pb::EvaluationResult& result = *envelope.mutable_result();
     result.set_sweep_id(job.sweep_id());
@@ -91,7 +99,7 @@ class ScriptedWorker {
     *result.mutable_key() = job.key();
     result.set_attempt(job.attempt());
     result.set_status(pb::OK);
-    result.set_fitness(1.0 + job.key().individual());
+    result.set_fitness(fitness.value_or(1.0 + job.key().individual()));
     Send(envelope);
   }
 
@@ -138,7 +146,7 @@ TEST_F(DispatcherTest, JobsGoToFreeCreditAndEachResultReachesTheSourceOnce) {
   EXPECT_EQ(first->sweep_id(), "sweep");
   EXPECT_EQ(first->epoch(), 4u);
   worker.Answer(*first);
-  worker.Answer(*first);  // Twice: the second is a duplicate.
+  worker.Answer(*first);  // Twice: the worker no longer holds it the second time.
   for (int i = 0; i < 3; ++i) {
     auto job = worker.NextJob(dispatcher, source);
     ASSERT_TRUE(job);
@@ -147,7 +155,7 @@ TEST_F(DispatcherTest, JobsGoToFreeCreditAndEachResultReachesTheSourceOnce) {
   worker.Answer(*second);
   PollFor(dispatcher, source, milliseconds(50));
   EXPECT_EQ(source.accepted.size(), 5u);
-  EXPECT_EQ(dispatcher.counters().duplicates, 1u);
+  EXPECT_EQ(dispatcher.counters().unsolicited, 1u);
   EXPECT_EQ(dispatcher.jobs_in_flight(), 0u);
 }
 
@@ -260,6 +268,101 @@ TEST_F(DispatcherTest, AnUnknownWorkerIsAskedToSayHello) {
   auto answer = worker.Receive(dispatcher, source);
   ASSERT_TRUE(answer);
   EXPECT_TRUE(answer->has_reset());
+}
+
+// A peer that never said hello, with the sweep id and epoch guessed right, changes nothing.
+TEST_F(DispatcherTest, AResultFromAPeerThatHoldsNoJobIsDropped) {
+  Dispatcher dispatcher(context_, Endpoint(), Config());
+  CountingSource source(1);
+  ScriptedWorker worker(context_, dispatcher.endpoint());
+  worker.Hello(1);
+  auto job = worker.NextJob(dispatcher, source);
+  ASSERT_TRUE(job);
+  ScriptedWorker intruder(context_, dispatcher.endpoint());
+  intruder.Answer(*job);
+  PollFor(dispatcher, source, milliseconds(50));
+  EXPECT_TRUE(source.accepted.empty());
+  EXPECT_EQ(dispatcher.counters().unsolicited, 1u);
+  // Nor does the holder answering an attempt it was not sent.
+  pb::EvaluationJob other = *job;
+  other.set_attempt(7);
+  worker.Answer(other);
+  PollFor(dispatcher, source, milliseconds(50));
+  EXPECT_TRUE(source.accepted.empty());
+  EXPECT_EQ(dispatcher.counters().unsolicited, 2u);
+  worker.Answer(*job);
+  PollFor(dispatcher, source, milliseconds(50));
+  EXPECT_EQ(source.accepted.size(), 1u);
+}
+
+TEST_F(DispatcherTest, AnImpossibleResultIsDroppedTheWorkerToldAndTheJobSentToAnother) {
+  Dispatcher dispatcher(context_, Endpoint(), Config());
+  CountingSource source(1);
+  ScriptedWorker liar(context_, dispatcher.endpoint());
+  liar.Hello(1);
+  auto job = liar.NextJob(dispatcher, source);
+  ASSERT_TRUE(job);
+  ScriptedWorker honest(context_, dispatcher.endpoint());
+  honest.Hello(1);
+  liar.Answer(*job, 0, std::numeric_limits<double>::quiet_NaN());
+  std::optional<pb::Envelope> told;
+  for (int i = 0; i < 20 && !(told && told->has_fault()); ++i)
+    told = liar.Receive(dispatcher, source, milliseconds(100));
+  ASSERT_TRUE(told && told->has_fault());
+  EXPECT_EQ(told->fault().key().individual(), job->key().individual());
+  EXPECT_EQ(told->fault().reason(), "fitness is not finite");
+  auto again = honest.NextJob(dispatcher, source);
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->attempt(), 1u);
+  honest.Answer(*again);
+  PollFor(dispatcher, source, milliseconds(50));
+  ASSERT_EQ(source.accepted.size(), 1u);
+  EXPECT_EQ(source.accepted[0].fitness(), 1.0);
+  EXPECT_EQ(dispatcher.counters().faulty, 1u);
+}
+
+TEST_F(DispatcherTest, CreditIsCappedWhateverAWorkerAsks) {
+  Dispatcher dispatcher(context_, Endpoint(), Config());
+  CountingSource source(100);
+  ScriptedWorker greedy(context_, dispatcher.endpoint());
+  greedy.Hello(std::numeric_limits<std::uint32_t>::max());
+  std::uint32_t jobs = 0;
+  while (greedy.NextJob(dispatcher, source, milliseconds(200))) ++jobs;
+  EXPECT_EQ(jobs, kMaxCredit);
+  EXPECT_EQ(dispatcher.jobs_in_flight(), kMaxCredit);
+}
+
+TEST_F(DispatcherTest, AWorkerThatMissesDeadlinesLosesCreditAndItsJobsGoElsewhere) {
+  DispatcherConfig config = Config();
+  config.job_deadline_s = 0.1;
+  Dispatcher dispatcher(context_, Endpoint(), config);
+  CountingSource source(4);
+  ScriptedWorker staller(context_, dispatcher.endpoint());
+  staller.Hello(2);
+  ASSERT_TRUE(staller.NextJob(dispatcher, source));
+  ASSERT_TRUE(staller.NextJob(dispatcher, source));
+  ScriptedWorker good(context_, dispatcher.endpoint());
+  good.Hello(1);
+  // The good worker does all four; the staller, which never answers, gets nothing more.
+  for (int i = 0; i < 4; ++i) {
+    auto job = good.NextJob(dispatcher, source);
+    ASSERT_TRUE(job) << i;
+    good.Answer(*job);
+  }
+  PollFor(dispatcher, source, milliseconds(50));
+  EXPECT_EQ(source.accepted.size(), 4u);
+  EXPECT_FALSE(staller.NextJob(dispatcher, source, milliseconds(300)).has_value());
+  EXPECT_GE(dispatcher.counters().deadlines_missed, 2u);
+}
+
+TEST_F(DispatcherTest, MessagesOverTheSizeLimitNeverReachTheParser) {
+  Dispatcher dispatcher(context_, Endpoint(), Config());
+  CountingSource source(1);
+  ScriptedWorker worker(context_, dispatcher.endpoint());
+  worker.SendRaw(std::string(kMaxMessageBytes + 1, 'x'));
+  worker.Hello(1);
+  EXPECT_TRUE(worker.NextJob(dispatcher, source).has_value());
+  EXPECT_LE(dispatcher.counters().malformed, 1u);
 }
 
 }  // namespace

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
 
 #include "common/util/rng.h"
 #include "worker/evaluate_job.h"
@@ -34,7 +37,7 @@ std::map<std::uint32_t, std::string> RunToEnd(
     const SweepPlan& plan, SweepOptions options, std::uint64_t shuffle_seed,
     const std::map<std::uint32_t, pb::RunCheckpoint>& from = {},
     std::map<std::uint32_t, pb::RunCheckpoint>* stop_after_generations = nullptr,
-    std::uint64_t stop_at = 0) {
+    std::uint64_t stop_at = 0, const std::function<void(pb::EvaluationResult&)>& lie = nullptr) {
   Result<SweepCore> created = SweepCore::Create(plan, from, options);
   EXPECT_TRUE(created.ok()) << created.error();
   SweepCore& core = created.value();
@@ -56,7 +59,16 @@ std::map<std::uint32_t, std::string> RunToEnd(
       for (std::size_t i = jobs.size(); i > 1; --i) std::swap(jobs[i - 1], jobs[rng.Below(i)]);
     }
     for (const pb::EvaluationJob& job : jobs) {
-      EXPECT_TRUE(core.Accept(EvaluateJob(job)).ok());
+      const pb::EvaluationResult truth = EvaluateJob(job);
+      if (lie) {
+        // Every job is first answered impossibly: refused, and the job stays open.
+        pb::EvaluationResult false_result = truth;
+        lie(false_result);
+        Result<Acceptance> refused = core.Accept(false_result);
+        EXPECT_TRUE(refused.ok() && refused->faulty) << false_result.ShortDebugString();
+      }
+      Result<Acceptance> accepted = core.Accept(truth);
+      EXPECT_TRUE(accepted.ok() && !accepted->faulty) << (accepted.ok() ? accepted->reason : "");
       for (CompletedGeneration& done : core.TakeCompleted()) {
         last[done.run] = done.checkpoint->SerializeAsString();
         if (stop_after_generations) (*stop_after_generations)[done.run] = *done.checkpoint;
@@ -108,6 +120,50 @@ TEST(SweepCore, ResumingFromCheckpointsGivesTheSameSweep) {
     if (checkpoint.finished()) resumed[run] = checkpoint.SerializeAsString();
   }
   EXPECT_EQ(resumed, reference);
+}
+
+TEST(SweepCore, ImpossibleResultsAreRefusedAndTheOutcomeIsThatOfHonestWorkers) {
+  const SweepPlan plan = Plan();
+  const auto reference = RunToEnd(plan, SweepOptions{}, 0);
+  SweepOptions no_cache;
+  no_cache.cache = false;
+  const std::vector<std::function<void(pb::EvaluationResult&)>> lies = {
+      [](pb::EvaluationResult& r) {
+        r.set_status(pb::OK);
+        r.set_fitness(std::numeric_limits<double>::quiet_NaN());
+      },
+      [](pb::EvaluationResult& r) {
+        r.set_status(pb::OK);
+        r.set_fitness(1e9);
+      },
+      [](pb::EvaluationResult& r) { r.set_segments(r.segments() + 30); },
+      [](pb::EvaluationResult& r) { r.set_motors(r.motors() + 1); },
+      [](pb::EvaluationResult& r) { r.set_status(static_cast<pb::EvaluationStatus>(99)); },
+      [](pb::EvaluationResult& r) { r.set_fold_pattern("U" + r.fold_pattern().substr(1)); },
+  };
+  for (std::size_t i = 0; i < lies.size(); ++i) {
+    EXPECT_EQ(RunToEnd(plan, SweepOptions{}, 5, {}, nullptr, 0, lies[i]), reference) << i;
+  }
+  // Without the cache the master never decoded the pattern, but a malformed one is still caught.
+  EXPECT_EQ(RunToEnd(plan, no_cache, 5, {}, nullptr, 0, lies[5]), reference);
+}
+
+TEST(SweepCore, TheCacheHoldsThePatternTheMasterDecodedNotTheOneAResultNames) {
+  const SweepPlan plan = Plan();
+  Result<SweepCore> core = SweepCore::Create(plan, {}, SweepOptions{});
+  ASSERT_TRUE(core.ok());
+  auto job = core->NextJob();
+  ASSERT_TRUE(job);
+  pb::EvaluationJob message;
+  ASSERT_TRUE(message.ParseFromString(job->job));
+  pb::EvaluationResult lie = EvaluateJob(message);
+  lie.set_fold_pattern(std::string(lie.fold_pattern().size(), '.'));
+  if (lie.fold_pattern() == message.fold_pattern())
+    lie.set_fold_pattern("...U" + lie.fold_pattern().substr(4));
+  Result<Acceptance> refused = core->Accept(lie);
+  ASSERT_TRUE(refused.ok());
+  EXPECT_TRUE(refused->faulty);
+  EXPECT_EQ(refused->reason, "a fold pattern other than the job's");
 }
 
 TEST(SweepCore, ProgressCountsRunsAndGenerations) {
