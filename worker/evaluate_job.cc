@@ -147,12 +147,13 @@ pb::EvaluationResult ResultToProto(const Evaluation& e, const pb::EvaluationJob&
   return result;
 }
 
-pb::EvaluationResult EvaluateJob(const pb::EvaluationJob& job, StepObserver* steps) {
+pb::EvaluationResult EvaluateJob(const pb::EvaluationJob& job, StepObserver* steps,
+                                 PhaseObserver* phases) {
   const auto begin = std::chrono::steady_clock::now();
   Result<EvaluationRequest> request = RequestFromJob(job);
   Evaluation evaluation;
   if (request) {
-    evaluation = Evaluate(*request, nullptr, steps);
+    evaluation = Evaluate(*request, phases, steps);
   } else {
     evaluation.status = EvaluationStatus::kInvalidInput;
     evaluation.reason = request.error();

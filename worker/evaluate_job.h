@@ -31,9 +31,11 @@ Result<FoldedJob> FoldJob(const pb::EvaluationJob& job);
 pb::EvaluationResult ResultToProto(const Evaluation& evaluation, const pb::EvaluationJob& job,
                                    double compute_time_s);
 
-// Evaluates a job; invalid jobs give INVALID_INPUT results, never exceptions. Measures its own
-// wall time into compute_time_s, the one field that differs between identical runs. `steps`, if
-// given, watches the simulation (see Evaluate) without changing the result.
-pb::EvaluationResult EvaluateJob(const pb::EvaluationJob& job, StepObserver* steps = nullptr);
+// Evaluates a job; invalid jobs give INVALID_INPUT results, never exceptions (but those an
+// observer throws). Measures its own wall time into compute_time_s, the one field that differs
+// between identical runs. `steps` and `phases`, if given, watch the simulation (see Evaluate)
+// without changing the result.
+pb::EvaluationResult EvaluateJob(const pb::EvaluationJob& job, StepObserver* steps = nullptr,
+                                 PhaseObserver* phases = nullptr);
 
 }  // namespace ribo

@@ -24,3 +24,9 @@ ribo_add_test(engine_comparison_tests LABEL integration
   SOURCES engine_comparison_test.cc
   LIBS ribo_sim
   TIMEOUT 300)
+
+# A real worker against a fake master that misbehaves.
+ribo_add_test(hostile_master_tests LABEL multiprocess
+  SOURCES hostile_master_test.cc
+  LIBS ribo_test_support ribo_envelope cppzmq)
+add_dependencies(hostile_master_tests ribo-worker)

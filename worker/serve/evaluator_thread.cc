@@ -12,10 +12,25 @@ std::string UniqueInprocAddress() {
   static std::atomic<int> counter{0};
   return "inproc://ribo-evaluator-" + std::to_string(counter++);
 }
+
+// Thrown out of a running simulation when the worker stops.
+struct Abandoned {};
+
+// Between the simulation's phases, ends the evaluation if the worker is stopping.
+class StopWatch : public PhaseObserver {
+ public:
+  explicit StopWatch(const std::atomic<bool>& stopping) : stopping_(stopping) {}
+  void Enter(SimulationPhase /*phase*/) override {
+    if (stopping_.load(std::memory_order_relaxed)) throw Abandoned{};
+  }
+
+ private:
+  const std::atomic<bool>& stopping_;
+};
 }  // namespace
 
-EvaluatorThread::EvaluatorThread(zmq::context_t& context)
-    : context_(context), results_(context, zmq::socket_type::pair) {
+EvaluatorThread::EvaluatorThread(zmq::context_t& context, std::size_t capacity)
+    : context_(context), results_(context, zmq::socket_type::pair), capacity_(capacity) {
   const std::string address = UniqueInprocAddress();
   results_.set(zmq::sockopt::linger, 0);
   results_.bind(address);
@@ -32,12 +47,14 @@ EvaluatorThread::~EvaluatorThread() {
   thread_.join();
 }
 
-void EvaluatorThread::Push(::ribo::v1::EvaluationJob job) {
+bool EvaluatorThread::Push(::ribo::v1::EvaluationJob job) {
   {
     std::lock_guard lock(mutex_);
+    if (queue_.size() >= capacity_) return false;
     queue_.push_back(std::move(job));
   }
   wake_.notify_one();
+  return true;
 }
 
 std::size_t EvaluatorThread::ClearQueue() {
@@ -61,7 +78,12 @@ void EvaluatorThread::Loop(const std::string& address) {
       queue_.pop_front();
     }
     ::ribo::v1::Envelope envelope;
-    *envelope.mutable_result() = EvaluateJob(job);
+    StopWatch watch(stopping_);
+    try {
+      *envelope.mutable_result() = EvaluateJob(job, nullptr, &watch);
+    } catch (const Abandoned&) {
+      return;  // The worker is stopping; the master sends the job to another.
+    }
     const std::string bytes = EncodeEnvelope(std::move(envelope));
     out.send(zmq::buffer(bytes), zmq::send_flags::none);
   }

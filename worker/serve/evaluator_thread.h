@@ -1,8 +1,10 @@
 // EvaluatorThread: the worker's one simulation thread. Jobs go in through a queue; encoded
 // result envelopes come out on an inproc socket that the socket loop polls. One thread, so
-// one robot at a time, as ODE's process-wide random state requires.
+// one robot at a time, as ODE's process-wide random state requires. The queue holds at most
+// `capacity` jobs: a master never sends more than the credit, so more are dropped.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <mutex>
@@ -16,12 +18,14 @@ namespace ribo {
 
 class EvaluatorThread {
  public:
-  explicit EvaluatorThread(zmq::context_t& context);
-  ~EvaluatorThread();  // Finishes the running job, drops the queue, joins.
+  EvaluatorThread(zmq::context_t& context, std::size_t capacity);
+  // Abandons the running job (within a simulation step), drops the queue, joins.
+  ~EvaluatorThread();
   EvaluatorThread(const EvaluatorThread&) = delete;
   EvaluatorThread& operator=(const EvaluatorThread&) = delete;
 
-  void Push(::ribo::v1::EvaluationJob job);
+  // Queues a job; false (and the job dropped) when `capacity` jobs are already queued.
+  bool Push(::ribo::v1::EvaluationJob job);
   // Drops queued jobs (not the one running). Returns how many were dropped.
   std::size_t ClearQueue();
 
@@ -36,7 +40,8 @@ class EvaluatorThread {
   std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<::ribo::v1::EvaluationJob> queue_;
-  bool stopping_ = false;
+  std::size_t capacity_;
+  std::atomic<bool> stopping_{false};
   std::thread thread_;
 };
 

@@ -15,6 +15,7 @@
 #include <zmq.hpp>
 
 #include "common/net/envelope.h"
+#include "common/util/log_limiter.h"
 #include "worker/serve/evaluator_thread.h"
 
 namespace ribo {
@@ -38,6 +39,8 @@ class Connection {
         socket_(context, zmq::socket_type::dealer),
         heartbeat_(Seconds(options.heartbeat_interval_s)) {
     socket_.set(zmq::sockopt::linger, 0);
+    // libzmq drops the connection of a peer that sends more (a master never does).
+    socket_.set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(kMaxMessageBytes));
     if (options.curve) {
       socket_.set(zmq::sockopt::curve_serverkey, options.curve->master_key);
       socket_.set(zmq::sockopt::curve_publickey, options.curve->own.public_key);
@@ -125,9 +128,16 @@ void SleepUnlessStopped(double seconds, const std::atomic<bool>& stop) {
 
 int Serve(const ServeOptions& options, const std::atomic<bool>& stop) {
   zmq::context_t context(1);
-  EvaluatorThread evaluator(context);
+  EvaluatorThread evaluator(context, std::max<std::uint32_t>(options.credit, 1));
   double backoff = options.min_backoff_s;
   std::uint64_t malformed = 0;
+  // What a master (or something posing as one) can make this worker log is rate-limited.
+  LogLimiter limiter(10, 30, std::chrono::seconds(60));
+  std::uint64_t left_out = 0;
+  const auto may_log = [&] { return limiter.Allow("master", Clock::now(), &left_out); };
+  const auto left_out_note = [&] {
+    return left_out ? " (" + std::to_string(left_out) + " lines like it left out)" : std::string();
+  };
   std::uint64_t failed_handshakes = 0;
   spdlog::info("worker {} pid {}: connecting to {}{}", HostName(), getpid(), options.endpoint,
                options.curve ? " with CURVE key " + options.curve->own.public_key : "");
@@ -181,8 +191,10 @@ int Serve(const ServeOptions& options, const std::atomic<bool>& stop) {
         Result<pb::Envelope> envelope = DecodeEnvelope(message.to_string_view());
         if (!envelope) {
           ++malformed;
-          spdlog::warn("dropped a message from the master: {} ({} so far)", envelope.error(),
-                       malformed);
+          if (may_log()) {
+            spdlog::warn("dropped a message from the master: {} ({} so far){}", envelope.error(),
+                         malformed, left_out_note());
+          }
           continue;
         }
         if (envelope->protocol_version() != kProtocolVersion) {
@@ -194,14 +206,29 @@ int Serve(const ServeOptions& options, const std::atomic<bool>& stop) {
           case pb::Envelope::kWelcome:
             connection->Welcome(envelope->welcome());
             backoff = options.min_backoff_s;
-            spdlog::info("serving sweep {} (master epoch {})", envelope->welcome().sweep_id(),
-                         envelope->welcome().epoch());
+            spdlog::info("serving sweep {} (master epoch {})",
+                         Printable(envelope->welcome().sweep_id()), envelope->welcome().epoch());
             break;
           case pb::Envelope::kRefusal:
-            spdlog::error("refused by the master: {}", envelope->refusal().reason());
+            spdlog::error("refused by the master: {}",
+                          Printable(envelope->refusal().reason(), 200));
             return kServeRefused;
           case pb::Envelope::kJob:
-            if (connection->welcomed()) evaluator.Push(std::move(*envelope->mutable_job()));
+            if (connection->welcomed() && !evaluator.Push(std::move(*envelope->mutable_job())) &&
+                may_log()) {
+              spdlog::warn("dropped a job beyond this worker's credit of {}{}", options.credit,
+                           left_out_note());
+            }
+            break;
+          case pb::Envelope::kFault:
+            if (may_log()) {
+              const pb::Fault& fault = envelope->fault();
+              spdlog::warn(
+                  "the master refused this worker's result of run {} generation {} individual "
+                  "{}: {}{}",
+                  fault.key().run(), fault.key().generation(), fault.key().individual(),
+                  Printable(fault.reason(), 200), left_out_note());
+            }
             break;
           case pb::Envelope::kReset:
             spdlog::info("the master does not know this worker (it restarted); saying hello again");

@@ -21,7 +21,8 @@ std::optional<std::string> ValidatePhysics(const PhysicsConfig& c) {
   if (!(finite(c.joint_stop_deg) && c.joint_stop_deg >= 0 && c.joint_stop_deg <= 180)) {
     return "joint_stop_deg must be in [0, 180]";
   }
-  if (c.steps == 0) return "steps must be at least 1";
+  if (c.steps == 0 || c.steps > kMaxSteps)
+    return "steps must be in [1, " + std::to_string(kMaxSteps) + "]";
   if (!positive(c.time_step_s)) return "time_step_s must be > 0";
   if (!finite(c.gravity_m_per_s2)) return "gravity_m_per_s2 must be finite";
   if (!(c.erp >= 0 && c.erp <= 1)) return "erp must be in [0, 1]";
@@ -29,7 +30,8 @@ std::optional<std::string> ValidatePhysics(const PhysicsConfig& c) {
   if (!(c.friction_mu >= 0)) return "friction_mu must be >= 0 (inf for no slip)";
   if (!(finite(c.drop_height_m) && c.drop_height_m >= 0)) return "drop_height_m must be >= 0";
   if (!positive(c.instability_limit_m)) return "instability_limit_m must be > 0";
-  if (c.quickstep_iterations == 0) return "quickstep_iterations must be at least 1";
+  if (c.quickstep_iterations == 0 || c.quickstep_iterations > kMaxQuickstepIterations)
+    return "quickstep_iterations must be in [1, " + std::to_string(kMaxQuickstepIterations) + "]";
   if (c.max_contacts_per_pair == 0 || c.max_contacts_per_pair > 64) {
     return "max_contacts_per_pair must be in [1, 64]";
   }

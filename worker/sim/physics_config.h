@@ -21,6 +21,11 @@ enum class SimulationEngine : std::uint8_t {
   kReference,
 };
 
+// Input-sanity limits: far above any experiment, low enough that no job can hold a worker for
+// hours (a job comes from the network). 1,000,000 steps is 10,000 s of simulated time at 0.01 s.
+inline constexpr std::uint32_t kMaxSteps = 1000000;
+inline constexpr std::uint32_t kMaxQuickstepIterations = 1000;
+
 struct PhysicsConfig {
   double density_kg_per_m3 = 0.1;  // Of every segment (paper, Table 1).
 

@@ -31,7 +31,9 @@ struct SimulationOutcome {
 };
 
 // Where the simulation spends its time, for benchmarks: the simulation calls Enter as it moves
-// from one phase to the next, and the observer may read a clock. Never needed for results.
+// from one phase to the next (twice a step), and the observer may read a clock. Never needed
+// for results. An observer may also end an evaluation early by throwing from Enter (the worker
+// does when told to stop): Enter is called between ODE calls, and the scene frees itself.
 enum class SimulationPhase : std::uint8_t { kBuild, kCollide, kStep, kDone };
 class PhaseObserver {
  public:
