@@ -1,7 +1,39 @@
 // Parsing of the host part of ZeroMQ endpoints.
 #include "master/cluster/endpoint_policy.h"
 
+#include <arpa/inet.h>
+#include <net/if.h>
+#include <netdb.h>
+#include <sys/socket.h>
+
 namespace ribo {
+
+Result<std::string> ResolveBindEndpoint(const std::string& endpoint) {
+  if (!endpoint.starts_with("tcp://")) return endpoint;
+  const std::string address = endpoint.substr(6);
+  const auto colon = address.rfind(':');
+  if (colon == std::string::npos || colon + 1 == address.size())
+    return Error{endpoint + ": a tcp endpoint needs a port (tcp://HOST:PORT, * for any)"};
+  const std::string host = address.substr(0, colon);
+  const std::string port = address.substr(colon + 1);
+  if (host == "*" || (host.size() >= 2 && host.front() == '[')) return endpoint;
+  unsigned char buffer[sizeof(in6_addr)];
+  if (inet_pton(AF_INET, host.c_str(), buffer) == 1) return endpoint;
+  if (if_nametoindex(host.c_str()) != 0) return endpoint;  // An interface: libzmq binds it.
+  addrinfo hints{};
+  hints.ai_family = AF_INET;
+  hints.ai_socktype = SOCK_STREAM;
+  addrinfo* found = nullptr;
+  if (getaddrinfo(host.c_str(), nullptr, &hints, &found) != 0 || found == nullptr) {
+    return Error{endpoint + ": " + host +
+                 " is neither an address, an interface nor a name this machine resolves"};
+  }
+  char numeric[INET_ADDRSTRLEN] = {};
+  const auto* ipv4 = reinterpret_cast<const sockaddr_in*>(found->ai_addr);
+  inet_ntop(AF_INET, &ipv4->sin_addr, numeric, sizeof numeric);
+  freeaddrinfo(found);
+  return "tcp://" + std::string(numeric) + ":" + port;
+}
 
 bool IsLoopbackEndpoint(std::string_view endpoint) {
   if (endpoint.starts_with("ipc://") || endpoint.starts_with("inproc://")) return true;

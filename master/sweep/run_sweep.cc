@@ -106,11 +106,31 @@ int RunSweep(const SweepRunOptions& options, const std::atomic<bool>& stop) {
     spdlog::error("{}", curve.error());
     return kSweepBadInput;
   }
-  if (const std::string refusal =
-          BindRefusal(options.bind, curve->has_value(), options.insecure_bind);
-      !options.bind.empty() && !refusal.empty()) {
-    spdlog::error("{}", refusal);
-    return kSweepBadInput;
+
+  // An endpoint asked for is resolved and tried before anything is written.
+  std::string asked_bind = options.bind;
+  if (!asked_bind.empty()) {
+    Result<std::string> resolved = ResolveBindEndpoint(asked_bind);
+    if (!resolved) {
+      spdlog::error("cannot listen on {}", resolved.error());
+      return kSweepBadInput;
+    }
+    asked_bind = *resolved;
+    if (const std::string refusal =
+            BindRefusal(asked_bind, curve->has_value(), options.insecure_bind);
+        !refusal.empty()) {
+      spdlog::error("{}", refusal);
+      return kSweepBadInput;
+    }
+    try {
+      zmq::context_t probe_context(1);
+      zmq::socket_t probe(probe_context, zmq::socket_type::router);
+      probe.set(zmq::sockopt::linger, 0);
+      probe.bind(asked_bind);
+    } catch (const zmq::error_t& e) {
+      spdlog::error("cannot listen on {}: {}", options.bind, e.what());
+      return kSweepBadInput;
+    }
   }
 
   // The directory and the plan.
@@ -176,7 +196,7 @@ int RunSweep(const SweepRunOptions& options, const std::atomic<bool>& stop) {
 
   // The socket: the endpoint asked for; on resume, the one used before, so that workers
   // started elsewhere find this master again.
-  std::string bind = options.bind;
+  std::string bind = asked_bind;
   if (bind.empty() && !options.sweep_file) {
     if (Result<std::string> previous = dir->ReadEndpoint(); previous) bind = *previous;
   }

@@ -71,5 +71,20 @@ TEST(ZapDecision, OtherMechanismsAndMalformedRequestsAreRefused) {
   EXPECT_EQ(DecideZap(allowed, {"1.0"}).status_code, "500");
 }
 
+TEST(ResolveBindEndpoint, NamesBecomeAddressesAndTheRestStays) {
+  EXPECT_EQ(*ResolveBindEndpoint("tcp://localhost:5555"), "tcp://127.0.0.1:5555");
+  EXPECT_EQ(*ResolveBindEndpoint("tcp://localhost:*"), "tcp://127.0.0.1:*");
+  EXPECT_EQ(*ResolveBindEndpoint("tcp://*:5555"), "tcp://*:5555");
+  EXPECT_EQ(*ResolveBindEndpoint("tcp://10.1.2.3:5555"), "tcp://10.1.2.3:5555");
+  EXPECT_EQ(*ResolveBindEndpoint("tcp://lo:5555"), "tcp://lo:5555");
+  EXPECT_EQ(*ResolveBindEndpoint("tcp://[::1]:5555"), "tcp://[::1]:5555");
+  EXPECT_EQ(*ResolveBindEndpoint("ipc:///tmp/x"), "ipc:///tmp/x");
+  EXPECT_FALSE(ResolveBindEndpoint("tcp://localhost").ok());
+  EXPECT_FALSE(ResolveBindEndpoint("tcp://localhost:").ok());
+  const auto unknown = ResolveBindEndpoint("tcp://no-such-host.invalid:5555");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.error().find("no-such-host.invalid is neither"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ribo

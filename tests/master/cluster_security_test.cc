@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 
 #include <filesystem>
+#include <zmq.hpp>
 
 #include "tests/master/reference_sweep.h"
 #include "tests/support/subprocess.h"
@@ -156,6 +157,29 @@ TEST_F(ClusterSecurityTest, WithoutKeysOnlyLoopbackUnlessInsecureBindIsGiven) {
   const auto resumed = RunProcess({kMaster, "resume", out, "--quiet", "--local-workers", "0"});
   EXPECT_EQ(resumed.exit_code, 2);
   EXPECT_THAT(resumed.err, HasSubstr("the endpoint of the previous master"));
+}
+
+TEST_F(ClusterSecurityTest, BindEndpointsAreResolvedAndTriedBeforeAnythingIsWritten) {
+  // A name libzmq cannot bind, a name nobody resolves, a port already taken.
+  zmq::context_t context(1);
+  zmq::socket_t taken(context, zmq::socket_type::router);
+  taken.bind("tcp://127.0.0.1:*");
+  const std::string taken_endpoint = taken.get(zmq::sockopt::last_endpoint);
+  for (const std::string& bind : {std::string("tcp://no-such-host.invalid:5555"), taken_endpoint}) {
+    const std::string out = Path("never-" + std::to_string(bind.size()));
+    const auto run = RunProcess({kMaster, "run", sweep_file_, "--out", out, "--bind", bind});
+    EXPECT_EQ(run.exit_code, 2) << bind << ": " << run.err;
+    EXPECT_THAT(run.err, HasSubstr("cannot listen on"));
+    EXPECT_FALSE(fs::exists(out)) << bind;
+  }
+  // localhost is loopback, and is bound as 127.0.0.1.
+  const std::string out = Path("localhost");
+  ChildProcess master({kMaster, "run", sweep_file_, "--out", out, "--quiet", "--bind",
+                       "tcp://localhost:*", "--local-workers", "1"},
+                      Log("localhost"));
+  EXPECT_EQ(master.Wait(std::chrono::seconds(120)), 0) << ReadWholeFile(Log("localhost"));
+  EXPECT_THAT(ReadWholeFile(out + "/endpoint"), HasSubstr("tcp://127.0.0.1:"));
+  EXPECT_EQ(ResultFiles(out), ReferenceFiles());
 }
 
 TEST_F(ClusterSecurityTest, BadKeyFilesAreOneLineErrorsNamingTheFile) {
