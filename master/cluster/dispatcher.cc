@@ -245,28 +245,40 @@ std::optional<Dispatcher::Key> Dispatcher::TakeRetry(const std::string& peer) {
 }
 
 void Dispatcher::Dispatch(JobSource& source) {
-  while (!ready_.empty()) {
+  // Each free credit in turn; one that has nothing it may take goes to the back of the line,
+  // so that a job only another worker may take still reaches that worker.
+  std::size_t untried = ready_.size();
+  while (!ready_.empty() && untried > 0) {
     const std::string peer = ready_.front();
     auto worker = workers_.find(peer);
     if (worker == workers_.end() ||
         worker->second.outstanding.size() >= worker->second.usable_credit()) {
       ready_.pop_front();  // A lost worker, or credit already used.
+      untried = std::min(untried, ready_.size());
       continue;
     }
     // Jobs to send again come first.
     if (std::optional<Key> key = TakeRetry(peer)) {
       ready_.pop_front();
       SendJob(peer, *key, in_flight_.at(*key), /*resend=*/true);
+      untried = ready_.size();
       continue;
     }
     std::optional<OutgoingJob> job = source.NextJob();
-    if (!job) return;
+    if (!job) {
+      if (retry_.empty()) return;
+      ready_.pop_front();
+      ready_.push_back(peer);
+      --untried;
+      continue;
+    }
     const Key key{job->run, job->generation, job->individual};
     InFlight& flight = in_flight_[key];
     flight.job = std::move(job->job);
     flight.attempt = 0;
     ready_.pop_front();
     SendJob(peer, key, flight, /*resend=*/false);
+    untried = ready_.size();
   }
 }
 

@@ -28,3 +28,7 @@ ribo_add_test(cluster_security_test LABEL multiprocess TIMEOUT 300
   SOURCES cluster_security_test.cc reference_sweep.cc
   LIBS ribo_sweep ribo_test_support)
 add_dependencies(cluster_security_test ribo-master ribo-worker)
+ribo_add_test(hostile_worker_test LABEL multiprocess TIMEOUT 300
+  SOURCES hostile_worker_test.cc reference_sweep.cc
+  LIBS ribo_sweep ribo_test_support)
+add_dependencies(hostile_worker_test ribo-master ribo-worker)

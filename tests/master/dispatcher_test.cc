@@ -321,6 +321,29 @@ TEST_F(DispatcherTest, AnImpossibleResultIsDroppedTheWorkerToldAndTheJobSentToAn
   EXPECT_EQ(dispatcher.counters().faulty, 1u);
 }
 
+TEST_F(DispatcherTest, AJobOnlyAWorkerFurtherDownTheLineMayTakeStillReachesIt) {
+  Dispatcher dispatcher(context_, Endpoint(), Config());
+  CountingSource source(2);
+  ScriptedWorker liar(context_, dispatcher.endpoint());
+  liar.Hello(1);
+  auto lied = liar.NextJob(dispatcher, source);
+  ASSERT_TRUE(lied);
+  ScriptedWorker honest(context_, dispatcher.endpoint());
+  honest.Hello(1);
+  auto own = honest.NextJob(dispatcher, source);
+  ASSERT_TRUE(own);
+  // The liar's credit comes back first, so it stands first in line, but may not take the job.
+  liar.Answer(*lied, 0, std::numeric_limits<double>::quiet_NaN());
+  PollFor(dispatcher, source, milliseconds(50));
+  honest.Answer(*own);
+  auto again = honest.NextJob(dispatcher, source);
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->key().individual(), lied->key().individual());
+  honest.Answer(*again);
+  PollFor(dispatcher, source, milliseconds(50));
+  EXPECT_EQ(source.accepted.size(), 2u);
+}
+
 TEST_F(DispatcherTest, CreditIsCappedWhateverAWorkerAsks) {
   Dispatcher dispatcher(context_, Endpoint(), Config());
   CountingSource source(100);
