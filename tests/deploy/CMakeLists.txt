@@ -9,3 +9,6 @@ add_test(NAME deploy_files
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/deploy_files_test.py
           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(deploy_files PROPERTIES LABELS multiprocess TIMEOUT 120)
+add_test(NAME sweep_cost_tool
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cost_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(sweep_cost_tool PROPERTIES LABELS multiprocess TIMEOUT 60)
