@@ -62,7 +62,8 @@ table { border-collapse: collapse; margin: 1em 0; font-size: 0.9em; }
 th, td { border: 1px solid #ccc; padding: 0.25em 0.6em; text-align: right; }
 th:first-child, td:first-child { text-align: left; }
 td.significant { background: #e8f3e8; }
-#claims td { text-align: left; vertical-align: top; }
+#claims td, #claims th { text-align: left; vertical-align: top; }
+#claims td:nth-child(3), #claims td:nth-child(4) { white-space: nowrap; font-size: 0.85em; }
 td.holds { background: #e8f3e8; }
 td.contradicted { background: #f6dede; }
 td.not-significant { background: #f3f0e0; }
@@ -129,6 +130,12 @@ std::string ComparisonTable(const pb::Report& report) {
   return html + "</table>\n";
 }
 
+std::string Level(double level) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", level);
+  return buffer;
+}
+
 std::string VerdictClass(pb::ClaimVerdict verdict) {
   std::string name = VerdictName(verdict);
   for (char& c : name) c = c == ' ' ? '-' : c;
@@ -139,7 +146,7 @@ std::string VerdictClass(pb::ClaimVerdict verdict) {
 std::string ClaimsTable(const pb::ClaimsReport& claims) {
   std::string html =
       "<table id=\"claims\"><tr><th>claim</th><th>the paper</th><th>this sweep (best so far: "
-      "mean, sd, runs, generation)</th><th>tests (Student's p, Welch's "
+      "mean, sd, runs)</th><th>tests (Student's p, Welch's "
       "p)</th><th>verdict</th></tr>\n";
   for (const pb::ClaimResult& claim : claims.claims()) {
     const pb::ClaimCheck& last = claim.final();
@@ -147,8 +154,11 @@ std::string ClaimsTable(const pb::ClaimsReport& claims) {
     for (const pb::ClaimTreatmentResult& t : claim.treatments()) {
       figures += EscapeHtml(t.id()) + ": " + Fixed(t.final_best().mean(), 2) + " (sd " +
                  Fixed(t.final_best().sd(), 2) + ", " + std::to_string(t.final_best().n()) +
-                 " runs, generation " + std::to_string(t.generation()) + ")<br>";
+                 " runs)<br>";
     }
+    if (!claim.treatments().empty())
+      figures +=
+          "<span class=\"note\">at generation " + std::to_string(last.generation()) + "</span>";
     std::string tests;
     for (const pb::ClaimComparisonResult& c : last.comparisons()) {
       tests += "<span class=\"" + VerdictClass(c.verdict()) + "\">" +
@@ -168,7 +178,7 @@ std::string ClaimsTable(const pb::ClaimsReport& claims) {
     }
     html += "<tr data-claim=\"" + EscapeHtml(claim.id()) + "\"><td><b>" + EscapeHtml(claim.id()) +
             "</b>: " + EscapeHtml(claim.statement()) + " <span class=\"note\">(" +
-            EscapeHtml(claim.source()) + "; level " + PValue(claim.level()) + ", " +
+            EscapeHtml(claim.source()) + "; level " + Level(claim.level()) + ", " +
             (claim.test() == pb::WELCH ? "Welch" : "Student") + ")</span></td><td>" +
             EscapeHtml(claim.paper()) + "</td><td>" + figures + "</td><td>" + tests +
             "</td><td class=\"" + VerdictClass(last.verdict()) + "\">" + EscapeHtml(verdict) +
