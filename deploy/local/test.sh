@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The test command: installs what is missing, builds, and runs every test (unit, integration,
-# multiprocess). CI runs exactly this (.ci/run). Extra arguments go to ctest, e.g. -L unit.
+# multiprocess) and a short run of each fuzz target. CI runs exactly this (.ci/run). Extra
+# arguments go to ctest, e.g. -L unit (the fuzz targets are then left out).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 
@@ -15,3 +16,9 @@ if [[ "${CI:-}" == "true" ]]; then
 fi
 
 ctest --test-dir "$ribo_build" --output-on-failure --parallel "$(nproc)" "$@"
+
+# The whole suite (no ctest arguments) also runs each fuzz target for a few thousand inputs, in
+# a clang build of its own (tests/fuzz/run.sh).
+if [[ $# -eq 0 ]]; then
+  RIBO_FUZZ_BUILD_DIR=${RIBO_FUZZ_BUILD_DIR:-$ribo_root/build-fuzz} bash "$ribo_root/tests/fuzz/run.sh"
+fi
