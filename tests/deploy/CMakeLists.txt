@@ -12,3 +12,7 @@ set_tests_properties(deploy_files PROPERTIES LABELS multiprocess TIMEOUT 120)
 add_test(NAME sweep_cost_tool
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cost_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(sweep_cost_tool PROPERTIES LABELS multiprocess TIMEOUT 60)
+# Network faults between a master and two workers in network namespaces (root; skipped without).
+add_test(NAME netns_faults
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(netns_faults PROPERTIES LABELS multiprocess TIMEOUT 300 SKIP_RETURN_CODE 77)
