@@ -88,6 +88,7 @@ add_executable(ribo-master main.cc cli/keygen_command.cc cli/report_command.cc
 target_link_libraries(ribo-master PRIVATE ribo_sweep ribo_report ribo_domains ribo_neat_proto
   ribo_common_cli ribo_warnings)
 add_dependencies(ribo-master report_viewer)
+target_compile_definitions(ribo-master PRIVATE RIBO_VERSION="${PROJECT_VERSION}")
 if(TARGET PkgConfig::TCMALLOC)
   target_link_libraries(ribo-master PRIVATE PkgConfig::TCMALLOC)
 endif()

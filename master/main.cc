@@ -7,6 +7,7 @@
 
 #include "common/cli/guarded_main.h"
 #include "common/cli/message_options.h"
+#include "common/cli/version.h"
 #include "master/cli/keygen_command.h"
 #include "master/cli/report_command.h"
 #include "master/cli/sweep_commands.h"
@@ -72,6 +73,7 @@ int RunTrialCommand(const std::string& name, const ribo::Problem& problem,
 
 int Main(int argc, char** argv) {
   CLI::App app{"ribo-master: evolves ribbon robot CPPNs with NEAT"};
+  app.set_version_flag("--version", ribo::VersionLine("ribo-master"));
   app.require_subcommand(1);
 
   CLI::App* xor_command =

@@ -30,6 +30,7 @@ target_link_libraries(ribo_export PUBLIC ribo_sim PRIVATE ribo_warnings)
 add_executable(ribo-worker main.cc cli/robot_options.cc)
 target_link_libraries(ribo-worker PRIVATE ribo_worker_serve ribo_worker_replay ribo_export
   ribo_common_cli ribo_warnings)
+target_compile_definitions(ribo-worker PRIVATE RIBO_VERSION="${PROJECT_VERSION}")
 
 if(RIBO_BUILD_BENCHMARKS)
   add_library(ribo_bench_patterns STATIC bench/pattern_set.cc)

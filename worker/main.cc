@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "common/cli/guarded_main.h"
+#include "common/cli/version.h"
 #include "common/proto/convert.h"
 #include "common/proto/message_io.h"
 #include "common/ribbon/fold_collision.h"
@@ -155,6 +156,7 @@ int Export(const ExportOptions& mesh_options, const ribo::RobotOptions& options)
 
 int Main(int argc, char** argv) {
   CLI::App app{"ribo-worker: folds ribbon robots, simulates them in ODE and scores their walk"};
+  app.set_version_flag("--version", ribo::VersionLine("ribo-worker"));
   app.require_subcommand(0, 1);
   ribo::ServeOptions serve;
   std::string log_level = "info";

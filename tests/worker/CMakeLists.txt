@@ -19,7 +19,8 @@ ribo_add_test(worker_export_tests LABEL unit
 ribo_add_test(worker_cli_tests LABEL multiprocess
   SOURCES worker_cli_test.cc replay_export_cli_test.cc
   LIBS ribo_test_support ribo_mesh_check ribo_common_proto)
-add_dependencies(worker_cli_tests ribo-worker)
+add_dependencies(worker_cli_tests ribo-worker ribo-master)
+target_compile_definitions(worker_cli_tests PRIVATE RIBO_PROJECT_VERSION="${PROJECT_VERSION}")
 ribo_add_test(engine_comparison_tests LABEL integration
   SOURCES engine_comparison_test.cc
   LIBS ribo_sim

@@ -198,5 +198,15 @@ TEST(WorkerCli, FoldPrintsGeometryAndTheFirstOffendingPair) {
             60);
 }
 
+TEST(WorkerCli, VersionNamesTheReleaseAndTheProtocolOfBothPrograms) {
+  for (const std::string& program :
+       {std::string("worker/ribo-worker"), std::string("master/ribo-master")}) {
+    const auto run = RunProcess({testing::BinaryPath(program), "--version"});
+    EXPECT_EQ(run.exit_code, 0) << program << ": " << run.err;
+    const std::string name = program.substr(program.find('/') + 1);
+    EXPECT_EQ(run.out, name + " " RIBO_PROJECT_VERSION " (protocol 1)\n");
+  }
+}
+
 }  // namespace
 }  // namespace ribo
