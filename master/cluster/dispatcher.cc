@@ -230,10 +230,13 @@ std::optional<Dispatcher::Key> Dispatcher::TakeRetry(const std::string& peer) {
       continue;
     }
     const InFlight& f = flight->second;
-    const bool others = std::any_of(workers_.begin(), workers_.end(), [&](const auto& w) {
-      return w.first != peer && !f.avoid.contains(w.first);
-    });
-    if (f.holders.contains(peer) || (f.avoid.contains(peer) && others)) {
+    // A job this peer failed waits for another worker, if one that has not failed it is alive.
+    const auto another_may = [&] {
+      return std::any_of(workers_.begin(), workers_.end(), [&](const auto& w) {
+        return w.first != peer && !f.avoid.contains(w.first);
+      });
+    };
+    if (f.holders.contains(peer) || (f.avoid.contains(peer) && another_may())) {
       ++it;
       continue;
     }

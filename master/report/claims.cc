@@ -490,7 +490,8 @@ pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
     r->set_level(claim.level());
     Matches matches;
     int last = std::numeric_limits<int>::max();
-    for (const std::string& id : UsedTreatments(claim)) {
+    const std::vector<std::string> used = UsedTreatments(claim);
+    for (const std::string& id : used) {
       const Match& m = matched.at(id);
       if (!m.result) {
         r->add_missing(m.missing);
@@ -503,7 +504,7 @@ pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
       r->mutable_final()->set_verdict(pb::NOT_IN_SWEEP);
       continue;
     }
-    for (const std::string& id : UsedTreatments(claim)) {
+    for (const std::string& id : used) {
       pb::ClaimTreatmentResult* t = r->add_treatments();
       t->set_id(id);
       t->set_treatment(matches[id]->name());

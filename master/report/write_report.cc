@@ -68,6 +68,15 @@ std::string Csv(double v) {
 
 std::string OptionalCsv(bool has, double v) { return has ? Csv(v) : ""; }
 
+// Fields joined by commas, ending the line.
+std::string CsvLine(const std::vector<std::string>& fields) {
+  std::string line;
+  for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + fields[i];
+  return line + "\n";
+}
+
+std::string Quoted(const std::string& text) { return "\"" + text + "\""; }
+
 // claims.csv: a row per claim and test at the final budget; claims-budget.csv: the same at
 // every generation.
 std::pair<std::string, std::string> ClaimTables(const pb::ClaimsReport& claims) {
@@ -80,41 +89,60 @@ std::pair<std::string, std::string> ClaimTables(const pb::ClaimsReport& claims) 
     std::map<std::string, const pb::ClaimTreatmentResult*> treatments;
     for (const pb::ClaimTreatmentResult& t : claim.treatments()) treatments[t.id()] = &t;
     const pb::ClaimCheck& last = claim.final();
-    const std::string head = claim.id() + "," + VerdictName(last.verdict()) + "," +
-                             (claim.treatments().empty() ? "" : std::to_string(last.generation()));
-    const auto summary = [&](const std::string& id) {
+    const bool checked = !claim.treatments().empty();
+    const std::vector<std::string> head = {claim.id(), VerdictName(last.verdict()),
+                                           checked ? std::to_string(last.generation()) : ""};
+    // Mean, sd and runs of a claim treatment (empty when the sweep lacks it).
+    const auto summary = [&](const std::string& id) -> std::vector<std::string> {
       const auto it = treatments.find(id);
-      if (it == treatments.end()) return std::string(",,");
+      if (it == treatments.end()) return {"", "", ""};
       const pb::SampleSummary& s = it->second->final_best();
-      return Csv(s.mean()) + "," + Csv(s.sd()) + "," + std::to_string(s.n());
+      return {Csv(s.mean()), Csv(s.sd()), std::to_string(s.n())};
     };
     std::string missing;
     for (const std::string& m : claim.missing()) missing += (missing.empty() ? "" : "; ") + m;
     if (last.comparisons().empty()) {
-      final_rows += head + (claim.treatments().empty() ? "," : ",share") + ",,,,,,,,,,,," +
-                    (claim.treatments().empty()
-                         ? ",,,,"
-                         : std::to_string(last.count()) + "," + std::to_string(last.total()) + "," +
-                               Csv(last.share()) + "," + Csv(last.p()) + ",") +
-                    VerdictName(last.verdict()) + ",\"" + missing + "\"\n";
+      std::vector<std::string> row = head;
+      row.push_back(checked ? "share" : "");
+      row.resize(row.size() + 11);  // first .. welch_p.
+      if (checked) {
+        for (std::string field : {std::to_string(last.count()), std::to_string(last.total()),
+                                  Csv(last.share()), Csv(last.p())})
+          row.push_back(field);
+      } else {
+        row.resize(row.size() + 4);
+      }
+      row.push_back(VerdictName(last.verdict()));
+      row.push_back(Quoted(missing));
+      final_rows += CsvLine(row);
     }
     for (const pb::ClaimComparisonResult& c : last.comparisons()) {
-      final_rows +=
-          head + ",\"" + DescribeComparison(c) + "\"," + c.first() + "," + c.second() + "," +
-          summary(c.first()) + "," + summary(c.second()) + "," + Csv(c.difference_of_means()) +
-          "," + OptionalCsv(c.has_student_p(), c.student_p()) + "," +
-          OptionalCsv(c.has_welch_p(), c.welch_p()) + ",,,,," + VerdictName(c.verdict()) + ",\n";
+      std::vector<std::string> row = head;
+      for (std::string field : {Quoted(DescribeComparison(c)), c.first(), c.second()})
+        row.push_back(field);
+      for (const std::string& id : {c.first(), c.second()}) {
+        for (std::string field : summary(id)) row.push_back(field);
+      }
+      for (std::string field :
+           {Csv(c.difference_of_means()), OptionalCsv(c.has_student_p(), c.student_p()),
+            OptionalCsv(c.has_welch_p(), c.welch_p())})
+        row.push_back(field);
+      row.resize(row.size() + 4);  // count .. p.
+      row.push_back(VerdictName(c.verdict()));
+      row.push_back("");
+      final_rows += CsvLine(row);
     }
     for (const pb::ClaimCheck& check : claim.budget()) {
-      const std::string row = claim.id() + "," + std::to_string(check.generation()) + "," +
-                              VerdictName(check.verdict());
+      const std::string id = claim.id();
+      const std::string generation = std::to_string(check.generation());
+      const std::string verdict = VerdictName(check.verdict());
       if (check.comparisons().empty())
-        budget += row + ",share,,," + Csv(check.p()) + "," + VerdictName(check.verdict()) + "\n";
+        budget += CsvLine({id, generation, verdict, "share", "", "", Csv(check.p()), verdict});
       for (const pb::ClaimComparisonResult& c : check.comparisons()) {
-        budget += row + ",\"" + DescribeComparison(c) + "\"," +
-                  OptionalCsv(c.has_student_p(), c.student_p()) + "," +
-                  OptionalCsv(c.has_welch_p(), c.welch_p()) + ",," + VerdictName(c.verdict()) +
-                  "\n";
+        budget +=
+            CsvLine({id, generation, verdict, Quoted(DescribeComparison(c)),
+                     OptionalCsv(c.has_student_p(), c.student_p()),
+                     OptionalCsv(c.has_welch_p(), c.welch_p()), "", VerdictName(c.verdict())});
       }
     }
   }
