@@ -12,6 +12,7 @@ add_library(ribo_common STATIC
   ribbon/geometry.cc
   ribbon/ribbon_config.cc
   ribbon/seed_genome.cc
+  sim/physics_config.cc
   util/log_limiter.cc
   util/sample_statistics.cc
   util/rng.cc)
@@ -30,7 +31,7 @@ add_library(ribo_common_proto STATIC
 target_link_libraries(ribo_common_proto PUBLIC ribo_common ribo_proto PRIVATE ribo_warnings)
 
 # Command-line glue shared by the tools.
-add_library(ribo_common_cli STATIC cli/message_options.cc)
+add_library(ribo_common_cli STATIC cli/exit_status.cc cli/message_options.cc)
 target_link_libraries(ribo_common_cli PUBLIC ribo_common_proto CLI11::CLI11 PRIVATE ribo_warnings)
 
 # The protocol's framing, shared by master and worker (bytes <-> envelopes; no sockets).

@@ -27,7 +27,7 @@ add_library(ribo_sweep_core STATIC
   sweep/run_driver.cc
   sweep/sweep_core.cc
   sweep/sweep_plan.cc)
-target_link_libraries(ribo_sweep_core PUBLIC ribo_neat_proto ribo_worker_job ribo_envelope
+target_link_libraries(ribo_sweep_core PUBLIC ribo_neat_proto ribo_common_proto ribo_envelope
   PRIVATE ribo_warnings)
 
 # The shells: the dispatcher socket, local workers, the sweep directory, the main loop.

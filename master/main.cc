@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "common/cli/exit_status.h"
 #include "common/cli/guarded_main.h"
 #include "common/cli/message_options.h"
 #include "common/cli/version.h"
@@ -17,9 +18,6 @@
 #include "master/neat/neat_proto.h"
 
 namespace {
-
-constexpr int kExitBadInput = 2;
-constexpr int kExitFailure = 1;
 
 // The options of a trials command: how many runs, from which seed, for how long, and every
 // NEAT parameter.
@@ -42,21 +40,15 @@ struct TrialOptions {
 int RunTrialCommand(const std::string& name, const ribo::Problem& problem,
                     const TrialOptions& options) {
   ribo::v1::NeatConfig message;
-  if (const auto applied = options.neat->Apply(&message); !applied) {
-    std::cerr << "ribo-master " << name << ": " << applied.error() << "\n";
-    return kExitBadInput;
+  const std::string tool = "ribo-master " + name;
+  if (const ribo::Status applied = options.neat->Apply(&message); !applied) {
+    return ribo::ReportError(tool, applied.failure());
   }
   const auto config = ribo::NeatConfigFromProto(message);
-  if (!config) {
-    std::cerr << "ribo-master " << name << ": " << config.error() << "\n";
-    return kExitBadInput;
-  }
+  if (!config) return ribo::ReportError(tool, config.failure());
   const auto outcomes =
       ribo::RunTrials(problem, *config, options.runs, options.seed, options.generations);
-  if (!outcomes) {
-    std::cerr << "ribo-master " << name << ": " << outcomes.error() << "\n";
-    return kExitFailure;
-  }
+  if (!outcomes) return ribo::ReportError(tool, outcomes.failure());
   const ribo::TrialSummary s = ribo::Summarize(*outcomes);
   std::printf("%s: %u runs, seed %llu, at most %u generations of %u\n", name.c_str(), s.runs,
               static_cast<unsigned long long>(options.seed), options.generations,
@@ -68,7 +60,7 @@ int RunTrialCommand(const std::string& name, const ribo::Problem& problem,
   std::printf("generations to solve: mean %.2f, median %.1f\n", s.mean_generations,
               s.median_generations);
   std::printf("hidden nodes of solutions: mean %.2f\n", s.mean_hidden_nodes);
-  return 0;
+  return ribo::kExitDone;
 }
 
 int Main(int argc, char** argv) {
@@ -89,7 +81,7 @@ int Main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return ribo::ExitForParseError(app, e, "ribo-master");
   }
 
   if (sweeps.parsed()) return sweeps.Run();

@@ -21,6 +21,16 @@ endfunction()
 add_subdirectory(support)
 add_subdirectory(common)
 add_subdirectory(worker)
-add_subdirectory(master)
-add_subdirectory(report)
+# Without ribo-master (RIBO_BUILD_MASTER=OFF) the tests of master/ and of the report are left
+# out; tests/deploy/ keeps those that need no master.
+if(RIBO_BUILD_MASTER)
+  add_subdirectory(master)
+  add_subdirectory(report)
+endif()
 add_subdirectory(deploy)
+
+# The layers of the tree on the sources and the linked programs (docs/design.md "Layers").
+add_test(NAME layers
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.py
+          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(layers PROPERTIES LABELS integration TIMEOUT 60)

@@ -6,7 +6,6 @@ add_library(ribo_sim STATIC
   sim/broad_phase.cc
   sim/evaluate.cc
   sim/ode_scene.cc
-  sim/physics_config.cc
   sim/simulate.cc)
 target_link_libraries(ribo_sim PUBLIC ribo_common PkgConfig::ODE PRIVATE ribo_warnings)
 
@@ -14,9 +13,13 @@ target_link_libraries(ribo_sim PUBLIC ribo_common PkgConfig::ODE PRIVATE ribo_wa
 add_library(ribo_worker_job STATIC evaluate_job.cc)
 target_link_libraries(ribo_worker_job PUBLIC ribo_sim ribo_common_proto PRIVATE ribo_warnings)
 
-# The socket loop: connect, hello, jobs in, results out, heartbeats, reconnection.
+# The worker's protocol as a pure state machine (bytes and time in, actions out).
+add_library(ribo_worker_session STATIC serve/session.cc)
+target_link_libraries(ribo_worker_session PUBLIC ribo_envelope PRIVATE ribo_warnings)
+
+# The socket loop around it: connect, jobs to the evaluator thread, results out, reconnection.
 add_library(ribo_worker_serve STATIC serve/evaluator_thread.cc serve/serve.cc)
-target_link_libraries(ribo_worker_serve PUBLIC ribo_worker_job ribo_envelope ribo_curve cppzmq spdlog::spdlog
+target_link_libraries(ribo_worker_serve PUBLIC ribo_worker_job ribo_worker_session ribo_envelope ribo_curve cppzmq spdlog::spdlog
   PRIVATE ribo_warnings)
 
 # Recording a simulation's poses for replays (ribo.v1.Trajectory).

@@ -24,87 +24,29 @@ pb::EvaluationStatus StatusToProto(EvaluationStatus status) {
 
 }  // namespace
 
-Result<PhysicsConfig> PhysicsFromProto(const pb::SimulationSpec& m) {
-  PhysicsConfig c;
-  c.density_kg_per_m3 = m.density_kg_per_m3();
-  c.amplitude_rad = m.amplitude_rad();
-  c.angular_frequency_rad_per_step = m.angular_frequency_rad_per_step();
-  c.phase_offset_rad = m.phase_offset_rad();
-  c.target_limit_deg = m.target_limit_deg();
-  c.servo_gain_per_s = m.servo_gain_per_s();
-  c.max_torque_n_m = m.max_torque_n_m();
-  c.joint_stop_deg = m.joint_stop_deg();
-  c.steps = m.steps();
-  c.time_step_s = m.time_step_s();
-  c.gravity_m_per_s2 = m.gravity_m_per_s2();
-  c.erp = m.erp();
-  c.cfm = m.cfm();
-  c.friction_mu = m.friction_mu();
-  c.drop_height_m = m.drop_height_m();
-  c.instability_limit_m = m.instability_limit_m();
-  c.quickstep_iterations = m.quickstep_iterations();
-  c.max_contacts_per_pair = m.max_contacts_per_pair();
-  c.ode_seed = m.ode_seed();
-  switch (m.engine()) {
-    case pb::FAST:
-      c.engine = SimulationEngine::kFast;
-      break;
-    case pb::REFERENCE:
-      c.engine = SimulationEngine::kReference;
-      break;
-    default:
-      return Error{"simulation.engine must be FAST or REFERENCE"};
-  }
-  if (auto problem = ValidatePhysics(c)) return Error{"simulation." + *problem};
-  return c;
-}
-
-void PhysicsToProto(const PhysicsConfig& c, pb::SimulationSpec* m) {
-  m->set_density_kg_per_m3(c.density_kg_per_m3);
-  m->set_amplitude_rad(c.amplitude_rad);
-  m->set_angular_frequency_rad_per_step(c.angular_frequency_rad_per_step);
-  m->set_phase_offset_rad(c.phase_offset_rad);
-  m->set_target_limit_deg(c.target_limit_deg);
-  m->set_servo_gain_per_s(c.servo_gain_per_s);
-  m->set_max_torque_n_m(c.max_torque_n_m);
-  m->set_joint_stop_deg(c.joint_stop_deg);
-  m->set_steps(c.steps);
-  m->set_time_step_s(c.time_step_s);
-  m->set_gravity_m_per_s2(c.gravity_m_per_s2);
-  m->set_erp(c.erp);
-  m->set_cfm(c.cfm);
-  m->set_friction_mu(c.friction_mu);
-  m->set_drop_height_m(c.drop_height_m);
-  m->set_instability_limit_m(c.instability_limit_m);
-  m->set_quickstep_iterations(c.quickstep_iterations);
-  m->set_max_contacts_per_pair(c.max_contacts_per_pair);
-  m->set_ode_seed(c.ode_seed);
-  m->set_engine(c.engine == SimulationEngine::kReference ? pb::REFERENCE : pb::FAST);
-}
-
 Result<EvaluationRequest> RequestFromJob(const pb::EvaluationJob& job) {
   EvaluationRequest request;
   Result<RibbonLayout> layout = LayoutFromProto(job.ribbon());
-  if (!layout) return Error{layout.error()};
+  if (!layout) return layout.failure();
   request.layout = *layout;
   Result<FoldingConfig> folding = FoldingFromProto(job.simulation());
-  if (!folding) return Error{folding.error()};
+  if (!folding) return folding.failure();
   request.folding = *folding;
   Result<PhysicsConfig> physics = PhysicsFromProto(job.simulation());
-  if (!physics) return Error{physics.error()};
+  if (!physics) return physics.failure();
   request.physics = *physics;
   switch (job.robot_case()) {
     case pb::EvaluationJob::kGenome: {
       Result<Genome> genome = GenomeFromProto(job.genome());
       if (!genome)
-        return Error{"genome " + std::to_string(job.genome().id()) + ": " + genome.error()};
+        return genome.failure().Within("genome " + std::to_string(job.genome().id()) + ": ");
       request.robot = std::move(genome).value();
       break;
     }
     case pb::EvaluationJob::kFoldPattern: {
       Result<FoldPattern> pattern =
           ParseFoldPattern(job.fold_pattern(), request.layout.motor_spacing);
-      if (!pattern) return Error{pattern.error()};
+      if (!pattern) return pattern.failure();
       request.robot = std::move(pattern).value();
       break;
     }
@@ -116,9 +58,9 @@ Result<EvaluationRequest> RequestFromJob(const pb::EvaluationJob& job) {
 
 Result<FoldedJob> FoldJob(const pb::EvaluationJob& job) {
   Result<EvaluationRequest> request = RequestFromJob(job);
-  if (!request) return Error{request.error()};
+  if (!request) return request.failure();
   Result<FoldPattern> pattern = ResolveFoldPattern(*request);
-  if (!pattern) return Error{pattern.error()};
+  if (!pattern) return pattern.failure();
   FoldedRibbon ribbon = FoldRibbon(*pattern, request->layout.motor_spacing, request->folding);
   return FoldedJob{std::move(request).value(), std::move(pattern).value(), std::move(ribbon)};
 }

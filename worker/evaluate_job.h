@@ -12,10 +12,6 @@ namespace ribo {
 
 namespace pb = ::ribo::v1;
 
-// The physics fields of a simulation spec, validated; unset fields take the schema defaults.
-Result<PhysicsConfig> PhysicsFromProto(const pb::SimulationSpec& m);
-void PhysicsToProto(const PhysicsConfig& c, pb::SimulationSpec* m);
-
 // Everything a job asks for, or why it cannot be evaluated.
 Result<EvaluationRequest> RequestFromJob(const pb::EvaluationJob& job);
 

@@ -9,6 +9,7 @@
 #include <functional>
 #include <iostream>
 
+#include "common/cli/exit_status.h"
 #include "common/cli/guarded_main.h"
 #include "common/cli/version.h"
 #include "common/proto/convert.h"
@@ -23,13 +24,12 @@
 
 namespace {
 
-constexpr int kExitBadInput = 2;
-
 std::atomic<bool> stop_requested{false};
 extern "C" void RequestStop(int /*signal*/) { stop_requested = true; }
 
-void PrintError(const std::string& command, const std::string& message) {
-  std::cerr << "ribo-worker " << command << ": " << message << "\n";
+// Prints the error as "ribo-worker COMMAND: message" and returns its exit status.
+int Fail(const std::string& command, const ribo::Error& error) {
+  return ribo::ReportError("ribo-worker " + command, error);
 }
 
 // Runs `handle` on every job the options describe and prints the JSON line it returns; a job it
@@ -38,17 +38,13 @@ int ForEachJob(
     const std::string& command, const ribo::RobotOptions& options,
     const std::function<ribo::Result<std::string>(const ribo::v1::EvaluationJob&)>& handle) {
   auto jobs = options.Jobs();
-  if (!jobs) {
-    PrintError(command, jobs.error());
-    return kExitBadInput;
-  }
+  if (!jobs) return Fail(command, jobs.failure());
   const auto labels = options.Labels();
-  int status = 0;
+  int status = ribo::kExitDone;
   for (std::size_t i = 0; i < jobs->size(); ++i) {
     const ribo::Result<std::string> line = handle((*jobs)[i]);
     if (!line) {
-      PrintError(command, labels[i] + ": " + line.error());
-      status = kExitBadInput;
+      status = Fail(command, line.failure().Within(labels[i] + ": "));
       continue;
     }
     std::cout << *line << "\n";
@@ -66,23 +62,24 @@ ribo::Result<std::string> EvalLine(const ribo::v1::EvaluationJob& job) {
 // The folded geometry of a robot, with its collision verdict.
 ribo::Result<std::string> FoldLine(const ribo::v1::EvaluationJob& job) {
   const auto folded = ribo::FoldJob(job);
-  if (!folded) return ribo::Error{folded.error()};
+  if (!folded) return folded.failure();
   const auto collision =
       ribo::FindFoldCollision(folded->ribbon, folded->request.folding.overlap_tolerance_m);
   return ribo::ToJsonLine(ribo::FoldedRobotToProto(folded->pattern, folded->ribbon, collision));
 }
 
 // Writes `bytes` to `path`, or to stdout for "-".
-ribo::Result<bool> WriteOutput(const std::string& path, const std::string& bytes) {
+ribo::Status WriteOutput(const std::string& path, const std::string& bytes) {
   if (path == "-") {
     std::cout << bytes << std::flush;
-    return static_cast<bool>(std::cout);
+    if (!std::cout) return ribo::Failure("cannot write to stdout");
+    return ribo::Status::Ok();
   }
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << bytes;
   out.close();
-  if (!out) return ribo::Error{"--out " + path + ": cannot write the file"};
-  return true;
+  if (!out) return ribo::Error{"--out " + path + ": cannot write the file"};  // The path given.
+  return ribo::Status::Ok();
 }
 
 struct ReplayOptions {
@@ -93,24 +90,17 @@ struct ReplayOptions {
 // The robot simulated as `eval` simulates it, with its poses: one JSON object.
 int Replay(const ReplayOptions& replay, const ribo::RobotOptions& options) {
   const auto job = options.OneJob();
-  if (!job) {
-    PrintError("replay", job.error());
-    return kExitBadInput;
-  }
+  if (!job) return Fail("replay", job.failure());
   ribo::TrajectoryRecorder recorder(replay.every_steps);
   const ribo::v1::EvaluationResult result = ribo::EvaluateJob(*job, &recorder);
   if (result.status() == ribo::v1::INVALID_INPUT) {
-    PrintError("replay", options.Labels().front() + ": " + result.reason());
-    return kExitBadInput;
+    return Fail("replay", ribo::Error{options.Labels().front() + ": " + result.reason()});
   }
   const ribo::v1::Trajectory trajectory =
       std::move(recorder).Finish(result, job->simulation().time_step_s());
   const auto written = WriteOutput(replay.out, ribo::ToJsonLine(trajectory) + "\n");
-  if (!written) {
-    PrintError("replay", written.error());
-    return kExitBadInput;
-  }
-  return 0;
+  if (!written) return Fail("replay", written.failure());
+  return ribo::kExitDone;
 }
 
 struct ExportOptions {
@@ -122,20 +112,17 @@ struct ExportOptions {
 
 // The folded robot as a triangle mesh file.
 int Export(const ExportOptions& mesh_options, const ribo::RobotOptions& options) {
-  const auto fail = [](const std::string& message) {
-    PrintError("export", message);
-    return kExitBadInput;
-  };
+  const auto fail = [](const ribo::Error& error) { return Fail("export", error); };
   if (mesh_options.format != "stl" && mesh_options.format != "obj") {
-    return fail("--format " + mesh_options.format + ": expected stl or obj");
+    return fail(ribo::Error{"--format " + mesh_options.format + ": expected stl or obj"});
   }
   if (mesh_options.units != "m" && mesh_options.units != "mm") {
-    return fail("--units " + mesh_options.units + ": expected m or mm");
+    return fail(ribo::Error{"--units " + mesh_options.units + ": expected m or mm"});
   }
   const auto job = options.OneJob();
-  if (!job) return fail(job.error());
+  if (!job) return fail(job.failure());
   const auto folded = ribo::FoldJob(*job);
-  if (!folded) return fail(options.Labels().front() + ": " + folded.error());
+  if (!folded) return fail(folded.failure().Within(options.Labels().front() + ": "));
 
   const std::vector<ribo::PartBox> boxes = ribo::PlanBoxes(
       folded->ribbon, mesh_options.per_segment ? ribo::BoxPlan::kOnePerSegment
@@ -150,8 +137,8 @@ int Export(const ExportOptions& mesh_options, const ribo::RobotOptions& options)
           ? ribo::BinaryStl(mesh, title)
           : ribo::ObjText(mesh, title + ", folds " + ribo::FormatFoldPattern(folded->pattern));
   const auto written = WriteOutput(mesh_options.out, bytes);
-  if (!written) return fail(written.error());
-  return 0;
+  if (!written) return fail(written.failure());
+  return ribo::kExitDone;
 }
 
 int Main(int argc, char** argv) {
@@ -227,36 +214,30 @@ int Main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kExitBadInput;  // --help is not an error; anything else is input.
+    return ribo::ExitForParseError(app, e, "ribo-worker");
   }
   if (eval->parsed()) return ForEachJob("eval", eval_options, EvalLine);
   if (fold->parsed()) return ForEachJob("fold", fold_options, FoldLine);
   if (replay->parsed()) return Replay(replay_settings, replay_options);
   if (mesh->parsed()) return Export(export_settings, export_options);
   if (serve.endpoint.empty()) {
-    std::cerr << "ribo-worker: give --connect ENDPOINT, or a command (eval, fold, replay, "
-                 "export); see --help\n";
-    return kExitBadInput;
+    return ribo::ReportError("ribo-worker",
+                             ribo::Error{"give --connect ENDPOINT, or a command "
+                                         "(eval, fold, replay, export); see --help"});
   }
   if (curve_secret.empty() != master_key.empty()) {
-    std::cerr << "ribo-worker: --curve-secret and --master-key go together\n";
-    return kExitBadInput;
+    return ribo::ReportError("ribo-worker",
+                             ribo::Error{"--curve-secret and --master-key go together"});
   }
   if (!curve_secret.empty()) {
     if (!ribo::CurveAvailable()) {
-      std::cerr << "ribo-worker: this libzmq was built without CURVE\n";
-      return kExitBadInput;
+      return ribo::ReportError("ribo-worker", ribo::Error{"this libzmq was built without CURVE"});
     }
     ribo::Result<ribo::CurveKeyPair> own = ribo::ReadSecretKeyFile(curve_secret);
-    if (!own) {
-      std::cerr << "ribo-worker: --curve-secret " << own.error() << "\n";
-      return kExitBadInput;
-    }
+    if (!own) return ribo::ReportError("ribo-worker", own.failure().Within("--curve-secret "));
     ribo::Result<std::string> master = ribo::ReadPublicKeyFile(master_key);
     if (!master) {
-      std::cerr << "ribo-worker: --master-key " << master.error() << "\n";
-      return kExitBadInput;
+      return ribo::ReportError("ribo-worker", master.failure().Within("--master-key "));
     }
     serve.curve = ribo::ServeOptions::Curve{std::move(own).value(), std::move(master).value()};
   }

@@ -59,7 +59,7 @@ MessageOptions::MessageOptions(CLI::App& app, const google::protobuf::Message& p
   }
 }
 
-Result<bool> MessageOptions::Apply(google::protobuf::Message* message) const {
+Status MessageOptions::Apply(google::protobuf::Message* message) const {
   for (const Field& field : fields_) {
     if (field.option->count() == 0) continue;
     // The text format parser checks the value against the field's type (and accepts inf).
@@ -71,7 +71,7 @@ Result<bool> MessageOptions::Apply(google::protobuf::Message* message) const {
     }
     message->MergeFrom(*scratch);
   }
-  return true;
+  return Status::Ok();
 }
 
 }  // namespace ribo

@@ -22,7 +22,7 @@ class MessageOptions {
 
   // Writes the options given on the command line into `message` (of the prototype's type).
   // Fails naming the option when a value does not parse as the field's type.
-  Result<bool> Apply(google::protobuf::Message* message) const;
+  Status Apply(google::protobuf::Message* message) const;
 
  private:
   struct Field {

@@ -39,13 +39,12 @@ std::string Trim(std::string_view s) {
   return std::string(s.substr(first, last - first + 1));
 }
 
-Result<bool> WriteNew(const std::string& path, const std::string& text, mode_t mode,
-                      bool overwrite) {
+Status WriteNew(const std::string& path, const std::string& text, mode_t mode, bool overwrite) {
   const int flags = O_WRONLY | O_CREAT | O_CLOEXEC | (overwrite ? O_TRUNC : O_EXCL);
   const int fd = open(path.c_str(), flags, mode);
   if (fd < 0) {
     if (errno == EEXIST) return Error{path + ": exists; give --force to replace it"};
-    return Error{path + ": cannot write: " + std::strerror(errno)};
+    return Failure(path + ": cannot write: " + std::strerror(errno));
   }
   // The mode of a file that existed is not changed by open.
   const bool ok = fchmod(fd, mode) == 0 &&
@@ -53,8 +52,8 @@ Result<bool> WriteNew(const std::string& path, const std::string& text, mode_t m
                   fsync(fd) == 0;
   const int saved = errno;
   close(fd);
-  if (!ok) return Error{path + ": cannot write: " + std::strerror(saved)};
-  return true;
+  if (!ok) return Failure(path + ": cannot write: " + std::strerror(saved));
+  return Status::Ok();
 }
 
 }  // namespace
@@ -65,7 +64,7 @@ Result<CurveKeyPair> GenerateCurveKeyPair() {
   std::array<char, kZ85KeyLength + 1> public_key{};
   std::array<char, kZ85KeyLength + 1> secret_key{};
   if (zmq_curve_keypair(public_key.data(), secret_key.data()) != 0) {
-    return Error{std::string("cannot make a CURVE key pair: ") + zmq_strerror(zmq_errno())};
+    return Failure(std::string("cannot make a CURVE key pair: ") + zmq_strerror(zmq_errno()));
   }
   return CurveKeyPair{public_key.data(), secret_key.data()};
 }
@@ -130,7 +129,7 @@ Result<std::vector<AuthorizedKey>> ParseKeyLines(std::string_view text, const st
 
 Result<AuthorizedKey> ParseSingleKey(std::string_view text, const std::string& path) {
   Result<std::vector<AuthorizedKey>> keys = ParseKeyLines(text, path);
-  if (!keys) return Error{keys.error()};
+  if (!keys) return keys.failure();
   if (keys->empty()) return Error{path + ": no key in the file"};
   if (keys->size() > 1) {
     return Error{(*keys)[1].origin + ": a second key; a key file holds one"};
@@ -140,9 +139,9 @@ Result<AuthorizedKey> ParseSingleKey(std::string_view text, const std::string& p
 
 Result<CurveKeyPair> ReadSecretKeyFile(const std::string& path) {
   Result<std::string> text = ReadText(path);
-  if (!text) return Error{text.error()};
+  if (!text) return text.failure();
   Result<AuthorizedKey> key = ParseSingleKey(*text, path);
-  if (!key) return Error{key.error()};
+  if (!key) return key.failure();
   const std::string public_key = CurvePublicKey(key->public_key);
   if (public_key.empty()) return Error{path + ": not a CURVE secret key"};
   return CurveKeyPair{public_key, key->public_key};
@@ -150,9 +149,9 @@ Result<CurveKeyPair> ReadSecretKeyFile(const std::string& path) {
 
 Result<std::string> ReadPublicKeyFile(const std::string& path) {
   Result<std::string> text = ReadText(path);
-  if (!text) return Error{text.error()};
+  if (!text) return text.failure();
   Result<AuthorizedKey> key = ParseSingleKey(*text, path);
-  if (!key) return Error{key.error()};
+  if (!key) return key.failure();
   return key->public_key;
 }
 
@@ -184,16 +183,16 @@ Result<AllowList> ReadAuthorizedKeys(const std::string& file_or_dir) {
   AllowList allowed;
   for (const std::string& file : files) {
     Result<std::string> text = ReadText(file);
-    if (!text) return Error{text.error()};
+    if (!text) return text.failure();
     Result<std::vector<AuthorizedKey>> keys = ParseKeyLines(*text, file);
-    if (!keys) return Error{keys.error()};
+    if (!keys) return keys.failure();
     for (AuthorizedKey& key : *keys) allowed.Add(std::move(key));
   }
   if (allowed.size() == 0) return Error{file_or_dir + ": no keys listed"};
   return allowed;
 }
 
-Result<bool> WriteKeyPair(const std::string& prefix, const CurveKeyPair& pair, bool overwrite) {
+Status WriteKeyPair(const std::string& prefix, const CurveKeyPair& pair, bool overwrite) {
   const std::string name = fs::path(prefix).filename().string();
   std::error_code error;
   for (const std::string& path : {prefix + ".key", prefix + ".pub"}) {
@@ -204,7 +203,7 @@ Result<bool> WriteKeyPair(const std::string& prefix, const CurveKeyPair& pair, b
   const std::string secret_text = "# ribo CURVE secret key of " + name +
                                   ": keep it private. Its public key is in " + name + ".pub.\n" +
                                   pair.secret_key + "\n";
-  if (Result<bool> written = WriteNew(prefix + ".key", secret_text, 0600, overwrite); !written) {
+  if (Status written = WriteNew(prefix + ".key", secret_text, 0600, overwrite); !written) {
     return written;
   }
   return WriteNew(prefix + ".pub", pair.public_key + " " + name + "\n", 0644, overwrite);

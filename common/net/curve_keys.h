@@ -76,6 +76,6 @@ Result<AllowList> ReadAuthorizedKeys(const std::string& file_or_dir);
 
 // Writes PREFIX.key (mode 0600) and PREFIX.pub, named by the prefix's file name. Refuses to
 // overwrite existing files unless `overwrite`.
-Result<bool> WriteKeyPair(const std::string& prefix, const CurveKeyPair& pair, bool overwrite);
+Status WriteKeyPair(const std::string& prefix, const CurveKeyPair& pair, bool overwrite);
 
 }  // namespace ribo

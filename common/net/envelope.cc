@@ -8,24 +8,23 @@ std::string EncodeEnvelope(::ribo::v1::Envelope& envelope) {
   return envelope.SerializeAsString();
 }
 
-std::optional<std::string> DecodeEnvelopeInto(std::string_view bytes,
-                                              ::ribo::v1::Envelope* envelope) {
+Status DecodeEnvelopeInto(std::string_view bytes, ::ribo::v1::Envelope* envelope) {
   if (bytes.size() > kMaxMessageBytes) {
-    return "message of " + std::to_string(bytes.size()) + " bytes is over the limit of " +
-           std::to_string(kMaxMessageBytes);
+    return Error{"message of " + std::to_string(bytes.size()) + " bytes is over the limit of " +
+                 std::to_string(kMaxMessageBytes)};
   }
   if (!envelope->ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
-    return "malformed message of " + std::to_string(bytes.size()) + " bytes";
+    return Error{"malformed message of " + std::to_string(bytes.size()) + " bytes"};
   }
   if (envelope->body_case() == ::ribo::v1::Envelope::BODY_NOT_SET) {
-    return "message of " + std::to_string(bytes.size()) + " bytes has no body";
+    return Error{"message of " + std::to_string(bytes.size()) + " bytes has no body"};
   }
-  return std::nullopt;
+  return Status::Ok();
 }
 
 Result<::ribo::v1::Envelope> DecodeEnvelope(std::string_view bytes) {
   ::ribo::v1::Envelope envelope;
-  if (auto problem = DecodeEnvelopeInto(bytes, &envelope)) return Error{*problem};
+  if (Status problem = DecodeEnvelopeInto(bytes, &envelope); !problem) return problem.failure();
   return envelope;
 }
 

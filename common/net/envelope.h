@@ -35,8 +35,7 @@ Result<::ribo::v1::Envelope> DecodeEnvelope(std::string_view bytes);
 
 // The same, parsing into `envelope` (which may live on an arena, sparing allocations on hot
 // paths). Returns the problem, or nothing when the bytes are a valid envelope.
-std::optional<std::string> DecodeEnvelopeInto(std::string_view bytes,
-                                              ::ribo::v1::Envelope* envelope);
+Status DecodeEnvelopeInto(std::string_view bytes, ::ribo::v1::Envelope* envelope);
 
 // A job ready to send, serialised once by whoever made it: the master re-sends it unchanged but
 // for the fields that say to whom and when it is sent (see EncodeJobEnvelope).

@@ -88,11 +88,11 @@ Result<Genome> GenomeFromProto(const pb::Genome& message) {
   for (const pb::NodeGene& node : message.nodes()) {
     const std::string where = "node gene " + std::to_string(node.id());
     const Result<NodeKind> kind = KindFromProto(node.kind());
-    if (!kind) return Error{where + ": " + kind.error()};
+    if (!kind) return kind.failure().Within(where + ": ");
     Activation activation = Activation::kIdentity;
     if (*kind == NodeKind::kHidden || *kind == NodeKind::kOutput) {
       const Result<Activation> a = ActivationFromProto(node.activation());
-      if (!a) return Error{where + ": " + a.error()};
+      if (!a) return a.failure().Within(where + ": ");
       activation = *a;
     }
     genome.nodes.push_back(NodeGene{node.id(), *kind, activation});
@@ -220,7 +220,7 @@ Result<RibbonLayout> LayoutFromProto(const pb::RibbonSpec& message) {
   } else if (message.has_segments()) {
     layout.segments = message.segments();
   }
-  if (auto problem = ValidateLayout(layout)) return Error{*problem};
+  if (Status problem = ValidateLayout(layout); !problem) return problem.failure();
   return layout;
 }
 
@@ -247,8 +247,77 @@ Result<FoldingConfig> FoldingFromProto(const pb::SimulationSpec& message) {
   folding.fold_threshold = message.fold_threshold();
   folding.overlap_tolerance_m = message.overlap_tolerance_m();
   folding.output_sigmoid_slope = message.output_sigmoid_slope();
-  if (auto problem = ValidateFolding(folding)) return Error{"simulation." + *problem};
+  if (Status problem = ValidateFolding(folding); !problem)
+    return problem.failure().Within("simulation.");
   return folding;
+}
+
+void FoldingToProto(const FoldingConfig& folding, pb::SimulationSpec* message) {
+  message->set_segment_length_m(folding.segment_length_m);
+  message->set_segment_width_m(folding.segment_width_m);
+  message->set_segment_thickness_m(folding.segment_thickness_m);
+  message->set_fold_angle_deg(folding.fold_angle_deg);
+  message->set_fold_threshold(folding.fold_threshold);
+  message->set_overlap_tolerance_m(folding.overlap_tolerance_m);
+  message->set_output_sigmoid_slope(folding.output_sigmoid_slope);
+}
+
+Result<PhysicsConfig> PhysicsFromProto(const pb::SimulationSpec& m) {
+  PhysicsConfig c;
+  c.density_kg_per_m3 = m.density_kg_per_m3();
+  c.amplitude_rad = m.amplitude_rad();
+  c.angular_frequency_rad_per_step = m.angular_frequency_rad_per_step();
+  c.phase_offset_rad = m.phase_offset_rad();
+  c.target_limit_deg = m.target_limit_deg();
+  c.servo_gain_per_s = m.servo_gain_per_s();
+  c.max_torque_n_m = m.max_torque_n_m();
+  c.joint_stop_deg = m.joint_stop_deg();
+  c.steps = m.steps();
+  c.time_step_s = m.time_step_s();
+  c.gravity_m_per_s2 = m.gravity_m_per_s2();
+  c.erp = m.erp();
+  c.cfm = m.cfm();
+  c.friction_mu = m.friction_mu();
+  c.drop_height_m = m.drop_height_m();
+  c.instability_limit_m = m.instability_limit_m();
+  c.quickstep_iterations = m.quickstep_iterations();
+  c.max_contacts_per_pair = m.max_contacts_per_pair();
+  c.ode_seed = m.ode_seed();
+  switch (m.engine()) {
+    case pb::FAST:
+      c.engine = SimulationEngine::kFast;
+      break;
+    case pb::REFERENCE:
+      c.engine = SimulationEngine::kReference;
+      break;
+    default:
+      return Error{"simulation.engine must be FAST or REFERENCE"};
+  }
+  if (Status problem = ValidatePhysics(c); !problem) return problem.failure().Within("simulation.");
+  return c;
+}
+
+void PhysicsToProto(const PhysicsConfig& c, pb::SimulationSpec* m) {
+  m->set_density_kg_per_m3(c.density_kg_per_m3);
+  m->set_amplitude_rad(c.amplitude_rad);
+  m->set_angular_frequency_rad_per_step(c.angular_frequency_rad_per_step);
+  m->set_phase_offset_rad(c.phase_offset_rad);
+  m->set_target_limit_deg(c.target_limit_deg);
+  m->set_servo_gain_per_s(c.servo_gain_per_s);
+  m->set_max_torque_n_m(c.max_torque_n_m);
+  m->set_joint_stop_deg(c.joint_stop_deg);
+  m->set_steps(c.steps);
+  m->set_time_step_s(c.time_step_s);
+  m->set_gravity_m_per_s2(c.gravity_m_per_s2);
+  m->set_erp(c.erp);
+  m->set_cfm(c.cfm);
+  m->set_friction_mu(c.friction_mu);
+  m->set_drop_height_m(c.drop_height_m);
+  m->set_instability_limit_m(c.instability_limit_m);
+  m->set_quickstep_iterations(c.quickstep_iterations);
+  m->set_max_contacts_per_pair(c.max_contacts_per_pair);
+  m->set_ode_seed(c.ode_seed);
+  m->set_engine(c.engine == SimulationEngine::kReference ? pb::REFERENCE : pb::FAST);
 }
 
 pb::Vec3 Vec3ToProto(const Eigen::Vector3d& v) {

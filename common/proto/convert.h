@@ -8,6 +8,7 @@
 #include "common/ribbon/fold_collision.h"
 #include "common/ribbon/geometry.h"
 #include "common/ribbon/ribbon_config.h"
+#include "common/sim/physics_config.h"
 #include "common/util/result.h"
 #include "ribo/v1/ribo.pb.h"
 
@@ -31,6 +32,12 @@ pb::RibbonSpec LayoutToProto(const RibbonLayout& layout);
 
 // The folding fields of a simulation spec, validated (ValidateFolding).
 Result<FoldingConfig> FoldingFromProto(const pb::SimulationSpec& message);
+void FoldingToProto(const FoldingConfig& folding, pb::SimulationSpec* message);
+
+// The physics fields of a simulation spec, validated (ValidatePhysics); unset fields take the
+// schema defaults.
+Result<PhysicsConfig> PhysicsFromProto(const pb::SimulationSpec& message);
+void PhysicsToProto(const PhysicsConfig& config, pb::SimulationSpec* message);
 
 pb::Vec3 Vec3ToProto(const Eigen::Vector3d& v);
 

@@ -39,8 +39,8 @@ class FirstError : public google::protobuf::io::ErrorCollector {
 
 }  // namespace
 
-Result<bool> ParseMessage(std::string_view text, std::string_view source,
-                          google::protobuf::Message* message) {
+Status ParseMessage(std::string_view text, std::string_view source,
+                    google::protobuf::Message* message) {
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first != std::string_view::npos && text[first] == '{') {
     const auto status = google::protobuf::util::JsonStringToMessage(
@@ -49,24 +49,24 @@ Result<bool> ParseMessage(std::string_view text, std::string_view source,
       return Error{std::string(source) + ": not a valid " + message->GetTypeName() +
                    " in JSON: " + std::string(status.message())};
     }
-    return true;
+    return Status::Ok();
   }
   google::protobuf::TextFormat::Parser parser;
   FirstError errors;
   parser.RecordErrorsTo(&errors);
   if (!parser.ParseFromString(std::string(text), message)) return Error{errors.Describe(source)};
-  return true;
+  return Status::Ok();
 }
 
-Result<bool> ParseTextWithLocations(std::string_view text, std::string_view source,
-                                    google::protobuf::Message* message,
-                                    google::protobuf::TextFormat::ParseInfoTree* locations) {
+Status ParseTextWithLocations(std::string_view text, std::string_view source,
+                              google::protobuf::Message* message,
+                              google::protobuf::TextFormat::ParseInfoTree* locations) {
   google::protobuf::TextFormat::Parser parser;
   FirstError errors;
   parser.RecordErrorsTo(&errors);
   parser.WriteLocationsTo(locations);
   if (!parser.ParseFromString(std::string(text), message)) return Error{errors.Describe(source)};
-  return true;
+  return Status::Ok();
 }
 
 bool IsPlainName(std::string_view name) {
@@ -76,7 +76,7 @@ bool IsPlainName(std::string_view name) {
   });
 }
 
-Result<bool> ReadMessageFile(const std::string& path, google::protobuf::Message* message) {
+Status ReadMessageFile(const std::string& path, google::protobuf::Message* message) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path + ": cannot open file"};
   std::ostringstream text;

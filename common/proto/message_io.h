@@ -14,21 +14,21 @@ namespace ribo {
 
 // Parses `text` into `message`: JSON when the first non-blank character is '{', protobuf text
 // format otherwise. `source` names the input in errors ("genome.txtpb:3:7: ...").
-Result<bool> ParseMessage(std::string_view text, std::string_view source,
-                          google::protobuf::Message* message);
+Status ParseMessage(std::string_view text, std::string_view source,
+                    google::protobuf::Message* message);
 
 // Parses protobuf text format, recording where each field was written into `locations`, so
 // that later checks can name the line of a bad value.
-Result<bool> ParseTextWithLocations(std::string_view text, std::string_view source,
-                                    google::protobuf::Message* message,
-                                    google::protobuf::TextFormat::ParseInfoTree* locations);
+Status ParseTextWithLocations(std::string_view text, std::string_view source,
+                              google::protobuf::Message* message,
+                              google::protobuf::TextFormat::ParseInfoTree* locations);
 
 // Whether `name` is non-empty letters, digits, '-', '_' and '.': names that become file names
 // and identifiers (treatments, claims).
 bool IsPlainName(std::string_view name);
 
 // Reads and parses a file; a missing or unreadable file is an error naming it.
-Result<bool> ReadMessageFile(const std::string& path, google::protobuf::Message* message);
+Status ReadMessageFile(const std::string& path, google::protobuf::Message* message);
 
 // One-line JSON with the schema's field names, for results printed by the tools.
 std::string ToJsonLine(const google::protobuf::Message& message);

@@ -36,24 +36,24 @@ std::uint32_t LengthFromOutput(double m, const LengthRange& range, std::uint32_t
   return std::clamp(rounded, lowest, highest);
 }
 
-std::optional<std::string> CheckRibbonNetwork(const Network& network, const RibbonLayout& layout) {
+Status CheckRibbonNetwork(const Network& network, const RibbonLayout& layout) {
   const std::size_t outputs = layout.variable ? kVariableLengthOutputs : kFixedLengthOutputs;
   if (network.num_inputs() != kRibbonInputs || network.num_outputs() != outputs) {
-    return "the ribbon CPPN needs " + std::to_string(kRibbonInputs) + " inputs (x, d) and " +
-           std::to_string(outputs) +
-           (layout.variable ? " outputs (ud, lr, m)" : " outputs (ud, lr)") + "; the genome has " +
-           std::to_string(network.num_inputs()) + " inputs and " +
-           std::to_string(network.num_outputs()) + " outputs";
+    return Error{"the ribbon CPPN needs " + std::to_string(kRibbonInputs) + " inputs (x, d) and " +
+                 std::to_string(outputs) +
+                 (layout.variable ? " outputs (ud, lr, m)" : " outputs (ud, lr)") +
+                 "; the genome has " + std::to_string(network.num_inputs()) + " inputs and " +
+                 std::to_string(network.num_outputs()) + " outputs"};
   }
   constexpr std::array<const char*, kVariableLengthOutputs> kNames = {"ud", "lr", "m"};
   for (std::size_t i = 0; i < outputs; ++i) {
     const NodeGene& node = network.output_nodes()[i];
     if (node.activation == Activation::kBipolarSigmoid) continue;
-    return "node gene " + std::to_string(node.id) + " (output " + kNames[i] + ") has activation " +
-           std::string(ActivationName(node.activation)) + "; outputs use " +
-           std::string(ActivationName(Activation::kBipolarSigmoid));
+    return Error{"node gene " + std::to_string(node.id) + " (output " + kNames[i] +
+                 ") has activation " + std::string(ActivationName(node.activation)) +
+                 "; outputs use " + std::string(ActivationName(Activation::kBipolarSigmoid))};
   }
-  return std::nullopt;
+  return Status::Ok();
 }
 
 FoldPattern DecodeRibbon(Network& network, const RibbonLayout& layout, double fold_threshold,

@@ -1,5 +1,5 @@
 // Ribbon decoding: the printer queries the CPPN at every position and turns its outputs into
-// folds (paper, section 3.1; SPEC.md "CPPN query and folds").
+// folds (paper, section 3.1; docs/model.md "CPPN query and folds").
 #pragma once
 
 #include <cstdint>
@@ -34,8 +34,8 @@ Fold FoldFromOutputs(double ud, double lr, double threshold);
 std::uint32_t LengthFromOutput(double m, const LengthRange& range, std::uint32_t motor_spacing);
 
 // Checks that the network has the ribbon CPPN's inputs and outputs for this layout, and that
-// every output is a bipolar sigmoid (SPEC.md); the problem names the offending node gene.
-std::optional<std::string> CheckRibbonNetwork(const Network& network, const RibbonLayout& layout);
+// every output is a bipolar sigmoid (docs/model.md "CPPN"); the problem names the node gene.
+Status CheckRibbonNetwork(const Network& network, const RibbonLayout& layout);
 
 // Decodes the whole ribbon: its length (queried once at x = d = 0 for variable length), then a
 // fold for every position p >= 1 that is not a motor boundary. The outputs' sigmoids have slope

@@ -1,5 +1,5 @@
 // Geometry of a folded ribbon: where every segment box lies, which part it belongs to, and
-// where the hinge motors sit (SPEC.md "Geometry"; turtle frame f, l, n).
+// where the hinge motors sit (docs/model.md "Geometry"; turtle frame f, l, n).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,10 +1,12 @@
 // The configuration of a ribbon (its length, motors, collision rule) and of the folding printer.
-// Defaults are SPEC.md's; the schema (proto/ribo/v1/ribo.proto) carries the same defaults.
+// Defaults are those of docs/model.md; the schema (proto/ribo/v1/ribo.proto) carries the same.
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <string>
+
+#include "common/util/result.h"
 
 namespace ribo {
 
@@ -50,10 +52,10 @@ struct FoldingConfig {
 // Checks the layout alone: a positive spacing, a fixed length that is a positive multiple of
 // it, a variable range that holds one, and no length above kMaxSegments. Returns the problem,
 // or nothing when valid.
-std::optional<std::string> ValidateLayout(const RibbonLayout& layout);
+Status ValidateLayout(const RibbonLayout& layout);
 // Checks that lengths and the output slope are positive, the angle in (0, 180) and the
 // threshold in [0, 1).
-std::optional<std::string> ValidateFolding(const FoldingConfig& folding);
+Status ValidateFolding(const FoldingConfig& folding);
 
 // Number of motors of a ribbon of `segments` segments: hinges at k, 2k, ..., N - k.
 inline std::uint32_t MotorCount(std::uint32_t segments, std::uint32_t motor_spacing) {

@@ -1,15 +1,55 @@
-// Result<T>: a value or the message of an expected failure, for fallible APIs outside the cores.
+// The one error idiom of ribo: Status for an operation that can fail, Result<T> for a value
+// that may be missing, both carrying an Error. The tools map an Error's kind to their exit
+// status in one place (common/cli/exit_status.h); the pure cores only say what was wrong.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 
 namespace ribo {
 
-// The error side of a Result: a message for a person, saying what was wrong and where.
+// Whose fault a failure is, which decides the exit status of a tool.
+enum class ErrorKind : std::uint8_t {
+  // What ribo was given: a file, an option, a message, a value out of range. Exit status 2.
+  kInvalidInput,
+  // What ribo depends on: a write, a socket, a program it runs, a sweep it cannot finish.
+  // Exit status 1.
+  kFailed,
+};
+
+// Why something failed: a message for a person, saying what was wrong and where.
 struct Error {
   std::string message;
+  ErrorKind kind = ErrorKind::kInvalidInput;
+
+  // The same error with `where` in front of the message ("simulation." + "erp must be ...").
+  Error Within(std::string_view where) const& { return Error{std::string(where) + message, kind}; }
+};
+
+// An error of what ribo depends on rather than of its input (ErrorKind::kFailed).
+inline Error Failure(std::string message) { return Error{std::move(message), ErrorKind::kFailed}; }
+
+class [[nodiscard]] Status {
+ public:
+  Status() = default;                                // Success.
+  Status(Error error) : error_(std::move(error)) {}  // NOLINT(google-explicit-constructor)
+  static Status Ok() { return Status(); }
+
+  bool ok() const { return !error_.has_value(); }
+  explicit operator bool() const { return ok(); }
+
+  // REQUIRES: !ok().
+  const Error& failure() const { return *error_; }
+  // The message; empty when ok().
+  const std::string& error() const { return ok() ? kNoMessage : error_->message; }
+
+ private:
+  static inline const std::string kNoMessage;
+  std::optional<Error> error_;
 };
 
 template <class T>
@@ -31,7 +71,10 @@ class [[nodiscard]] Result {
   T* operator->() { return &value(); }
 
   // REQUIRES: !ok().
-  const std::string& error() const { return std::get<Error>(state_).message; }
+  const Error& failure() const { return std::get<Error>(state_); }
+  const std::string& error() const { return failure().message; }
+  // The outcome without the value.
+  Status status() const { return ok() ? Status::Ok() : Status(failure()); }
 
  private:
   std::variant<T, Error> state_;

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 
+#include "common/cli/exit_status.h"
 #include "common/net/curve_keys.h"
 
 namespace ribo {
@@ -20,17 +21,13 @@ KeygenCommand::KeygenCommand(CLI::App& app) {
 
 int KeygenCommand::Run() const {
   Result<CurveKeyPair> pair = GenerateCurveKeyPair();
-  if (!pair) {
-    std::fprintf(stderr, "ribo-master keygen: %s\n", pair.error().c_str());
-    return 1;
-  }
-  if (Result<bool> written = WriteKeyPair(prefix_, *pair, force_); !written) {
-    std::fprintf(stderr, "ribo-master keygen: %s\n", written.error().c_str());
-    return 2;
+  if (!pair) return ReportError("ribo-master keygen", Failure(pair.error()));
+  if (Status written = WriteKeyPair(prefix_, *pair, force_); !written) {
+    return ReportError("ribo-master keygen", written.failure());
   }
   std::printf("%s.key: secret key (keep it private)\n%s.pub: public key %s\n", prefix_.c_str(),
               prefix_.c_str(), pair->public_key.c_str());
-  return 0;
+  return kExitDone;
 }
 
 }  // namespace ribo

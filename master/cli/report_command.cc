@@ -3,6 +3,7 @@
 
 #include <iostream>
 
+#include "common/cli/exit_status.h"
 #include "master/cluster/local_workers.h"
 
 namespace ribo {
@@ -34,12 +35,9 @@ int ReportCommand::Run() {
   }
   options_.progress = [](const std::string& line) { std::cerr << "report: " << line << "\n"; };
   const Result<std::string> page = WriteReport(options_);
-  if (!page) {
-    std::cerr << "ribo-master report: " << page.error() << "\n";
-    return 2;
-  }
+  if (!page) return ReportError("ribo-master report", page.failure());
   std::cout << *page << "\n";
-  return 0;
+  return kExitDone;
 }
 
 }  // namespace ribo

@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <mutex>
 
+#include "common/cli/exit_status.h"
+
 namespace ribo {
 namespace {
 
@@ -93,8 +95,7 @@ int SweepCommands::Run() {
     try {
       sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file_));
     } catch (const spdlog::spdlog_ex& e) {
-      std::fprintf(stderr, "ribo-master: --log-file %s: %s\n", log_file_.c_str(), e.what());
-      return kSweepBadInput;
+      return ReportError("ribo-master", Error{"--log-file " + log_file_ + ": " + e.what()});
     }
   }
   auto logger = std::make_shared<spdlog::logger>("ribo-master", sinks.begin(), sinks.end());
@@ -111,7 +112,12 @@ int SweepCommands::Run() {
   std::signal(SIGPIPE, SIG_IGN);
   options_.cache = !no_cache_;
   if (run_->parsed()) options_.sweep_file = sweep_file_;
-  return RunSweep(options_, stop_requested);
+  const Result<SweepEnd> end = RunSweep(options_, stop_requested);
+  if (!end) {
+    spdlog::error("{}", end.error());
+    return ExitStatusOf(end.failure());
+  }
+  return *end == SweepEnd::kDone ? kExitDone : kExitStopped;
 }
 
 }  // namespace ribo

@@ -105,10 +105,10 @@ void Dispatcher::Handle(const std::string& peer, std::string_view bytes, std::st
     ~ResetArena() { arena.Reset(); }
   } arena_guard{arena_};
   pb::Envelope& envelope = *google::protobuf::Arena::CreateMessage<pb::Envelope>(arena_.get());
-  if (auto problem = DecodeEnvelopeInto(bytes, &envelope)) {
+  if (Status decoded = DecodeEnvelopeInto(bytes, &envelope); !decoded) {
     ++counters_.malformed;
     if (MayLog(peer)) {
-      spdlog::warn("dropped a message: {} ({} so far){}", *problem, counters_.malformed,
+      spdlog::warn("dropped a message: {} ({} so far){}", decoded.error(), counters_.malformed,
                    LeftOut(log_suppressed_));
     }
     return;
@@ -130,7 +130,7 @@ void Dispatcher::Handle(const std::string& peer, std::string_view bytes, std::st
     return;
   }
 
-  const auto now = Clock::now();
+  const auto now = config_.clock();
   if (envelope.has_hello()) {
     if (workers_.contains(peer)) Lose(peer, "said hello again");
     Worker& worker = workers_[peer];
@@ -291,8 +291,8 @@ void Dispatcher::SendJob(const std::string& peer, const Key& key, InFlight& flig
     ++counters_.resent;
   }
   flight.holders[peer] = flight.attempt;
-  flight.deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(Seconds(config_.job_deadline_s));
+  flight.deadline = config_.clock() +
+                    std::chrono::duration_cast<Clock::duration>(Seconds(config_.job_deadline_s));
   workers_.at(peer).outstanding[key] = flight.attempt;
   ++counters_.jobs_sent;
   const std::string bytes =
@@ -301,7 +301,7 @@ void Dispatcher::SendJob(const std::string& peer, const Key& key, InFlight& flig
 }
 
 void Dispatcher::Expire() {
-  const auto now = Clock::now();
+  const auto now = config_.clock();
   // Checking every few tens of milliseconds is enough for beats of a second or more.
   if (now - last_expire_ < std::chrono::milliseconds(20)) return;
   last_expire_ = now;
@@ -367,12 +367,12 @@ bool Dispatcher::SendBytes(const std::string& peer, const std::string& bytes) {
   } catch (const zmq::error_t&) {
     return false;  // EHOSTUNREACH: the peer is gone.
   }
-  if (auto it = workers_.find(peer); it != workers_.end()) it->second.last_sent = Clock::now();
+  if (auto it = workers_.find(peer); it != workers_.end()) it->second.last_sent = config_.clock();
   return true;
 }
 
 bool Dispatcher::MayLog(const std::string& peer) {
-  if (log_limiter_.Allow(peer, Clock::now(), &log_suppressed_)) return true;
+  if (log_limiter_.Allow(peer, config_.clock(), &log_suppressed_)) return true;
   ++counters_.log_lines_suppressed;
   return false;
 }

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -56,6 +57,8 @@ struct DispatcherConfig {
     AllowList authorized;
   };
   std::optional<Curve> curve;
+  // The time for the credit, deadline and heartbeat policy; a test may drive it by hand.
+  std::function<std::chrono::steady_clock::time_point()> clock = std::chrono::steady_clock::now;
 };
 
 struct DispatcherCounters {

@@ -34,10 +34,10 @@ Result<LocalWorkers> LocalWorkers::Start(int count, const std::string& binary,
   LocalWorkers workers(binary, endpoint, log_dir, std::move(extra_args));
   std::error_code error;
   fs::create_directories(log_dir, error);
-  if (error) return Error{log_dir + ": cannot create: " + error.message()};
+  if (error) return Failure(log_dir + ": cannot create: " + error.message());
   for (int i = 0; i < count; ++i) {
     Result<pid_t> pid = workers.Spawn(static_cast<std::size_t>(i));
-    if (!pid) return Error{pid.error()};
+    if (!pid) return pid.failure();
     workers.pids_.push_back(*pid);
   }
   return workers;
@@ -58,7 +58,7 @@ Result<pid_t> LocalWorkers::Spawn(std::size_t index) const {
   const std::string log = log_dir_ + "/worker-" + std::to_string(index) + ".log";
   const pid_t parent = getpid();
   const pid_t pid = fork();
-  if (pid < 0) return Error{std::string("cannot start a worker: ") + std::strerror(errno)};
+  if (pid < 0) return Failure(std::string("cannot start a worker: ") + std::strerror(errno));
   if (pid == 0) {
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) _exit(1);  // The master died before prctl took effect.

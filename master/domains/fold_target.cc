@@ -32,8 +32,9 @@ FoldTarget DefaultFoldTarget() {
 
 Result<Score> ScoreFoldTarget(const Genome& genome, const FoldTarget& target) {
   Result<Network> network = Network::Compile(genome);
-  if (!network) return Error{network.error()};
-  if (const auto problem = CheckRibbonNetwork(*network, target.layout)) return Error{*problem};
+  if (!network) return network.failure();
+  if (Status problem = CheckRibbonNetwork(*network, target.layout); !problem)
+    return problem.failure();
   const FoldPattern pattern = DecodeRibbon(network.value(), target.layout, target.fold_threshold);
   std::uint32_t positions = 0;
   std::uint32_t matched = 0;

@@ -23,18 +23,18 @@ std::uint32_t CountHidden(const Genome& genome) {
 Result<TrialOutcome> RunTrial(const Problem& problem, const NeatConfig& config, std::uint64_t seed,
                               std::uint32_t max_generations) {
   Result<Neat> run = Neat::Start(config, problem.seed, seed);
-  if (!run) return Error{run.error()};
+  if (!run) return run.failure();
   TrialOutcome outcome;
   while (outcome.generations < max_generations) {
     std::optional<Genome> solution;
     const auto fitness = [&](const Genome& genome) -> Result<double> {
       const Result<Score> score = problem.score(genome);
-      if (!score) return Error{score.error()};
+      if (!score) return score.failure();
       if (score->solved && !solution) solution = genome;
       return score->fitness;
     };
     const Result<GenerationStats> stats = EvaluateGeneration(run.value(), fitness);
-    if (!stats) return Error{stats.error()};
+    if (!stats) return stats.failure();
     outcome.generations = stats->generation + 1;
     outcome.evaluations = stats->evaluations;
     if (solution) {
@@ -53,7 +53,7 @@ Result<std::vector<TrialOutcome>> RunTrials(const Problem& problem, const NeatCo
   for (std::uint32_t r = 0; r < runs; ++r) {
     Result<TrialOutcome> outcome =
         RunTrial(problem, config, Rng::DeriveSeed(seed, r), max_generations);
-    if (!outcome) return Error{"run " + std::to_string(r) + ": " + outcome.error()};
+    if (!outcome) return outcome.failure().Within("run " + std::to_string(r) + ": ");
     outcomes.push_back(*outcome);
   }
   return outcomes;

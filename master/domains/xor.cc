@@ -22,7 +22,7 @@ Genome XorSeedGenome() {
 
 Result<Score> ScoreXor(const Genome& genome) {
   Result<Network> network = Network::Compile(genome);
-  if (!network) return Error{network.error()};
+  if (!network) return network.failure();
   if (network->num_inputs() != 2 || network->num_outputs() != 1) {
     return Error{"an XOR network needs 2 inputs and 1 output"};
   }

@@ -8,9 +8,9 @@ namespace ribo {
 Result<GenerationStats> EvaluateGeneration(Neat& run, const FitnessFunction& fitness) {
   for (const Job& job : run.PendingJobs()) {
     const Result<double> value = fitness(*job.genome);
-    if (!value) return Error{"genome " + std::to_string(job.genome->id) + ": " + value.error()};
+    if (!value) return value.failure().Within("genome " + std::to_string(job.genome->id) + ": ");
     const Result<ReportOutcome> outcome = run.Report(job.key, *value);
-    if (!outcome) return Error{outcome.error()};
+    if (!outcome) return outcome.failure();
   }
   return run.Advance();
 }

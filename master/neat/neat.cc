@@ -21,21 +21,21 @@ std::string Describe(const JobKey& key) {
 
 // Checks the invariants the operators rely on: genes in order, and a network that compiles
 // and stays acyclic with every connection enabled (as crossover may enable them).
-std::optional<std::string> CheckGenome(const Genome& genome) {
+Status CheckGenome(const Genome& genome) {
   const bool nodes_sorted =
       std::is_sorted(genome.nodes.begin(), genome.nodes.end(),
                      [](const NodeGene& a, const NodeGene& b) { return a.id < b.id; });
-  if (!nodes_sorted) return "node genes are not in id order";
+  if (!nodes_sorted) return Error{"node genes are not in id order"};
   const bool connections_sorted = std::is_sorted(
       genome.connections.begin(), genome.connections.end(),
       [](const ConnectionGene& a, const ConnectionGene& b) { return a.innovation < b.innovation; });
-  if (!connections_sorted) return "connection genes are not in innovation order";
+  if (!connections_sorted) return Error{"connection genes are not in innovation order"};
   Genome all_enabled = genome;
   for (ConnectionGene& gene : all_enabled.connections) gene.enabled = true;
   const Result<Network> network = Network::Compile(all_enabled);
-  if (!network) return network.error();
-  if (network->num_outputs() == 0) return "the genome has no output node";
-  return std::nullopt;
+  if (!network) return network.failure();
+  if (network->num_outputs() == 0) return Error{"the genome has no output node"};
+  return Status::Ok();
 }
 
 std::uint32_t CountHidden(const Genome& genome) {
@@ -78,8 +78,10 @@ std::size_t Select(const std::vector<double>& weight, std::size_t excluded, Rng&
 }  // namespace
 
 Result<Neat> Neat::Start(const NeatConfig& config, const Genome& seed, std::uint64_t seed_value) {
-  if (const auto problem = ValidateNeatConfig(config)) return Error{"NEAT config: " + *problem};
-  if (const auto problem = CheckGenome(seed)) return Error{"seed genome: " + *problem};
+  if (Status problem = ValidateNeatConfig(config); !problem)
+    return problem.failure().Within("NEAT config: ");
+  if (Status problem = CheckGenome(seed); !problem)
+    return problem.failure().Within("seed genome: ");
 
   RunState state;
   state.rng = Rng(seed_value);
@@ -107,7 +109,8 @@ Result<Neat> Neat::Start(const NeatConfig& config, const Genome& seed, std::uint
 }
 
 Result<Neat> Neat::Restore(const NeatConfig& config, RunState state) {
-  if (const auto problem = ValidateNeatConfig(config)) return Error{"NEAT config: " + *problem};
+  if (Status problem = ValidateNeatConfig(config); !problem)
+    return problem.failure().Within("NEAT config: ");
   if (state.population.size() != config.population_size) {
     return Error{"run state: population of " + std::to_string(state.population.size()) +
                  ", but the config asks for " + std::to_string(config.population_size)};
@@ -115,19 +118,20 @@ Result<Neat> Neat::Restore(const NeatConfig& config, RunState state) {
   if (state.rng.state() == Rng::State{}) return Error{"run state: random generator is all zero"};
 
   const InnovationRecords& records = state.innovations;
-  const auto check = [&](const Genome& genome,
-                         const std::string& where) -> std::optional<std::string> {
-    if (const auto problem = CheckGenome(genome)) return where + ": " + *problem;
-    if (genome.id >= state.next_genome_id) return where + ": genome id not below its counter";
+  const auto check = [&](const Genome& genome, const std::string& where) -> Status {
+    if (Status problem = CheckGenome(genome); !problem)
+      return problem.failure().Within(where + ": ");
+    if (genome.id >= state.next_genome_id)
+      return Error{where + ": genome id not below its counter"};
     for (const NodeGene& node : genome.nodes) {
-      if (node.id >= records.next_node_id) return where + ": node id not below its counter";
+      if (node.id >= records.next_node_id) return Error{where + ": node id not below its counter"};
     }
     for (const ConnectionGene& gene : genome.connections) {
       if (gene.innovation >= records.next_innovation) {
-        return where + ": innovation number not below its counter";
+        return Error{where + ": innovation number not below its counter"};
       }
     }
-    return std::nullopt;
+    return Status::Ok();
   };
 
   // This generation's innovation records must lie below the counters, or a later change would
@@ -159,13 +163,13 @@ Result<Neat> Neat::Restore(const NeatConfig& config, RunState state) {
                    std::to_string(species.last_improvement_generation) + ", after the run's " +
                    std::to_string(state.generation)};
     }
-    if (const auto problem = check(species.representative, where)) return Error{*problem};
+    if (Status problem = check(species.representative, where); !problem) return problem.failure();
     members[species.id] = 0;
   }
   for (std::size_t i = 0; i < state.population.size(); ++i) {
     const Individual& individual = state.population[i];
     const std::string where = "run state: individual " + std::to_string(i);
-    if (const auto problem = check(individual.genome, where)) return Error{*problem};
+    if (Status problem = check(individual.genome, where); !problem) return problem.failure();
     const auto species = members.find(individual.species);
     if (species == members.end()) {
       return Error{where + ": unknown species " + std::to_string(individual.species)};

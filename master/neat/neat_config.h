@@ -1,10 +1,12 @@
-// NeatConfig: every parameter of CPPN-NEAT (SPEC.md "Evolution: CPPN-NEAT"). Defaults are
-// SPEC.md's and match NeatConfig in proto/ribo/v1/neat.proto.
+// NeatConfig: every parameter of CPPN-NEAT (docs/model.md "Evolution: CPPN-NEAT"). Defaults are
+// the paper's (section 4.2) or pinned there, and match NeatConfig in proto/ribo/v1/neat.proto.
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <string>
+
+#include "common/util/result.h"
 
 namespace ribo {
 
@@ -64,6 +66,6 @@ struct NeatConfig {
 };
 
 // Returns what is wrong, naming the field, or nothing when every value is usable.
-std::optional<std::string> ValidateNeatConfig(const NeatConfig& config);
+Status ValidateNeatConfig(const NeatConfig& config);
 
 }  // namespace ribo

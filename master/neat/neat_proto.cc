@@ -11,7 +11,7 @@ namespace {
 
 Result<Genome> GenomeFrom(const pb::Genome& message, const std::string& where) {
   Result<Genome> genome = GenomeFromProto(message);
-  if (!genome) return Error{where + ": " + genome.error()};
+  if (!genome) return genome.failure().Within(where + ": ");
   return genome;
 }
 
@@ -76,7 +76,8 @@ Result<NeatConfig> NeatConfigFromProto(const pb::NeatConfig& m) {
   config.min_threshold = m.min_threshold();
   config.target_species = m.target_species();
   config.stagnation_generations = m.stagnation_generations();
-  if (const auto problem = ValidateNeatConfig(config)) return Error{"neat." + *problem};
+  if (Status problem = ValidateNeatConfig(config); !problem)
+    return problem.failure().Within("neat.");
   return config;
 }
 
@@ -162,14 +163,14 @@ void SaveRun(const Neat& run, pb::RunState* out_state) {
 
 Result<Neat> RestoreRun(const pb::RunState& m) {
   Result<NeatConfig> config = NeatConfigFromProto(m.config());
-  if (!config) return Error{"run state: " + config.error()};
+  if (!config) return config.failure().Within("run state: ");
 
   RunState s;
   s.generation = m.generation();
   for (int i = 0; i < m.population_size(); ++i) {
     const pb::Individual& in = m.population(i);
     Result<Genome> genome = GenomeFrom(in.genome(), "run state: population " + std::to_string(i));
-    if (!genome) return Error{genome.error()};
+    if (!genome) return genome.failure();
     Individual individual{std::move(genome).value(), in.species(), std::nullopt};
     if (in.has_fitness()) individual.fitness = in.fitness();
     s.population.push_back(std::move(individual));
@@ -177,7 +178,7 @@ Result<Neat> RestoreRun(const pb::RunState& m) {
   for (const pb::Species& in : m.species()) {
     Result<Genome> representative =
         GenomeFrom(in.representative(), "run state: species " + std::to_string(in.id()));
-    if (!representative) return Error{representative.error()};
+    if (!representative) return representative.failure();
     Species species{in.id(), std::move(representative).value(), std::nullopt,
                     in.last_improvement_generation()};
     if (in.has_best_fitness()) species.best_fitness = in.best_fitness();
@@ -205,7 +206,7 @@ Result<Neat> RestoreRun(const pb::RunState& m) {
   s.evaluations = m.evaluations();
   if (m.has_best_genome()) {
     Result<Genome> best = GenomeFrom(m.best_genome(), "run state: best_genome");
-    if (!best) return Error{best.error()};
+    if (!best) return best.failure();
     s.best_genome = std::move(best).value();
     s.best_fitness = m.best_fitness();
   }

@@ -65,27 +65,26 @@ class Locator {
 };
 
 // The checks of one claim's treatments, comparisons and shares.
-Result<bool> CheckClaim(const pb::Claim& claim, int c, const std::set<std::string>& declared,
-                        const Locator& where) {
+Status CheckClaim(const pb::Claim& claim, int c, const std::set<std::string>& declared,
+                  const Locator& where) {
   const std::string label = "claim \"" + claim.id() + "\"";
-  const auto known = [&](const std::string& id, std::initializer_list<Step> path) -> Result<bool> {
-    if (declared.count(id)) return true;
+  const auto known = [&](const std::string& id, std::initializer_list<Step> path) -> Status {
+    if (declared.count(id)) return Status::Ok();
     return Error{where.At(path) + ": " + label + " names treatment \"" + id +
                  "\", which the file does not declare"};
   };
-  const auto fail = [&](std::initializer_list<Step> path, const std::string& what) -> Result<bool> {
+  const auto fail = [&](std::initializer_list<Step> path, const std::string& what) -> Status {
     return Error{where.At(path) + ": " + label + what};
   };
   // The treatments and threshold of a share claim, `kind` naming its field.
-  const auto shares = [&](const char* kind, const auto& treatments,
-                          double min_share) -> Result<bool> {
+  const auto shares = [&](const char* kind, const auto& treatments, double min_share) -> Status {
     if (treatments.empty()) return fail({{"claim", c}, {kind}}, " names no treatment");
     for (int i = 0; i < treatments.size(); ++i) {
       if (auto ok = known(treatments[i], {{"claim", c}, {kind}, {"treatments", i}}); !ok) return ok;
     }
     if (!(min_share >= 0.0 && min_share < 1.0))
       return fail({{"claim", c}, {kind}, {"min_share"}}, ": min_share must be in [0, 1)");
-    return true;
+    return Status::Ok();
   };
   if (claim.statement().empty())
     return Error{where.At({{"claim", c}}) + ": " + label + " has no statement"};
@@ -131,7 +130,7 @@ Result<bool> CheckClaim(const pb::Claim& claim, int c, const std::set<std::strin
         return Error{where.At({{"claim", c}, {"comparisons"}, {"min_significant"}}) + ": " + label +
                      ": min_significant " + std::to_string(comparisons.min_significant()) +
                      " is more than its " + std::to_string(n) + " comparisons"};
-      return true;
+      return Status::Ok();
     }
     case pb::Claim::kLengthShare: {
       const pb::LengthShare& share = claim.length_share();
@@ -142,7 +141,7 @@ Result<bool> CheckClaim(const pb::Claim& claim, int c, const std::set<std::strin
       if (share.paper_count() > share.paper_total())
         return fail({{"claim", c}, {"length_share"}, {"paper_count"}},
                     ": paper_count is more than paper_total");
-      return true;
+      return Status::Ok();
     }
     case pb::Claim::kFoldCollisionShare: {
       const pb::FoldCollisionShare& share = claim.fold_collision_share();
@@ -151,7 +150,7 @@ Result<bool> CheckClaim(const pb::Claim& claim, int c, const std::set<std::strin
       if (share.generations() == 0)
         return fail({{"claim", c}, {"fold_collision_share"}, {"generations"}},
                     ": generations must be at least 1");
-      return true;
+      return Status::Ok();
     }
     case pb::Claim::KIND_NOT_SET:
       break;
@@ -432,8 +431,8 @@ Result<ClaimsPlan> ParseClaims(std::string_view text, std::string_view source) {
   ClaimsPlan plan;
   plan.source = std::string(source);
   TextFormat::ParseInfoTree tree;
-  if (Result<bool> parsed = ParseTextWithLocations(text, source, &plan.claims, &tree); !parsed)
-    return Error{parsed.error()};
+  if (Status parsed = ParseTextWithLocations(text, source, &plan.claims, &tree); !parsed)
+    return parsed.failure();
   const Locator where(source, tree);
   const pb::Claims& claims = plan.claims;
   if (claims.claim().empty()) return Error{std::string(source) + ": the file states no claim"};
@@ -464,8 +463,7 @@ Result<ClaimsPlan> ParseClaims(std::string_view text, std::string_view source) {
     if (!ids.insert(claim.id()).second)
       return Error{where.At({{"claim", c}, {"id"}}) + ": claim \"" + claim.id() +
                    "\" appears more than once"};
-    if (auto checked = CheckClaim(claim, c, declared, where); !checked)
-      return Error{checked.error()};
+    if (auto checked = CheckClaim(claim, c, declared, where); !checked) return checked.failure();
   }
   return plan;
 }

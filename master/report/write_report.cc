@@ -27,12 +27,12 @@ namespace pb = ::ribo::v1;
 // Runs a program in `cwd` and waits for it; its output goes to `log`.
 // Runs argv in directory cwd, its output into `log`. Relative paths in the tool's name and the
 // log are the caller's, so they are made absolute before the child changes directory.
-Result<bool> RunTool(std::vector<std::string> argv, const std::string& cwd,
-                     const std::string& relative_log) {
+Status RunTool(std::vector<std::string> argv, const std::string& cwd,
+               const std::string& relative_log) {
   if (argv[0].find('/') != std::string::npos) argv[0] = std::filesystem::absolute(argv[0]);
   const std::string log = std::filesystem::absolute(relative_log);
   const pid_t pid = fork();
-  if (pid < 0) return Error{"cannot start " + argv[0]};
+  if (pid < 0) return Failure("cannot start " + argv[0]);
   if (pid == 0) {
     if (chdir(cwd.c_str()) != 0) _exit(126);
     if (std::FILE* out = std::freopen(log.c_str(), "w", stdout)) {
@@ -47,17 +47,17 @@ Result<bool> RunTool(std::vector<std::string> argv, const std::string& cwd,
   }
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return Error{"lost " + argv[0]};
+    if (errno != EINTR) return Failure("lost " + argv[0]);
   }
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
-    return Error{argv[0] + ": not found (is it installed? deploy/local/setup.sh installs it)"};
+    return Failure(argv[0] + ": not found (is it installed? deploy/local/setup.sh installs it)");
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     const Result<std::string> output = ReadFile(log);
     std::string tail = output ? *output : "";
     if (tail.size() > 600) tail = tail.substr(tail.size() - 600);
-    return Error{argv[0] + " failed; see " + log + ": " + tail};
+    return Failure(argv[0] + " failed; see " + log + ": " + tail);
   }
-  return true;
+  return Status::Ok();
 }
 
 std::string Csv(double v) {
@@ -149,7 +149,7 @@ std::pair<std::string, std::string> ClaimTables(const pb::ClaimsReport& claims) 
   return {final_rows, budget};
 }
 
-Result<bool> WriteTables(const pb::Report& report, const std::string& out) {
+Status WriteTables(const pb::Report& report, const std::string& out) {
   std::string final_best =
       "treatment,ribbon,motors,runs,mean,sd,min,max,runs_never_viable,first_viable_generations\n";
   std::string curves = "treatment,generation,evaluations,mean,sd,min,max\n";
@@ -208,12 +208,12 @@ Result<bool> WriteTables(const pb::Report& report, const std::string& out) {
   for (const auto& [name, text] : files) {
     if (auto written = WriteFileAtomically(out + "/" + name, text); !written) return written;
   }
-  return true;
+  return Status::Ok();
 }
 
 // Writes each script beside its SVG and renders them all with one gnuplot process.
-Result<bool> Render(const std::vector<FigureScript>& scripts, const std::string& dir,
-                    const std::string& gnuplot) {
+Status Render(const std::vector<FigureScript>& scripts, const std::string& dir,
+              const std::string& gnuplot) {
   std::vector<std::string> argv = {gnuplot};
   for (const FigureScript& s : scripts) {
     if (auto written = WriteFileAtomically(dir + "/" + s.name + ".gp", s.script); !written)
@@ -260,19 +260,21 @@ Result<std::string> RecordReplay(const ReportOptions& options, const SweepPlan& 
     argv.push_back(flag);
     argv.push_back(value);
   }
-  if (auto ran = RunTool(argv, out, out + "/replay.log"); !ran) return Error{ran.error()};
+  if (auto ran = RunTool(argv, out, out + "/replay.log"); !ran) return ran.failure();
   return ReadFile(out + "/replay.json");
 }
 
 }  // namespace
 
 std::string DefaultClaimsFile() {
-  return FindBesideExecutable({"claims/ribosomal-robots.txtpb"})
+  return FindBesideExecutable(
+             {"claims/ribosomal-robots.txtpb", "../share/ribo/claims/ribosomal-robots.txtpb"})
       .value_or("claims/ribosomal-robots.txtpb beside ribo-master");
 }
 
 std::string DefaultViewerScript() {
-  return FindBesideExecutable({"report-viewer.js"}).value_or("report-viewer.js beside ribo-master");
+  return FindBesideExecutable({"report-viewer.js", "../share/ribo/report-viewer.js"})
+      .value_or("report-viewer.js beside ribo-master");
 }
 
 Result<std::string> WriteReport(const ReportOptions& options) {
@@ -280,19 +282,19 @@ Result<std::string> WriteReport(const ReportOptions& options) {
     if (options.progress) options.progress(line);
   };
   Result<SweepDir> dir = SweepDir::Open(options.sweep_dir);
-  if (!dir) return Error{dir.error()};
+  if (!dir) return dir.failure();
   Result<std::string> text = dir->SweepText();
-  if (!text) return Error{text.error()};
+  if (!text) return text.failure();
   Result<SweepPlan> plan = ParseSweep(*text, options.sweep_dir + "/sweep.txtpb");
-  if (!plan) return Error{plan.error()};
+  if (!plan) return plan.failure();
   auto checkpoints = dir->LoadCheckpoints();
-  if (!checkpoints) return Error{checkpoints.error()};
+  if (!checkpoints) return checkpoints.failure();
   pb::Report report = BuildReport(*plan, *checkpoints);
   if (!options.claims_file.empty()) {
     Result<std::string> claims_text = ReadFile(options.claims_file);
-    if (!claims_text) return Error{"--claims: " + claims_text.error()};
+    if (!claims_text) return claims_text.failure().Within("--claims: ");
     Result<ClaimsPlan> claims = ParseClaims(*claims_text, options.claims_file);
-    if (!claims) return Error{claims.error()};
+    if (!claims) return claims.failure();
     *report.mutable_claims() = CheckClaims(*claims, *plan, report);
   }
 
@@ -300,14 +302,14 @@ Result<std::string> WriteReport(const ReportOptions& options) {
   std::error_code error;
   for (const std::string& d : {out, out + "/figures", out + "/gallery"}) {
     fs::create_directories(d, error);
-    if (error) return Error{d + ": " + error.message()};
+    if (error) return Failure(d + ": " + error.message());
   }
-  if (auto tables = WriteTables(report, out); !tables) return Error{tables.error()};
+  if (auto tables = WriteTables(report, out); !tables) return tables.failure();
   say("numbers: " + out + "/report.json and CSV files");
 
   const std::vector<FigureScript> charts = ChartScripts(report);
   if (auto rendered = Render(charts, out + "/figures", options.gnuplot); !rendered)
-    return Error{rendered.error()};
+    return rendered.failure();
   say("figures: " + std::to_string(charts.size()) + " charts in " + out + "/figures");
 
   std::vector<FigureScript> robots;
@@ -326,25 +328,25 @@ Result<std::string> WriteReport(const ReportOptions& options) {
       if (run.run() != report.replay_run()) continue;
       FigureScript folding = FoldingScript(run.best_robot(), "fig9-folding", 5);
       if (auto rendered = Render({folding}, out + "/figures", options.gnuplot); !rendered)
-        return Error{rendered.error()};
+        return rendered.failure();
       parts.folding_image = "figures/fig9-folding.svg";
     }
   }
   if (!robots.empty()) {
     if (auto rendered = Render(robots, out + "/gallery", options.gnuplot); !rendered)
-      return Error{rendered.error()};
+      return rendered.failure();
   }
   say("robots: " + std::to_string(robots.size()) + " drawings in " + out + "/gallery");
 
   for (const FigureScript& chart : charts) {
     Result<std::string> svg = ReadFile(out + "/figures/" + chart.name + ".svg");
-    if (!svg) return Error{svg.error()};
+    if (!svg) return svg.failure();
     parts.chart_svgs[chart.name] = *svg;
     parts.chart_titles[chart.name] = chart.title;
   }
   if (options.replay && best) {
     Result<std::string> trajectory = RecordReplay(options, *plan, report, out);
-    if (!trajectory) return Error{"replay: " + trajectory.error()};
+    if (!trajectory) return trajectory.failure().Within("replay: ");
     parts.trajectory_json = *trajectory;
     Result<std::string> viewer = ReadFile(options.viewer_script);
     if (!viewer) {
@@ -357,7 +359,7 @@ Result<std::string> WriteReport(const ReportOptions& options) {
   }
   const std::string page = out + "/index.html";
   if (auto written = WriteFileAtomically(page, RenderPage(report, parts)); !written)
-    return Error{written.error()};
+    return written.failure();
   return page;
 }
 

@@ -20,14 +20,14 @@ Result<RunDriver> RunDriver::Start(const TreatmentPlan& treatment, std::uint32_t
                                    std::uint64_t seed) {
   const Genome seed_genome = RibbonSeedGenome(treatment.layout.variable.has_value(), 0.0);
   Result<Neat> neat = Neat::Start(treatment.neat, seed_genome, seed);
-  if (!neat) return Error{neat.error()};
+  if (!neat) return neat.failure();
   return RunDriver(std::move(neat).value(), generations, seed);
 }
 
 Result<RunDriver> RunDriver::Restore(const TreatmentPlan& treatment, std::uint32_t generations,
                                      const pb::RunCheckpoint& checkpoint) {
   Result<Neat> neat = RestoreRun(checkpoint.neat());
-  if (!neat) return Error{neat.error()};
+  if (!neat) return neat.failure();
   if (!(neat->config() == treatment.neat)) {
     return Error{"the checkpoint's NEAT settings differ from the sweep file's"};
   }
@@ -36,7 +36,7 @@ Result<RunDriver> RunDriver::Restore(const TreatmentPlan& treatment, std::uint32
   driver.finished_ = checkpoint.finished() || driver.records_.size() >= generations;
   if (checkpoint.has_best_genome()) {
     Result<Genome> best = GenomeFromProto(checkpoint.best_genome());
-    if (!best) return Error{"best_genome: " + best.error()};
+    if (!best) return best.failure().Within("best_genome: ");
     driver.best_ = std::move(best).value();
     driver.best_fitness_ = checkpoint.best_fitness();
     driver.best_outcome_ = JobOutcome{pb::OK, checkpoint.best_fitness(), checkpoint.best_segments(),
@@ -64,13 +64,14 @@ Result<bool> RunDriver::Report(const JobKey& key, const JobOutcome& outcome) {
     return false;
   }
   Result<ReportOutcome> reported = neat_.Report(key, outcome.fitness);
-  if (!reported) return Error{reported.error()};
+  if (!reported) return reported.failure();
   outcomes_[key.individual] = outcome;
   if (!neat_.Complete()) return false;
-  return CompleteGeneration();
+  if (Status completed = CompleteGeneration(); !completed) return completed.failure();
+  return true;
 }
 
-Result<bool> RunDriver::CompleteGeneration() {
+Status RunDriver::CompleteGeneration() {
   // Find the generation's best robot before breeding replaces the population.
   std::size_t champion = 0;
   for (std::size_t i = 1; i < outcomes_.size(); ++i) {
@@ -83,7 +84,7 @@ Result<bool> RunDriver::CompleteGeneration() {
       }));
 
   Result<GenerationStats> stats = neat_.Advance();
-  if (!stats) return Error{stats.error()};
+  if (!stats) return stats.failure();
   pb::GenerationRecord record;
   record.set_generation(stats->generation);
   record.set_evaluations(stats->evaluations);
@@ -103,7 +104,7 @@ Result<bool> RunDriver::CompleteGeneration() {
   }
   finished_ = records_.size() >= generations_;
   BeginGeneration();
-  return true;
+  return Status::Ok();
 }
 
 void RunDriver::Checkpoint(const std::string& treatment, std::uint32_t run,

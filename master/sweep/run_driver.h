@@ -54,7 +54,7 @@ class RunDriver {
  private:
   RunDriver(Neat neat, std::uint32_t generations, std::uint64_t seed);
   void BeginGeneration();
-  Result<bool> CompleteGeneration();
+  Status CompleteGeneration();
 
   Neat neat_;
   std::uint32_t generations_;

@@ -71,11 +71,115 @@ Result<std::optional<DispatcherConfig::Curve>> LoadCurve(const SweepRunOptions& 
   }
   if (!CurveAvailable()) return Error{"this libzmq was built without CURVE"};
   Result<CurveKeyPair> server = ReadSecretKeyFile(options.curve_secret_file);
-  if (!server) return Error{"--curve-secret " + server.error()};
+  if (!server) return server.failure().Within("--curve-secret ");
   Result<AllowList> authorized = ReadAuthorizedKeys(options.authorized_keys);
-  if (!authorized) return Error{"--authorized-keys " + authorized.error()};
+  if (!authorized) return authorized.failure().Within("--authorized-keys ");
   return std::optional<DispatcherConfig::Curve>(
       DispatcherConfig::Curve{std::move(server).value(), std::move(authorized).value()});
+}
+
+// The keys and the endpoint asked for, checked (resolved, allowed, bindable) before anything is
+// written.
+struct Listening {
+  std::optional<DispatcherConfig::Curve> curve;
+  std::string asked_bind;  // Resolved; empty when none was asked for.
+};
+
+Result<Listening> CheckListening(const SweepRunOptions& options) {
+  Result<std::optional<DispatcherConfig::Curve>> curve = LoadCurve(options);
+  if (!curve) return curve.failure();
+  Listening listening{std::move(curve).value(), {}};
+  if (options.bind.empty()) return listening;
+  Result<std::string> resolved = ResolveBindEndpoint(options.bind);
+  if (!resolved) return resolved.failure().Within("cannot listen on ");
+  listening.asked_bind = *resolved;
+  if (std::string refusal =
+          BindRefusal(listening.asked_bind, listening.curve.has_value(), options.insecure_bind);
+      !refusal.empty()) {
+    return Error{std::move(refusal)};
+  }
+  try {
+    zmq::context_t probe_context(1);
+    zmq::socket_t probe(probe_context, zmq::socket_type::router);
+    probe.set(zmq::sockopt::linger, 0);
+    probe.bind(listening.asked_bind);
+  } catch (const zmq::error_t& e) {
+    return Error{"cannot listen on " + options.bind + ": " + e.what()};
+  }
+  return listening;
+}
+
+// The sweep directory (created for `run`, opened for `resume`), locked, with its plan and the
+// checkpoints of what was done before.
+struct OpenedSweep {
+  SweepDir dir;
+  std::uint64_t epoch = 0;
+  SweepPlan plan;
+  std::map<std::uint32_t, pb::RunCheckpoint> checkpoints;
+};
+
+// For `run`, the sweep file read and checked, then the directory created with it (so that a
+// bad file leaves nothing behind); for `resume`, the directory and the sweep file in it.
+Result<std::pair<SweepDir, std::string>> CreateOrOpen(const SweepRunOptions& options) {
+  if (!options.sweep_file) {
+    Result<SweepDir> dir = SweepDir::Open(options.dir);
+    if (!dir) return dir.failure();
+    Result<std::string> text = dir->SweepText();
+    if (!text) return text.failure();
+    return std::make_pair(std::move(dir).value(), std::move(text).value());
+  }
+  Result<std::string> text = ReadFile(*options.sweep_file);
+  if (!text) return text.failure();
+  if (Result<SweepPlan> check = ParseSweep(*text, *options.sweep_file); !check) {
+    return check.failure();
+  }
+  Result<SweepDir> dir = SweepDir::Create(options.dir, *text);
+  if (!dir) return dir.failure();
+  return std::make_pair(std::move(dir).value(), std::move(text).value());
+}
+
+Result<OpenedSweep> OpenSweep(const SweepRunOptions& options) {
+  Result<std::pair<SweepDir, std::string>> opened = CreateOrOpen(options);
+  if (!opened) return opened.failure();
+  auto& [dir, text] = *opened;
+  Result<std::uint64_t> epoch = dir.LockAndBumpEpoch();
+  if (!epoch) return epoch.failure();
+  Result<SweepPlan> plan = ParseSweep(text, dir.path() + "/sweep.txtpb");
+  if (!plan) return plan.failure();
+  Result<std::map<std::uint32_t, pb::RunCheckpoint>> checkpoints = dir.LoadCheckpoints();
+  if (!checkpoints) return checkpoints.failure();
+  return OpenedSweep{std::move(dir), *epoch, std::move(plan).value(),
+                     std::move(checkpoints).value()};
+}
+
+// The endpoint asked for; on resume, the one used before, so that workers started elsewhere
+// find this master again; otherwise any free port on loopback.
+Result<std::string> ChooseEndpoint(const SweepRunOptions& options, const Listening& listening,
+                                   const SweepDir& dir) {
+  std::string bind = listening.asked_bind;
+  if (bind.empty() && !options.sweep_file) {
+    if (Result<std::string> previous = dir.ReadEndpoint(); previous) bind = *previous;
+  }
+  if (bind.empty()) bind = "tcp://127.0.0.1:*";
+  if (const std::string refusal =
+          BindRefusal(bind, listening.curve.has_value(), options.insecure_bind);
+      !refusal.empty()) {
+    return Error{refusal + " (the endpoint of the previous master; --bind picks another)"};
+  }
+  if (!listening.curve.has_value() && !IsLoopbackEndpoint(bind)) {
+    spdlog::warn(
+        "listening on {} without keys (--insecure-bind): any machine that reaches it can join "
+        "the sweep and send it results",
+        bind);
+  }
+  return bind;
+}
+
+// Local workers asked for; by default one per core without --bind and none with it.
+int LocalWorkerCount(const SweepRunOptions& options) {
+  if (options.local_workers >= 0) return options.local_workers;
+  if (!options.bind.empty()) return 0;
+  return static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
 }
 
 // Local workers under CURVE get a key pair made for this master alone, added to its allow-list
@@ -83,224 +187,128 @@ Result<std::optional<DispatcherConfig::Curve>> LoadCurve(const SweepRunOptions& 
 Result<std::vector<std::string>> LocalWorkerKeys(const SweepDir& dir,
                                                  DispatcherConfig::Curve& curve) {
   Result<CurveKeyPair> pair = GenerateCurveKeyPair();
-  if (!pair) return Error{pair.error()};
+  if (!pair) return Failure(pair.error());
   const std::string prefix = dir.path() + "/state/local-worker";
-  if (Result<bool> written = WriteKeyPair(prefix, *pair, /*overwrite=*/true); !written) {
-    return Error{written.error()};
+  if (Status written = WriteKeyPair(prefix, *pair, /*overwrite=*/true); !written) {
+    return written.failure();
   }
   const std::string master_key = dir.path() + "/state/master.pub";
-  if (Result<bool> written = WriteFileAtomically(master_key, curve.server.public_key + " master\n");
+  if (Status written = WriteFileAtomically(master_key, curve.server.public_key + " master\n");
       !written) {
-    return Error{written.error()};
+    return written.failure();
   }
   curve.authorized.Add(AuthorizedKey{pair->public_key, "local workers", prefix + ".pub"});
   return std::vector<std::string>{"--curve-secret", prefix + ".key", "--master-key", master_key};
 }
 
-}  // namespace
-
-int RunSweep(const SweepRunOptions& options, const std::atomic<bool>& stop) {
-  // Keys, and where the master may listen without them, before anything is written.
-  Result<std::optional<DispatcherConfig::Curve>> curve = LoadCurve(options);
-  if (!curve) {
-    spdlog::error("{}", curve.error());
-    return kSweepBadInput;
-  }
-
-  // An endpoint asked for is resolved and tried before anything is written.
-  std::string asked_bind = options.bind;
-  if (!asked_bind.empty()) {
-    Result<std::string> resolved = ResolveBindEndpoint(asked_bind);
-    if (!resolved) {
-      spdlog::error("cannot listen on {}", resolved.error());
-      return kSweepBadInput;
-    }
-    asked_bind = *resolved;
-    if (const std::string refusal =
-            BindRefusal(asked_bind, curve->has_value(), options.insecure_bind);
-        !refusal.empty()) {
-      spdlog::error("{}", refusal);
-      return kSweepBadInput;
-    }
-    try {
-      zmq::context_t probe_context(1);
-      zmq::socket_t probe(probe_context, zmq::socket_type::router);
-      probe.set(zmq::sockopt::linger, 0);
-      probe.bind(asked_bind);
-    } catch (const zmq::error_t& e) {
-      spdlog::error("cannot listen on {}: {}", options.bind, e.what());
-      return kSweepBadInput;
-    }
-  }
-
-  // The directory and the plan.
-  std::optional<SweepDir> dir;
-  std::string text;
-  if (options.sweep_file) {
-    Result<std::string> read = ReadFile(*options.sweep_file);
-    if (!read) {
-      spdlog::error("{}", read.error());
-      return kSweepBadInput;
-    }
-    text = *read;
-    Result<SweepPlan> check = ParseSweep(text, *options.sweep_file);
-    if (!check) {
-      spdlog::error("{}", check.error());
-      return kSweepBadInput;
-    }
-    Result<SweepDir> created = SweepDir::Create(options.dir, text);
-    if (!created) {
-      spdlog::error("{}", created.error());
-      return kSweepBadInput;
-    }
-    dir.emplace(std::move(created).value());
-  } else {
-    Result<SweepDir> opened = SweepDir::Open(options.dir);
-    if (!opened) {
-      spdlog::error("{}", opened.error());
-      return kSweepBadInput;
-    }
-    dir.emplace(std::move(opened).value());
-    Result<std::string> read = dir->SweepText();
-    if (!read) {
-      spdlog::error("{}", read.error());
-      return kSweepBadInput;
-    }
-    text = *read;
-  }
-  Result<std::uint64_t> epoch = dir->LockAndBumpEpoch();
-  if (!epoch) {
-    spdlog::error("{}", epoch.error());
-    return kSweepBadInput;
-  }
-  Result<SweepPlan> plan = ParseSweep(text, dir->path() + "/sweep.txtpb");
-  if (!plan) {
-    spdlog::error("{}", plan.error());
-    return kSweepBadInput;
-  }
-  Result<std::map<std::uint32_t, pb::RunCheckpoint>> checkpoints = dir->LoadCheckpoints();
-  if (!checkpoints) {
-    spdlog::error("{}", checkpoints.error());
-    return kSweepFailed;
-  }
-  SweepOptions sweep_options;
-  sweep_options.max_active_runs = options.max_active_runs;
-  sweep_options.cache = options.cache;
-  Result<SweepCore> core = SweepCore::Create(*plan, *checkpoints, sweep_options);
-  if (!core) {
-    spdlog::error("{}", core.error());
-    return kSweepFailed;
-  }
-  const std::size_t resumed = checkpoints->size();
-  checkpoints->clear();  // The core holds what it needs.
-
-  // The socket: the endpoint asked for; on resume, the one used before, so that workers
-  // started elsewhere find this master again.
-  std::string bind = asked_bind;
-  if (bind.empty() && !options.sweep_file) {
-    if (Result<std::string> previous = dir->ReadEndpoint(); previous) bind = *previous;
-  }
-  if (bind.empty()) bind = "tcp://127.0.0.1:*";
-  if (const std::string refusal = BindRefusal(bind, curve->has_value(), options.insecure_bind);
-      !refusal.empty()) {
-    spdlog::error("{} (the endpoint of the previous master; --bind picks another)", refusal);
-    return kSweepBadInput;
-  }
-  if (!curve->has_value() && !IsLoopbackEndpoint(bind)) {
-    spdlog::warn(
-        "listening on {} without keys (--insecure-bind): any machine that reaches it can join "
-        "the sweep and send it results",
-        bind);
-  }
-  const int local = options.local_workers >= 0
-                        ? options.local_workers
-                        : (options.bind.empty()
-                               ? static_cast<int>(std::max(1U, std::thread::hardware_concurrency()))
-                               : 0);
-  std::vector<std::string> local_worker_args;
-  if (curve->has_value() && local > 0) {
-    Result<std::vector<std::string>> args = LocalWorkerKeys(*dir, **curve);
-    if (!args) {
-      spdlog::error("{}", args.error());
-      return kSweepFailed;
-    }
-    local_worker_args = std::move(args).value();
-  }
-  zmq::context_t context(1);
-  DispatcherConfig config;
-  config.sweep_id = plan->sweep_id;
-  config.epoch = *epoch;
-  config.heartbeat_interval_s = options.heartbeat_interval_s;
-  config.job_deadline_s = options.job_deadline_s;
-  if (curve->has_value()) {
-    spdlog::info("CURVE on: master public key {}, {} authorized worker keys",
-                 (*curve)->server.public_key, (*curve)->authorized.size());
-  }
-  config.curve = std::move(*curve);
-  std::optional<Dispatcher> dispatcher;
-  try {
-    dispatcher.emplace(context, bind, config);
-  } catch (const zmq::error_t& e) {
-    spdlog::error("cannot listen on {}: {}", bind, e.what());
-    return kSweepBadInput;
-  }
-  if (Result<bool> written = dir->WriteEndpoint(dispatcher->endpoint()); !written) {
-    spdlog::error("{}", written.error());
-    return kSweepFailed;
-  }
-  spdlog::info("sweep {} ({} runs of {} generations, {} treatments) epoch {}: listening on {}{}",
-               plan->name.empty() ? plan->sweep_id : plan->name, plan->runs.size(),
-               plan->generations, plan->treatments.size(), *epoch, dispatcher->endpoint(),
-               resumed ? ", resuming " + std::to_string(resumed) + " runs" : std::string());
-
-  Result<LocalWorkers> workers = LocalWorkers::Start(
-      local, options.worker_binary.empty() ? DefaultWorkerBinary() : options.worker_binary,
-      dispatcher->endpoint(), dir->path() + "/state/logs", local_worker_args);
-  if (!workers) {
-    spdlog::error("{}", workers.error());
-    return kSweepFailed;
-  }
-  if (local > 0) spdlog::info("started {} local workers", local);
-
-  CoreSource source(*core);
-  ProgressLine progress(!options.quiet);
-  while (!core->Done() && !stop && !source.failed()) {
-    dispatcher->Poll(std::chrono::milliseconds(100), source);
-    for (const CompletedGeneration& done : core->TakeCompleted()) {
-      if (Result<bool> written = dir->WriteGeneration(*plan, done.run, *done.checkpoint);
+// Results in, jobs out, generations written, until the sweep is done, stopped, or fails.
+Status Drive(SweepCore& core, Dispatcher& dispatcher, LocalWorkers& workers,
+             const OpenedSweep& sweep, bool quiet, const std::atomic<bool>& stop) {
+  CoreSource source(core);
+  ProgressLine progress(!quiet);
+  while (!core.Done() && !stop && !source.failed()) {
+    dispatcher.Poll(std::chrono::milliseconds(100), source);
+    for (const CompletedGeneration& done : core.TakeCompleted()) {
+      if (Status written = sweep.dir.WriteGeneration(sweep.plan, done.run, *done.checkpoint);
           !written) {
-        spdlog::error("{}", written.error());
-        return kSweepFailed;
+        return written;
       }
-      LogGeneration(*plan, done);
+      LogGeneration(sweep.plan, done);
     }
-    workers->Reap();
-    progress.Update(core->Progress(), dispatcher->workers());
+    workers.Reap();
+    progress.Update(core.Progress(), dispatcher.workers());
   }
   progress.Finish();
-  const DispatcherCounters& c = dispatcher->counters();
+  const DispatcherCounters& c = dispatcher.counters();
   spdlog::info(
       "jobs sent {}, results {}, resent {}, stale {}, duplicates {}, unsolicited {}, faulty {}, "
       "deadlines missed {}, malformed {}, refused {}, keys refused {}, workers lost {}, cache hits "
       "{}, log lines left out {}",
       c.jobs_sent, c.results, c.resent, c.stale, c.duplicates, c.unsolicited, c.faulty,
       c.deadlines_missed, c.malformed, c.refused, c.keys_refused, c.workers_lost,
-      core->Progress().cache_hits, c.log_lines_suppressed);
-  if (source.failed()) return kSweepFailed;
+      core.Progress().cache_hits, c.log_lines_suppressed);
+  // The core's own error was logged as it happened (CoreSource).
+  if (source.failed()) return Failure("the sweep could not record a result; see above");
+  return Status::Ok();
+}
+
+// Goodbyes to the workers, a moment for them to leave, and local workers time to exit.
+void SayGoodbye(Dispatcher& dispatcher, SweepCore& core, LocalWorkers& workers) {
+  CoreSource source(core);
+  dispatcher.SayGoodbye();
+  for (int i = 0; i < 5; ++i) dispatcher.Poll(std::chrono::milliseconds(20), source);
+  workers.Wait(2.0);
+}
+
+}  // namespace
+
+Result<SweepEnd> RunSweep(const SweepRunOptions& options, const std::atomic<bool>& stop) {
+  Result<Listening> listening = CheckListening(options);
+  if (!listening) return listening.failure();
+  Result<OpenedSweep> sweep = OpenSweep(options);
+  if (!sweep) return sweep.failure();
+  SweepOptions sweep_options;
+  sweep_options.max_active_runs = options.max_active_runs;
+  sweep_options.cache = options.cache;
+  Result<SweepCore> core = SweepCore::Create(sweep->plan, sweep->checkpoints, sweep_options);
+  if (!core) return Failure(core.error());
+  const std::size_t resumed = sweep->checkpoints.size();
+  sweep->checkpoints.clear();  // The core holds what it needs.
+
+  Result<std::string> bind = ChooseEndpoint(options, *listening, sweep->dir);
+  if (!bind) return bind.failure();
+  const int local = LocalWorkerCount(options);
+  std::vector<std::string> local_worker_args;
+  if (listening->curve.has_value() && local > 0) {
+    Result<std::vector<std::string>> args = LocalWorkerKeys(sweep->dir, *listening->curve);
+    if (!args) return args.failure();
+    local_worker_args = std::move(args).value();
+  }
+  zmq::context_t context(1);
+  DispatcherConfig config;
+  config.sweep_id = sweep->plan.sweep_id;
+  config.epoch = sweep->epoch;
+  config.heartbeat_interval_s = options.heartbeat_interval_s;
+  config.job_deadline_s = options.job_deadline_s;
+  if (listening->curve.has_value()) {
+    spdlog::info("CURVE on: master public key {}, {} authorized worker keys",
+                 listening->curve->server.public_key, listening->curve->authorized.size());
+  }
+  config.curve = std::move(listening->curve);
+  std::optional<Dispatcher> dispatcher;
+  try {
+    dispatcher.emplace(context, *bind, config);
+  } catch (const zmq::error_t& e) {
+    return Error{"cannot listen on " + *bind + ": " + e.what()};
+  }
+  if (Status written = sweep->dir.WriteEndpoint(dispatcher->endpoint()); !written) {
+    return written.failure();
+  }
+  const SweepPlan& plan = sweep->plan;
+  spdlog::info("sweep {} ({} runs of {} generations, {} treatments) epoch {}: listening on {}{}",
+               plan.name.empty() ? plan.sweep_id : plan.name, plan.runs.size(), plan.generations,
+               plan.treatments.size(), sweep->epoch, dispatcher->endpoint(),
+               resumed ? ", resuming " + std::to_string(resumed) + " runs" : std::string());
+
+  Result<LocalWorkers> workers = LocalWorkers::Start(
+      local, options.worker_binary.empty() ? DefaultWorkerBinary() : options.worker_binary,
+      dispatcher->endpoint(), sweep->dir.path() + "/state/logs", local_worker_args);
+  if (!workers) return workers.failure();
+  if (local > 0) spdlog::info("started {} local workers", local);
+
+  if (Status driven = Drive(*core, *dispatcher, *workers, *sweep, options.quiet, stop); !driven) {
+    return driven.failure();
+  }
   if (!core->Done()) {
-    spdlog::warn("stopped; `ribo-master resume {}` continues the sweep", dir->path());
-    return kSweepStopped;
+    spdlog::warn("stopped; `ribo-master resume {}` continues the sweep", sweep->dir.path());
+    return SweepEnd::kStopped;
   }
-  if (Result<bool> written = dir->WriteSummary(*plan, core->final_best()); !written) {
-    spdlog::error("{}", written.error());
-    return kSweepFailed;
+  if (Status written = sweep->dir.WriteSummary(plan, core->final_best()); !written) {
+    return written.failure();
   }
-  dispatcher->SayGoodbye();
-  // Give the goodbyes a moment to leave, and local workers time to exit by themselves.
-  for (int i = 0; i < 5; ++i) dispatcher->Poll(std::chrono::milliseconds(20), source);
-  workers->Wait(2.0);
-  spdlog::info("sweep done: {}/summary.csv", dir->path());
-  return kSweepDone;
+  SayGoodbye(*dispatcher, *core, *workers);
+  spdlog::info("sweep done: {}/summary.csv", sweep->dir.path());
+  return SweepEnd::kDone;
 }
 
 }  // namespace ribo

@@ -8,6 +8,8 @@
 #include <optional>
 #include <string>
 
+#include "common/util/result.h"
+
 namespace ribo {
 
 struct SweepRunOptions {
@@ -28,11 +30,14 @@ struct SweepRunOptions {
   bool insecure_bind = false;  // Allow a non-loopback --bind without keys (with a warning).
 };
 
-inline constexpr int kSweepDone = 0;
-inline constexpr int kSweepFailed = 1;
-inline constexpr int kSweepBadInput = 2;
-inline constexpr int kSweepStopped = 130;  // Interrupted; `resume` continues it.
+// How a sweep that did not fail ended.
+enum class SweepEnd : std::uint8_t {
+  kDone,
+  kStopped,  // By `stop`; `resume` continues it.
+};
 
-int RunSweep(const SweepRunOptions& options, const std::atomic<bool>& stop);
+// An error is bad input (the sweep file, the directory, an option: ErrorKind::kInvalidInput) or
+// a failure to go on (a write, a worker binary that will not start: ErrorKind::kFailed).
+Result<SweepEnd> RunSweep(const SweepRunOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace ribo

@@ -35,7 +35,7 @@ Result<SweepCore> SweepCore::Create(const SweepPlan& plan,
                    ", which the sweep does not have"};
     const TreatmentPlan& treatment = plan.treatments[plan.runs[run].treatment];
     Result<RunDriver> driver = RunDriver::Restore(treatment, plan.generations, checkpoint);
-    if (!driver) return Error{RunName(plan, plan.runs[run]) + ": " + driver.error()};
+    if (!driver) return driver.failure().Within(RunName(plan, plan.runs[run]) + ": ");
     core.generations_done_ += driver->records().size();
     core.evaluations_ += driver->records().empty() ? 0 : driver->records().back().evaluations();
     if (!driver->records().empty()) {
@@ -53,19 +53,19 @@ Result<SweepCore> SweepCore::Create(const SweepPlan& plan,
   core.next_run_ = checkpoints.empty() ? 0 : checkpoints.rbegin()->first + 1;
   for (std::uint32_t run = 0; run < core.next_run_; ++run) {
     if (!checkpoints.contains(run)) {
-      if (Result<bool> started = core.StartRun(run); !started) return Error{started.error()};
+      if (Status started = core.StartRun(run); !started) return started.failure();
     }
   }
   return core;
 }
 
-Result<bool> SweepCore::StartRun(std::uint32_t run) {
+Status SweepCore::StartRun(std::uint32_t run) {
   const RunId id = plan_.runs[run];
   Result<RunDriver> driver =
       RunDriver::Start(plan_.treatments[id.treatment], plan_.generations, RunSeed(plan_, id));
-  if (!driver) return Error{RunName(plan_, id) + ": " + driver.error()};
+  if (!driver) return driver.failure().Within(RunName(plan_, id) + ": ");
   active_.emplace(run, std::move(driver).value());
-  return true;
+  return Status::Ok();
 }
 
 std::optional<OutgoingJob> SweepCore::NextJob() {
@@ -112,9 +112,7 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
     message.mutable_key()->set_individual(job.key.individual);
     if (options_.cache) {
       Result<Network> network = Network::Compile(*job.genome);
-      std::optional<std::string> problem =
-          network ? CheckRibbonNetwork(*network, treatment.layout) : network.error();
-      if (problem) {
+      if (!network || !CheckRibbonNetwork(*network, treatment.layout)) {
         // NEAT keeps genomes valid, so this is a bug; the robot scores 0 rather than stall the run.
         JobOutcome invalid;
         invalid.status = pb::INVALID_INPUT;
@@ -148,8 +146,8 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
   }
 }
 
-std::optional<std::string> SweepCore::Implausible(const pb::EvaluationResult& result,
-                                                  const std::string& pattern) const {
+Status SweepCore::Implausible(const pb::EvaluationResult& result,
+                              const std::string& pattern) const {
   const TreatmentPlan& treatment = plan_.treatments[plan_.runs[result.key().run()].treatment];
   const RibbonLayout& layout = treatment.layout;
   switch (result.status()) {
@@ -158,45 +156,49 @@ std::optional<std::string> SweepCore::Implausible(const pb::EvaluationResult& re
       // body beyond the instability limit.
       const double bound = 3.0 * treatment.simulation.instability_limit_m();
       if (!std::isfinite(result.fitness()) || std::fabs(result.fitness()) > bound) {
-        return "fitness " + std::to_string(result.fitness()) +
-               " is impossible (|F| <= " + std::to_string(bound) + ")";
+        return Error{"fitness " + std::to_string(result.fitness()) +
+                     " is impossible (|F| <= " + std::to_string(bound) + ")"};
       }
       break;
     }
     case pb::FOLD_COLLISION:
       if (layout.collisions == CollisionMode::kOff)
-        return "a fold collision, but the treatment has no fold check";
+        return Error{"a fold collision, but the treatment has no fold check"};
       break;
     case pb::UNSTABLE:
     case pb::INVALID_INPUT:
       break;
     default:
-      return "status " + std::to_string(static_cast<int>(result.status())) + " is unknown";
+      return Error{"status " + std::to_string(static_cast<int>(result.status())) + " is unknown"};
   }
-  if (result.status() == pb::INVALID_INPUT) return std::nullopt;  // Says nothing of a robot.
+  if (result.status() == pb::INVALID_INPUT) return Status::Ok();  // Says nothing of a robot.
   const std::uint32_t segments = result.segments();
   const bool length_fits = layout.variable ? segments >= layout.variable->min_segments &&
                                                  segments <= layout.variable->max_segments &&
                                                  segments % layout.motor_spacing == 0
                                            : segments == layout.segments;
-  if (!length_fits) return std::to_string(segments) + " segments do not fit the treatment's ribbon";
-  if (result.motors() != MotorCount(segments, layout.motor_spacing))
-    return std::to_string(result.motors()) + " motors on " + std::to_string(segments) + " segments";
+  if (!length_fits) {
+    return Error{std::to_string(segments) + " segments do not fit the treatment's ribbon"};
+  }
+  if (result.motors() != MotorCount(segments, layout.motor_spacing)) {
+    return Error{std::to_string(result.motors()) + " motors on " + std::to_string(segments) +
+                 " segments"};
+  }
   if (!pattern.empty()) {
-    if (result.fold_pattern() != pattern) return "a fold pattern other than the job's";
+    if (result.fold_pattern() != pattern) return Error{"a fold pattern other than the job's"};
   } else if (!ParseFoldPattern(result.fold_pattern(), layout.motor_spacing) ||
              result.fold_pattern().size() != segments) {
-    return "a fold pattern that is not one of " + std::to_string(segments) + " segments";
+    return Error{"a fold pattern that is not one of " + std::to_string(segments) + " segments"};
   }
-  return std::nullopt;
+  return Status::Ok();
 }
 
 Result<Acceptance> SweepCore::Accept(const pb::EvaluationResult& result) {
   const std::uint32_t run = result.key().run();
   const auto pending = pending_.find({run, result.key().generation(), result.key().individual()});
   if (pending == pending_.end() || !active_.count(run)) return Acceptance{};
-  if (std::optional<std::string> problem = Implausible(result, pending->second))
-    return Acceptance{true, *problem};
+  if (Status plausible = Implausible(result, pending->second); !plausible)
+    return Acceptance{true, plausible.error()};
   // With the cache, the outcome is the pattern this core decoded.
   const std::string pattern = options_.cache ? std::move(pending->second) : result.fold_pattern();
   pending_.erase(pending);
@@ -210,7 +212,7 @@ Result<Acceptance> SweepCore::Accept(const pb::EvaluationResult& result) {
   }
   Result<bool> recorded =
       Record(run, JobKey{result.key().generation(), result.key().individual()}, outcome);
-  if (!recorded) return Error{recorded.error()};
+  if (!recorded) return recorded.failure();
   return Acceptance{};
 }
 
@@ -220,8 +222,9 @@ Result<bool> SweepCore::Record(std::uint32_t run, const JobKey& key, const JobOu
   RunDriver& driver = it->second;
   Result<bool> completed = driver.Report(key, outcome);
   if (!completed) {
-    return Error{RunName(plan_, plan_.runs[run]) + " generation " + std::to_string(key.generation) +
-                 " individual " + std::to_string(key.individual) + ": " + completed.error()};
+    return completed.failure().Within(RunName(plan_, plan_.runs[run]) + " generation " +
+                                      std::to_string(key.generation) + " individual " +
+                                      std::to_string(key.individual) + ": ");
   }
   ++evaluations_;
   if (!*completed) return false;

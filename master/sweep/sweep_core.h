@@ -93,13 +93,12 @@ class SweepCore {
  private:
   SweepCore(const SweepPlan& plan, const SweepOptions& options);
   // Starts run `run` (an index in the plan) from its seed.
-  Result<bool> StartRun(std::uint32_t run);
+  Status StartRun(std::uint32_t run);
   // Decodes, answers from the cache or queues the jobs a run hands out.
   void Enqueue(std::uint32_t run, const std::vector<Job>& jobs);
   // Why `result` cannot be the outcome of the job whose pattern the core decoded (empty when
   // the cache is off), or nothing.
-  std::optional<std::string> Implausible(const ::ribo::v1::EvaluationResult& result,
-                                         const std::string& pattern) const;
+  Status Implausible(const ::ribo::v1::EvaluationResult& result, const std::string& pattern) const;
   Result<bool> Record(std::uint32_t run, const JobKey& key, const JobOutcome& outcome);
   void Refill();
 

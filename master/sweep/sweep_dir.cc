@@ -40,33 +40,33 @@ std::string Number(double v) {
 
 }  // namespace
 
-Result<bool> WriteFileAtomically(const std::string& path, const std::string& contents) {
+Status WriteFileAtomically(const std::string& path, const std::string& contents) {
   const std::string tmp = path + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return Error{Errno("cannot create", tmp)};
+  if (fd < 0) return Failure(Errno("cannot create", tmp));
   std::size_t written = 0;
   while (written < contents.size()) {
     const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
     if (n < 0) {
       if (errno == EINTR) continue;
       ::close(fd);
-      return Error{Errno("write failed", tmp)};
+      return Failure(Errno("write failed", tmp));
     }
     written += static_cast<std::size_t>(n);
   }
   if (::fsync(fd) != 0) {
     ::close(fd);
-    return Error{Errno("fsync failed", tmp)};
+    return Failure(Errno("fsync failed", tmp));
   }
   ::close(fd);
-  if (::rename(tmp.c_str(), path.c_str()) != 0) return Error{Errno("rename failed", path)};
+  if (::rename(tmp.c_str(), path.c_str()) != 0) return Failure(Errno("rename failed", path));
   const std::string parent = fs::path(path).parent_path().string();
   const int dir = ::open(parent.empty() ? "." : parent.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dir >= 0) {
     ::fsync(dir);
     ::close(dir);
   }
-  return true;
+  return Status::Ok();
 }
 
 Result<std::string> ReadFile(const std::string& path) {
@@ -83,11 +83,11 @@ Result<SweepDir> SweepDir::Create(const std::string& dir, const std::string& swe
     return Error{dir + ": already holds a sweep; use `ribo-master resume " + dir + "`"};
   }
   fs::create_directories(dir + "/state", error);
-  if (error) return Error{dir + ": cannot create: " + error.message()};
+  if (error) return Failure(dir + ": cannot create: " + error.message());
   fs::create_directories(dir + "/runs", error);
-  if (error) return Error{dir + "/runs: cannot create: " + error.message()};
-  if (Result<bool> written = WriteFileAtomically(dir + "/sweep.txtpb", sweep_text); !written) {
-    return Error{written.error()};
+  if (error) return Failure(dir + "/runs: cannot create: " + error.message());
+  if (Status written = WriteFileAtomically(dir + "/sweep.txtpb", sweep_text); !written) {
+    return written.failure();
   }
   return SweepDir(dir);
 }
@@ -103,18 +103,19 @@ Result<std::string> SweepDir::SweepText() const { return ReadFile(dir_ + "/sweep
 Result<std::uint64_t> SweepDir::LockAndBumpEpoch() {
   const std::string lock_path = dir_ + "/state/lock";
   const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) return Error{Errno("cannot open", lock_path)};
+  if (fd < 0) return Failure(Errno("cannot open", lock_path));
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     char holder[32] = {};
     const ssize_t n = ::pread(fd, holder, sizeof(holder) - 1, 0);
     ::close(fd);
+    // The directory asked for is taken: bad input, like one that already holds a sweep.
     return Error{dir_ + ": another master is running this sweep" +
                  (n > 0 ? std::string(" (pid ") + holder + ")" : std::string())};
   }
   const std::string pid = std::to_string(::getpid());
   if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.data(), pid.size(), 0) < 0) {
     ::close(fd);
-    return Error{Errno("cannot write", lock_path)};
+    return Failure(Errno("cannot write", lock_path));
   }
   lock_fd_ = std::shared_ptr<int>(new int(fd), [](const int* p) {
     ::close(*p);
@@ -126,10 +127,9 @@ Result<std::uint64_t> SweepDir::LockAndBumpEpoch() {
     epoch = std::strtoull(text->c_str(), nullptr, 10);
   }
   ++epoch;
-  if (Result<bool> written =
-          WriteFileAtomically(dir_ + "/state/epoch", std::to_string(epoch) + "\n");
+  if (Status written = WriteFileAtomically(dir_ + "/state/epoch", std::to_string(epoch) + "\n");
       !written) {
-    return Error{written.error()};
+    return written.failure();
   }
   return epoch;
 }
@@ -146,13 +146,13 @@ Result<std::map<std::uint32_t, pb::RunCheckpoint>> SweepDir::LoadCheckpoints() c
       continue;
     }
     Result<std::string> bytes = ReadFile(entry.path().string());
-    if (!bytes) return Error{bytes.error()};
+    if (!bytes) return bytes.failure();
     pb::RunCheckpoint checkpoint;
     if (!checkpoint.ParseFromString(*bytes))
       return Error{entry.path().string() + ": not a run checkpoint"};
     checkpoints.emplace(run, std::move(checkpoint));
   }
-  if (error) return Error{dir_ + "/state: " + error.message()};
+  if (error) return Failure(dir_ + "/state: " + error.message());
   return checkpoints;
 }
 
@@ -170,10 +170,9 @@ std::string RunCsv(const pb::RunCheckpoint& checkpoint) {
   return csv;
 }
 
-Result<bool> SweepDir::WriteGeneration(const SweepPlan& plan, std::uint32_t run,
-                                       const pb::RunCheckpoint& checkpoint) const {
-  if (Result<bool> ok =
-          WriteFileAtomically(CheckpointPath(dir_, run), checkpoint.SerializeAsString());
+Status SweepDir::WriteGeneration(const SweepPlan& plan, std::uint32_t run,
+                                 const pb::RunCheckpoint& checkpoint) const {
+  if (Status ok = WriteFileAtomically(CheckpointPath(dir_, run), checkpoint.SerializeAsString());
       !ok) {
     return ok;
   }
@@ -181,9 +180,9 @@ Result<bool> SweepDir::WriteGeneration(const SweepPlan& plan, std::uint32_t run,
   const std::string base = dir_ + "/runs/" + RunName(plan, id);
   std::error_code error;
   fs::create_directories(fs::path(base).parent_path(), error);
-  if (error) return Error{base + ": cannot create its directory: " + error.message()};
-  if (Result<bool> ok = WriteFileAtomically(base + ".csv", RunCsv(checkpoint)); !ok) return ok;
-  if (!checkpoint.has_best_genome()) return true;
+  if (error) return Failure(base + ": cannot create its directory: " + error.message());
+  if (Status ok = WriteFileAtomically(base + ".csv", RunCsv(checkpoint)); !ok) return ok;
+  if (!checkpoint.has_best_genome()) return Status::Ok();
   std::string genome;
   google::protobuf::TextFormat::PrintToString(checkpoint.best_genome(), &genome);
   const std::string header = "# Best genome of " + RunName(plan, id) + ": fitness " +
@@ -194,8 +193,8 @@ Result<bool> SweepDir::WriteGeneration(const SweepPlan& plan, std::uint32_t run,
   return WriteFileAtomically(base + ".best.txtpb", header + genome);
 }
 
-Result<bool> SweepDir::WriteSummary(const SweepPlan& plan,
-                                    const std::vector<std::optional<double>>& final_best) const {
+Status SweepDir::WriteSummary(const SweepPlan& plan,
+                              const std::vector<std::optional<double>>& final_best) const {
   std::string csv =
       "treatment,segments,motor_spacing,collisions,runs,runs_finished,mean_best_fitness,sd_best_"
       "fitness\n";
@@ -223,7 +222,7 @@ Result<bool> SweepDir::WriteSummary(const SweepPlan& plan,
   return WriteFileAtomically(dir_ + "/summary.csv", csv);
 }
 
-Result<bool> SweepDir::WriteEndpoint(const std::string& endpoint) const {
+Status SweepDir::WriteEndpoint(const std::string& endpoint) const {
   return WriteFileAtomically(dir_ + "/endpoint", endpoint + "\n");
 }
 

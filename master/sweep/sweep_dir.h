@@ -25,7 +25,7 @@ namespace ribo {
 
 // Writes `contents` to `path` atomically: a temporary file beside it, fsync, rename, fsync of
 // the directory.
-Result<bool> WriteFileAtomically(const std::string& path, const std::string& contents);
+Status WriteFileAtomically(const std::string& path, const std::string& contents);
 Result<std::string> ReadFile(const std::string& path);
 
 class SweepDir {
@@ -45,12 +45,12 @@ class SweepDir {
   Result<std::map<std::uint32_t, ::ribo::v1::RunCheckpoint>> LoadCheckpoints() const;
 
   // The checkpoint, then the run's CSV and best genome.
-  Result<bool> WriteGeneration(const SweepPlan& plan, std::uint32_t run,
-                               const ::ribo::v1::RunCheckpoint& checkpoint) const;
+  Status WriteGeneration(const SweepPlan& plan, std::uint32_t run,
+                         const ::ribo::v1::RunCheckpoint& checkpoint) const;
   // `final_best` holds, by run index, the final best fitness of each finished run.
-  Result<bool> WriteSummary(const SweepPlan& plan,
-                            const std::vector<std::optional<double>>& final_best) const;
-  Result<bool> WriteEndpoint(const std::string& endpoint) const;
+  Status WriteSummary(const SweepPlan& plan,
+                      const std::vector<std::optional<double>>& final_best) const;
+  Status WriteEndpoint(const std::string& endpoint) const;
   Result<std::string> ReadEndpoint() const;
 
  private:

@@ -11,7 +11,6 @@
 #include "common/proto/message_io.h"
 #include "common/util/rng.h"
 #include "master/neat/neat_proto.h"
-#include "worker/evaluate_job.h"
 
 namespace ribo {
 namespace {
@@ -71,8 +70,8 @@ class Locator {
 Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source) {
   pb::Sweep sweep;
   TextFormat::ParseInfoTree tree;
-  if (Result<bool> parsed = ParseTextWithLocations(text, source, &sweep, &tree); !parsed)
-    return Error{parsed.error()};
+  if (Status parsed = ParseTextWithLocations(text, source, &sweep, &tree); !parsed)
+    return parsed.failure();
   const Locator where(source, tree);
 
   SweepPlan plan;
@@ -109,16 +108,16 @@ Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source) {
     t.simulation = treatment.simulation();
 
     Result<RibbonLayout> layout = LayoutFromProto(t.ribbon);
-    if (!layout) return Error{where.At(i, "ribbon") + ": " + label + ": " + layout.error()};
+    if (!layout) return layout.failure().Within(where.At(i, "ribbon") + ": " + label + ": ");
     t.layout = *layout;
     Result<FoldingConfig> folding = FoldingFromProto(t.simulation);
-    if (!folding) return Error{where.At(i, "simulation") + ": " + label + ": " + folding.error()};
+    if (!folding) return folding.failure().Within(where.At(i, "simulation") + ": " + label + ": ");
     t.folding = *folding;
     if (Result<PhysicsConfig> physics = PhysicsFromProto(t.simulation); !physics) {
-      return Error{where.At(i, "simulation") + ": " + label + ": " + physics.error()};
+      return physics.failure().Within(where.At(i, "simulation") + ": " + label + ": ");
     }
     Result<NeatConfig> neat = NeatConfigFromProto(treatment.neat());
-    if (!neat) return Error{where.At(i, "neat") + ": " + label + ": " + neat.error()};
+    if (!neat) return neat.failure().Within(where.At(i, "neat") + ": " + label + ": ");
     t.neat = *neat;
     for (std::uint32_t r = 0; r < t.runs; ++r)
       plan.runs.push_back(RunId{static_cast<std::uint32_t>(i), r});

@@ -6,7 +6,7 @@ ribo_add_test(common_unit_tests LABEL unit
   LIBS ribo_common)
 ribo_add_test(common_proto_tests LABEL unit
   SOURCES convert_test.cc
-  LIBS ribo_common_proto)
+  LIBS ribo_common_proto ribo_schema_walk)
 ribo_add_test(common_envelope_test LABEL unit
   SOURCES envelope_test.cc
   LIBS ribo_envelope)

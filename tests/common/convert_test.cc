@@ -1,4 +1,4 @@
-// Schema messages <-> structs, and the schema defaults matching SPEC.md's struct defaults.
+// Schema messages <-> structs, and the schema defaults matching the structs' (docs/model.md).
 #include "common/proto/convert.h"
 
 #include <gmock/gmock.h>
@@ -7,11 +7,14 @@
 #include "common/proto/message_io.h"
 #include "common/ribbon/seed_genome.h"
 #include "common/util/rng.h"
+#include "tests/support/schema_walk.h"
 
 namespace ribo {
 namespace {
 
+using ::testing::ElementsAre;
 using ::testing::HasSubstr;
+using ::testing::IsEmpty;
 
 TEST(Convert, GenomeRoundTrips) {
   Genome genome = RibbonSeedGenome(true, 0.5);
@@ -93,9 +96,49 @@ TEST(Convert, LayoutRoundTripsAndIsValidated) {
   EXPECT_THAT(LayoutFromProto(bad).error(), HasSubstr("ribbon.segments 100"));
 }
 
+// Every field of the simulation spec, set off its default by walking the descriptor, survives
+// the conversion to structs and back: a field added to the schema but not to a conversion fails.
+TEST(Convert, EverySimulationFieldRoundTrips) {
+  pb::SimulationSpec spec;
+  testing::SetUnsetFieldsOffDefault(&spec);
+  ASSERT_THAT(testing::FieldsAtDefault(spec), IsEmpty());
+  Result<FoldingConfig> folding = FoldingFromProto(spec);
+  ASSERT_TRUE(folding.ok()) << folding.error();
+  Result<PhysicsConfig> physics = PhysicsFromProto(spec);
+  ASSERT_TRUE(physics.ok()) << physics.error();
+  pb::SimulationSpec back;
+  FoldingToProto(*folding, &back);
+  PhysicsToProto(*physics, &back);
+  EXPECT_EQ(testing::Differences(spec, back), "");
+}
+
+TEST(Convert, EveryRibbonFieldRoundTripsForBothLengths) {
+  pb::RibbonSpec fixed;
+  fixed.set_segments(62);  // A multiple of the spacing the walk picks (31).
+  pb::RibbonSpec variable;
+  variable.mutable_variable()->set_min_segments(62);
+  variable.mutable_variable()->set_max_segments(310);
+  for (pb::RibbonSpec spec : {fixed, variable}) {
+    testing::SetUnsetFieldsOffDefault(&spec);
+    ASSERT_THAT(testing::FieldsAtDefault(spec), IsEmpty()) << spec.ShortDebugString();
+    Result<RibbonLayout> layout = LayoutFromProto(spec);
+    ASSERT_TRUE(layout.ok()) << layout.error();
+    EXPECT_EQ(testing::Differences(spec, LayoutToProto(*layout)), "");
+  }
+}
+
+TEST(SchemaWalk, FindsWhatIsLeftAtItsDefault) {
+  // The walk itself: an unset field and a field set to its default are both reported.
+  pb::SimulationSpec spec;
+  testing::SetUnsetFieldsOffDefault(&spec);
+  spec.clear_erp();
+  spec.set_steps(1500);
+  EXPECT_THAT(testing::FieldsAtDefault(spec), ElementsAre("steps", "erp"));
+}
+
 TEST(MessageIo, TextFormatErrorsNameLineAndColumn) {
   pb::Genome genome;
-  Result<bool> parsed = ParseMessage("id: 3\nnodes { id: 1 kindd: INPUT }\n", "g.txtpb", &genome);
+  Status parsed = ParseMessage("id: 3\nnodes { id: 1 kindd: INPUT }\n", "g.txtpb", &genome);
   ASSERT_FALSE(parsed.ok());
   EXPECT_THAT(parsed.error(), HasSubstr("g.txtpb:2:"));
   EXPECT_THAT(parsed.error(), HasSubstr("kindd"));
@@ -103,7 +146,7 @@ TEST(MessageIo, TextFormatErrorsNameLineAndColumn) {
 
 TEST(MessageIo, ReadsJsonToo) {
   pb::Genome genome;
-  Result<bool> parsed =
+  Status parsed =
       ParseMessage(R"({"id": 4, "nodes": [{"id": 0, "kind": "INPUT"}]})", "g.json", &genome);
   ASSERT_TRUE(parsed.ok()) << parsed.error();
   EXPECT_EQ(genome.id(), 4u);

@@ -104,7 +104,7 @@ TEST(CurveKeys, WrittenPairsReadBackWithModes) {
   ASSERT_TRUE(public_key) << public_key.error();
   EXPECT_EQ(*public_key, kPublic);
   // No silent overwrite.
-  Result<bool> again = WriteKeyPair(prefix, CurveKeyPair{kPublic, kSecret}, false);
+  Status again = WriteKeyPair(prefix, CurveKeyPair{kPublic, kSecret}, false);
   ASSERT_FALSE(again);
   EXPECT_THAT(again.error(), HasSubstr("worker-1.key: exists; give --force"));
   EXPECT_TRUE(WriteKeyPair(prefix, CurveKeyPair{kPublic, kSecret}, true));

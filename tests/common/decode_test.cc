@@ -1,4 +1,4 @@
-// Decoding CPPN outputs into folds and ribbon lengths (SPEC.md "CPPN query and folds").
+// Decoding CPPN outputs into folds and ribbon lengths (docs/model.md "CPPN query and folds").
 #include "common/ribbon/decode.h"
 
 #include <gtest/gtest.h>
@@ -107,7 +107,7 @@ TEST(Decode, VariableLengthQueriesOutputM) {
   RibbonLayout layout;
   layout.variable = LengthRange{60, 300};
   layout.motor_spacing = 15;
-  ASSERT_FALSE(CheckRibbonNetwork(*net, layout).has_value());
+  ASSERT_TRUE(CheckRibbonNetwork(*net, layout).ok());
   EXPECT_EQ(DecodeRibbon(net.value(), layout, 0.4).size(), 300u);
 }
 
@@ -118,11 +118,11 @@ TEST(Decode, OutputsMustBeBipolarSigmoids) {
     if (variable) layout.variable = LengthRange{};
     Result<Network> seed = Network::Compile(genome);
     ASSERT_TRUE(seed.ok()) << seed.error();
-    EXPECT_FALSE(CheckRibbonNetwork(*seed, layout).has_value());
+    EXPECT_TRUE(CheckRibbonNetwork(*seed, layout).ok());
     genome.nodes.back().activation = Activation::kSigmoid;  // The last output: lr or m.
     Result<Network> net = Network::Compile(genome);
     ASSERT_TRUE(net.ok()) << net.error();
-    EXPECT_EQ(CheckRibbonNetwork(*net, layout).value_or(""),
+    EXPECT_EQ(CheckRibbonNetwork(*net, layout).error(),
               variable
                   ? "node gene 5 (output m) has activation SIGMOID; outputs use BIPOLAR_SIGMOID"
                   : "node gene 4 (output lr) has activation SIGMOID; outputs use "
@@ -132,7 +132,7 @@ TEST(Decode, OutputsMustBeBipolarSigmoids) {
   genome.nodes[3].activation = Activation::kIdentity;  // ud.
   Result<Network> net = Network::Compile(genome);
   ASSERT_TRUE(net.ok()) << net.error();
-  EXPECT_EQ(CheckRibbonNetwork(*net, RibbonLayout{}).value_or(""),
+  EXPECT_EQ(CheckRibbonNetwork(*net, RibbonLayout{}).error(),
             "node gene 3 (output ud) has activation IDENTITY; outputs use BIPOLAR_SIGMOID");
 }
 
@@ -141,8 +141,8 @@ TEST(Decode, NetworkMustMatchTheLayout) {
   ASSERT_TRUE(fixed.ok());
   RibbonLayout variable;
   variable.variable = LengthRange{};
-  EXPECT_TRUE(CheckRibbonNetwork(*fixed, variable).has_value());
-  EXPECT_FALSE(CheckRibbonNetwork(*fixed, RibbonLayout{}).has_value());
+  EXPECT_FALSE(CheckRibbonNetwork(*fixed, variable).ok());
+  EXPECT_TRUE(CheckRibbonNetwork(*fixed, RibbonLayout{}).ok());
 }
 
 }  // namespace

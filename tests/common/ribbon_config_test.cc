@@ -17,13 +17,13 @@ RibbonLayout Fixed(std::uint32_t segments, std::uint32_t spacing) {
 }
 
 TEST(RibbonConfig, FixedLengthAboveTheSanityLimitIsRejected) {
-  EXPECT_FALSE(ValidateLayout(Fixed(kMaxSegments, 10)).has_value());
+  EXPECT_TRUE(ValidateLayout(Fixed(kMaxSegments, 10)).ok());
   // A multiple of the spacing, so only the limit stops it (it would otherwise allocate ~4e9
   // segments).
   const auto huge = ValidateLayout(Fixed(4294967280u, 10));
-  ASSERT_TRUE(huge.has_value());
-  EXPECT_EQ(*huge, "ribbon.segments 4294967280 exceeds the limit of 10000 segments");
-  EXPECT_THAT(ValidateLayout(Fixed(kMaxSegments + 10, 10)).value_or(""),
+  ASSERT_FALSE(huge.ok());
+  EXPECT_EQ(huge.error(), "ribbon.segments 4294967280 exceeds the limit of 10000 segments");
+  EXPECT_THAT(ValidateLayout(Fixed(kMaxSegments + 10, 10)).error(),
               HasSubstr("ribbon.segments 10010 exceeds the limit of 10000"));
 }
 
@@ -31,9 +31,9 @@ TEST(RibbonConfig, VariableMaximumAboveTheSanityLimitIsRejected) {
   RibbonLayout layout;
   layout.motor_spacing = 30;
   layout.variable = LengthRange{60, kMaxSegments};
-  EXPECT_FALSE(ValidateLayout(layout).has_value());
+  EXPECT_TRUE(ValidateLayout(layout).ok());
   layout.variable = LengthRange{60, 4294967280u};
-  EXPECT_THAT(ValidateLayout(layout).value_or(""),
+  EXPECT_THAT(ValidateLayout(layout).error(),
               HasSubstr("ribbon.variable.max_segments 4294967280 exceeds the limit of 10000"));
 }
 

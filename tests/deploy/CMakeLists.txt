@@ -1,5 +1,14 @@
-# Tests of deploy/: Slurm for real on a one-node cluster started by the test, and the files for
-# containers, Kubernetes and systemd parsed and checked against the binaries' options.
+# Tests of deploy/: Slurm for real on a one-node cluster started by the test, the files for
+# containers, Kubernetes and systemd parsed and checked against the binaries' options, and the
+# Debian package installed into a scratch root and run.
+add_test(NAME sweep_cost_tool
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cost_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(sweep_cost_tool PROPERTIES LABELS multiprocess TIMEOUT 60)
+
+# The rest run ribo-master: not in a worker-only build (RIBO_BUILD_MASTER=OFF).
+if(NOT RIBO_BUILD_MASTER)
+  return()
+endif()
 add_test(NAME slurm_sweep
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${PROJECT_BINARY_DIR})
 # Alone: it starts daemons and sweeps of its own, and times them.
@@ -9,10 +18,16 @@ add_test(NAME deploy_files
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/deploy_files_test.py
           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(deploy_files PROPERTIES LABELS multiprocess TIMEOUT 120)
-add_test(NAME sweep_cost_tool
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cost_test.py ${PROJECT_SOURCE_DIR})
-set_tests_properties(sweep_cost_tool PROPERTIES LABELS multiprocess TIMEOUT 60)
 # Network faults between a master and two workers in network namespaces (root; skipped without).
 add_test(NAME netns_faults
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(netns_faults PROPERTIES LABELS multiprocess TIMEOUT 300 SKIP_RETURN_CODE 77)
+# The .deb that cpack makes from this build's install rules, unpacked into a scratch root: its
+# Depends, and the installed programs run (a tiny sweep and its report). Skipped without cpack or
+# dpkg-deb; not for sanitizer builds, whose programs link the sanitizers' runtimes.
+if(NOT RIBO_SANITIZE)
+  add_test(NAME deb_package
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR}
+            ${CMAKE_CPACK_COMMAND})
+  set_tests_properties(deb_package PROPERTIES LABELS multiprocess TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """The deploy files that cannot run here (container, Kubernetes, systemd) and the Slurm scripts,
 parsed and checked against the real binaries: every --flag they pass is one the binary accepts,
-ports, volumes and key mounts agree, the container runs as the user Kubernetes expects, and the
-runtime image installs every shared library the binaries link.
+ports, volumes and key mounts agree, the container runs as the user Kubernetes expects, the
+runtime images install every shared library the binaries link, and the worker-only image is
+built without the master.
 
 Usage: deploy_files_test.py SOURCE_DIR BUILD_DIR
 """
@@ -162,8 +163,31 @@ class Dockerfile(unittest.TestCase):
         return stages
 
     @classmethod
-    def final_user(cls):
-        users = [rest for op, rest in cls.stages()[-1] if op == "USER"]
+    def stage(cls, name):
+        """The stage `FROM IMAGE AS name`."""
+        for stage in cls.stages():
+            words = stage[0][1].split()
+            if len(words) == 3 and words[1].upper() == "AS" and words[2] == name:
+                return stage
+        raise AssertionError("no stage %s in the Dockerfile" % name)
+
+    @staticmethod
+    def runs(stage):
+        return " ".join(rest for op, rest in stage if op == "RUN")
+
+    @staticmethod
+    def copies(stage):
+        """(sources, destination) of each COPY, without its --from."""
+        out = []
+        for op, rest in stage:
+            if op == "COPY":
+                words = [w for w in rest.split() if not w.startswith("--")]
+                out.append((words[:-1], words[-1]))
+        return out
+
+    @classmethod
+    def final_user(cls, stage=None):
+        users = [rest for op, rest in (stage or cls.stages()[-1]) if op == "USER"]
         return users[-1].split(":")[0]
 
     def test_multi_stage_on_debian_12(self):
@@ -180,13 +204,61 @@ class Dockerfile(unittest.TestCase):
         self.assertIn("/build/master/ribo-master", copies)
         self.assertIn("/build/worker/ribo-worker", copies)
 
+    def test_final_image_holds_what_the_master_finds_beside_itself(self):
+        # The layout of `cmake --install`: ribo-worker, report-viewer.js, claims/ beside it.
+        where = {}
+        for sources, destination in self.copies(self.stages()[-1]):
+            for source in sources:
+                where[os.path.basename(source)] = destination.rstrip("/")
+        bin_dir = where["ribo-master"]
+        self.assertEqual(where["ribo-worker"], bin_dir)
+        self.assertEqual(where["report-viewer.js"], bin_dir)
+        self.assertEqual(where["ribosomal-robots.txtpb"], bin_dir + "/claims")
+
+    def test_the_full_build_has_the_master(self):
+        self.assertNotIn("RIBO_BUILD_MASTER=OFF", self.runs(self.stage("build")))
+
+    def test_worker_target_is_built_without_the_master(self):
+        build = self.stage("build-worker")
+        runs = self.runs(build)
+        self.assertIn("-DRIBO_BUILD_MASTER=OFF", runs)
+        self.assertIn("--target ribo-worker", runs)
+        self.assertNotIn("master", runs.replace("RIBO_BUILD_MASTER", ""))
+        # Its package list, run on the real one: no nodejs or npm.
+        select = re.search(r"(grep .*?/tmp/debian-packages.txt)", runs).group(1)
+        select = select.replace("/tmp/debian-packages.txt",
+                                shlex.quote(os.path.join(SOURCE, "deploy/debian-packages.txt")))
+        packages = subprocess.run(["bash", "-c", select], capture_output=True, text=True,
+                                  check=True).stdout.split()
+        self.assertIn("libode-dev", packages)
+        self.assertIn("cmake", packages)
+        for pkg in ("nodejs", "npm", "chromium"):
+            self.assertNotIn(pkg, packages)
+        self.assertFalse([p for p in packages if p.startswith("#")])
+
+    def test_worker_image_holds_the_worker_alone(self):
+        worker = self.stage("worker")
+        self.assertRegex(worker[0][1], r"^debian:12-slim\b")
+        copies = " ".join(rest for op, rest in worker if op == "COPY")
+        self.assertIn("--from=build-worker /build/worker/ribo-worker", copies)
+        self.assertNotIn("ribo-master", copies)
+        self.assertEqual(self.final_user(worker), self.final_user())
+        cmd = [rest for op, rest in worker if op == "CMD"]
+        self.assertEqual(cmd, ['["ribo-worker", "--help"]'])
+
     def test_exposes_the_masters_port(self):
         exposed = [rest for op, rest in self.stages()[-1] if op == "EXPOSE"]
         port = K8S["Job"]["spec"]["template"]["spec"]["containers"][0]["ports"][0]
         self.assertEqual(exposed, [str(port["containerPort"])])
 
     def test_runtime_packages_provide_every_linked_library(self):
-        runs = " ".join(rest for op, rest in self.stages()[-1] if op == "RUN")
+        self.check_runtime_packages(self.stages()[-1], (MASTER, WORKER))
+
+    def test_worker_runtime_packages_provide_every_library_it_links(self):
+        self.check_runtime_packages(self.stage("worker"), (WORKER,))
+
+    def check_runtime_packages(self, stage, binaries):
+        runs = self.runs(stage)
         installed = set(re.search(r"--no-install-recommends ([^&]*)", runs).group(1).split())
         for pkg in installed:
             status = subprocess.run(["dpkg-query", "-W", "-f=${Status}", pkg],
@@ -208,7 +280,7 @@ class Dockerfile(unittest.TestCase):
                 closure.add(pkg)
                 todo += depends.get(pkg, [])
         libraries = set()
-        for binary in (MASTER, WORKER):
+        for binary in binaries:
             ldd = subprocess.run(["ldd", binary], capture_output=True, text=True, check=True)
             libraries |= set(re.findall(r"=> (/\S+)", ldd.stdout))
         # Their packages, in one dpkg call (a path may be known with or without /usr).

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <thread>
 
 #include "common/net/envelope.h"
@@ -205,6 +206,42 @@ TEST_F(DispatcherTest, AJobPastItsDeadlineIsSentElsewhereAndTheLateAnswerIsDropp
   ASSERT_EQ(source.accepted.size(), 1u);
   EXPECT_EQ(source.accepted[0].attempt(), 1u);
   EXPECT_EQ(dispatcher.counters().duplicates, 1u);
+}
+
+// The policy reads the clock it is given: with that clock held, no deadline passes and no worker
+// falls silent however long the test takes; moved on, the dispatcher acts on the next poll.
+TEST_F(DispatcherTest, DeadlinesAndSilenceFollowTheGivenClock) {
+  auto now = std::make_shared<std::chrono::steady_clock::time_point>(
+      std::chrono::steady_clock::time_point() + std::chrono::hours(1));
+  DispatcherConfig config = Config();
+  config.job_deadline_s = 10;
+  config.heartbeat_interval_s = 100;  // Lost after 300 s of silence.
+  config.clock = [now] { return *now; };
+  Dispatcher dispatcher(context_, Endpoint(), config);
+  CountingSource source(1);
+  ScriptedWorker first(context_, dispatcher.endpoint());
+  first.beating = false;
+  first.Hello(1);
+  auto job = first.NextJob(dispatcher, source);
+  ASSERT_TRUE(job);
+  ScriptedWorker second(context_, dispatcher.endpoint());
+  second.beating = false;
+  second.Hello(1);
+  EXPECT_FALSE(second.NextJob(dispatcher, source, milliseconds(200)).has_value());
+  EXPECT_EQ(dispatcher.counters().deadlines_missed, 0u);
+
+  *now += std::chrono::seconds(11);
+  auto again = second.NextJob(dispatcher, source);
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->key().individual(), job->key().individual());
+  EXPECT_EQ(again->attempt(), 1u);
+  EXPECT_EQ(dispatcher.counters().deadlines_missed, 1u);
+  EXPECT_EQ(dispatcher.workers(), 2u);
+
+  *now += std::chrono::seconds(301);
+  PollFor(dispatcher, source, milliseconds(20));
+  EXPECT_EQ(dispatcher.workers(), 0u);
+  EXPECT_EQ(dispatcher.counters().workers_lost, 2u);
 }
 
 TEST_F(DispatcherTest, ResultsOfAnotherEpochAreStale) {

@@ -1,19 +1,21 @@
 // Tests of the NEAT schema conversion: config defaults, and save and restore of a whole run.
 #include "master/neat/neat_proto.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "master/domains/xor.h"
 #include "master/neat/in_process.h"
+#include "tests/support/schema_walk.h"
 
 namespace ribo {
 namespace {
 
 Result<double> XorFitness(const Genome& genome) {
   const Result<Score> score = ScoreXor(genome);
-  if (!score) return Error{score.error()};
+  if (!score) return score.failure();
   return score->fitness;
 }
 
@@ -43,15 +45,14 @@ TEST(NeatConfigProto, SchemaDefaultsAreTheStructDefaults) {
 }
 
 TEST(NeatConfigProto, RoundTripsEveryFieldAndRejectsBadValues) {
-  NeatConfig config;
-  config.population_size = 17;
-  config.elitism = 0.3;
-  config.stagnation_generations = 4;
-  config.normalize_distance = true;
-  config.normalization_min_genes = 3;
-  config.target_species = 2;
-  config.weight_coefficient = 0.7;
-  EXPECT_EQ(NeatConfigFromProto(NeatConfigToProto(config)).value(), config);
+  // Every field off its default, found by walking the descriptor: a field added to the schema
+  // but not to the conversion fails here.
+  pb::NeatConfig message;
+  testing::SetUnsetFieldsOffDefault(&message);
+  ASSERT_THAT(testing::FieldsAtDefault(message), ::testing::IsEmpty());
+  const Result<NeatConfig> config = NeatConfigFromProto(message);
+  ASSERT_TRUE(config.ok()) << config.error();
+  EXPECT_EQ(testing::Differences(message, NeatConfigToProto(*config)), "");
 
   pb::NeatConfig bad;
   bad.set_add_node_probability(1.5);

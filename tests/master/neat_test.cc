@@ -28,7 +28,7 @@ Neat StartXor(std::uint64_t seed, const NeatConfig& config = {}) {
 
 Result<double> XorFitness(const Genome& genome) {
   const Result<Score> score = ScoreXor(genome);
-  if (!score) return Error{score.error()};
+  if (!score) return score.failure();
   return score->fitness;
 }
 

@@ -151,6 +151,25 @@ TEST_F(SweepProcessTest, ASecondMasterOnTheSameDirectoryIsRefused) {
   EXPECT_EQ(master.Wait(seconds(10)), 130);  // Stopped, resumable.
 }
 
+// Bad input of any kind exits 2 with one line saying what and where, whoever parses it.
+TEST_F(SweepProcessTest, BadInputExitsTwoWithOneLine) {
+  const std::string bad_sweep = dir_.Write("bad.txtpb", "generations: 3\nrunz: 1\n");
+  const std::vector<std::vector<std::string>> commands = {
+      {kMaster, "run", dir_.path() + "/missing.txtpb", "--out", Out("missing")},  // CLI11's.
+      {kMaster, "run", bad_sweep, "--out", Out("bad")},                           // The parser's.
+      {kMaster, "resume", Out("never-made")},                                     // The directory.
+      {kMaster, "run", sweep_file_, "--out", Out("flag"), "--max-active-runs", "0"},
+      {kMaster, "report", Out("never-made")},
+      {kMaster, "xor", "--population-size", "0"},
+  };
+  for (const auto& command : commands) {
+    const auto run = RunProcess(command);
+    EXPECT_EQ(run.exit_code, 2) << command[1] << " " << command[2] << ": " << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  }
+  EXPECT_FALSE(fs::exists(Out("bad")));  // A bad sweep file leaves nothing behind.
+}
+
 TEST_F(SweepProcessTest, GarbageOnTheMastersSocketCrashesNothing) {
   const std::string out = Out("garbage");
   ChildProcess master(

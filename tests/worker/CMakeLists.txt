@@ -5,6 +5,9 @@ ribo_add_test(worker_sim_tests LABEL unit
 ribo_add_test(worker_job_tests LABEL unit
   SOURCES evaluate_job_test.cc
   LIBS ribo_worker_job)
+ribo_add_test(worker_session_tests LABEL unit
+  SOURCES session_test.cc
+  LIBS ribo_worker_session)
 ribo_add_test(worker_replay_tests LABEL unit
   SOURCES trajectory_recorder_test.cc
   LIBS ribo_worker_replay ribo_worker_job)
@@ -19,7 +22,10 @@ ribo_add_test(worker_export_tests LABEL unit
 ribo_add_test(worker_cli_tests LABEL multiprocess
   SOURCES worker_cli_test.cc replay_export_cli_test.cc
   LIBS ribo_test_support ribo_mesh_check ribo_common_proto)
-add_dependencies(worker_cli_tests ribo-worker ribo-master)
+add_dependencies(worker_cli_tests ribo-worker)
+if(TARGET ribo-master)  # Not in a worker-only build (RIBO_BUILD_MASTER=OFF).
+  add_dependencies(worker_cli_tests ribo-master)
+endif()
 target_compile_definitions(worker_cli_tests PRIVATE RIBO_PROJECT_VERSION="${PROJECT_VERSION}")
 ribo_add_test(engine_comparison_tests LABEL integration
   SOURCES engine_comparison_test.cc

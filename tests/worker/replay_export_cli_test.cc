@@ -22,7 +22,7 @@ const std::string kWalker =
 template <class Message>
 Message Parse(const std::string& json) {
   Message message;
-  const Result<bool> parsed = ParseMessage(json, "output", &message);
+  const Status parsed = ParseMessage(json, "output", &message);
   EXPECT_TRUE(parsed.ok()) << parsed.error();
   return message;
 }

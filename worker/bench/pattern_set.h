@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "common/sim/physics_config.h"
 #include "common/util/result.h"
-#include "worker/sim/physics_config.h"
 
 namespace ribo {
 

@@ -54,22 +54,22 @@ Result<std::vector<pb::EvaluationJob>> RobotOptions::Jobs() const {
   pb::RibbonSpec& ribbon = *base.mutable_ribbon();
   if (!variable_.empty()) {
     Result<pb::LengthRange> range = ParseRange(variable_);
-    if (!range) return Error{range.error()};
+    if (!range) return range.failure();
     *ribbon.mutable_variable() = *range;
   } else {
     ribbon.set_segments(segments_);
   }
   ribbon.set_motor_spacing(spacing_);
   ribbon.set_collision_mode(no_collisions_ ? pb::COLLISIONS_OFF : pb::COLLISIONS_ON);
-  if (Result<bool> applied = simulation_->Apply(base.mutable_simulation()); !applied) {
-    return Error{applied.error()};
+  if (Status applied = simulation_->Apply(base.mutable_simulation()); !applied) {
+    return applied.failure();
   }
 
   std::vector<pb::EvaluationJob> jobs;
   for (const std::string& path : genome_files_) {
     pb::EvaluationJob job = base;
-    if (Result<bool> read = ReadMessageFile(path, job.mutable_genome()); !read) {
-      return Error{read.error()};
+    if (Status read = ReadMessageFile(path, job.mutable_genome()); !read) {
+      return read.failure();
     }
     jobs.push_back(std::move(job));
   }
@@ -88,7 +88,7 @@ Result<std::vector<pb::EvaluationJob>> RobotOptions::Jobs() const {
 
 Result<pb::EvaluationJob> RobotOptions::OneJob() const {
   Result<std::vector<pb::EvaluationJob>> jobs = Jobs();
-  if (!jobs) return Error{jobs.error()};
+  if (!jobs) return jobs.failure();
   if (jobs->size() != 1) {
     return Error{"one robot at a time: give one genome file or one --folds PATTERN, not " +
                  std::to_string(jobs->size())};

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "common/cli/exit_status.h"
 #include "common/net/curve_keys.h"
 
 namespace ribo {
@@ -29,8 +30,9 @@ struct ServeOptions {
 };
 
 // Exit codes of Serve.
-inline constexpr int kServeStopped = 0;  // Stop requested, or Goodbye with exit_on_goodbye.
-inline constexpr int kServeRefused = 3;  // The master refused this worker (e.g. protocol version).
+inline constexpr int kServeStopped = kExitDone;  // Stop requested, or Goodbye with exit_on_goodbye.
+inline constexpr int kServeRefused =
+    kExitRefused;  // The master refused this worker (e.g. protocol version).
 
 // Runs until `stop` becomes true (checked at least every 100 ms), a refusal, or a Goodbye when
 // exit_on_goodbye. Logs through spdlog's default logger.

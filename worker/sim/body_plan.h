@@ -29,10 +29,11 @@ enum class BoxPlan : std::uint8_t {
 // The boxes in ribbon order, so that the boxes of each part are contiguous.
 std::vector<PartBox> PlanBoxes(const FoldedRibbon& ribbon, BoxPlan plan);
 
-// SPEC.md's rule during simulation, for boxes: boxes of different parts may touch, except at a
-// hinge, where the two segments that meet never count. A merged box holding one of those two
-// inherits the exception; its other segments cannot reach the other side of the hinge anyway,
-// since the two straight runs there form a V whose opening is at least 180 - 45 degrees.
+// The contact rule during simulation (docs/model.md "Collisions"), for boxes: boxes of different
+// parts may touch, except at a hinge, where the two segments that meet never count. A merged box
+// holding one of those two inherits the exception; its other segments cannot reach the other
+// side of the hinge anyway, since the two straight runs there form a V whose opening is at
+// least 180 - 45 degrees.
 bool BoxesMayTouch(const PartBox& a, const PartBox& b);
 
 }  // namespace ribo

@@ -17,51 +17,54 @@ Evaluation Invalid(std::string reason) {
 
 }  // namespace
 
-std::optional<std::string> CheckPatternFits(const FoldPattern& pattern,
-                                            const RibbonLayout& layout) {
+Status CheckPatternFits(const FoldPattern& pattern, const RibbonLayout& layout) {
   const auto n = static_cast<std::uint32_t>(pattern.size());
   if (layout.variable) {
     if (n < layout.variable->min_segments || n > layout.variable->max_segments) {
-      return "fold pattern has " + std::to_string(n) + " segments, outside the ribbon's range [" +
-             std::to_string(layout.variable->min_segments) + ", " +
-             std::to_string(layout.variable->max_segments) + "]";
+      return Error{"fold pattern has " + std::to_string(n) +
+                   " segments, outside the ribbon's range [" +
+                   std::to_string(layout.variable->min_segments) + ", " +
+                   std::to_string(layout.variable->max_segments) + "]"};
     }
   } else if (n != layout.segments) {
-    return "fold pattern has " + std::to_string(n) + " segments but the ribbon has " +
-           std::to_string(layout.segments);
+    return Error{"fold pattern has " + std::to_string(n) + " segments but the ribbon has " +
+                 std::to_string(layout.segments)};
   }
   if (n % layout.motor_spacing != 0) {
-    return "fold pattern has " + std::to_string(n) +
-           " segments, not a multiple of the motor spacing " + std::to_string(layout.motor_spacing);
+    return Error{"fold pattern has " + std::to_string(n) +
+                 " segments, not a multiple of the motor spacing " +
+                 std::to_string(layout.motor_spacing)};
   }
   for (std::uint32_t p = 0; p < n; p += layout.motor_spacing) {
     if (pattern[p] != Fold::kNone) {
-      return "fold pattern position " + std::to_string(p) + ": '" +
-             std::string(1, FoldChar(pattern[p])) + "' at a motor boundary";
+      return Error{"fold pattern position " + std::to_string(p) + ": '" +
+                   std::string(1, FoldChar(pattern[p])) + "' at a motor boundary"};
     }
   }
-  return std::nullopt;
+  return Status::Ok();
 }
 
 Result<FoldPattern> ResolveFoldPattern(const EvaluationRequest& request) {
-  if (auto problem = ValidateLayout(request.layout)) return Error{*problem};
-  if (auto problem = ValidateFolding(request.folding)) return Error{*problem};
+  if (Status problem = ValidateLayout(request.layout); !problem) return problem.failure();
+  if (Status problem = ValidateFolding(request.folding); !problem) return problem.failure();
   if (const auto* genome = std::get_if<Genome>(&request.robot)) {
     Result<Network> network = Network::Compile(*genome);
     const std::string where = "genome " + std::to_string(genome->id) + ": ";
-    if (!network) return Error{where + network.error()};
-    if (auto problem = CheckRibbonNetwork(*network, request.layout)) return Error{where + *problem};
+    if (!network) return network.failure().Within(where);
+    if (Status problem = CheckRibbonNetwork(*network, request.layout); !problem)
+      return problem.failure().Within(where);
     return DecodeRibbon(network.value(), request.layout, request.folding.fold_threshold,
                         request.folding.output_sigmoid_slope);
   }
   const auto& pattern = std::get<FoldPattern>(request.robot);
-  if (auto problem = CheckPatternFits(pattern, request.layout)) return Error{*problem};
+  if (Status problem = CheckPatternFits(pattern, request.layout); !problem)
+    return problem.failure();
   return pattern;
 }
 
 Evaluation Evaluate(const EvaluationRequest& request, PhaseObserver* observer,
                     StepObserver* steps) {
-  if (auto problem = ValidatePhysics(request.physics)) return Invalid(*problem);
+  if (Status problem = ValidatePhysics(request.physics); !problem) return Invalid(problem.error());
   Result<FoldPattern> resolved = ResolveFoldPattern(request);
   if (!resolved) return Invalid(resolved.error());
   FoldPattern pattern = std::move(resolved).value();

@@ -11,8 +11,8 @@
 #include "common/ribbon/fold_collision.h"
 #include "common/ribbon/fold_pattern.h"
 #include "common/ribbon/ribbon_config.h"
+#include "common/sim/physics_config.h"
 #include "common/util/result.h"
-#include "worker/sim/physics_config.h"
 #include "worker/sim/simulate.h"
 
 namespace ribo {
@@ -57,6 +57,6 @@ Result<FoldPattern> ResolveFoldPattern(const EvaluationRequest& request);
 
 // Why a fold pattern cannot be used on this layout (wrong length, a fold at position 0 or at a
 // motor boundary), or nothing.
-std::optional<std::string> CheckPatternFits(const FoldPattern& pattern, const RibbonLayout& layout);
+Status CheckPatternFits(const FoldPattern& pattern, const RibbonLayout& layout);
 
 }  // namespace ribo

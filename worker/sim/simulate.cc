@@ -156,47 +156,60 @@ void ReportPoses(const std::vector<dBodyID>& bodies, std::uint32_t step,
   observer.Stepped(step, poses);
 }
 
-// Simulate, for `steps` steps (0: build and observe only).
-// Fills `outcome` as it goes, so that what was reached is known when ODE throws.
-void Run(const FoldedRibbon& ribbon, CollisionMode collisions, const PhysicsConfig& physics,
-         std::uint32_t steps, PhaseObserver* observer, StepObserver* step_observer,
-         SimulationOutcome& outcome) {
-  const auto enter = [observer](SimulationPhase phase) {
-    if (observer) observer->Enter(phase);
-  };
-  enter(SimulationPhase::kBuild);
-  const bool reference = physics.engine == SimulationEngine::kReference;
-  OdeScene scene(/*with_space=*/reference);
+// The robot as built in ODE: one rigid body per part, its boxes as geoms, the hinge motors.
+struct OdeRobot {
+  Eigen::Vector3d lift;         // Added to the folded coordinates to drop the robot.
+  std::vector<PartBox> boxes;   // Geom data points into this; it must not move.
+  std::vector<dGeomID> geoms;   // By box.
+  std::vector<dBodyID> bodies;  // By part.
+  std::vector<double> body_mass;
+  std::vector<dJointID> hinges;  // Hinge j joins parts j and j + 1.
+};
+
+void ConfigureWorld(OdeScene& scene, const PhysicsConfig& physics) {
   dRandSetSeed(physics.ode_seed);  // QuickStep's constraint order draws from ODE's global RNG.
   dWorldSetGravity(scene.world(), 0, 0, physics.gravity_m_per_s2);
   dWorldSetERP(scene.world(), physics.erp);
   dWorldSetCFM(scene.world(), physics.cfm);
   dWorldSetQuickStepNumIterations(scene.world(), static_cast<int>(physics.quickstep_iterations));
+}
 
-  // One rigid body per part, its boxes as geoms at fixed offsets, its mass composed from theirs
-  // and centred on the body's origin as ODE requires.
-  const Eigen::Vector3d lift(0, 0, LiftToDropHeight(ribbon, physics.drop_height_m));
-  const std::vector<PartBox> boxes =
-      PlanBoxes(ribbon, reference ? BoxPlan::kOnePerSegment : BoxPlan::kStraightRunsMerged);
-  std::vector<dGeomID> geoms(boxes.size());
-  std::vector<dBodyID> bodies(ribbon.num_parts());
-  std::vector<double> body_mass(ribbon.num_parts());
+// A box's pose and size in the world, in ODE's terms.
+struct BoxPose {
+  Eigen::Vector3d center;
+  Eigen::Vector3d size;
+  dMatrix3 rotation;
+};
+
+BoxPose PoseOf(const PartBox& box, const Eigen::Vector3d& lift) {
+  BoxPose pose{box.center + lift, 2.0 * box.half_extents, {}};
+  ToOde(box.axes, pose.rotation);
+  return pose;
+}
+
+// Each part's mass is composed from its boxes' and centred on the body's origin, as ODE
+// requires; its boxes become geoms at fixed offsets from the body.
+void BuildBodies(OdeScene& scene, const FoldedRibbon& ribbon, const PhysicsConfig& physics,
+                 OdeRobot& robot) {
+  robot.geoms.resize(robot.boxes.size());
+  robot.bodies.resize(ribbon.num_parts());
+  robot.body_mass.resize(ribbon.num_parts());
+  std::vector<BoxPose> poses;
   std::size_t next_box = 0;
   for (std::uint32_t part = 0; part < ribbon.num_parts(); ++part) {
     const std::size_t first_box = next_box;
-    while (next_box < boxes.size() && boxes[next_box].part == part) ++next_box;
+    while (next_box < robot.boxes.size() && robot.boxes[next_box].part == part) ++next_box;
+    poses.clear();
+    for (std::size_t b = first_box; b < next_box; ++b) {
+      poses.push_back(PoseOf(robot.boxes[b], robot.lift));
+    }
     dMass total;
     dMassSetZero(&total);
-    for (std::size_t b = first_box; b < next_box; ++b) {
-      const PartBox& box = boxes[b];
-      const Eigen::Vector3d c = box.center + lift;
-      const Eigen::Vector3d size = 2.0 * box.half_extents;
-      dMatrix3 r;
-      ToOde(box.axes, r);
+    for (const BoxPose& pose : poses) {
       dMass m;
-      dMassSetBox(&m, physics.density_kg_per_m3, size.x(), size.y(), size.z());
-      dMassRotate(&m, r);
-      dMassTranslate(&m, c.x(), c.y(), c.z());
+      dMassSetBox(&m, physics.density_kg_per_m3, pose.size.x(), pose.size.y(), pose.size.z());
+      dMassRotate(&m, pose.rotation);
+      dMassTranslate(&m, pose.center.x(), pose.center.y(), pose.center.z());
       dMassAdd(&total, &m);
     }
     const Eigen::Vector3d com(total.c[0], total.c[1], total.c[2]);
@@ -205,60 +218,85 @@ void Run(const FoldedRibbon& ribbon, CollisionMode collisions, const PhysicsConf
     dBodySetPosition(body, com.x(), com.y(), com.z());
     dBodySetMass(body, &total);
     for (std::size_t b = first_box; b < next_box; ++b) {
-      const PartBox& box = boxes[b];
-      const Eigen::Vector3d c = box.center + lift;
-      const Eigen::Vector3d size = 2.0 * box.half_extents;
-      dMatrix3 r;
-      ToOde(box.axes, r);
-      const dGeomID geom = scene.AddBox(size.x(), size.y(), size.z());
-      dGeomSetData(geom, const_cast<PartBox*>(&box));
+      const BoxPose& pose = poses[b - first_box];
+      const dGeomID geom = scene.AddBox(pose.size.x(), pose.size.y(), pose.size.z());
+      dGeomSetData(geom, &robot.boxes[b]);
       dGeomSetBody(geom, body);
-      dGeomSetOffsetWorldPosition(geom, c.x(), c.y(), c.z());
-      dGeomSetOffsetWorldRotation(geom, r);
-      geoms[b] = geom;
+      dGeomSetOffsetWorldPosition(geom, pose.center.x(), pose.center.y(), pose.center.z());
+      dGeomSetOffsetWorldRotation(geom, pose.rotation);
+      robot.geoms[b] = geom;
     }
-    bodies[part] = body;
-    body_mass[part] = total.mass;
+    robot.bodies[part] = body;
+    robot.body_mass[part] = total.mass;
   }
+}
 
-  // Hinge motor j joins parts j and j + 1 about the width axis at their shared edge.
-  std::vector<dJointID> hinges;
-  hinges.reserve(ribbon.motors.size());
+// Hinge motor j joins parts j and j + 1 about the width axis at their shared edge.
+void BuildHinges(OdeScene& scene, const FoldedRibbon& ribbon, const PhysicsConfig& physics,
+                 OdeRobot& robot) {
+  robot.hinges.reserve(ribbon.motors.size());
   const double stop = physics.joint_stop_deg * kDegree;
   for (std::uint32_t j = 0; j < ribbon.motors.size(); ++j) {
     const Motor& motor = ribbon.motors[j];
-    const Eigen::Vector3d anchor = motor.anchor + lift;
+    const Eigen::Vector3d anchor = motor.anchor + robot.lift;
     const dJointID hinge = dJointCreateHinge(scene.world(), nullptr);
-    dJointAttach(hinge, bodies[j], bodies[j + 1]);
+    dJointAttach(hinge, robot.bodies[j], robot.bodies[j + 1]);
     dJointSetHingeAnchor(hinge, anchor.x(), anchor.y(), anchor.z());
     dJointSetHingeAxis(hinge, motor.axis.x(), motor.axis.y(), motor.axis.z());
     dJointSetHingeParam(hinge, dParamLoStop, -stop);
     dJointSetHingeParam(hinge, dParamHiStop, stop);
     dJointSetHingeParam(hinge, dParamFMax, physics.max_torque_n_m);
-    hinges.push_back(hinge);
+    robot.hinges.push_back(hinge);
   }
+}
 
+// The scene: the world configured, the robot dropped to its start height.
+void BuildScene(OdeScene& scene, const FoldedRibbon& ribbon, const PhysicsConfig& physics,
+                OdeRobot& robot) {
+  ConfigureWorld(scene, physics);
+  const bool reference = physics.engine == SimulationEngine::kReference;
+  robot.lift = Eigen::Vector3d(0, 0, LiftToDropHeight(ribbon, physics.drop_height_m));
+  robot.boxes =
+      PlanBoxes(ribbon, reference ? BoxPlan::kOnePerSegment : BoxPlan::kStraightRunsMerged);
+  BuildBodies(scene, ribbon, physics, robot);
+  BuildHinges(scene, ribbon, physics, robot);
+}
+
+// Servo every hinge towards its sine target for `step`.
+void Actuate(const std::vector<dJointID>& hinges, const PhysicsConfig& physics,
+             std::uint32_t step) {
+  const double limit = physics.target_limit_deg * kDegree;
+  for (std::uint32_t j = 0; j < hinges.size(); ++j) {
+    const double phase =
+        physics.angular_frequency_rad_per_step * step + j * physics.phase_offset_rad;
+    const double target = std::clamp(physics.amplitude_rad * std::sin(phase), -limit, limit);
+    const double angle = dJointGetHingeAngle(hinges[j]);
+    dJointSetHingeParam(hinges[j], dParamVel, physics.servo_gain_per_s * (target - angle));
+  }
+}
+
+// Steps the built scene `steps` times (0: observe the start only), filling `outcome` as it
+// goes so that what was reached is known when ODE throws.
+void StepScene(OdeScene& scene, const FoldedRibbon& ribbon, const OdeRobot& robot,
+               CollisionMode collisions, const PhysicsConfig& physics, std::uint32_t steps,
+               PhaseObserver* observer, StepObserver* step_observer, SimulationOutcome& outcome) {
+  const auto enter = [observer](SimulationPhase phase) {
+    if (observer) observer->Enter(phase);
+  };
+  const bool reference = physics.engine == SimulationEngine::kReference;
   const bool parts_collide = collisions == CollisionMode::kOn;
   ContactMaker contacts(scene.world(), scene.contacts(), physics);
   SpaceCallbackContext space_ctx{&contacts, scene.ground(), parts_collide};
-  BroadPhaseContacts broad(boxes, geoms, scene.ground(), parts_collide);
-  outcome.start_com = CenterOfMass(bodies, body_mass);
+  BroadPhaseContacts broad(robot.boxes, robot.geoms, scene.ground(), parts_collide);
+  outcome.start_com = CenterOfMass(robot.bodies, robot.body_mass);
   std::vector<BodyPose> poses;
   if (step_observer) {
-    step_observer->Built(DescribeRobot(ribbon, boxes, lift, bodies));
-    poses.resize(bodies.size());
-    ReportPoses(bodies, 0, poses, *step_observer);
+    step_observer->Built(DescribeRobot(ribbon, robot.boxes, robot.lift, robot.bodies));
+    poses.resize(robot.bodies.size());
+    ReportPoses(robot.bodies, 0, poses, *step_observer);
   }
-  const double limit = physics.target_limit_deg * kDegree;
   for (std::uint32_t step = 0; step < steps; ++step) {
-    // Servo every hinge towards its sine target.
-    for (std::uint32_t j = 0; j < hinges.size(); ++j) {
-      const double phase =
-          physics.angular_frequency_rad_per_step * step + j * physics.phase_offset_rad;
-      const double target = std::clamp(physics.amplitude_rad * std::sin(phase), -limit, limit);
-      const double angle = dJointGetHingeAngle(hinges[j]);
-      dJointSetHingeParam(hinges[j], dParamVel, physics.servo_gain_per_s * (target - angle));
-    }
+    Actuate(robot.hinges, physics, step);
     enter(SimulationPhase::kCollide);
     if (reference) {
       dSpaceCollide(scene.space(), &space_ctx, &NearCallback);
@@ -269,17 +307,27 @@ void Run(const FoldedRibbon& ribbon, CollisionMode collisions, const PhysicsConf
     dWorldQuickStep(scene.world(), physics.time_step_s);
     dJointGroupEmpty(scene.contacts());
     outcome.steps_simulated = step + 1;
-    if (step_observer) ReportPoses(bodies, step + 1, poses, *step_observer);
-    if (IsUnstable(bodies, physics.instability_limit_m)) {
+    if (step_observer) ReportPoses(robot.bodies, step + 1, poses, *step_observer);
+    if (IsUnstable(robot.bodies, physics.instability_limit_m)) {
       outcome.status = SimulationStatus::kUnstable;
       break;
     }
   }
-  outcome.end_com = CenterOfMass(bodies, body_mass);
+  outcome.end_com = CenterOfMass(robot.bodies, robot.body_mass);
   outcome.fitness = outcome.status == SimulationStatus::kOk
                         ? WalkingFitness(outcome.start_com, outcome.end_com)
                         : 0.0;
-  enter(SimulationPhase::kDone);
+}
+
+void Run(const FoldedRibbon& ribbon, CollisionMode collisions, const PhysicsConfig& physics,
+         std::uint32_t steps, PhaseObserver* observer, StepObserver* step_observer,
+         SimulationOutcome& outcome) {
+  if (observer) observer->Enter(SimulationPhase::kBuild);
+  OdeScene scene(/*with_space=*/physics.engine == SimulationEngine::kReference);
+  OdeRobot robot;
+  BuildScene(scene, ribbon, physics, robot);
+  StepScene(scene, ribbon, robot, collisions, physics, steps, observer, step_observer, outcome);
+  if (observer) observer->Enter(SimulationPhase::kDone);
 }
 
 // Run, with ODE's own failures as an unstable outcome (fitness 0) instead of an abort.

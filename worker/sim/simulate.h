@@ -11,8 +11,8 @@
 
 #include "common/ribbon/geometry.h"
 #include "common/ribbon/ribbon_config.h"
+#include "common/sim/physics_config.h"
 #include "worker/sim/body_plan.h"
-#include "worker/sim/physics_config.h"
 
 namespace ribo {
 

@@ -1,5 +1,5 @@
-// PhysicsConfig: the numbers of the ODE simulation and the actuation (SPEC.md "Actuation",
-// "Simulation"). Defaults are SPEC.md's and match proto/ribo/v1/ribo.proto.
+// PhysicsConfig: the numbers of the ODE simulation and the actuation (docs/model.md "Actuation",
+// "Simulation"). Defaults are those of docs/model.md and match proto/ribo/v1/ribo.proto.
 #pragma once
 
 #include <cstdint>
@@ -8,10 +8,12 @@
 #include <optional>
 #include <string>
 
+#include "common/util/result.h"
+
 namespace ribo {
 
-// How the robot is built in ODE and how contacts are found. Both keep SPEC.md's model; they
-// differ in how many contact points a straight run of segments lying on something produces.
+// How the robot is built in ODE and how contacts are found (docs/model.md "Engines"): the same
+// model, differing in how many contact points a straight run lying on something produces.
 enum class SimulationEngine : std::uint8_t {
   // Each straight run of a part is one box (the same solid as its segments), and contacts come
   // from a broad phase over part and box bounds (broad_phase.h) with no allocation per step.
@@ -55,6 +57,6 @@ struct PhysicsConfig {
 };
 
 // Returns what is wrong (naming the field), or nothing when every value is usable.
-std::optional<std::string> ValidatePhysics(const PhysicsConfig& config);
+Status ValidatePhysics(const PhysicsConfig& config);
 
 }  // namespace ribo
