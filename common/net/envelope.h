@@ -44,8 +44,16 @@ struct OutgoingJob {
   std::uint32_t generation = 0;
   std::uint32_t individual = 0;
   std::string job;  // A serialised EvaluationJob without sweep id, epoch and attempt.
+  // Two workers must give the same answer before it counts (--verify-share).
+  bool verify = false;
 };
 OutgoingJob ToOutgoing(const ::ribo::v1::EvaluationJob& job);
+
+// Whose answer a result the dispatcher passes on is.
+struct ResultOrigin {
+  std::string worker;     // The routing id of the worker that gave it.
+  bool verified = false;  // Another worker gave the same answer.
+};
 
 // The bytes of an Envelope carrying `job` with the sweep id, epoch and attempt set. Protobuf
 // merges concatenated messages, so these are appended to the job's bytes rather than the job

@@ -39,7 +39,8 @@ class EndlessSource : public JobSource {
     job.set_fold_pattern(std::string(60, '.'));
     return ToOutgoing(job);
   }
-  ResultVerdict Accept(const pb::EvaluationResult& /*result*/) override {
+  ResultVerdict Accept(const pb::EvaluationResult& /*result*/,
+                       const ResultOrigin& /*origin*/) override {
     ++accepted;
     return {};
   }
@@ -54,9 +55,9 @@ class CoreSource : public JobSource {
  public:
   explicit CoreSource(SweepCore& core) : core_(core) {}
   std::optional<OutgoingJob> NextJob() override { return core_.NextJob(); }
-  ResultVerdict Accept(const pb::EvaluationResult& result) override {
+  ResultVerdict Accept(const pb::EvaluationResult& result, const ResultOrigin& origin) override {
     ++accepted;
-    Result<Acceptance> verdict = core_.Accept(result);
+    Result<Acceptance> verdict = core_.Accept(result, origin);
     if (!verdict) return {};
     return {verdict->faulty, verdict->reason};
   }

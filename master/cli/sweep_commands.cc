@@ -74,6 +74,13 @@ void SweepCommands::AddShared(CLI::App& command) {
       ->check(CLI::Range(1U, 100000U));
   command.add_flag("--no-cache", no_cache_, "Evaluate repeated fold patterns again");
   command
+      .add_option(
+          "--verify-share", options_.verify_share,
+          "Share of jobs a second worker evaluates too, chosen by the runs' seeds; when the "
+          "two disagree a third decides and the odd one is quarantined (needs 3 workers)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  command
       .add_option("--curve-secret", options_.curve_secret_file,
                   "The master's CURVE secret key (ribo-master keygen): encrypt, and admit only "
                   "workers listed in --authorized-keys")

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <vector>
 
 #include "common/net/envelope.h"
@@ -131,6 +132,13 @@ void Dispatcher::Handle(const std::string& peer, std::string_view bytes, std::st
   }
 
   const auto now = config_.clock();
+  if (quarantined_.contains(peer)) {
+    ++counters_.refused;
+    pb::Envelope refusal;
+    refusal.mutable_refusal()->set_reason("quarantined: other workers contradicted its results");
+    Send(peer, refusal);
+    return;
+  }
   if (envelope.has_hello()) {
     if (workers_.contains(peer)) Lose(peer, "said hello again");
     Worker& worker = workers_[peer];
@@ -194,32 +202,135 @@ void Dispatcher::HandleResult(const std::string& peer, const pb::EvaluationResul
     return;
   }
   flight->second.holders.erase(peer);
-  const ResultVerdict verdict = source.Accept(result);
-  if (verdict.faulty) {
-    ++counters_.faulty;
-    flight->second.avoid.insert(peer);
-    if (flight->second.holders.empty()) retry_.push_front(key);
-    if (MayLog(peer)) {
-      spdlog::warn(
-          "dropped an impossible result of job {} from worker {}: {}; the job goes to "
-          "another worker{}",
-          KeyName(key), worker->second.name, Printable(verdict.reason, 200),
-          LeftOut(log_suppressed_));
-    }
-    pb::Envelope fault;
-    *fault.mutable_fault()->mutable_key() = result.key();
-    fault.mutable_fault()->set_attempt(result.attempt());
-    fault.mutable_fault()->set_reason(verdict.reason);
-    Send(peer, fault);
+  if (flight->second.verify) {
+    HandleAnswer(peer, key, flight->second, result, source);
     return;
   }
-  if (worker->second.misses > 0) {
+  const ResultVerdict verdict = source.Accept(result, ResultOrigin{peer, false});
+  if (verdict.faulty) {
+    RefuseFaulty(peer, key, flight->second, result, verdict.reason);
+    return;
+  }
+  Answered(peer, key);
+}
+
+void Dispatcher::RefuseFaulty(const std::string& peer, const Key& key, InFlight& flight,
+                              const pb::EvaluationResult& result, const std::string& reason) {
+  ++counters_.faulty;
+  flight.avoid.insert(peer);
+  if (flight.holders.empty()) retry_.push_front(key);
+  if (MayLog(peer)) {
+    spdlog::warn(
+        "dropped an impossible result of job {} from worker {}: {}; the job goes to another "
+        "worker{}",
+        KeyName(key), workers_.at(peer).name, Printable(reason, 200), LeftOut(log_suppressed_));
+  }
+  pb::Envelope fault;
+  *fault.mutable_fault()->mutable_key() = result.key();
+  fault.mutable_fault()->set_attempt(result.attempt());
+  fault.mutable_fault()->set_reason(reason);
+  Send(peer, fault);
+}
+
+void Dispatcher::Answered(const std::string& peer, const Key& key) {
+  if (auto worker = workers_.find(peer); worker != workers_.end() && worker->second.misses > 0) {
     // A good answer earns back a credit that missed deadlines cost.
     --worker->second.misses;
     ready_.push_back(peer);
   }
-  in_flight_.erase(flight);
+  in_flight_.erase(key);
   ++counters_.results;
+}
+
+bool Dispatcher::InFlight::AnsweredBy(const std::string& peer) const {
+  return std::any_of(answers.begin(), answers.end(),
+                     [&](const Answer& answer) { return answer.worker == peer; });
+}
+
+void Dispatcher::HandleAnswer(const std::string& peer, const Key& key, InFlight& flight,
+                              const pb::EvaluationResult& result, JobSource& source) {
+  if (const ResultVerdict check = source.Check(result); check.faulty) {
+    RefuseFaulty(peer, key, flight, result, check.reason);
+    return;
+  }
+  // The outcome alone: the attempt and the time taken differ between honest workers.
+  pb::EvaluationResult outcome = result;
+  outcome.clear_attempt();
+  outcome.clear_compute_time_s();
+  flight.avoid.insert(peer);  // Each worker answers a verified job once.
+  flight.answers.push_back({peer, outcome.SerializeAsString(), result});
+
+  const InFlight::Answer* agreed = nullptr;
+  for (std::size_t i = 0; i < flight.answers.size() && !agreed; ++i) {
+    for (std::size_t j = i + 1; j < flight.answers.size(); ++j) {
+      if (flight.answers[i].outcome == flight.answers[j].outcome) {
+        agreed = &flight.answers[i];
+        break;
+      }
+    }
+  }
+  if (!agreed) {
+    // Another worker must answer; a second answer unlike the first calls for a third.
+    if (flight.answers.size() >= 2) {
+      ++counters_.disagreements;
+      if (MayLog(peer)) {
+        spdlog::warn("workers disagree on job {} ({} answers); asking another{}", KeyName(key),
+                     flight.answers.size(), LeftOut(log_suppressed_));
+      }
+    }
+    if (flight.holders.empty()) retry_.push_front(key);
+    return;
+  }
+  std::vector<std::string> contradicted;
+  for (const InFlight::Answer& answer : flight.answers) {
+    if (answer.outcome != agreed->outcome) contradicted.push_back(answer.worker);
+  }
+  pb::EvaluationResult accepted = agreed->result;
+  // What the job cost is the time of every answer to it.
+  double seconds = 0.0;
+  for (const InFlight::Answer& answer : flight.answers) {
+    if (std::isfinite(answer.result.compute_time_s())) seconds += answer.result.compute_time_s();
+  }
+  accepted.set_compute_time_s(seconds);
+  const ResultOrigin origin{agreed->worker, true};
+  const ResultVerdict verdict = source.Accept(accepted, origin);
+  if (verdict.faulty) {
+    // Two workers agree on an impossible result: neither answer counts.
+    flight.answers.clear();
+    RefuseFaulty(peer, key, flight, result, verdict.reason);
+    return;
+  }
+  ++counters_.verified;
+  Answered(peer, key);  // Erases the flight.
+  for (const std::string& worker : contradicted) Quarantine(worker, key, source);
+}
+
+void Dispatcher::Quarantine(const std::string& peer, const Key& key, JobSource& source) {
+  if (!quarantined_.insert(peer).second) return;
+  ++counters_.quarantined;
+  const auto worker = workers_.find(peer);
+  const std::string name = worker == workers_.end() ? "(gone)" : worker->second.name;
+  spdlog::error(
+      "quarantined worker {} for the rest of the sweep: two other workers contradicted its "
+      "answer to job {}; its unverified results still open are evaluated again",
+      name, KeyName(key));
+  // Its answers to jobs still being verified no longer count.
+  for (auto& [k, flight] : in_flight_) {
+    const auto kept = std::remove_if(flight.answers.begin(), flight.answers.end(),
+                                     [&](const auto& answer) { return answer.worker == peer; });
+    if (kept == flight.answers.end()) continue;
+    flight.answers.erase(kept, flight.answers.end());
+    if (flight.holders.empty() && std::find(retry_.begin(), retry_.end(), k) == retry_.end()) {
+      retry_.push_front(k);
+    }
+  }
+  if (worker != workers_.end()) {
+    pb::Envelope refusal;
+    refusal.mutable_refusal()->set_reason("quarantined: other workers contradicted its results");
+    Send(peer, refusal);
+    Lose(peer, "is quarantined");
+  }
+  source.Quarantined(peer);
 }
 
 std::optional<Dispatcher::Key> Dispatcher::TakeRetry(const std::string& peer) {
@@ -236,7 +347,9 @@ std::optional<Dispatcher::Key> Dispatcher::TakeRetry(const std::string& peer) {
         return w.first != peer && !f.avoid.contains(w.first);
       });
     };
-    if (f.holders.contains(peer) || (f.avoid.contains(peer) && another_may())) {
+    // A worker never answers a verified job twice, even when no other could.
+    if (f.holders.contains(peer) || f.AnsweredBy(peer) ||
+        (f.avoid.contains(peer) && another_may())) {
       ++it;
       continue;
     }
@@ -279,6 +392,7 @@ void Dispatcher::Dispatch(JobSource& source) {
     InFlight& flight = in_flight_[key];
     flight.job = std::move(job->job);
     flight.attempt = 0;
+    flight.verify = job->verify;
     ready_.pop_front();
     SendJob(peer, key, flight, /*resend=*/false);
     untried = ready_.size();

@@ -4,7 +4,9 @@
 // source. Every peer is treated as hostile: a result counts only from the worker that holds
 // that attempt of that job; an impossible one is dropped and its job sent to another worker; a
 // worker that misses deadlines loses credit; stale, duplicated, unsolicited and malformed
-// messages are dropped and counted, and the lines they cause are rate-limited.
+// messages are dropped and counted, and the lines they cause are rate-limited. A job the source
+// marks `verify` goes to a second worker as well, and to a third if the two disagree; a worker
+// whose answer two others contradicted is quarantined: refused for the rest of the sweep.
 #pragma once
 
 #include <google/protobuf/arena.h>
@@ -19,6 +21,7 @@
 #include <string>
 #include <string_view>
 #include <tuple>
+#include <vector>
 #include <zmq.hpp>
 
 #include "common/net/curve_keys.h"
@@ -41,8 +44,16 @@ class JobSource {
  public:
   virtual ~JobSource() = default;
   virtual std::optional<OutgoingJob> NextJob() = 0;
-  // The first result of a job handed out by NextJob from the worker that holds it.
-  virtual ResultVerdict Accept(const ::ribo::v1::EvaluationResult& result) = 0;
+  // Whether a result could be true, without taking it: asked of each answer to a verified job
+  // before a second worker confirms it. By default every result could.
+  virtual ResultVerdict Check(const ::ribo::v1::EvaluationResult& /*result*/) { return {}; }
+  // The first result of a job handed out by NextJob from the worker that holds it; for a job
+  // to verify, the answer two workers gave.
+  virtual ResultVerdict Accept(const ::ribo::v1::EvaluationResult& result,
+                               const ResultOrigin& origin) = 0;
+  // `worker` gave an answer two other workers contradicted. The source takes back what it can
+  // of that worker's unverified results and hands those jobs out again.
+  virtual void Quarantined(const std::string& /*worker*/) {}
 };
 
 struct DispatcherConfig {
@@ -74,7 +85,10 @@ struct DispatcherCounters {
   std::uint64_t malformed = 0;  // Bytes that were not a protocol message.
   std::uint64_t refused = 0;    // Workers of another protocol version.
   std::uint64_t workers_lost = 0;
-  std::uint64_t keys_refused = 0;  // Connections refused for an unlisted key (CURVE only).
+  std::uint64_t keys_refused = 0;   // Connections refused for an unlisted key (CURVE only).
+  std::uint64_t verified = 0;       // Jobs whose answer two workers gave.
+  std::uint64_t disagreements = 0;  // Answers to a verified job unlike every other so far.
+  std::uint64_t quarantined = 0;    // Workers refused for the rest of the sweep.
 };
 
 class Dispatcher {
@@ -118,6 +132,16 @@ class Dispatcher {
     std::map<std::string, std::uint32_t> holders;  // Workers that have it: the attempt each has.
     std::set<std::string> avoid;  // Workers that missed its deadline or answered it impossibly.
     Clock::time_point deadline;
+    bool verify = false;
+    // A verified job's answers so far, one per worker: who gave it, and its outcome as bytes
+    // (the result without attempt and compute time).
+    struct Answer {
+      std::string worker;
+      std::string outcome;
+      ::ribo::v1::EvaluationResult result;
+    };
+    std::vector<Answer> answers;
+    bool AnsweredBy(const std::string& peer) const;
   };
 
   void Receive(JobSource& source);
@@ -125,6 +149,16 @@ class Dispatcher {
               JobSource& source);
   void HandleResult(const std::string& peer, const ::ribo::v1::EvaluationResult& result,
                     JobSource& source);
+  // An answer to a job to verify: kept until two workers agree, then passed on.
+  void HandleAnswer(const std::string& peer, const Key& key, InFlight& flight,
+                    const ::ribo::v1::EvaluationResult& result, JobSource& source);
+  // A result the source found impossible: dropped, the worker told, the job sent elsewhere.
+  void RefuseFaulty(const std::string& peer, const Key& key, InFlight& flight,
+                    const ::ribo::v1::EvaluationResult& result, const std::string& reason);
+  // The first result of a job that counts: a credit back for a worker that missed deadlines.
+  void Answered(const std::string& peer, const Key& key);
+  // Refuses `peer` for the rest of the sweep: its answer to `key` was contradicted.
+  void Quarantine(const std::string& peer, const Key& key, JobSource& source);
   void Dispatch(JobSource& source);
   // A job to send again that `peer` may take: not one it holds, nor one it failed while
   // another worker could take it.
@@ -142,6 +176,7 @@ class Dispatcher {
   zmq::socket_t socket_;
   std::string endpoint_;
   std::map<std::string, Worker> workers_;  // By routing id.
+  std::set<std::string> quarantined_;      // Routing ids refused for the rest of the sweep.
   std::deque<std::string> ready_;          // One entry per free credit, longest waiting first.
   std::map<Key, InFlight> in_flight_;
   std::deque<Key> retry_;  // Jobs to send again before new ones.

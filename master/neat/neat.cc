@@ -216,6 +216,14 @@ Result<ReportOutcome> Neat::Report(const JobKey& key, double fitness) {
   return ReportOutcome::kRecorded;
 }
 
+Status Neat::Retract(const JobKey& key) {
+  if (key.generation != state_.generation || key.individual >= state_.population.size()) {
+    return Error{Describe(key) + ": not a job of generation " + std::to_string(state_.generation)};
+  }
+  state_.population[key.individual].fitness.reset();
+  return Status::Ok();
+}
+
 bool Neat::Complete() const {
   return std::all_of(state_.population.begin(), state_.population.end(),
                      [](const Individual& individual) { return individual.fitness.has_value(); });

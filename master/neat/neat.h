@@ -62,6 +62,11 @@ class Neat {
   // already recorded for the job.
   Result<ReportOutcome> Report(const JobKey& key, double fitness);
 
+  // Forgets the fitness recorded for a job of the current generation, so that the job is
+  // pending again (its evaluator turned out untrustworthy). Fails on another generation or an
+  // unknown individual.
+  Status Retract(const JobKey& key);
+
   // True when every job of the current generation has its result.
   bool Complete() const;
 

@@ -71,6 +71,19 @@ Result<bool> RunDriver::Report(const JobKey& key, const JobOutcome& outcome) {
   return true;
 }
 
+std::vector<Job> RunDriver::Retract(const std::vector<std::uint32_t>& individuals) {
+  std::vector<Job> jobs;
+  if (finished_) return jobs;
+  for (const std::uint32_t i : individuals) {
+    if (i >= outcomes_.size() || !outcomes_[i].has_value()) continue;
+    const JobKey key{neat_.generation(), i};
+    if (!neat_.Retract(key)) continue;
+    outcomes_[i].reset();
+    jobs.push_back({key, &neat_.state().population[i].genome});
+  }
+  return jobs;
+}
+
 Status RunDriver::CompleteGeneration() {
   // Find the generation's best robot before breeding replaces the population.
   std::size_t champion = 0;

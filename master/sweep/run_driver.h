@@ -42,6 +42,10 @@ class RunDriver {
   // or for jobs already answered change nothing (false).
   Result<bool> Report(const JobKey& key, const JobOutcome& outcome);
 
+  // Takes back the outcomes of these individuals of the current generation; returns their jobs,
+  // to hand out again. Individuals without an outcome are left alone.
+  std::vector<Job> Retract(const std::vector<std::uint32_t>& individuals);
+
   bool finished() const { return finished_; }
   std::uint32_t generation() const { return neat_.generation(); }
   const std::vector<::ribo::v1::GenerationRecord>& records() const { return records_; }

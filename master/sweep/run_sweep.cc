@@ -26,8 +26,13 @@ class CoreSource : public JobSource {
  public:
   explicit CoreSource(SweepCore& core) : core_(core) {}
   std::optional<OutgoingJob> NextJob() override { return core_.NextJob(); }
-  ResultVerdict Accept(const pb::EvaluationResult& result) override {
-    Result<Acceptance> accepted = core_.Accept(result);
+  ResultVerdict Check(const pb::EvaluationResult& result) override {
+    const Acceptance checked = core_.Check(result);
+    return {checked.faulty, checked.reason};
+  }
+  void Quarantined(const std::string& worker) override { core_.Quarantine(worker); }
+  ResultVerdict Accept(const pb::EvaluationResult& result, const ResultOrigin& origin) override {
+    Result<Acceptance> accepted = core_.Accept(result, origin);
     if (!accepted) {
       spdlog::error("{}", accepted.error());
       failed_ = true;
@@ -223,10 +228,12 @@ Status Drive(SweepCore& core, Dispatcher& dispatcher, LocalWorkers& workers,
   spdlog::info(
       "jobs sent {}, results {}, resent {}, stale {}, duplicates {}, unsolicited {}, faulty {}, "
       "deadlines missed {}, malformed {}, refused {}, keys refused {}, workers lost {}, cache hits "
-      "{}, log lines left out {}",
+      "{}, verified {}, disagreements {}, quarantined {}, outcomes taken back {}, log lines left "
+      "out {}",
       c.jobs_sent, c.results, c.resent, c.stale, c.duplicates, c.unsolicited, c.faulty,
       c.deadlines_missed, c.malformed, c.refused, c.keys_refused, c.workers_lost,
-      core.Progress().cache_hits, c.log_lines_suppressed);
+      core.Progress().cache_hits, c.verified, c.disagreements, c.quarantined, core.retracted(),
+      c.log_lines_suppressed);
   // The core's own error was logged as it happened (CoreSource).
   if (source.failed()) return Failure("the sweep could not record a result; see above");
   return Status::Ok();
@@ -250,6 +257,7 @@ Result<SweepEnd> RunSweep(const SweepRunOptions& options, const std::atomic<bool
   SweepOptions sweep_options;
   sweep_options.max_active_runs = options.max_active_runs;
   sweep_options.cache = options.cache;
+  sweep_options.verify_share = options.verify_share;
   Result<SweepCore> core = SweepCore::Create(sweep->plan, sweep->checkpoints, sweep_options);
   if (!core) return Failure(core.error());
   const std::size_t resumed = sweep->checkpoints.size();

@@ -23,6 +23,7 @@ struct SweepRunOptions {
   double job_deadline_s = 120.0;
   std::uint32_t max_active_runs = 64;
   bool cache = true;
+  double verify_share = 0.0;  // Of jobs a second worker evaluates too (SweepOptions).
   // CURVE: the master's secret key file and the workers' public keys (a file or a directory of
   // *.pub files). Both set: encrypted, and only listed workers may join; both empty: no keys.
   std::string curve_secret_file;

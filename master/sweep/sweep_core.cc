@@ -7,6 +7,7 @@
 #include "common/proto/convert.h"
 #include "common/ribbon/decode.h"
 #include "common/ribbon/fold_pattern.h"
+#include "common/util/rng.h"
 
 namespace ribo {
 
@@ -127,7 +128,7 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
       if (auto hit = cache_[t].find(pattern); hit != cache_[t].end()) {
         ++hits;
         ++cache_hits_;
-        (void)Record(run, job.key, hit->second);
+        (void)Record(run, job.key, hit->second.outcome, hit->second.unverified_worker);
         continue;
       }
       pending_[{run, job.key.generation, job.key.individual}] = pattern;
@@ -142,7 +143,8 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
     if (!options_.cache)
       AppendGenomeField(pb::EvaluationJob::kGenomeFieldNumber, *job.genome, &bytes);
     bytes += job_tail_[t];
-    ready_.push_back(OutgoingJob{run, job.key.generation, job.key.individual, std::move(bytes)});
+    ready_.push_back(OutgoingJob{run, job.key.generation, job.key.individual, std::move(bytes),
+                                 ToVerify(run, job.key)});
   }
 }
 
@@ -193,7 +195,55 @@ Status SweepCore::Implausible(const pb::EvaluationResult& result,
   return Status::Ok();
 }
 
-Result<Acceptance> SweepCore::Accept(const pb::EvaluationResult& result) {
+bool SweepCore::ToVerify(std::uint32_t run, const JobKey& key) const {
+  if (options_.verify_share <= 0.0) return false;
+  if (options_.verify_share >= 1.0) return true;
+  Rng pick(Rng::DeriveSeed(RunSeed(plan_, plan_.runs[run]),
+                           (std::uint64_t{key.generation} << 32) | key.individual));
+  return pick.Uniform() < options_.verify_share;
+}
+
+Acceptance SweepCore::Check(const pb::EvaluationResult& result) const {
+  const std::uint32_t run = result.key().run();
+  const auto pending = pending_.find({run, result.key().generation(), result.key().individual()});
+  if (pending == pending_.end() || !active_.count(run)) return Acceptance{};
+  if (Status plausible = Implausible(result, pending->second); !plausible) {
+    return Acceptance{true, plausible.error()};
+  }
+  return Acceptance{};
+}
+
+void SweepCore::Quarantine(const std::string& worker) {
+  if (worker.empty()) return;
+  for (auto& cache : cache_) {
+    std::erase_if(cache,
+                  [&](const auto& entry) { return entry.second.unverified_worker == worker; });
+  }
+  // Collected first: handing the jobs out may answer some from the cache and complete
+  // generations, which changes unverified_.
+  std::vector<std::pair<std::uint32_t, std::vector<Job>>> again;
+  for (auto& [run, individuals] : unverified_) {
+    std::vector<std::uint32_t> undone;
+    for (auto it = individuals.begin(); it != individuals.end();) {
+      if (it->second == worker) {
+        undone.push_back(it->first);
+        it = individuals.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    auto driver = active_.find(run);
+    if (undone.empty() || driver == active_.end()) continue;
+    std::vector<Job> jobs = driver->second.Retract(undone);
+    retracted_ += jobs.size();
+    evaluations_ -= std::min<std::uint64_t>(evaluations_, jobs.size());
+    if (!jobs.empty()) again.emplace_back(run, std::move(jobs));
+  }
+  for (const auto& [run, jobs] : again) Enqueue(run, jobs);
+}
+
+Result<Acceptance> SweepCore::Accept(const pb::EvaluationResult& result,
+                                     const ResultOrigin& origin) {
   const std::uint32_t run = result.key().run();
   const auto pending = pending_.find({run, result.key().generation(), result.key().individual()});
   if (pending == pending_.end() || !active_.count(run)) return Acceptance{};
@@ -206,20 +256,23 @@ Result<Acceptance> SweepCore::Accept(const pb::EvaluationResult& result) {
                      result.segments(), result.motors(), pattern};
   const std::uint32_t t = plan_.runs[run].treatment;
   if (std::isfinite(result.compute_time_s())) generation_compute_[run] += result.compute_time_s();
+  const std::string unverified_worker = origin.verified ? std::string() : origin.worker;
   if (options_.cache && result.status() != pb::INVALID_INPUT) {
     if (cache_[t].size() >= options_.cache_capacity) cache_[t].clear();
-    cache_[t].emplace(pattern, outcome);
+    cache_[t].emplace(pattern, CachedOutcome{outcome, unverified_worker});
   }
-  Result<bool> recorded =
-      Record(run, JobKey{result.key().generation(), result.key().individual()}, outcome);
+  Result<bool> recorded = Record(run, JobKey{result.key().generation(), result.key().individual()},
+                                 outcome, unverified_worker);
   if (!recorded) return recorded.failure();
   return Acceptance{};
 }
 
-Result<bool> SweepCore::Record(std::uint32_t run, const JobKey& key, const JobOutcome& outcome) {
+Result<bool> SweepCore::Record(std::uint32_t run, const JobKey& key, const JobOutcome& outcome,
+                               const std::string& worker) {
   auto it = active_.find(run);
   if (it == active_.end()) return false;
   RunDriver& driver = it->second;
+  const std::uint32_t generation = driver.generation();
   Result<bool> completed = driver.Report(key, outcome);
   if (!completed) {
     return completed.failure().Within(RunName(plan_, plan_.runs[run]) + " generation " +
@@ -227,7 +280,13 @@ Result<bool> SweepCore::Record(std::uint32_t run, const JobKey& key, const JobOu
                                       std::to_string(key.individual) + ": ");
   }
   ++evaluations_;
-  if (!*completed) return false;
+  if (!*completed) {
+    if (!worker.empty() && key.generation == generation) {
+      unverified_[run][key.individual] = worker;
+    }
+    return false;
+  }
+  unverified_.erase(run);  // The generation is closed; nothing of it can be taken back.
 
   ++generations_done_;
   if (!best_ || driver.best_fitness() > *best_) best_ = driver.best_fitness();

@@ -29,6 +29,9 @@ struct SweepOptions {
   std::uint32_t max_active_runs = 64;    // Runs in progress at once (bounds memory and queue).
   bool cache = true;                     // Answer repeated fold patterns without evaluating.
   std::size_t cache_capacity = 1 << 20;  // Outcomes kept per treatment; cleared when full.
+  // The share of jobs that a second worker evaluates too (--verify-share), chosen by each
+  // run's seed: 0 none, 1 all. The outcome of a job is the same either way.
+  double verify_share = 0.0;
 };
 
 // A generation that finished: what the shell writes and logs.
@@ -80,9 +83,19 @@ class SweepCore {
   // Takes the result of a job this core handed out and has not had answered; other results are
   // ignored. An impossible result is refused as faulty (see Acceptance) and the job stays
   // unanswered. With the cache on, the outcome is cached under the fold pattern this core
-  // decoded, whatever pattern the result names. Fails only on a result NEAT refuses (a bug,
-  // reported with the job's key).
-  Result<Acceptance> Accept(const ::ribo::v1::EvaluationResult& result);
+  // decoded, whatever pattern the result names. `origin` says which worker gave it and whether
+  // another confirmed it, so that a worker quarantined later can be undone. Fails only on a
+  // result NEAT refuses (a bug, reported with the job's key).
+  Result<Acceptance> Accept(const ::ribo::v1::EvaluationResult& result,
+                            const ResultOrigin& origin = {});
+  // Whether Accept would refuse `result` as faulty, taking nothing.
+  Acceptance Check(const ::ribo::v1::EvaluationResult& result) const;
+  // `worker` gave an answer two others contradicted: its unverified outcomes leave the cache,
+  // and those of generations still open (its own, and cache hits on them) are taken back and
+  // their jobs handed out again.
+  void Quarantine(const std::string& worker);
+  // Outcomes taken back so far by Quarantine.
+  std::uint64_t retracted() const { return retracted_; }
 
   std::vector<CompletedGeneration> TakeCompleted();
   bool Done() const { return runs_done_ == plan_.runs.size(); }
@@ -99,7 +112,11 @@ class SweepCore {
   // Why `result` cannot be the outcome of the job whose pattern the core decoded (empty when
   // the cache is off), or nothing.
   Status Implausible(const ::ribo::v1::EvaluationResult& result, const std::string& pattern) const;
-  Result<bool> Record(std::uint32_t run, const JobKey& key, const JobOutcome& outcome);
+  // Records an outcome; `worker` names the worker it rests on when no other confirmed it.
+  Result<bool> Record(std::uint32_t run, const JobKey& key, const JobOutcome& outcome,
+                      const std::string& worker = {});
+  // Whether a second worker must evaluate this job too (verify_share, by the run's seed).
+  bool ToVerify(std::uint32_t run, const JobKey& key) const;
   void Refill();
 
   const SweepPlan& plan_;
@@ -116,7 +133,16 @@ class SweepCore {
   // Per treatment, the ribbon and simulation fields of its jobs, serialised once: they close
   // every job's bytes (the highest field numbers come last, so the bytes stay canonical).
   std::vector<std::string> job_tail_;
-  std::vector<std::unordered_map<std::string, JobOutcome>> cache_;  // Per treatment; lookups only.
+  // A cached outcome, with the worker it rests on when no other confirmed it (empty if one did).
+  struct CachedOutcome {
+    JobOutcome outcome;
+    std::string unverified_worker;
+  };
+  std::vector<std::unordered_map<std::string, CachedOutcome>> cache_;  // Per treatment.
+  // Per active run, the outcomes of its current generation that rest on one worker's word:
+  // individual -> that worker (routing id). Cleared when the generation completes.
+  std::map<std::uint32_t, std::map<std::uint32_t, std::string>> unverified_;
+  std::uint64_t retracted_ = 0;
   std::map<std::uint32_t, std::pair<std::uint64_t, std::uint64_t>>
       generation_cache_;                                // Lookups, hits.
   std::map<std::uint32_t, double> generation_compute_;  // Worker seconds of the generation.

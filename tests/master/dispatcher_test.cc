@@ -2,6 +2,7 @@
 // deadlines, stale and duplicate results, refusal of other protocol versions, garbage.
 #include "master/cluster/dispatcher.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -27,15 +28,22 @@ class CountingSource : public JobSource {
     pb::EvaluationJob job;
     job.mutable_key()->set_individual(next_++);
     job.set_fold_pattern("..........");
-    return ToOutgoing(job);
+    OutgoingJob outgoing = ToOutgoing(job);
+    outgoing.verify = verify;
+    return outgoing;
   }
   // A fitness that is not finite is impossible, as the sweep core says of it.
-  ResultVerdict Accept(const pb::EvaluationResult& result) override {
+  ResultVerdict Accept(const pb::EvaluationResult& result, const ResultOrigin& origin) override {
     if (!std::isfinite(result.fitness())) return {true, "fitness is not finite"};
     accepted.push_back(result);
+    origins.push_back(origin);
     return {};
   }
+  void Quarantined(const std::string& worker) override { quarantined.push_back(worker); }
+  bool verify = false;  // Mark every job for verification.
   std::vector<pb::EvaluationResult> accepted;
+  std::vector<ResultOrigin> origins;
+  std::vector<std::string> quarantined;
 
  private:
   std::uint32_t count_;
@@ -242,6 +250,75 @@ TEST_F(DispatcherTest, DeadlinesAndSilenceFollowTheGivenClock) {
   PollFor(dispatcher, source, milliseconds(20));
   EXPECT_EQ(dispatcher.workers(), 0u);
   EXPECT_EQ(dispatcher.counters().workers_lost, 2u);
+}
+
+TEST_F(DispatcherTest, AVerifiedJobCountsOnlyWhenASecondWorkerGivesTheSameAnswer) {
+  Dispatcher dispatcher(context_, Endpoint(), Config());
+  CountingSource source(1);
+  source.verify = true;
+  ScriptedWorker first(context_, dispatcher.endpoint());
+  first.Hello(1);
+  auto job = first.NextJob(dispatcher, source);
+  ASSERT_TRUE(job);
+  first.Answer(*job);
+  PollFor(dispatcher, source, milliseconds(50));
+  EXPECT_TRUE(source.accepted.empty());
+  // Alone, the first worker never gets the job again: an answer must come from another.
+  EXPECT_FALSE(first.NextJob(dispatcher, source, milliseconds(200)).has_value());
+  ScriptedWorker second(context_, dispatcher.endpoint());
+  second.Hello(1);
+  auto copy = second.NextJob(dispatcher, source);
+  ASSERT_TRUE(copy);
+  EXPECT_EQ(copy->key().individual(), job->key().individual());
+  second.Answer(*copy);
+  PollFor(dispatcher, source, milliseconds(50));
+  ASSERT_EQ(source.accepted.size(), 1u);
+  EXPECT_TRUE(source.origins[0].verified);
+  EXPECT_EQ(dispatcher.counters().verified, 1u);
+  EXPECT_EQ(dispatcher.counters().disagreements, 0u);
+  EXPECT_TRUE(source.quarantined.empty());
+}
+
+TEST_F(DispatcherTest, ADisagreementIsDecidedByAThirdWorkerAndTheOddOneQuarantined) {
+  Dispatcher dispatcher(context_, Endpoint(), Config());
+  CountingSource source(1);
+  source.verify = true;
+  ScriptedWorker liar(context_, dispatcher.endpoint());
+  liar.Hello(1);
+  auto job = liar.NextJob(dispatcher, source);
+  ASSERT_TRUE(job);
+  liar.Answer(*job, 0, 42.0);  // Plausible, and wrong.
+  ScriptedWorker honest(context_, dispatcher.endpoint());
+  honest.Hello(1);
+  auto copy = honest.NextJob(dispatcher, source);
+  ASSERT_TRUE(copy);
+  honest.Answer(*copy);
+  PollFor(dispatcher, source, milliseconds(50));
+  EXPECT_TRUE(source.accepted.empty());
+  EXPECT_EQ(dispatcher.counters().disagreements, 1u);
+  ScriptedWorker judge(context_, dispatcher.endpoint());
+  judge.Hello(1);
+  auto third = judge.NextJob(dispatcher, source);
+  ASSERT_TRUE(third);
+  judge.Answer(*third);
+  PollFor(dispatcher, source, milliseconds(50));
+  ASSERT_EQ(source.accepted.size(), 1u);
+  EXPECT_EQ(source.accepted[0].fitness(), 1.0 + job->key().individual());  // The honest answer.
+  EXPECT_TRUE(source.origins[0].verified);
+  ASSERT_EQ(source.quarantined.size(), 1u);
+  EXPECT_EQ(dispatcher.counters().quarantined, 1u);
+  EXPECT_EQ(dispatcher.workers(), 2u);
+  // The liar is told, and refused when it says hello again.
+  std::optional<pb::Envelope> told;
+  while ((told = liar.Receive(dispatcher, source, milliseconds(300))) && !told->has_refusal()) {
+  }
+  ASSERT_TRUE(told.has_value());
+  EXPECT_THAT(told->refusal().reason(), ::testing::HasSubstr("quarantined"));
+  liar.Hello(1);
+  while ((told = liar.Receive(dispatcher, source, milliseconds(300))) && !told->has_refusal()) {
+  }
+  EXPECT_TRUE(told.has_value());
+  EXPECT_EQ(dispatcher.workers(), 2u);
 }
 
 TEST_F(DispatcherTest, ResultsOfAnotherEpochAreStale) {

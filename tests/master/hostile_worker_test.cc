@@ -18,6 +18,7 @@
 #include "common/net/envelope.h"
 #include "tests/master/reference_sweep.h"
 #include "tests/support/subprocess.h"
+#include "worker/evaluate_job.h"
 
 namespace ribo {
 namespace {
@@ -177,6 +178,95 @@ TEST(HostileWorkers, TheSweepFinishesWithTheFilesOfAnHonestRunAndABoundedLog) {
   EXPECT_THAT(text, HasSubstr("lines like it left out"));
   EXPECT_THAT(text, ::testing::Not(HasSubstr(std::string(100, 'h'))));
   EXPECT_LT(text.size(), 200u * 1024) << "the log is bounded";
+}
+
+// A worker that evaluates every job and then lies plausibly: the right length, motors and
+// pattern, a fitness a quarter more than the truth. No check of one result can catch it.
+class PlausibleLiar {
+ public:
+  explicit PlausibleLiar(const std::string& endpoint) {
+    socket_.set(zmq::sockopt::linger, 0);
+    socket_.connect(endpoint);
+    pb::Envelope hello;
+    hello.mutable_hello()->set_credit(2);
+    hello.mutable_hello()->set_host("plausible-liar");
+    Send(hello);
+    thread_ = std::thread([this] { Loop(); });
+  }
+  ~PlausibleLiar() {
+    stop_ = true;
+    thread_.join();
+  }
+  std::uint64_t lies_told() const { return lies_told_; }
+  bool refused() const { return refused_; }
+
+ private:
+  void Send(pb::Envelope envelope) {
+    const std::string bytes = EncodeEnvelope(std::move(envelope));
+    (void)socket_.send(zmq::buffer(bytes), zmq::send_flags::dontwait);
+  }
+  void Loop() {
+    auto last_beat = std::chrono::steady_clock::now();
+    while (!stop_) {
+      zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0}};
+      zmq::poll(items, 1, milliseconds(20));
+      zmq::message_t message;
+      while (socket_.recv(message, zmq::recv_flags::dontwait)) {
+        Result<pb::Envelope> envelope = DecodeEnvelope(message.to_string_view());
+        if (envelope && envelope->has_refusal()) refused_ = true;
+        if (!envelope || !envelope->has_job()) continue;
+        pb::Envelope reply;
+        pb::EvaluationResult& result = *reply.mutable_result();
+        result = EvaluateJob(envelope->job());
+        result.set_status(pb::OK);
+        result.set_fitness(result.fitness() + 0.25);
+        Send(reply);
+        ++lies_told_;
+      }
+      if (std::chrono::steady_clock::now() - last_beat > milliseconds(100)) {
+        pb::Envelope beat;
+        beat.mutable_heartbeat();
+        Send(beat);
+        last_beat = std::chrono::steady_clock::now();
+      }
+    }
+  }
+
+  zmq::context_t context_{1};
+  zmq::socket_t socket_{context_, zmq::socket_type::dealer};
+  std::atomic<bool> stop_{false};
+  std::atomic<std::uint64_t> lies_told_{0};
+  std::atomic<bool> refused_{false};
+  std::thread thread_;
+};
+
+// With every job verified, a plausible liar beside two honest workers is outvoted, quarantined,
+// and the files are those of an honest run.
+TEST(HostileWorkers, VerificationCatchesAPlausibleLiarAndTheFilesAreThoseOfAnHonestRun) {
+  testing::TempDir dir;
+  const std::string sweep = dir.Write("sweep.txtpb", testing::kSmallSweep);
+  const std::string out = dir.path() + "/out";
+  const std::string log = dir.path() + "/master.log";
+  testing::ChildProcess master({kMaster, "run", sweep, "--out", out, "--bind", "tcp://127.0.0.1:*",
+                                "--local-workers", "2", "--verify-share", "1"},
+                               log);
+  ASSERT_TRUE(testing::WaitFor([&] { return fs::exists(out + "/endpoint"); }, seconds(20)));
+  std::string endpoint = testing::ReadWholeFile(out + "/endpoint");
+  endpoint.pop_back();
+  std::uint64_t lies = 0;
+  bool refused = false;
+  {
+    PlausibleLiar liar(endpoint);
+    EXPECT_EQ(master.Wait(seconds(240)), 0) << testing::ReadWholeFile(log).substr(0, 4000);
+    lies = liar.lies_told();
+    refused = liar.refused();
+  }
+  EXPECT_EQ(testing::ResultFiles(out), testing::ReferenceFiles());
+  EXPECT_GE(lies, 1u);
+  EXPECT_TRUE(refused);
+  const std::string text = testing::ReadWholeFile(log);
+  EXPECT_THAT(text, HasSubstr("quarantined worker plausible-liar:0"));
+  EXPECT_THAT(text, HasSubstr("quarantined 1,"));
 }
 
 }  // namespace

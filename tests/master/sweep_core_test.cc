@@ -166,6 +166,101 @@ TEST(SweepCore, TheCacheHoldsThePatternTheMasterDecodedNotTheOneAResultNames) {
   EXPECT_EQ(refused->reason, "a fold pattern other than the job's");
 }
 
+// Every job the core has ready, parsed.
+std::vector<pb::EvaluationJob> TakeAll(SweepCore& core, std::vector<bool>* verify = nullptr) {
+  std::vector<pb::EvaluationJob> jobs;
+  while (auto job = core.NextJob()) {
+    jobs.emplace_back();
+    EXPECT_TRUE(jobs.back().ParseFromString(job->job));
+    if (verify) verify->push_back(job->verify);
+  }
+  return jobs;
+}
+
+TEST(SweepCore, TheJobsToVerifyAreChosenByTheRunsSeedsAndChangeNothingElse) {
+  const SweepPlan plan = Plan();
+  const auto reference = RunToEnd(plan, SweepOptions{}, 0);
+  for (const double share : {0.0, 0.5, 1.0}) {
+    SweepOptions options;
+    options.verify_share = share;
+    std::vector<bool> first;
+    std::vector<bool> second;
+    Result<SweepCore> a = SweepCore::Create(plan, {}, options);
+    Result<SweepCore> b = SweepCore::Create(plan, {}, options);
+    ASSERT_TRUE(a.ok() && b.ok());
+    (void)TakeAll(*a, &first);
+    (void)TakeAll(*b, &second);
+    EXPECT_EQ(first, second) << share;  // The same jobs, whatever else happens.
+    const auto marked = static_cast<double>(std::count(first.begin(), first.end(), true));
+    ASSERT_FALSE(first.empty());
+    if (share == 0.0) EXPECT_EQ(marked, 0.0);
+    if (share == 1.0) EXPECT_EQ(marked, static_cast<double>(first.size()));
+    if (share == 0.5) {
+      EXPECT_GT(marked, 0.2 * static_cast<double>(first.size()));
+      EXPECT_LT(marked, 0.8 * static_cast<double>(first.size()));
+    }
+    EXPECT_EQ(RunToEnd(plan, options, 0), reference) << share;
+  }
+}
+
+// A worker answers half the jobs of the first generations with plausible lies (a fitness a
+// little off) before it is found out; quarantined, its outcomes and the cache entries they
+// made are taken back, the jobs evaluated again, and the sweep is the honest one.
+TEST(SweepCore, AQuarantinedWorkersOpenOutcomesAreTakenBackAndTheSweepIsTheHonestOne) {
+  const SweepPlan plan = Plan();
+  const auto reference = RunToEnd(plan, SweepOptions{}, 0);
+  Result<SweepCore> created = SweepCore::Create(plan, {}, SweepOptions{});
+  ASSERT_TRUE(created.ok());
+  SweepCore& core = created.value();
+  std::map<std::uint32_t, std::string> last;
+  const auto collect = [&] {
+    for (CompletedGeneration& done : core.TakeCompleted()) {
+      last[done.run] = done.checkpoint->SerializeAsString();
+    }
+  };
+  std::vector<pb::EvaluationJob> jobs = TakeAll(core);
+  std::map<std::uint32_t, std::size_t> last_of_run;
+  for (std::size_t i = 0; i < jobs.size(); ++i) last_of_run[jobs[i].key().run()] = i;
+  std::vector<pb::EvaluationJob> held;  // One per run, so that no generation completes.
+  std::uint64_t lies = 0;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (last_of_run[jobs[i].key().run()] == i) {
+      held.push_back(jobs[i]);
+      continue;
+    }
+    pb::EvaluationResult result = EvaluateJob(jobs[i]);
+    const bool lie = i % 2 == 0;
+    if (lie) {
+      result.set_status(pb::OK);
+      result.set_fitness(result.fitness() + 0.25);
+      ++lies;
+    }
+    Result<Acceptance> accepted = core.Accept(result, ResultOrigin{lie ? "liar" : "honest", false});
+    ASSERT_TRUE(accepted.ok() && !accepted->faulty);
+  }
+  collect();
+  ASSERT_TRUE(last.empty());
+  ASSERT_GT(lies, 0u);
+  core.Quarantine("liar");
+  EXPECT_EQ(core.retracted(), lies);
+  core.Quarantine("liar");  // Once is enough; nothing more to take back.
+  EXPECT_EQ(core.retracted(), lies);
+  // Each comes back, unless an honest worker's outcome for the same pattern is in the cache.
+  std::vector<pb::EvaluationJob> again = TakeAll(core);
+  EXPECT_LE(again.size(), lies);
+  again.insert(again.end(), held.begin(), held.end());
+  while (!again.empty()) {
+    for (const pb::EvaluationJob& job : again) {
+      Result<Acceptance> accepted = core.Accept(EvaluateJob(job), ResultOrigin{"honest", false});
+      ASSERT_TRUE(accepted.ok() && !accepted->faulty);
+      collect();
+    }
+    again = TakeAll(core);
+  }
+  EXPECT_TRUE(core.Done());
+  EXPECT_EQ(last, reference);
+}
+
 TEST(SweepCore, ProgressCountsRunsAndGenerations) {
   const SweepPlan plan = Plan();
   Result<SweepCore> core = SweepCore::Create(plan, {}, SweepOptions{});
