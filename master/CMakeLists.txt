@@ -24,6 +24,8 @@ target_link_libraries(ribo_domains PUBLIC ribo_neat PRIVATE ribo_warnings)
 
 # Sweeps as pure code: the plan, the runs, the job source with its cache.
 add_library(ribo_sweep_core STATIC
+  sweep/outcome_cache.cc
+  sweep/parallel_for.cc
   sweep/run_driver.cc
   sweep/sweep_core.cc
   sweep/sweep_plan.cc)

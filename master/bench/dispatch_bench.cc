@@ -179,6 +179,13 @@ int Main(int argc, char** argv) {
   app.add_option("--source", sources, "dispatcher (trivial source), core (sweep core) or both")
       ->check(CLI::IsMember({"dispatcher", "core", "both"}))
       ->capture_default_str();
+  bool cache = false;
+  app.add_flag("--cache", cache,
+               "The sweep core with its cache: each genome decoded by the master, repeated "
+               "patterns answered without a worker (as a sweep runs by default)");
+  std::size_t decode_threads = 0;
+  app.add_option("--decode-threads", decode_threads, "Decoding threads beside the master's loop")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::warn);
 
@@ -196,11 +203,24 @@ int Main(int argc, char** argv) {
     if (full) {
       Result<SweepPlan> plan = ParseSweep(kBenchSweep, "bench");
       SweepOptions options;
-      options.cache = false;  // Every job goes to a worker.
+      options.cache = cache;  // Without it every job goes to a worker.
+      options.decode_threads = decode_threads;
       Result<SweepCore> core = SweepCore::Create(*plan, {}, options);
       CoreSource source(*core);
+      const auto start = std::chrono::steady_clock::now();
       rates = Measure(dispatcher, source, workers, windows, seconds);
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       total_jobs = source.accepted;
+      const SweepProgress progress = core->Progress();
+      std::printf(
+          "sweep core: %llu robots (%llu cache hits, %.0f%%) in %.1f s: %.0f robots/s wall\n",
+          static_cast<unsigned long long>(progress.evaluations),
+          static_cast<unsigned long long>(progress.cache_hits),
+          progress.evaluations ? 100.0 * static_cast<double>(progress.cache_hits) /
+                                     static_cast<double>(progress.evaluations)
+                               : 0.0,
+          elapsed, static_cast<double>(progress.evaluations) / elapsed);
     } else {
       EndlessSource source;
       rates = Measure(dispatcher, source, workers, windows, seconds);
@@ -217,8 +237,9 @@ int Main(int argc, char** argv) {
     std::printf(
         "%-22s %5d workers x credit %u: median %7.0f jobs/s wall, %7.0f jobs per master-thread "
         "CPU second (%.1f us/job); %llu jobs\n",
-        full ? "master with sweep core" : "dispatcher alone", workers, credit, Median(wall),
-        Median(cpu), 1e6 / Median(cpu), static_cast<unsigned long long>(total_jobs));
+        full ? (cache ? "master, core with cache" : "master with sweep core") : "dispatcher alone",
+        workers, credit, Median(wall), Median(cpu), 1e6 / Median(cpu),
+        static_cast<unsigned long long>(total_jobs));
   }
   return 0;
 }

@@ -74,6 +74,17 @@ void SweepCommands::AddShared(CLI::App& command) {
       ->check(CLI::Range(1U, 100000U));
   command.add_flag("--no-cache", no_cache_, "Evaluate repeated fold patterns again");
   command
+      .add_option("--cache-entries", options_.cache_entries,
+                  "Fold patterns the cache keeps per treatment; beyond, the least recently used "
+                  "goes (the output is the same, more robots are simulated)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 32));
+  command
+      .add_option("--decode-threads", options_.decode_threads,
+                  "Threads that decode genomes for the cache (default: the cores left beside the "
+                  "master and its local workers; the output is the same for any number)")
+      ->check(CLI::Range(0, 256));
+  command
       .add_option(
           "--verify-share", options_.verify_share,
           "Share of jobs a second worker evaluates too, chosen by the runs' seeds; when the "

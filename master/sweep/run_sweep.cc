@@ -187,6 +187,14 @@ int LocalWorkerCount(const SweepRunOptions& options) {
   return static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
 }
 
+// Decoding threads asked for; by default the cores the master's loop and its local workers
+// leave free.
+std::size_t DecodeThreads(const SweepRunOptions& options) {
+  if (options.decode_threads >= 0) return static_cast<std::size_t>(options.decode_threads);
+  const int cores = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  return static_cast<std::size_t>(std::max(0, cores - 1 - LocalWorkerCount(options)));
+}
+
 // Local workers under CURVE get a key pair made for this master alone, added to its allow-list
 // and written under state/ (secret mode 0600); the arguments that give them their keys.
 Result<std::vector<std::string>> LocalWorkerKeys(const SweepDir& dir,
@@ -228,12 +236,12 @@ Status Drive(SweepCore& core, Dispatcher& dispatcher, LocalWorkers& workers,
   spdlog::info(
       "jobs sent {}, results {}, resent {}, stale {}, duplicates {}, unsolicited {}, faulty {}, "
       "deadlines missed {}, malformed {}, refused {}, keys refused {}, workers lost {}, cache hits "
-      "{}, verified {}, disagreements {}, quarantined {}, outcomes taken back {}, log lines left "
-      "out {}",
+      "{} (entries {}, evicted {}), verified {}, disagreements {}, quarantined {}, outcomes taken "
+      "back {}, log lines left out {}",
       c.jobs_sent, c.results, c.resent, c.stale, c.duplicates, c.unsolicited, c.faulty,
       c.deadlines_missed, c.malformed, c.refused, c.keys_refused, c.workers_lost,
-      core.Progress().cache_hits, c.verified, c.disagreements, c.quarantined, core.retracted(),
-      c.log_lines_suppressed);
+      core.Progress().cache_hits, core.Progress().cache_entries, core.Progress().cache_evictions,
+      c.verified, c.disagreements, c.quarantined, core.retracted(), c.log_lines_suppressed);
   // The core's own error was logged as it happened (CoreSource).
   if (source.failed()) return Failure("the sweep could not record a result; see above");
   return Status::Ok();
@@ -258,6 +266,8 @@ Result<SweepEnd> RunSweep(const SweepRunOptions& options, const std::atomic<bool
   sweep_options.max_active_runs = options.max_active_runs;
   sweep_options.cache = options.cache;
   sweep_options.verify_share = options.verify_share;
+  sweep_options.cache_capacity = options.cache_entries;
+  sweep_options.decode_threads = DecodeThreads(options);
   Result<SweepCore> core = SweepCore::Create(sweep->plan, sweep->checkpoints, sweep_options);
   if (!core) return Failure(core.error());
   const std::size_t resumed = sweep->checkpoints.size();

@@ -23,7 +23,9 @@ struct SweepRunOptions {
   double job_deadline_s = 120.0;
   std::uint32_t max_active_runs = 64;
   bool cache = true;
-  double verify_share = 0.0;  // Of jobs a second worker evaluates too (SweepOptions).
+  double verify_share = 0.0;           // Of jobs a second worker evaluates too (SweepOptions).
+  std::size_t cache_entries = 100000;  // Per treatment (SweepOptions::cache_capacity).
+  int decode_threads = -1;  // -1: the cores beside the master's loop and its local workers.
   // CURVE: the master's secret key file and the workers' public keys (a file or a directory of
   // *.pub files). Both set: encrypted, and only listed workers may join; both empty: no keys.
   std::string curve_secret_file;

@@ -17,7 +17,9 @@ SweepCore::SweepCore(const SweepPlan& plan, const SweepOptions& options)
     : plan_(plan),
       options_(options),
       final_best_(plan.runs.size()),
-      cache_(plan.treatments.size()) {
+      cache_(plan.treatments.size(),
+             OutcomeCache(std::max<std::size_t>(options.cache_capacity, 1))),
+      decode_(std::make_unique<ParallelFor>(options.decode_threads)) {
   for (const TreatmentPlan& treatment : plan_.treatments) {
     pb::EvaluationJob tail;
     *tail.mutable_ribbon() = treatment.ribbon;
@@ -105,30 +107,42 @@ void SweepCore::Refill() {
 void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
   const std::uint32_t t = plan_.runs[run].treatment;
   const TreatmentPlan& treatment = plan_.treatments[t];
-  for (const Job& job : jobs) {
+  // The fold patterns first, all at once: decoding is pure and most of what a lookup costs.
+  // Nothing is recorded before every genome is read.
+  std::vector<std::optional<std::string>> patterns(options_.cache ? jobs.size() : 0);
+  if (options_.cache) {
+    decode_->Run(jobs.size(), [&](std::size_t i) {
+      Result<Network> network = Network::Compile(*jobs[i].genome);
+      if (!network || !CheckRibbonNetwork(*network, treatment.layout)) return;
+      patterns[i] = FormatFoldPattern(DecodeRibbon(network.value(), treatment.layout,
+                                                   treatment.folding.fold_threshold,
+                                                   treatment.folding.output_sigmoid_slope));
+    });
+  }
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const Job& job = jobs[i];
     scratch_->Reset();
     auto& message = *google::protobuf::Arena::CreateMessage<pb::EvaluationJob>(scratch_->get());
     message.mutable_key()->set_run(run);
     message.mutable_key()->set_generation(job.key.generation);
     message.mutable_key()->set_individual(job.key.individual);
     if (options_.cache) {
-      Result<Network> network = Network::Compile(*job.genome);
-      if (!network || !CheckRibbonNetwork(*network, treatment.layout)) {
+      if (!patterns[i]) {
         // NEAT keeps genomes valid, so this is a bug; the robot scores 0 rather than stall the run.
         JobOutcome invalid;
         invalid.status = pb::INVALID_INPUT;
         (void)Record(run, job.key, invalid);
         continue;
       }
-      std::string pattern = FormatFoldPattern(DecodeRibbon(network.value(), treatment.layout,
-                                                           treatment.folding.fold_threshold,
-                                                           treatment.folding.output_sigmoid_slope));
+      std::string pattern = std::move(*patterns[i]);
       auto& [lookups, hits] = generation_cache_[run];
       ++lookups;
-      if (auto hit = cache_[t].find(pattern); hit != cache_[t].end()) {
+      if (const CachedOutcome* hit = cache_[t].Find(pattern)) {
         ++hits;
         ++cache_hits_;
-        (void)Record(run, job.key, hit->second.outcome, hit->second.unverified_worker);
+        JobOutcome outcome = hit->outcome;
+        outcome.fold_pattern = pattern;
+        (void)Record(run, job.key, outcome, hit->unverified_worker);
         continue;
       }
       pending_[{run, job.key.generation, job.key.individual}] = pattern;
@@ -215,9 +229,8 @@ Acceptance SweepCore::Check(const pb::EvaluationResult& result) const {
 
 void SweepCore::Quarantine(const std::string& worker) {
   if (worker.empty()) return;
-  for (auto& cache : cache_) {
-    std::erase_if(cache,
-                  [&](const auto& entry) { return entry.second.unverified_worker == worker; });
+  for (OutcomeCache& cache : cache_) {
+    cache.EraseIf([&](const CachedOutcome& entry) { return entry.unverified_worker == worker; });
   }
   // Collected first: handing the jobs out may answer some from the cache and complete
   // generations, which changes unverified_.
@@ -258,8 +271,9 @@ Result<Acceptance> SweepCore::Accept(const pb::EvaluationResult& result,
   if (std::isfinite(result.compute_time_s())) generation_compute_[run] += result.compute_time_s();
   const std::string unverified_worker = origin.verified ? std::string() : origin.worker;
   if (options_.cache && result.status() != pb::INVALID_INPUT) {
-    if (cache_[t].size() >= options_.cache_capacity) cache_[t].clear();
-    cache_[t].emplace(pattern, CachedOutcome{outcome, unverified_worker});
+    JobOutcome cached = outcome;
+    cached.fold_pattern.clear();  // The key holds it.
+    cache_[t].Insert(pattern, CachedOutcome{std::move(cached), unverified_worker});
   }
   Result<bool> recorded = Record(run, JobKey{result.key().generation(), result.key().individual()},
                                  outcome, unverified_worker);
@@ -324,6 +338,10 @@ SweepProgress SweepCore::Progress() const {
   for (const auto& [run, driver] : active_) p.active.emplace_back(run, driver.generation());
   p.evaluations = evaluations_;
   p.cache_hits = cache_hits_;
+  for (const OutcomeCache& cache : cache_) {
+    p.cache_entries += cache.size();
+    p.cache_evictions += cache.evictions();
+  }
   p.best_fitness = best_;
   p.generations_done = generations_done_;
   p.generations_total = static_cast<std::uint64_t>(plan_.generations) * plan_.runs.size();

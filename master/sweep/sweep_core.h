@@ -18,6 +18,8 @@
 
 #include "common/net/envelope.h"
 #include "common/util/result.h"
+#include "master/sweep/outcome_cache.h"
+#include "master/sweep/parallel_for.h"
 #include "master/sweep/run_driver.h"
 #include "master/sweep/sweep_plan.h"
 #include "ribo/v1/ribo.pb.h"
@@ -26,9 +28,13 @@
 namespace ribo {
 
 struct SweepOptions {
-  std::uint32_t max_active_runs = 64;    // Runs in progress at once (bounds memory and queue).
-  bool cache = true;                     // Answer repeated fold patterns without evaluating.
-  std::size_t cache_capacity = 1 << 20;  // Outcomes kept per treatment; cleared when full.
+  std::uint32_t max_active_runs = 64;  // Runs in progress at once (bounds memory and queue).
+  bool cache = true;                   // Answer repeated fold patterns without evaluating.
+  // Outcomes kept per treatment; when full the least recently used goes (OutcomeCache).
+  std::size_t cache_capacity = 100000;
+  // Threads beside the caller that decode genomes into fold patterns for the cache (0: the
+  // caller alone). Any number gives the same sweep.
+  std::size_t decode_threads = 0;
   // The share of jobs that a second worker evaluates too (--verify-share), chosen by each
   // run's seed: 0 none, 1 all. The outcome of a job is the same either way.
   double verify_share = 0.0;
@@ -54,6 +60,8 @@ struct SweepProgress {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> active;  // (run index, generation).
   std::uint64_t evaluations = 0;  // Outcomes accepted, cache hits included.
   std::uint64_t cache_hits = 0;
+  std::uint64_t cache_entries = 0;     // Held now, over all treatments.
+  std::uint64_t cache_evictions = 0;   // Least recently used entries dropped so far.
   std::optional<double> best_fitness;  // Over all runs so far.
   std::uint64_t generations_done = 0;
   std::uint64_t generations_total = 0;
@@ -133,12 +141,9 @@ class SweepCore {
   // Per treatment, the ribbon and simulation fields of its jobs, serialised once: they close
   // every job's bytes (the highest field numbers come last, so the bytes stay canonical).
   std::vector<std::string> job_tail_;
-  // A cached outcome, with the worker it rests on when no other confirmed it (empty if one did).
-  struct CachedOutcome {
-    JobOutcome outcome;
-    std::string unverified_worker;
-  };
-  std::vector<std::unordered_map<std::string, CachedOutcome>> cache_;  // Per treatment.
+  std::vector<OutcomeCache> cache_;  // Per treatment.
+  // Decodes a batch of genomes at once (a pointer: SweepCore moves, the pool's threads not).
+  std::unique_ptr<ParallelFor> decode_;
   // Per active run, the outcomes of its current generation that rest on one worker's word:
   // individual -> that worker (routing id). Cleared when the generation completes.
   std::map<std::uint32_t, std::map<std::uint32_t, std::string>> unverified_;

@@ -106,6 +106,11 @@ TEST(SweepCore, CacheAndResultOrderDoNotChangeTheOutcome) {
   SweepOptions one_at_a_time;
   one_at_a_time.max_active_runs = 1;
   EXPECT_EQ(RunToEnd(plan, one_at_a_time, 99), reference);
+  // A cache that must evict at every other pattern, and decoding on threads.
+  SweepOptions small_cache;
+  small_cache.cache_capacity = 3;
+  small_cache.decode_threads = 2;
+  EXPECT_EQ(RunToEnd(plan, small_cache, 42), reference);
 }
 
 TEST(SweepCore, ResumingFromCheckpointsGivesTheSameSweep) {

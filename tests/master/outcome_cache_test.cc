@@ -1,0 +1,76 @@
+// The bounded cache's least-recently-used order, and the decoding pool's one call per index.
+#include "master/sweep/outcome_cache.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <vector>
+
+#include "master/sweep/parallel_for.h"
+
+namespace ribo {
+namespace {
+
+CachedOutcome Outcome(double fitness, std::string worker = {}) {
+  JobOutcome outcome;
+  outcome.fitness = fitness;
+  return CachedOutcome{outcome, std::move(worker)};
+}
+
+TEST(OutcomeCache, TheLeastRecentlyUsedGoesWhenFull) {
+  OutcomeCache cache(2);
+  cache.Insert("a", Outcome(1));
+  cache.Insert("b", Outcome(2));
+  ASSERT_NE(cache.Find("a"), nullptr);  // "a" is now the most recent; "b" the least.
+  cache.Insert("c", Outcome(3));
+  EXPECT_EQ(cache.size(), 2u);
+  EXPECT_EQ(cache.evictions(), 1u);
+  EXPECT_EQ(cache.Find("b"), nullptr);
+  ASSERT_NE(cache.Find("a"), nullptr);
+  EXPECT_EQ(cache.Find("a")->outcome.fitness, 1.0);
+  EXPECT_EQ(cache.Find("c")->outcome.fitness, 3.0);
+}
+
+TEST(OutcomeCache, InsertingAKnownPatternReplacesItWithoutEvicting) {
+  OutcomeCache cache(2);
+  cache.Insert("a", Outcome(1));
+  cache.Insert("b", Outcome(2));
+  cache.Insert("a", Outcome(5));
+  EXPECT_EQ(cache.size(), 2u);
+  EXPECT_EQ(cache.evictions(), 0u);
+  EXPECT_EQ(cache.Find("a")->outcome.fitness, 5.0);
+  cache.Insert("c", Outcome(3));  // "b" was used least recently.
+  EXPECT_EQ(cache.Find("b"), nullptr);
+}
+
+TEST(OutcomeCache, EraseIfDropsWhatItSays) {
+  OutcomeCache cache(10);
+  cache.Insert("a", Outcome(1, "liar"));
+  cache.Insert("b", Outcome(2));
+  cache.Insert("c", Outcome(3, "liar"));
+  cache.EraseIf([](const CachedOutcome& entry) { return entry.unverified_worker == "liar"; });
+  EXPECT_EQ(cache.size(), 1u);
+  EXPECT_EQ(cache.Find("a"), nullptr);
+  EXPECT_NE(cache.Find("b"), nullptr);
+  cache.Insert("a", Outcome(4));  // The index was kept in step.
+  EXPECT_EQ(cache.Find("a")->outcome.fitness, 4.0);
+}
+
+TEST(ParallelFor, EveryIndexOnceForAnyNumberOfThreads) {
+  for (const std::size_t threads : {0u, 1u, 3u}) {
+    ParallelFor pool(threads);
+    EXPECT_EQ(pool.threads(), threads);
+    // Many batches of varied size, so that threads finishing one meet the next.
+    for (std::size_t n : {0u, 1u, 2u, 7u, 100u, 1000u}) {
+      for (int repeat = 0; repeat < 20; ++repeat) {
+        std::vector<std::atomic<int>> calls(n);
+        pool.Run(n, [&](std::size_t i) { ++calls[i]; });
+        for (std::size_t i = 0; i < n; ++i)
+          ASSERT_EQ(calls[i], 1) << threads << " " << n << " " << i;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ribo
