@@ -1,4 +1,5 @@
-// ribo-bench-eval: milliseconds per evaluation of random legal fold patterns, and where the time
+// ribo-bench-eval: milliseconds per evaluation of random legal fold patterns, or of robots
+// evolution produced (from a sweep's checkpoints, or recorded in a file), and where the time
 // goes (fold check, building the ODE scene, collision detection, stepping), plus the cost of
 // rejected designs decoded from random CPPNs. Prints figures; it asserts nothing, so a busy
 // machine cannot make it fail. Under callgrind with --instructions it also marks every measured
@@ -9,16 +10,22 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "common/cli/guarded_main.h"
+#include "common/proto/message_io.h"
 #include "common/ribbon/fold_collision.h"
 #include "common/ribbon/geometry.h"
 #include "common/ribbon/seed_genome.h"
 #include "common/util/rng.h"
 #include "common/util/sample_statistics.h"
 #include "worker/bench/pattern_set.h"
+#include "worker/bench/recorded_robots.h"
+#include "worker/evaluate_job.h"
 #include "worker/sim/evaluate.h"
 
 namespace ribo {
@@ -187,6 +194,62 @@ void BenchRejected(std::uint32_t segments, std::uint32_t spacing, const BenchOpt
               reject_us.empty() ? 0.0 : Median(reject_us));
 }
 
+// Robots evolution produced, by treatment and generation: every robot as a worker evaluates it
+// (a fold collision costs its check alone), and those that pass it.
+void BenchRecorded(const ::ribo::v1::RecordedRobots& recorded, const BenchOptions& options) {
+  struct Group {
+    std::vector<double> all_ms;
+    std::vector<double> pass_ms;
+    double build_s = 0;
+    double collide_s = 0;
+    double step_s = 0;
+    double pass_s = 0;
+    int collisions = 0;
+    std::uint32_t segments = 0;
+  };
+  std::map<std::pair<std::string, std::uint32_t>, Group> groups;
+  for (const auto& robot : recorded.robots()) {
+    Result<EvaluationRequest> request = RequestFromJob(robot.job());
+    if (!request) {
+      std::fprintf(stderr, "ribo-bench-eval: %s run %u individual %u: %s\n",
+                   robot.treatment().c_str(), robot.run(), robot.individual(),
+                   request.error().c_str());
+      continue;
+    }
+    if (options.physics.engine != request->physics.engine) {
+      request->physics.engine = options.physics.engine;
+    }
+    Group& group = groups[{robot.treatment(), robot.generation()}];
+    const std::string label =
+        "ribo evolved " + robot.treatment() + " g" + std::to_string(robot.generation());
+    PhaseTimer timer;
+    options.marks.Begin();
+    const Clock::time_point start = Clock::now();
+    const Evaluation e = Evaluate(*request, &timer);
+    const double seconds = Seconds(start);
+    options.marks.End(label);
+    group.all_ms.push_back(1e3 * seconds);
+    group.segments = e.segments;
+    if (e.status == EvaluationStatus::kFoldCollision) ++group.collisions;
+    if (e.status != EvaluationStatus::kOk) continue;
+    group.pass_ms.push_back(1e3 * seconds);
+    group.pass_s += seconds;
+    group.build_s += timer.seconds(SimulationPhase::kBuild);
+    group.collide_s += timer.seconds(SimulationPhase::kCollide);
+    group.step_s += timer.seconds(SimulationPhase::kStep);
+  }
+  for (const auto& [key, g] : groups) {
+    const double pass_s = g.pass_s > 0 ? g.pass_s : 1.0;
+    std::printf(
+        "%-14s gen %3u | robots n=%3zu mean %7.2f ms, fold collisions %3.0f%% | passing n=%3zu "
+        "median %7.1f ms  build %4.1f%%  collide %4.1f%%  step %4.1f%%\n",
+        key.first.c_str(), key.second, g.all_ms.size(), Mean(g.all_ms),
+        100.0 * g.collisions / static_cast<double>(g.all_ms.size()), g.pass_ms.size(),
+        g.pass_ms.empty() ? 0.0 : Median(g.pass_ms), 100 * g.build_s / pass_s,
+        100 * g.collide_s / pass_s, 100 * g.step_s / pass_s);
+  }
+}
+
 int Main(int argc, char** argv) {
   CLI::App app{"ribo-bench-eval: cost of one evaluation on random legal fold patterns"};
   BenchOptions options;
@@ -200,6 +263,27 @@ int Main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_flag("--rejected", rejected, "Also measure rejected designs decoded from random CPPNs");
+  std::string from;
+  std::vector<std::string> robots_files;
+  std::string record;
+  RecordOptions record_options;
+  app.add_option("--from", from,
+                 "Robots evolution produced: the populations in a sweep directory's checkpoints "
+                 "instead of random patterns")
+      ->type_name("SWEEP_DIR");
+  app.add_option("--robots", robots_files,
+                 "Robots recorded in files (ribo.v1.RecordedRobots, binary .pb or text; "
+                 "worker/bench/robots/ has some)")
+      ->type_name("FILE")
+      ->excludes("--from");
+  app.add_option("--treatment", record_options.treatments, "With --from: only these treatments");
+  app.add_option("--sample", record_options.sample,
+                 "With --from: robots per treatment, drawn by --seed (0: all)")
+      ->capture_default_str();
+  app.add_option("--record", record,
+                 "With --from: write the robots to FILE (binary ribo.v1.RecordedRobots) instead of "
+                 "timing; --robots reads several such files, or text ones")
+      ->type_name("FILE");
   app.add_flag("--instructions", instructions,
                "Mark each evaluation for callgrind (run by worker/bench/instructions.sh)");
   CLI11_PARSE(app, argc, argv);
@@ -216,6 +300,41 @@ int Main(int argc, char** argv) {
   }
   options.marks = InstructionMarks(instructions);
   options.physics.engine = EngineNamed(engine);
+  if (!from.empty() || !robots_files.empty()) {
+    ::ribo::v1::RecordedRobots recorded;
+    if (!from.empty()) {
+      record_options.seed = options.set.seed;
+      Result<::ribo::v1::RecordedRobots> read = RecordFromSweep(from, record_options);
+      if (!read) {
+        std::fprintf(stderr, "ribo-bench-eval: %s\n", read.error().c_str());
+        return 2;
+      }
+      recorded = std::move(read).value();
+    }
+    for (const std::string& file : robots_files) {
+      if (Status read = ReadRecordedRobots(file, &recorded); !read) {
+        std::fprintf(stderr, "ribo-bench-eval: %s\n", read.error().c_str());
+        return 2;
+      }
+    }
+    if (!record.empty()) {
+      recorded.set_source("ribo-bench-eval --from " +
+                          std::filesystem::path(from).filename().string() + " --sample " +
+                          std::to_string(record_options.sample) + " --seed " +
+                          std::to_string(options.set.seed));
+      // Binary, which is a fifth of the text format's size; `protoc --decode` shows it.
+      std::ofstream out(record, std::ios::binary | std::ios::trunc);
+      out << recorded.SerializeAsString();
+      if (!out) {
+        std::fprintf(stderr, "ribo-bench-eval: --record %s: cannot write\n", record.c_str());
+        return 1;
+      }
+      std::printf("%s: %d robots\n", record.c_str(), recorded.robots_size());
+      return 0;
+    }
+    BenchRecorded(recorded, options);
+    return 0;
+  }
   for (const BenchLayout& layout : *layouts) {
     BenchPassing(layout.segments, layout.spacing, options);
     if (rejected) BenchRejected(layout.segments, layout.spacing, options);

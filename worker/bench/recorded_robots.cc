@@ -1,0 +1,122 @@
+// Reading a sweep directory's populations as benchmark robots.
+#include "worker/bench/recorded_robots.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "common/proto/message_io.h"
+#include "common/util/rng.h"
+#include "ribo/v1/sweep.pb.h"
+
+namespace ribo {
+namespace {
+
+namespace fs = std::filesystem;
+namespace pb = ::ribo::v1;
+
+Result<pb::RunCheckpoint> ReadCheckpoint(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  pb::RunCheckpoint checkpoint;
+  if (!in || !checkpoint.ParseFromString(bytes.str())) {
+    return Error{path.string() + ": not a run checkpoint"};
+  }
+  return checkpoint;
+}
+
+}  // namespace
+
+Status ReadRecordedRobots(const std::string& path, pb::RecordedRobots* robots) {
+  pb::RecordedRobots read;
+  if (path.ends_with(".pb")) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    if (!in || !read.ParseFromString(bytes.str())) {
+      return Error{path + ": not a binary ribo.v1.RecordedRobots"};
+    }
+  } else if (Status parsed = ReadMessageFile(path, &read); !parsed) {
+    return parsed;
+  }
+  for (pb::RecordedRobot& robot : *read.mutable_robots()) *robots->add_robots() = std::move(robot);
+  if (!read.source().empty()) {
+    robots->set_source(robots->source().empty() ? read.source()
+                                                : robots->source() + "; " + read.source());
+  }
+  return Status::Ok();
+}
+
+Result<pb::RecordedRobots> RecordFromSweep(const std::string& dir, const RecordOptions& options) {
+  pb::Sweep sweep;
+  if (Status read = ReadMessageFile(dir + "/sweep.txtpb", &sweep); !read) return read.failure();
+  // Each treatment's job tail: the sweep's defaults, then the treatment's own fields.
+  std::map<std::string, pb::EvaluationJob> tails;
+  for (const pb::Treatment& treatment : sweep.treatment()) {
+    pb::EvaluationJob& tail = tails[treatment.name()];
+    *tail.mutable_ribbon() = sweep.defaults().ribbon();
+    tail.mutable_ribbon()->MergeFrom(treatment.ribbon());
+    *tail.mutable_simulation() = sweep.defaults().simulation();
+    tail.mutable_simulation()->MergeFrom(treatment.simulation());
+  }
+  for (const std::string& name : options.treatments) {
+    if (!tails.contains(name)) return Error{dir + "/sweep.txtpb: no treatment " + name};
+  }
+  std::error_code error;
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(dir + "/state", error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.starts_with("run-") && name.ends_with(".pb")) files.push_back(entry.path());
+  }
+  if (error) return Error{dir + "/state: " + error.message()};
+  std::sort(files.begin(), files.end());
+
+  std::map<std::string, std::vector<pb::RecordedRobot>> by_treatment;
+  for (const fs::path& file : files) {
+    Result<pb::RunCheckpoint> checkpoint = ReadCheckpoint(file);
+    if (!checkpoint) return checkpoint.failure();
+    const auto tail = tails.find(checkpoint->treatment());
+    if (tail == tails.end()) continue;
+    if (!options.treatments.empty() &&
+        std::find(options.treatments.begin(), options.treatments.end(), tail->first) ==
+            options.treatments.end()) {
+      continue;
+    }
+    const pb::RunState& state = checkpoint->neat();
+    for (int i = 0; i < state.population_size(); ++i) {
+      pb::RecordedRobot robot;
+      robot.set_treatment(checkpoint->treatment());
+      robot.set_run(checkpoint->run());
+      robot.set_generation(state.generation());
+      robot.set_individual(static_cast<std::uint32_t>(i));
+      *robot.mutable_job() = tail->second;
+      *robot.mutable_job()->mutable_genome() = state.population(i).genome();
+      robot.mutable_job()->mutable_key()->set_generation(state.generation());
+      robot.mutable_job()->mutable_key()->set_individual(static_cast<std::uint32_t>(i));
+      by_treatment[tail->first].push_back(std::move(robot));
+    }
+  }
+  pb::RecordedRobots out;
+  Rng rng(options.seed);
+  for (auto& [name, robots] : by_treatment) {
+    if (options.sample > 0 && robots.size() > options.sample) {
+      // A seeded partial shuffle; the sample keeps the checkpoints' order.
+      std::vector<std::size_t> order(robots.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      for (std::size_t i = 0; i < options.sample; ++i) {
+        std::swap(order[i], order[i + rng.Below(order.size() - i)]);
+      }
+      order.resize(options.sample);
+      std::sort(order.begin(), order.end());
+      for (std::size_t i : order) *out.add_robots() = robots[i];
+    } else {
+      for (pb::RecordedRobot& robot : robots) *out.add_robots() = std::move(robot);
+    }
+  }
+  return out;
+}
+
+}  // namespace ribo
