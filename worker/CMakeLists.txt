@@ -27,7 +27,7 @@ add_library(ribo_worker_replay STATIC replay/trajectory_recorder.cc)
 target_link_libraries(ribo_worker_replay PUBLIC ribo_sim ribo_proto PRIVATE ribo_warnings)
 
 # Folded robots as triangle meshes (STL, OBJ); pure, bytes in memory.
-add_library(ribo_export STATIC export/mesh.cc)
+add_library(ribo_export STATIC export/mesh.cc export/print_sequence.cc)
 target_link_libraries(ribo_export PUBLIC ribo_sim PRIVATE ribo_warnings)
 
 add_executable(ribo-worker main.cc cli/robot_options.cc)

@@ -19,6 +19,7 @@
 #include "worker/cli/robot_options.h"
 #include "worker/evaluate_job.h"
 #include "worker/export/mesh.h"
+#include "worker/export/print_sequence.h"
 #include "worker/replay/trajectory_recorder.h"
 #include "worker/serve/serve.h"
 
@@ -113,8 +114,9 @@ struct ExportOptions {
 // The folded robot as a triangle mesh file.
 int Export(const ExportOptions& mesh_options, const ribo::RobotOptions& options) {
   const auto fail = [](const ribo::Error& error) { return Fail("export", error); };
-  if (mesh_options.format != "stl" && mesh_options.format != "obj") {
-    return fail(ribo::Error{"--format " + mesh_options.format + ": expected stl or obj"});
+  const std::string& format = mesh_options.format;
+  if (format != "stl" && format != "obj" && format != "bend" && format != "gcode") {
+    return fail(ribo::Error{"--format " + format + ": expected stl, obj, bend or gcode"});
   }
   if (mesh_options.units != "m" && mesh_options.units != "mm") {
     return fail(ribo::Error{"--units " + mesh_options.units + ": expected m or mm"});
@@ -123,6 +125,19 @@ int Export(const ExportOptions& mesh_options, const ribo::RobotOptions& options)
   if (!job) return fail(job.failure());
   const auto folded = ribo::FoldJob(*job);
   if (!folded) return fail(folded.failure().Within(options.Labels().front() + ": "));
+  if (format == "bend" || format == "gcode") {
+    // The printer's instructions: the pattern itself, not the simulated bodies.
+    const ribo::FoldingConfig& folding = folded->request.folding;
+    const ribo::RibbonMaterial material{folding.segment_width_m, folding.segment_thickness_m,
+                                        folded->request.physics.density_kg_per_m3,
+                                        folded->request.layout.motor_spacing};
+    const auto steps = ribo::PrintSequence(folded->pattern, material.motor_spacing, folding);
+    const auto written =
+        WriteOutput(mesh_options.out, format == "bend" ? ribo::PrintCsv(steps, material)
+                                                       : ribo::PrintGcode(steps, material));
+    if (!written) return fail(written.failure());
+    return ribo::kExitDone;
+  }
 
   const std::vector<ribo::PartBox> boxes = ribo::PlanBoxes(
       folded->ribbon, mesh_options.per_segment ? ribo::BoxPlan::kOnePerSegment
@@ -192,12 +207,14 @@ int Main(int argc, char** argv) {
   CLI::App* mesh = app.add_subcommand(
       "export",
       "Write one folded robot (as folded, before simulation) as a triangle mesh for 3D "
-      "printing: a closed box shell per straight run of segments; overlapping shells intersect "
-      "and slicers take their union");
+      "printing (a closed box shell per straight run of segments; overlapping shells intersect "
+      "and slicers take their union), or as the instructions of a ribbon printer that bends it");
   const ribo::RobotOptions export_options(*mesh);
   ExportOptions export_settings;
   mesh->add_option("--format", export_settings.format,
-                   "stl (binary STL) or obj (Wavefront OBJ, one object per box)")
+                   "stl (binary STL), obj (Wavefront OBJ, one object per box), bend (the "
+                   "printer's bends, feeds and motors as CSV) or gcode (the same for a two-axis "
+                   "bender; docs/model.md \"Printing\")")
       ->required()
       ->group("Output");
   mesh->add_option("--units", export_settings.units, "m or mm (coordinates times 1000)")

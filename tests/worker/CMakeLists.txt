@@ -16,7 +16,7 @@ ribo_add_test(worker_replay_tests LABEL unit
 add_library(ribo_mesh_check STATIC mesh_check.cc)
 target_link_libraries(ribo_mesh_check PUBLIC ribo_common PRIVATE ribo_warnings)
 ribo_add_test(worker_export_tests LABEL unit
-  SOURCES mesh_test.cc
+  SOURCES mesh_test.cc print_sequence_test.cc
   LIBS ribo_export ribo_mesh_check)
 
 ribo_add_test(worker_cli_tests LABEL multiprocess

@@ -167,7 +167,7 @@ TEST(ExportCli, BadInputIsOneLineAndExitTwo) {
   const std::string dots(60, '.');
   const std::string out = dir.path() + "/robot.stl";
   ExpectBadInput({kWorker, "export", "--folds", dots, "--format", "ply", "--out", out},
-                 "--format ply: expected stl or obj");
+                 "--format ply: expected stl, obj, bend or gcode");
   ExpectBadInput(
       {kWorker, "export", "--folds", dots, "--format", "stl", "--units", "cm", "--out", out},
       "--units cm: expected m or mm");
