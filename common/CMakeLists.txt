@@ -12,6 +12,7 @@ add_library(ribo_common STATIC
   ribbon/geometry.cc
   ribbon/ribbon_config.cc
   ribbon/seed_genome.cc
+  ribbon/self_avoiding.cc
   sim/physics_config.cc
   util/log_limiter.cc
   util/sample_statistics.cc

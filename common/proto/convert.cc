@@ -214,6 +214,16 @@ Result<RibbonLayout> LayoutFromProto(const pb::RibbonSpec& message) {
     case pb::COLLISION_MODE_UNSPECIFIED:
       return Error{"ribbon.collision_mode is unspecified"};
   }
+  switch (message.folding()) {
+    case pb::AS_DESIGNED:
+      layout.folding = FoldingMode::kAsDesigned;
+      break;
+    case pb::SELF_AVOIDING:
+      layout.folding = FoldingMode::kSelfAvoiding;
+      break;
+    case pb::FOLDING_MODE_UNSPECIFIED:
+      return Error{"ribbon.folding is unspecified"};
+  }
   if (message.has_variable()) {
     layout.variable =
         LengthRange{message.variable().min_segments(), message.variable().max_segments()};
@@ -235,6 +245,8 @@ pb::RibbonSpec LayoutToProto(const RibbonLayout& layout) {
   message.set_motor_spacing(layout.motor_spacing);
   message.set_collision_mode(layout.collisions == CollisionMode::kOn ? pb::COLLISIONS_ON
                                                                      : pb::COLLISIONS_OFF);
+  // Set only when not the default, so that the messages of existing sweeps keep their bytes.
+  if (layout.folding == FoldingMode::kSelfAvoiding) message.set_folding(pb::SELF_AVOIDING);
   return message;
 }
 

@@ -8,20 +8,24 @@
 
 namespace ribo {
 
-FoldedRibbon FoldRibbon(const FoldPattern& pattern, std::uint32_t motor_spacing,
-                        const FoldingConfig& folding) {
-  const double angle = folding.fold_angle_deg * std::numbers::pi / 180.0;
-  const double length = folding.segment_length_m;
+std::array<Eigen::Matrix3d, 5> FoldTurns(double fold_angle_deg) {
+  const double angle = fold_angle_deg * std::numbers::pi / 180.0;
   // Rotations in the turtle's own frame, applied on the right: R' = R * turn.
   const Eigen::Vector3d l_axis = Eigen::Vector3d::UnitY();
   const Eigen::Vector3d n_axis = Eigen::Vector3d::UnitZ();
-  const std::array<Eigen::Matrix3d, 5> turn = {
+  return {
       Eigen::Matrix3d::Identity(),
       Eigen::AngleAxisd(-angle, l_axis).toRotationMatrix(),  // Up: f towards +n.
       Eigen::AngleAxisd(angle, l_axis).toRotationMatrix(),   // Down: f towards -n.
       Eigen::AngleAxisd(angle, n_axis).toRotationMatrix(),   // Left: f towards +l.
       Eigen::AngleAxisd(-angle, n_axis).toRotationMatrix(),  // Right: f towards -l.
   };
+}
+
+FoldedRibbon FoldRibbon(const FoldPattern& pattern, std::uint32_t motor_spacing,
+                        const FoldingConfig& folding) {
+  const double length = folding.segment_length_m;
+  const std::array<Eigen::Matrix3d, 5> turn = FoldTurns(folding.fold_angle_deg);
 
   FoldedRibbon ribbon;
   ribbon.motor_spacing = motor_spacing;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -33,6 +34,10 @@ struct FoldedRibbon {
     return static_cast<std::uint32_t>(segments.size()) / motor_spacing;
   }
 };
+
+// The printer's turns in its own frame, applied on the right (R' = R * turn), by Fold: none,
+// then up and down about l (f towards +n, -n), left and right about n (f towards +l, -l).
+std::array<Eigen::Matrix3d, 5> FoldTurns(double fold_angle_deg);
 
 // Lays the segments end to end from the origin, starting with f = +x, l = +y, n = +z. A fold
 // before segment p rotates the frame: up and down turn f towards +n and -n about l, left and

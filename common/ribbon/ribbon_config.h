@@ -15,6 +15,11 @@ enum class CollisionMode : std::uint8_t {
   kOff,  // No fold check; parts pass through each other; only ground contacts.
 };
 
+enum class FoldingMode : std::uint8_t {
+  kAsDesigned,    // Every fold as the CPPN asks (the paper).
+  kSelfAvoiding,  // A fold that would collide gives way to the next most desired one.
+};
+
 // The longest ribbon a layout may ask for. An input sanity limit, not a model number: 33 times
 // the paper's longest ribbon (300 segments), so that a mistyped length is an error instead of
 // an allocation that fails or a decode that never ends.
@@ -32,6 +37,7 @@ struct RibbonLayout {
   std::optional<LengthRange> variable;  // The CPPN chooses the length in this range.
   std::uint32_t motor_spacing = 30;     // k: a hinge motor every k segments.
   CollisionMode collisions = CollisionMode::kOn;
+  FoldingMode folding = FoldingMode::kAsDesigned;  // Self-avoiding only with collisions on.
 
   bool operator==(const RibbonLayout&) const = default;
 };

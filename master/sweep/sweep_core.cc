@@ -7,6 +7,7 @@
 #include "common/proto/convert.h"
 #include "common/ribbon/decode.h"
 #include "common/ribbon/fold_pattern.h"
+#include "common/ribbon/self_avoiding.h"
 #include "common/util/rng.h"
 
 namespace ribo {
@@ -114,9 +115,8 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
     decode_->Run(jobs.size(), [&](std::size_t i) {
       Result<Network> network = Network::Compile(*jobs[i].genome);
       if (!network || !CheckRibbonNetwork(*network, treatment.layout)) return;
-      patterns[i] = FormatFoldPattern(DecodeRibbon(network.value(), treatment.layout,
-                                                   treatment.folding.fold_threshold,
-                                                   treatment.folding.output_sigmoid_slope));
+      patterns[i] =
+          FormatFoldPattern(DesignFolds(network.value(), treatment.layout, treatment.folding));
     });
   }
   for (std::size_t i = 0; i < jobs.size(); ++i) {

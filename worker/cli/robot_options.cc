@@ -46,6 +46,13 @@ RobotOptions::RobotOptions(CLI::App& command) {
       .add_flag("--no-collisions", no_collisions_,
                 "No fold check; parts pass through each other (paper, Fig. 7)")
       ->group("Ribbon");
+  command
+      .add_option("--folding", folding_,
+                  "as-designed (the paper) or self-avoiding: a CPPN's fold that would collide "
+                  "gives way to its next most desired one (docs/model.md)")
+      ->check(CLI::IsMember({"as-designed", "self-avoiding"}))
+      ->capture_default_str()
+      ->group("Ribbon");
   simulation_ = std::make_unique<MessageOptions>(command, pb::SimulationSpec(), "Simulation");
 }
 
@@ -61,6 +68,7 @@ Result<std::vector<pb::EvaluationJob>> RobotOptions::Jobs() const {
   }
   ribbon.set_motor_spacing(spacing_);
   ribbon.set_collision_mode(no_collisions_ ? pb::COLLISIONS_OFF : pb::COLLISIONS_ON);
+  if (folding_ == "self-avoiding") ribbon.set_folding(pb::SELF_AVOIDING);
   if (Status applied = simulation_->Apply(base.mutable_simulation()); !applied) {
     return applied.failure();
   }

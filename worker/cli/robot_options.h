@@ -34,6 +34,7 @@ class RobotOptions {
   std::string variable_;
   std::uint32_t spacing_ = 30;
   bool no_collisions_ = false;
+  std::string folding_ = "as-designed";
   std::unique_ptr<MessageOptions> simulation_;
   CLI::Option* segments_option_ = nullptr;
 };

@@ -4,6 +4,7 @@
 #include "common/cppn/network.h"
 #include "common/ribbon/decode.h"
 #include "common/ribbon/geometry.h"
+#include "common/ribbon/self_avoiding.h"
 
 namespace ribo {
 namespace {
@@ -53,8 +54,7 @@ Result<FoldPattern> ResolveFoldPattern(const EvaluationRequest& request) {
     if (!network) return network.failure().Within(where);
     if (Status problem = CheckRibbonNetwork(*network, request.layout); !problem)
       return problem.failure().Within(where);
-    return DecodeRibbon(network.value(), request.layout, request.folding.fold_threshold,
-                        request.folding.output_sigmoid_slope);
+    return DesignFolds(network.value(), request.layout, request.folding);
   }
   const auto& pattern = std::get<FoldPattern>(request.robot);
   if (Status problem = CheckPatternFits(pattern, request.layout); !problem)
