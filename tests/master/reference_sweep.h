@@ -7,7 +7,8 @@
 
 namespace ribo::testing {
 
-// Two treatments x 2 runs x 6 generations of 16, 600 steps: seconds on two cores.
+// Two treatments x 2 runs and a self-avoiding one x 1 run, 6 generations of 16, 600 steps:
+// seconds on two cores.
 extern const char kSmallSweep[];
 
 // Every result file of a sweep directory (not its state or endpoint), by relative path.
