@@ -59,10 +59,12 @@ Result<EvaluationRequest> RequestFromJob(const pb::EvaluationJob& job) {
 Result<FoldedJob> FoldJob(const pb::EvaluationJob& job) {
   Result<EvaluationRequest> request = RequestFromJob(job);
   if (!request) return request.failure();
-  Result<FoldPattern> pattern = ResolveFoldPattern(*request);
+  std::vector<Fallback> fallbacks;
+  Result<FoldPattern> pattern = ResolveFoldPattern(*request, &fallbacks);
   if (!pattern) return pattern.failure();
   FoldedRibbon ribbon = FoldRibbon(*pattern, request->layout.motor_spacing, request->folding);
-  return FoldedJob{std::move(request).value(), std::move(pattern).value(), std::move(ribbon)};
+  return FoldedJob{std::move(request).value(), std::move(pattern).value(), std::move(ribbon),
+                   std::move(fallbacks)};
 }
 
 pb::EvaluationResult ResultToProto(const Evaluation& e, const pb::EvaluationJob& job,

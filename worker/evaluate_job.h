@@ -20,6 +20,7 @@ struct FoldedJob {
   EvaluationRequest request;
   FoldPattern pattern;
   FoldedRibbon ribbon;
+  std::vector<Fallback> fallbacks;  // Of self-avoiding folding.
 };
 Result<FoldedJob> FoldJob(const pb::EvaluationJob& job);
 

@@ -198,8 +198,12 @@ TEST(SweepCore, TheJobsToVerifyAreChosenByTheRunsSeedsAndChangeNothingElse) {
     EXPECT_EQ(first, second) << share;  // The same jobs, whatever else happens.
     const auto marked = static_cast<double>(std::count(first.begin(), first.end(), true));
     ASSERT_FALSE(first.empty());
-    if (share == 0.0) EXPECT_EQ(marked, 0.0);
-    if (share == 1.0) EXPECT_EQ(marked, static_cast<double>(first.size()));
+    if (share == 0.0) {
+      EXPECT_EQ(marked, 0.0);
+    }
+    if (share == 1.0) {
+      EXPECT_EQ(marked, static_cast<double>(first.size()));
+    }
     if (share == 0.5) {
       EXPECT_GT(marked, 0.2 * static_cast<double>(first.size()));
       EXPECT_LT(marked, 0.8 * static_cast<double>(first.size()));

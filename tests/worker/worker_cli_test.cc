@@ -181,6 +181,21 @@ TEST(WorkerCli, RibbonAboveTheLengthLimitFailsAtOnce) {
   }
 }
 
+// Self-avoiding folding gives way where the design as the CPPN made it collides, and says where.
+TEST(WorkerCli, SelfAvoidingFoldingSaysWhereItFellBack) {
+  const std::string genome = std::string(RIBO_SOURCE_DIR) + "/deploy/examples/symmetric-legs.txtpb";
+  const auto designed =
+      RunProcess({kWorker, "fold", genome, "--segments", "150", "--spacing", "10"});
+  const auto avoiding = RunProcess({kWorker, "fold", genome, "--segments", "150", "--spacing", "10",
+                                    "--folding", "self-avoiding"});
+  ASSERT_EQ(designed.exit_code, 0) << designed.err;
+  ASSERT_EQ(avoiding.exit_code, 0) << avoiding.err;
+  EXPECT_THAT(designed.out, HasSubstr("\"fold_collision\":true"));
+  EXPECT_THAT(designed.out, ::testing::Not(HasSubstr("\"fallback\"")));
+  EXPECT_THAT(avoiding.out, HasSubstr("\"fallback\":[{\"position\":"));
+  EXPECT_NE(designed.out.substr(0, 170), avoiding.out.substr(0, 170));  // The patterns differ.
+}
+
 TEST(WorkerCli, FoldPrintsGeometryAndTheFirstOffendingPair) {
   const auto run =
       RunProcess({kWorker, "fold", "--folds", testing::CrossingPattern(), "--spacing", "10"});

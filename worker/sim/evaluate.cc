@@ -45,7 +45,8 @@ Status CheckPatternFits(const FoldPattern& pattern, const RibbonLayout& layout) 
   return Status::Ok();
 }
 
-Result<FoldPattern> ResolveFoldPattern(const EvaluationRequest& request) {
+Result<FoldPattern> ResolveFoldPattern(const EvaluationRequest& request,
+                                       std::vector<Fallback>* fallbacks) {
   if (Status problem = ValidateLayout(request.layout); !problem) return problem.failure();
   if (Status problem = ValidateFolding(request.folding); !problem) return problem.failure();
   if (const auto* genome = std::get_if<Genome>(&request.robot)) {
@@ -54,7 +55,7 @@ Result<FoldPattern> ResolveFoldPattern(const EvaluationRequest& request) {
     if (!network) return network.failure().Within(where);
     if (Status problem = CheckRibbonNetwork(*network, request.layout); !problem)
       return problem.failure().Within(where);
-    return DesignFolds(network.value(), request.layout, request.folding);
+    return DesignFolds(network.value(), request.layout, request.folding, fallbacks);
   }
   const auto& pattern = std::get<FoldPattern>(request.robot);
   if (Status problem = CheckPatternFits(pattern, request.layout); !problem)

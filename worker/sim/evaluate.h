@@ -11,6 +11,7 @@
 #include "common/ribbon/fold_collision.h"
 #include "common/ribbon/fold_pattern.h"
 #include "common/ribbon/ribbon_config.h"
+#include "common/ribbon/self_avoiding.h"
 #include "common/sim/physics_config.h"
 #include "common/util/result.h"
 #include "worker/sim/simulate.h"
@@ -53,7 +54,9 @@ Evaluation Evaluate(const EvaluationRequest& request, PhaseObserver* observer = 
 
 // The fold pattern a request describes: the CPPN decoded for its layout, or the given pattern
 // checked against the layout. Fails with the reason on invalid input of any kind.
-Result<FoldPattern> ResolveFoldPattern(const EvaluationRequest& request);
+// `fallbacks`, if given, receives where self-avoiding folding did not take the first choice.
+Result<FoldPattern> ResolveFoldPattern(const EvaluationRequest& request,
+                                       std::vector<Fallback>* fallbacks = nullptr);
 
 // Why a fold pattern cannot be used on this layout (wrong length, a fold at position 0 or at a
 // motor boundary), or nothing.
