@@ -9,8 +9,10 @@
 
 FROM debian:12 AS build
 COPY deploy/debian-packages.txt /tmp/debian-packages.txt
+# Debian's nodejs comes without npm, which the report viewer's build needs (deploy/local/setup.sh
+# adds it the same way where it is missing).
 RUN apt-get update \
- && grep -v '^#' /tmp/debian-packages.txt | xargs apt-get install -y --no-install-recommends \
+ && grep -v '^#' /tmp/debian-packages.txt | xargs apt-get install -y --no-install-recommends npm \
  && rm -rf /var/lib/apt/lists/*
 COPY . /src
 RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRIBO_WERROR=ON \
