@@ -56,24 +56,23 @@ Status CheckRibbonNetwork(const Network& network, const RibbonLayout& layout) {
   return Status::Ok();
 }
 
-FoldPattern DecodeRibbon(Network& network, const RibbonLayout& layout, double fold_threshold,
-                         double output_slope) {
+std::uint32_t QueryRibbonLength(Network& network, const RibbonLayout& layout, double output_slope) {
+  if (!layout.variable) return layout.segments;
   std::array<double, kVariableLengthOutputs> out{};
   const std::span<double> outputs(out.data(), network.num_outputs());
-  std::uint32_t segments = layout.segments;
-  if (layout.variable) {
-    const std::array<double, kRibbonInputs> origin{0.0, 0.0};
-    network.Activate(origin, outputs, output_slope);
-    segments = LengthFromOutput(out[2], *layout.variable, layout.motor_spacing);
-  }
+  const std::array<double, kRibbonInputs> origin{0.0, 0.0};
+  network.Activate(origin, outputs, output_slope);
+  return LengthFromOutput(out[2], *layout.variable, layout.motor_spacing);
+}
+
+FoldPattern DecodeRibbon(Network& network, const RibbonLayout& layout, double fold_threshold,
+                         double output_slope) {
+  const std::uint32_t segments = QueryRibbonLength(network, layout, output_slope);
   FoldPattern pattern(segments, Fold::kNone);
-  for (std::uint32_t p = 1; p < segments; ++p) {
-    if (p % layout.motor_spacing == 0) continue;  // Control elements are never bent.
-    const CppnInputs in = InputsAt(p, segments);
-    const std::array<double, kRibbonInputs> inputs{in.x, in.d};
-    network.Activate(inputs, outputs, output_slope);
-    pattern[p] = FoldFromOutputs(out[0], out[1], fold_threshold);
-  }
+  QueryRibbonFolds(network, layout, segments, output_slope,
+                   [&](std::uint32_t p, double ud, double lr) {
+                     pattern[p] = FoldFromOutputs(ud, lr, fold_threshold);
+                   });
   return pattern;
 }
 

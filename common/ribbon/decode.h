@@ -2,8 +2,10 @@
 // folds (paper, section 3.1; docs/model.md "CPPN query and folds").
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "common/cppn/network.h"
@@ -36,6 +38,26 @@ std::uint32_t LengthFromOutput(double m, const LengthRange& range, std::uint32_t
 // Checks that the network has the ribbon CPPN's inputs and outputs for this layout, and that
 // every output is a bipolar sigmoid (docs/model.md "CPPN"); the problem names the node gene.
 Status CheckRibbonNetwork(const Network& network, const RibbonLayout& layout);
+
+// The length the CPPN chooses: the layout's fixed length, or for a variable layout its output
+// m queried once at x = d = 0. REQUIRES: CheckRibbonNetwork(network, layout) passes.
+std::uint32_t QueryRibbonLength(Network& network, const RibbonLayout& layout, double output_slope);
+
+// Queries the CPPN at every position p >= 1 of a ribbon of `segments` that is not a motor
+// boundary, in order, calling at(p, ud, lr) with its fold outputs.
+template <class At>
+void QueryRibbonFolds(Network& network, const RibbonLayout& layout, std::uint32_t segments,
+                      double output_slope, At&& at) {
+  std::array<double, kVariableLengthOutputs> out{};
+  const std::span<double> outputs(out.data(), network.num_outputs());
+  for (std::uint32_t p = 1; p < segments; ++p) {
+    if (p % layout.motor_spacing == 0) continue;  // Control elements are never bent.
+    const CppnInputs in = InputsAt(p, segments);
+    const std::array<double, kRibbonInputs> inputs{in.x, in.d};
+    network.Activate(inputs, outputs, output_slope);
+    at(p, out[0], out[1]);
+  }
+}
 
 // Decodes the whole ribbon: its length (queried once at x = d = 0 for variable length), then a
 // fold for every position p >= 1 that is not a motor boundary. The outputs' sigmoids have slope

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <span>
 
 #include "common/ribbon/box_overlap.h"
 #include "common/ribbon/decode.h"
@@ -54,35 +53,32 @@ SelfAvoidingFolds FoldSelfAvoiding(const std::vector<std::array<Fold, 5>>& choic
     return true;
   };
   for (std::uint32_t p = 0; p < segments; ++p) {
+    // Position 0 and the motor boundaries have one choice; past a stuck position the design is
+    // as the CPPN asked and nothing more is checked.
     const bool foldable = p > 0 && p % k != 0;
-    const std::size_t options = out.stuck ? 1 : (foldable ? choices[p].size() : 1);
-    bool taken = false;
-    for (std::size_t c = 0; c < options; ++c) {
-      const Fold fold = foldable ? choices[p][c] : Fold::kNone;
+    const std::size_t options = foldable && !out.stuck ? choices[p].size() : 1;
+    const auto box_for = [&](Fold fold) {
       const Eigen::Matrix3d next =
           fold == Fold::kNone ? frame : frame * turn[static_cast<int>(fold)];
-      const OrientedBox box{start + next.col(0) * (length / 2), next, half};
-      // Past a stuck position the design is as the CPPN asked; nothing more is checked.
-      if (!out.stuck && !fits(p, box)) continue;
-      if (c > 0) out.fallbacks.push_back({p, choices[p][0], fold});
-      out.pattern[p] = fold;
-      frame = next;
-      placed.push_back(box);
-      start += frame.col(0) * length;
-      taken = true;
-      break;
+      return OrientedBox{start + next.col(0) * (length / 2), next, half};
+    };
+    std::size_t chosen = 0;
+    while (!out.stuck && chosen < options &&
+           !fits(p, box_for(foldable ? choices[p][chosen] : Fold::kNone))) {
+      ++chosen;
     }
-    if (!taken) {
-      // No choice fits: keep the most desired one, which the fold check will reject here.
-      out.stuck = p;
-      const Fold fold = foldable ? choices[p][0] : Fold::kNone;
-      const Eigen::Matrix3d next =
-          fold == Fold::kNone ? frame : frame * turn[static_cast<int>(fold)];
-      out.pattern[p] = fold;
-      frame = next;
-      placed.push_back({start + frame.col(0) * (length / 2), frame, half});
-      start += frame.col(0) * length;
+    if (chosen == options) {
+      out.stuck = p;  // No choice fits: the most desired, which the fold check rejects here.
+      chosen = 0;
+    } else if (chosen > 0) {
+      out.fallbacks.push_back({p, choices[p][0], choices[p][chosen]});
     }
+    const Fold fold = foldable ? choices[p][chosen] : Fold::kNone;
+    const OrientedBox box = box_for(fold);
+    out.pattern[p] = fold;
+    frame = box.axes;
+    placed.push_back(box);
+    start += frame.col(0) * length;
   }
   return out;
 }
@@ -92,22 +88,12 @@ FoldPattern DesignFolds(Network& network, const RibbonLayout& layout, const Fold
   if (layout.folding == FoldingMode::kAsDesigned || layout.collisions == CollisionMode::kOff) {
     return DecodeRibbon(network, layout, folding.fold_threshold, folding.output_sigmoid_slope);
   }
-  std::array<double, kVariableLengthOutputs> out{};
-  const std::span<double> outputs(out.data(), network.num_outputs());
-  std::uint32_t segments = layout.segments;
-  if (layout.variable) {
-    const std::array<double, kRibbonInputs> origin{0.0, 0.0};
-    network.Activate(origin, outputs, folding.output_sigmoid_slope);
-    segments = LengthFromOutput(out[2], *layout.variable, layout.motor_spacing);
-  }
+  const std::uint32_t segments = QueryRibbonLength(network, layout, folding.output_sigmoid_slope);
   std::vector<std::array<Fold, 5>> choices(segments, std::array<Fold, 5>{});
-  for (std::uint32_t p = 1; p < segments; ++p) {
-    if (p % layout.motor_spacing == 0) continue;
-    const CppnInputs in = InputsAt(p, segments);
-    const std::array<double, kRibbonInputs> inputs{in.x, in.d};
-    network.Activate(inputs, outputs, folding.output_sigmoid_slope);
-    choices[p] = RankedFolds(out[0], out[1], folding.fold_threshold);
-  }
+  QueryRibbonFolds(network, layout, segments, folding.output_sigmoid_slope,
+                   [&](std::uint32_t p, double ud, double lr) {
+                     choices[p] = RankedFolds(ud, lr, folding.fold_threshold);
+                   });
   SelfAvoidingFolds folds = FoldSelfAvoiding(choices, layout.motor_spacing, folding);
   if (fallbacks) *fallbacks = std::move(folds.fallbacks);
   return folds.pattern;

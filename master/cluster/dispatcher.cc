@@ -18,6 +18,9 @@ namespace {
 std::chrono::duration<double> Seconds(double s) { return std::chrono::duration<double>(s); }
 
 // What a rate-limited line adds when lines before it were left out.
+// What a quarantined worker is told, when quarantined and at every hello after.
+constexpr char kQuarantinedReason[] = "quarantined: other workers contradicted its results";
+
 std::string LeftOut(std::uint64_t suppressed) {
   return suppressed ? " (" + std::to_string(suppressed) + " lines like it left out)" : "";
 }
@@ -135,7 +138,7 @@ void Dispatcher::Handle(const std::string& peer, std::string_view bytes, std::st
   if (quarantined_.contains(peer)) {
     ++counters_.refused;
     pb::Envelope refusal;
-    refusal.mutable_refusal()->set_reason("quarantined: other workers contradicted its results");
+    refusal.mutable_refusal()->set_reason(kQuarantinedReason);
     Send(peer, refusal);
     return;
   }
@@ -326,7 +329,7 @@ void Dispatcher::Quarantine(const std::string& peer, const Key& key, JobSource& 
   }
   if (worker != workers_.end()) {
     pb::Envelope refusal;
-    refusal.mutable_refusal()->set_reason("quarantined: other workers contradicted its results");
+    refusal.mutable_refusal()->set_reason(kQuarantinedReason);
     Send(peer, refusal);
     Lose(peer, "is quarantined");
   }

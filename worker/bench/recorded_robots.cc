@@ -17,15 +17,14 @@ namespace {
 namespace fs = std::filesystem;
 namespace pb = ::ribo::v1;
 
-Result<pb::RunCheckpoint> ReadCheckpoint(const fs::path& path) {
+// A binary message read from a file; `what` names it in the error.
+Status ReadBinaryMessage(const std::string& path, const std::string& what,
+                         google::protobuf::Message* message) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream bytes;
   bytes << in.rdbuf();
-  pb::RunCheckpoint checkpoint;
-  if (!in || !checkpoint.ParseFromString(bytes.str())) {
-    return Error{path.string() + ": not a run checkpoint"};
-  }
-  return checkpoint;
+  if (!in || !message->ParseFromString(bytes.str())) return Error{path + ": not " + what};
+  return Status::Ok();
 }
 
 }  // namespace
@@ -33,11 +32,9 @@ Result<pb::RunCheckpoint> ReadCheckpoint(const fs::path& path) {
 Status ReadRecordedRobots(const std::string& path, pb::RecordedRobots* robots) {
   pb::RecordedRobots read;
   if (path.ends_with(".pb")) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    if (!in || !read.ParseFromString(bytes.str())) {
-      return Error{path + ": not a binary ribo.v1.RecordedRobots"};
+    if (Status parsed = ReadBinaryMessage(path, "a binary ribo.v1.RecordedRobots", &read);
+        !parsed) {
+      return parsed;
     }
   } else if (Status parsed = ReadMessageFile(path, &read); !parsed) {
     return parsed;
@@ -76,20 +73,22 @@ Result<pb::RecordedRobots> RecordFromSweep(const std::string& dir, const RecordO
 
   std::map<std::string, std::vector<pb::RecordedRobot>> by_treatment;
   for (const fs::path& file : files) {
-    Result<pb::RunCheckpoint> checkpoint = ReadCheckpoint(file);
-    if (!checkpoint) return checkpoint.failure();
-    const auto tail = tails.find(checkpoint->treatment());
+    pb::RunCheckpoint checkpoint;
+    if (Status read = ReadBinaryMessage(file.string(), "a run checkpoint", &checkpoint); !read) {
+      return read.failure();
+    }
+    const auto tail = tails.find(checkpoint.treatment());
     if (tail == tails.end()) continue;
     if (!options.treatments.empty() &&
         std::find(options.treatments.begin(), options.treatments.end(), tail->first) ==
             options.treatments.end()) {
       continue;
     }
-    const pb::RunState& state = checkpoint->neat();
+    const pb::RunState& state = checkpoint.neat();
     for (int i = 0; i < state.population_size(); ++i) {
       pb::RecordedRobot robot;
-      robot.set_treatment(checkpoint->treatment());
-      robot.set_run(checkpoint->run());
+      robot.set_treatment(checkpoint.treatment());
+      robot.set_run(checkpoint.run());
       robot.set_generation(state.generation());
       robot.set_individual(static_cast<std::uint32_t>(i));
       *robot.mutable_job() = tail->second;
