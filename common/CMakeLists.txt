@@ -13,6 +13,7 @@ add_library(ribo_common STATIC
   ribbon/ribbon_config.cc
   ribbon/seed_genome.cc
   ribbon/self_avoiding.cc
+  sim/motor_drive.cc
   sim/physics_config.cc
   util/log_limiter.cc
   util/sample_statistics.cc

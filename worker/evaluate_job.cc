@@ -60,10 +60,10 @@ Result<FoldedJob> FoldJob(const pb::EvaluationJob& job) {
   Result<EvaluationRequest> request = RequestFromJob(job);
   if (!request) return request.failure();
   std::vector<Fallback> fallbacks;
-  Result<FoldPattern> pattern = ResolveFoldPattern(*request, &fallbacks);
-  if (!pattern) return pattern.failure();
-  FoldedRibbon ribbon = FoldRibbon(*pattern, request->layout.motor_spacing, request->folding);
-  return FoldedJob{std::move(request).value(), std::move(pattern).value(), std::move(ribbon),
+  Result<ResolvedRobot> robot = ResolveRobot(*request, &fallbacks);
+  if (!robot) return robot.failure();
+  FoldedRibbon ribbon = FoldRibbon(robot->pattern, request->layout.motor_spacing, request->folding);
+  return FoldedJob{std::move(request).value(), std::move(robot->pattern), std::move(ribbon),
                    std::move(fallbacks)};
 }
 

@@ -66,15 +66,8 @@ ribo::Result<std::string> FoldLine(const ribo::v1::EvaluationJob& job) {
   if (!folded) return folded.failure();
   const auto collision =
       ribo::FindFoldCollision(folded->ribbon, folded->request.folding.overlap_tolerance_m);
-  ribo::v1::FoldedRobot robot =
-      ribo::FoldedRobotToProto(folded->pattern, folded->ribbon, collision);
-  for (const ribo::Fallback& fallback : folded->fallbacks) {
-    ribo::v1::FoldFallback& out = *robot.add_fallback();
-    out.set_position(fallback.position);
-    out.set_wanted(std::string(1, ribo::FoldChar(fallback.wanted)));
-    out.set_taken(std::string(1, ribo::FoldChar(fallback.taken)));
-  }
-  return ribo::ToJsonLine(robot);
+  return ribo::ToJsonLine(
+      ribo::FoldedRobotToProto(folded->pattern, folded->ribbon, collision, folded->fallbacks));
 }
 
 // Writes `bytes` to `path`, or to stdout for "-".

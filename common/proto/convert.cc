@@ -274,6 +274,17 @@ void FoldingToProto(const FoldingConfig& folding, pb::SimulationSpec* message) {
   message->set_output_sigmoid_slope(folding.output_sigmoid_slope);
 }
 
+Result<Controller> ControllerFromProto(pb::Controller controller) {
+  switch (controller) {
+    case pb::ANTIPHASE:
+      return Controller::kAntiphase;
+    case pb::CPPN_PHASE:
+      return Controller::kCppnPhase;
+    default:
+      return Error{"must be ANTIPHASE or CPPN_PHASE"};
+  }
+}
+
 Result<PhysicsConfig> PhysicsFromProto(const pb::SimulationSpec& m) {
   PhysicsConfig c;
   c.density_kg_per_m3 = m.density_kg_per_m3();
@@ -305,6 +316,9 @@ Result<PhysicsConfig> PhysicsFromProto(const pb::SimulationSpec& m) {
     default:
       return Error{"simulation.engine must be FAST or REFERENCE"};
   }
+  Result<Controller> controller = ControllerFromProto(m.controller());
+  if (!controller) return controller.failure().Within("simulation.controller: ");
+  c.controller = *controller;
   if (Status problem = ValidatePhysics(c); !problem) return problem.failure().Within("simulation.");
   return c;
 }
@@ -330,6 +344,7 @@ void PhysicsToProto(const PhysicsConfig& c, pb::SimulationSpec* m) {
   m->set_max_contacts_per_pair(c.max_contacts_per_pair);
   m->set_ode_seed(c.ode_seed);
   m->set_engine(c.engine == SimulationEngine::kReference ? pb::REFERENCE : pb::FAST);
+  m->set_controller(c.controller == Controller::kCppnPhase ? pb::CPPN_PHASE : pb::ANTIPHASE);
 }
 
 pb::Vec3 Vec3ToProto(const Eigen::Vector3d& v) {
@@ -350,7 +365,8 @@ pb::SegmentPair SegmentPairToProto(const SegmentPair& pair, std::uint32_t motor_
 }
 
 pb::FoldedRobot FoldedRobotToProto(const FoldPattern& pattern, const FoldedRibbon& ribbon,
-                                   const std::optional<SegmentPair>& collision) {
+                                   const std::optional<SegmentPair>& collision,
+                                   const std::vector<Fallback>& fallbacks) {
   pb::FoldedRobot message;
   message.set_fold_pattern(FormatFoldPattern(pattern));
   message.set_segments(static_cast<std::uint32_t>(ribbon.segments.size()));
@@ -377,6 +393,12 @@ pb::FoldedRobot FoldedRobotToProto(const FoldPattern& pattern, const FoldedRibbo
   message.set_fold_collision(collision.has_value());
   if (collision)
     *message.mutable_first_collision() = SegmentPairToProto(*collision, ribbon.motor_spacing);
+  for (const Fallback& fallback : fallbacks) {
+    pb::FoldFallback& out = *message.add_fallback();
+    out.set_position(fallback.position);
+    out.set_wanted(std::string(1, FoldChar(fallback.wanted)));
+    out.set_taken(std::string(1, FoldChar(fallback.taken)));
+  }
   return message;
 }
 

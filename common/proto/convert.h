@@ -8,6 +8,7 @@
 #include "common/ribbon/fold_collision.h"
 #include "common/ribbon/geometry.h"
 #include "common/ribbon/ribbon_config.h"
+#include "common/ribbon/self_avoiding.h"
 #include "common/sim/physics_config.h"
 #include "common/util/result.h"
 #include "ribo/v1/ribo.pb.h"
@@ -38,13 +39,16 @@ void FoldingToProto(const FoldingConfig& folding, pb::SimulationSpec* message);
 // schema defaults.
 Result<PhysicsConfig> PhysicsFromProto(const pb::SimulationSpec& message);
 void PhysicsToProto(const PhysicsConfig& config, pb::SimulationSpec* message);
+Result<Controller> ControllerFromProto(pb::Controller controller);
 
 pb::Vec3 Vec3ToProto(const Eigen::Vector3d& v);
 
 pb::SegmentPair SegmentPairToProto(const SegmentPair& pair, std::uint32_t motor_spacing);
 
-// The folded geometry with the collision verdict, as `ribo-worker fold` prints it.
+// The folded geometry with the collision verdict, as `ribo-worker fold` prints it, and where
+// self-avoiding folding did not take the most desired fold.
 pb::FoldedRobot FoldedRobotToProto(const FoldPattern& pattern, const FoldedRibbon& ribbon,
-                                   const std::optional<SegmentPair>& collision);
+                                   const std::optional<SegmentPair>& collision,
+                                   const std::vector<Fallback>& fallbacks = {});
 
 }  // namespace ribo

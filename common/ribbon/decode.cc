@@ -36,20 +36,29 @@ std::uint32_t LengthFromOutput(double m, const LengthRange& range, std::uint32_t
   return std::clamp(rounded, lowest, highest);
 }
 
-Status CheckRibbonNetwork(const Network& network, const RibbonLayout& layout) {
-  const std::size_t outputs = layout.variable ? kVariableLengthOutputs : kFixedLengthOutputs;
+std::size_t RibbonOutputCount(const RibbonLayout& layout, Controller controller) {
+  return kFoldOutputs + (layout.variable ? 1 : 0) +
+         (controller == Controller::kCppnPhase ? kMotorDriveOutputs : 0);
+}
+
+Status CheckRibbonNetwork(const Network& network, const RibbonLayout& layout,
+                          Controller controller) {
+  std::vector<const char*> names = {"ud", "lr"};
+  if (layout.variable) names.push_back("m");
+  if (controller == Controller::kCppnPhase) names.insert(names.end(), {"phase", "amplitude"});
+  const std::size_t outputs = names.size();
   if (network.num_inputs() != kRibbonInputs || network.num_outputs() != outputs) {
+    std::string listed;
+    for (const char* name : names) listed += std::string(listed.empty() ? "" : ", ") + name;
     return Error{"the ribbon CPPN needs " + std::to_string(kRibbonInputs) + " inputs (x, d) and " +
-                 std::to_string(outputs) +
-                 (layout.variable ? " outputs (ud, lr, m)" : " outputs (ud, lr)") +
-                 "; the genome has " + std::to_string(network.num_inputs()) + " inputs and " +
+                 std::to_string(outputs) + " outputs (" + listed + ")" + "; the genome has " +
+                 std::to_string(network.num_inputs()) + " inputs and " +
                  std::to_string(network.num_outputs()) + " outputs"};
   }
-  constexpr std::array<const char*, kVariableLengthOutputs> kNames = {"ud", "lr", "m"};
   for (std::size_t i = 0; i < outputs; ++i) {
     const NodeGene& node = network.output_nodes()[i];
     if (node.activation == Activation::kBipolarSigmoid) continue;
-    return Error{"node gene " + std::to_string(node.id) + " (output " + kNames[i] +
+    return Error{"node gene " + std::to_string(node.id) + " (output " + names[i] +
                  ") has activation " + std::string(ActivationName(node.activation)) +
                  "; outputs use " + std::string(ActivationName(Activation::kBipolarSigmoid))};
   }
@@ -58,7 +67,7 @@ Status CheckRibbonNetwork(const Network& network, const RibbonLayout& layout) {
 
 std::uint32_t QueryRibbonLength(Network& network, const RibbonLayout& layout, double output_slope) {
   if (!layout.variable) return layout.segments;
-  std::array<double, kVariableLengthOutputs> out{};
+  std::array<double, kMaxRibbonOutputs> out{};
   const std::span<double> outputs(out.data(), network.num_outputs());
   const std::array<double, kRibbonInputs> origin{0.0, 0.0};
   network.Activate(origin, outputs, output_slope);
@@ -74,6 +83,24 @@ FoldPattern DecodeRibbon(Network& network, const RibbonLayout& layout, double fo
                      pattern[p] = FoldFromOutputs(ud, lr, fold_threshold);
                    });
   return pattern;
+}
+
+std::vector<MotorDrive> QueryMotorDrives(Network& network, const RibbonLayout& layout,
+                                         std::uint32_t segments, double output_slope) {
+  const std::uint32_t k = layout.motor_spacing;
+  const std::uint32_t motors = MotorCount(segments, k);
+  std::array<double, kMaxRibbonOutputs> out{};
+  const std::span<double> outputs(out.data(), network.num_outputs());
+  const std::size_t phase = network.num_outputs() - kMotorDriveOutputs;
+  std::vector<MotorDrive> drives;
+  drives.reserve(motors);
+  for (std::uint32_t j = 0; j < motors; ++j) {
+    const CppnInputs in = InputsAt((j + 1) * k, segments);
+    const std::array<double, kRibbonInputs> inputs{in.x, in.d};
+    network.Activate(inputs, outputs, output_slope);
+    drives.push_back(DriveFromOutputs(out[phase], out[phase + 1]));
+  }
+  return drives;
 }
 
 }  // namespace ribo

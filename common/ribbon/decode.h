@@ -7,18 +7,24 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "common/cppn/network.h"
 #include "common/ribbon/fold_pattern.h"
 #include "common/ribbon/ribbon_config.h"
+#include "common/sim/motor_drive.h"
 #include "common/util/result.h"
 
 namespace ribo {
 
-// The ribbon CPPN's interface, in node id order within each kind.
-inline constexpr std::size_t kRibbonInputs = 2;           // x, d.
-inline constexpr std::size_t kFixedLengthOutputs = 2;     // ud, lr.
-inline constexpr std::size_t kVariableLengthOutputs = 3;  // ud, lr, m.
+// The ribbon CPPN's interface, in node id order within each kind: inputs x, d; outputs ud, lr,
+// then m for a variable length, then phase and amplitude when the CPPN drives the motors
+// (Controller::kCppnPhase).
+inline constexpr std::size_t kRibbonInputs = 2;       // x, d.
+inline constexpr std::size_t kFoldOutputs = 2;        // ud, lr.
+inline constexpr std::size_t kMotorDriveOutputs = 2;  // phase, amplitude.
+inline constexpr std::size_t kMaxRibbonOutputs = 5;   // ud, lr, m, phase, amplitude.
+std::size_t RibbonOutputCount(const RibbonLayout& layout, Controller controller);
 
 struct CppnInputs {
   double x;  // Signed position, (p - N/2) / (N/2), in [-1, 1).
@@ -35,12 +41,14 @@ Fold FoldFromOutputs(double ud, double lr, double threshold);
 // shortest length. REQUIRES: ValidateLayout passes for this range and spacing.
 std::uint32_t LengthFromOutput(double m, const LengthRange& range, std::uint32_t motor_spacing);
 
-// Checks that the network has the ribbon CPPN's inputs and outputs for this layout, and that
-// every output is a bipolar sigmoid (docs/model.md "CPPN"); the problem names the node gene.
-Status CheckRibbonNetwork(const Network& network, const RibbonLayout& layout);
+// Checks that the network has the ribbon CPPN's inputs and outputs for this layout and
+// controller, and that every output is a bipolar sigmoid (docs/model.md "CPPN"); the problem
+// names the counts or the node gene.
+Status CheckRibbonNetwork(const Network& network, const RibbonLayout& layout,
+                          Controller controller);
 
 // The length the CPPN chooses: the layout's fixed length, or for a variable layout its output
-// m queried once at x = d = 0. REQUIRES: CheckRibbonNetwork(network, layout) passes.
+// m queried once at x = d = 0. REQUIRES: CheckRibbonNetwork passes for the layout.
 std::uint32_t QueryRibbonLength(Network& network, const RibbonLayout& layout, double output_slope);
 
 // Queries the CPPN at every position p >= 1 of a ribbon of `segments` that is not a motor
@@ -48,7 +56,7 @@ std::uint32_t QueryRibbonLength(Network& network, const RibbonLayout& layout, do
 template <class At>
 void QueryRibbonFolds(Network& network, const RibbonLayout& layout, std::uint32_t segments,
                       double output_slope, At&& at) {
-  std::array<double, kVariableLengthOutputs> out{};
+  std::array<double, kMaxRibbonOutputs> out{};
   const std::span<double> outputs(out.data(), network.num_outputs());
   for (std::uint32_t p = 1; p < segments; ++p) {
     if (p % layout.motor_spacing == 0) continue;  // Control elements are never bent.
@@ -62,8 +70,14 @@ void QueryRibbonFolds(Network& network, const RibbonLayout& layout, std::uint32_
 // Decodes the whole ribbon: its length (queried once at x = d = 0 for variable length), then a
 // fold for every position p >= 1 that is not a motor boundary. The outputs' sigmoids have slope
 // `output_slope` (FoldingConfig::output_sigmoid_slope).
-// REQUIRES: ValidateLayout(layout) and CheckRibbonNetwork(network, layout) pass.
+// REQUIRES: ValidateLayout(layout) and CheckRibbonNetwork pass.
 FoldPattern DecodeRibbon(Network& network, const RibbonLayout& layout, double fold_threshold,
                          double output_slope = kNeatSigmoidSlope);
+
+// The drive of every motor of a ribbon of `segments` (Controller::kCppnPhase): the CPPN's last
+// two outputs queried at motor j's boundary position (j + 1) * k, through DriveFromOutputs.
+// REQUIRES: CheckRibbonNetwork(network, layout, Controller::kCppnPhase) passes.
+std::vector<MotorDrive> QueryMotorDrives(Network& network, const RibbonLayout& layout,
+                                         std::uint32_t segments, double output_slope);
 
 }  // namespace ribo

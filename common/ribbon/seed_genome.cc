@@ -3,13 +3,17 @@
 
 namespace ribo {
 
-Genome RibbonSeedGenome(bool variable_length, double weight) {
+Genome RibbonSeedGenome(bool variable_length, double weight, Controller controller) {
   Genome genome;
   genome.nodes = {{kNodeX, NodeKind::kInput, Activation::kIdentity},
                   {kNodeD, NodeKind::kInput, Activation::kIdentity},
                   {kNodeBias, NodeKind::kBias, Activation::kIdentity}};
   std::vector<std::uint32_t> outputs = {kNodeUpDown, kNodeLeftRight};
   if (variable_length) outputs.push_back(kNodeLength);
+  if (controller == Controller::kCppnPhase) {
+    const std::uint32_t phase = outputs.back() + 1;
+    outputs.insert(outputs.end(), {phase, phase + 1});
+  }
   std::uint64_t innovation = 0;
   for (std::uint32_t out : outputs) {
     genome.nodes.push_back({out, NodeKind::kOutput, Activation::kBipolarSigmoid});

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "common/sim/motor_drive.h"
 #include "common/util/result.h"
 
 namespace ribo {
@@ -31,7 +32,10 @@ inline constexpr std::uint32_t kMaxQuickstepIterations = 1000;
 struct PhysicsConfig {
   double density_kg_per_m3 = 0.1;  // Of every segment (paper, Table 1).
 
-  // Hinge j's target: clamp(amplitude * sin(w * step + j * phase_offset), +-target_limit).
+  // Hinge j's target: clamp(amplitude * sin(w * step + j * phase_offset), +-target_limit) for
+  // the paper's antiphase gait; with kCppnPhase the CPPN sets each hinge's phase and limit
+  // scale instead (motor_drive.h), and phase_offset_rad is unused.
+  Controller controller = Controller::kAntiphase;
   double amplitude_rad = 5.0;                    // The paper's "5 sin(t)".
   double angular_frequency_rad_per_step = 0.03;  // w.
   double phase_offset_rad = std::numbers::pi;    // Consecutive hinges in antiphase.

@@ -33,7 +33,8 @@ FoldTarget DefaultFoldTarget() {
 Result<Score> ScoreFoldTarget(const Genome& genome, const FoldTarget& target) {
   Result<Network> network = Network::Compile(genome);
   if (!network) return network.failure();
-  if (Status problem = CheckRibbonNetwork(*network, target.layout); !problem)
+  if (Status problem = CheckRibbonNetwork(*network, target.layout, Controller::kAntiphase);
+      !problem)
     return problem.failure();
   const FoldPattern pattern = DecodeRibbon(network.value(), target.layout, target.fold_threshold);
   std::uint32_t positions = 0;

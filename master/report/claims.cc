@@ -170,7 +170,7 @@ struct Match {
 };
 
 Match MatchTreatment(const pb::ClaimTreatment& wanted, const RibbonLayout& layout,
-                     const SweepPlan& plan, const pb::Report& report) {
+                     Controller controller, const SweepPlan& plan, const pb::Report& report) {
   Match match;
   const TreatmentPlan* found = nullptr;
   for (const TreatmentPlan& t : plan.treatments) {
@@ -180,10 +180,14 @@ Match MatchTreatment(const pb::ClaimTreatment& wanted, const RibbonLayout& layou
     match.missing = wanted.id() + " (the sweep's " + wanted.id() + " has another ribbon)";
     return match;
   }
+  if (found && found->controller != controller) {
+    match.missing = wanted.id() + " (the sweep's " + wanted.id() + " has another controller)";
+    return match;
+  }
   if (!found) {
     int candidates = 0;
     for (const TreatmentPlan& t : plan.treatments) {
-      if (t.layout == layout) {
+      if (t.layout == layout && t.controller == controller) {
         found = &t;
         ++candidates;
       }
@@ -452,6 +456,11 @@ Result<ClaimsPlan> ParseClaims(std::string_view text, std::string_view source) {
       return Error{where.At({{"treatment", i}, {"ribbon"}}) + ": treatment \"" + t.id() +
                    "\": " + layout.error()};
     plan.layouts.push_back(*layout);
+    Result<Controller> controller = ControllerFromProto(t.controller());
+    if (!controller)
+      return Error{where.At({{"treatment", i}, {"controller"}}) + ": treatment \"" + t.id() +
+                   "\": controller " + controller.error()};
+    plan.controllers.push_back(*controller);
   }
   std::set<std::string> ids;
   for (int c = 0; c < claims.claim_size(); ++c) {
@@ -476,7 +485,7 @@ pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
   std::map<std::string, Match> matched;
   for (int i = 0; i < plan.claims.treatment_size(); ++i) {
     const pb::ClaimTreatment& t = plan.claims.treatment(i);
-    matched[t.id()] = MatchTreatment(t, plan.layouts[i], sweep, report);
+    matched[t.id()] = MatchTreatment(t, plan.layouts[i], plan.controllers[i], sweep, report);
   }
   for (const pb::Claim& claim : plan.claims.claim()) {
     pb::ClaimResult* r = out.add_claims();

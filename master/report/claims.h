@@ -18,8 +18,9 @@ namespace ribo {
 
 struct ClaimsPlan {
   ::ribo::v1::Claims claims;
-  std::string source;                 // The file's name, for the report.
-  std::vector<RibbonLayout> layouts;  // Of claims.treatment, in order.
+  std::string source;                   // The file's name, for the report.
+  std::vector<RibbonLayout> layouts;    // Of claims.treatment, in order.
+  std::vector<Controller> controllers;  // Likewise.
 };
 
 // Parses and checks a claims file in protobuf text format; `source` names it in errors, which

@@ -162,17 +162,37 @@ void AddBox(const Eigen::Vector3d& center, const std::array<Eigen::Vector3d, 3>&
 }
 
 // Polygons of the first `shown` segments and of the motors among them, as two data blocks.
+// The segments whose fold self-avoiding folding changed, among the first `shown`.
+std::vector<std::uint32_t> FallbackSegments(const pb::FoldedRobot& robot, std::uint32_t shown) {
+  std::vector<std::uint32_t> changed;
+  for (const pb::FoldFallback& f : robot.fallback()) {
+    if (f.position() < shown && f.position() < static_cast<std::uint32_t>(robot.segment_size()))
+      changed.push_back(f.position());
+  }
+  return changed;
+}
+
+// Data blocks $segments, $motors and $fallbacks (segments whose fold self-avoiding folding
+// changed, drawn over the others in their own colour) of the first `shown` segments.
 std::string RobotData(const pb::FoldedRobot& robot, std::uint32_t shown, const std::string& tag) {
   std::string segments = "$segments" + tag + " << EOD\n";
   std::string motors = "$motors" + tag + " << EOD\n";
-  for (const pb::SegmentPlacement& s : robot.segment()) {
-    if (s.index() >= shown) break;
-    const Eigen::Vector3d h = FromProto(s.half_extents_m());
+  std::string fallbacks = "$fallbacks" + tag + " << EOD\n";
+  const auto add_segment = [](const pb::SegmentPlacement& s, double grow, std::string* out) {
+    const Eigen::Vector3d h = grow * FromProto(s.half_extents_m());
     AddBox(FromProto(s.center()),
            {h.x() * FromProto(s.feed_axis()), h.y() * FromProto(s.width_axis()),
             h.z() * FromProto(s.normal_axis())},
-           &segments);
+           out);
+  };
+  for (const pb::SegmentPlacement& s : robot.segment()) {
+    if (s.index() >= shown) break;
+    add_segment(s, 1.0, &segments);
   }
+  const std::vector<std::uint32_t> changed = FallbackSegments(robot, shown);
+  for (const std::uint32_t p : changed)
+    add_segment(robot.segment(static_cast<int>(p)), 1.02, &fallbacks);
+  if (changed.empty()) fallbacks += "NaN NaN NaN\n";
   for (const pb::MotorPlacement& m : robot.motor()) {
     if (m.boundary() >= shown || m.boundary() >= static_cast<std::uint32_t>(robot.segment_size()))
       continue;
@@ -185,7 +205,7 @@ std::string RobotData(const pb::FoldedRobot& robot, std::uint32_t shown, const s
            &motors);
   }
   if (motors.back() == '\n' && robot.motor().empty()) motors += "NaN NaN NaN\n";
-  return segments + "EOD\n" + motors + "EOD\n";
+  return segments + "EOD\n" + motors + "EOD\n" + fallbacks + "EOD\n";
 }
 
 std::string RobotView() {
@@ -193,9 +213,10 @@ std::string RobotView() {
          "set pm3d depthorder border lc rgb '#404040' lw 0.5\nset xyplane relative 0\n";
 }
 
-std::string RobotPlot(const std::string& tag, bool has_motors) {
+std::string RobotPlot(const std::string& tag, bool has_motors, bool has_fallbacks = false) {
   std::string plot = "splot $segments" + tag + " with polygons fc rgb '#c8ccd4'";
   if (has_motors) plot += ", $motors" + tag + " with polygons fc rgb '#d62728'";
+  if (has_fallbacks) plot += ", $fallbacks" + tag + " with polygons fc rgb '#ff9f1c'";
   return plot + "\n";
 }
 
@@ -277,7 +298,7 @@ FigureScript RobotScript(const pb::FoldedRobot& robot, const std::string& name,
   const std::uint32_t shown = std::min(segments_shown, robot.segments());
   return {name, title,
           Header(name, width, height) + RobotData(robot, shown, "") + RobotView() +
-              RobotPlot("", !robot.motor().empty())};
+              RobotPlot("", !robot.motor().empty(), !FallbackSegments(robot, shown).empty())};
 }
 
 FigureScript FoldingScript(const pb::FoldedRobot& robot, const std::string& name, int panels) {
@@ -289,14 +310,21 @@ FigureScript FoldingScript(const pb::FoldedRobot& robot, const std::string& name
         1, static_cast<std::uint32_t>(static_cast<double>(robot.segments()) * p / panels));
     const std::string tag = std::to_string(p);
     script += RobotData(robot, shown, tag);
-    script += "set title '" + std::to_string(shown) + " segments'\n";
+    const std::size_t changed = FallbackSegments(robot, shown).size();
+    // Self-avoiding folding: how many folds so far are not the CPPN's first choice (orange).
+    script += "set title '" + std::to_string(shown) + " segments" +
+              (changed ? ", " + std::to_string(changed) + " folds changed" : "") + "'\n";
     const bool motors = std::any_of(robot.motor().begin(), robot.motor().end(),
                                     [shown](const auto& m) { return m.boundary() < shown; });
-    script += RobotPlot(tag, motors);
+    script += RobotPlot(tag, motors, changed > 0);
   }
   // One gnuplot process draws every figure: the log scale and titles must not reach the next.
   script += "unset multiplot\nreset\n";
-  return {name, "Folding the best robot, segment by segment", script};
+  return {name,
+          robot.fallback().empty() ? "Folding the best robot, segment by segment"
+                                   : "Folding the best robot, segment by segment; orange: "
+                                     "segments whose fold self-avoiding folding changed",
+          script};
 }
 
 }  // namespace ribo

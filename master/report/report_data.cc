@@ -5,9 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "common/cppn/network.h"
 #include "common/proto/convert.h"
+#include "common/ribbon/decode.h"
 #include "common/ribbon/fold_collision.h"
 #include "common/ribbon/geometry.h"
+#include "common/ribbon/self_avoiding.h"
 #include "master/report/statistics.h"
 
 namespace ribo {
@@ -31,6 +34,24 @@ std::string DescribeRibbon(const RibbonLayout& layout) {
          (layout.collisions == CollisionMode::kOn ? "" : ", collisions off");
 }
 
+// Where self-avoiding folding did not take the best genome's most desired fold: the genome
+// designed again (the pattern alone does not say what the CPPN wanted). Empty for any other
+// folding, or when the genome does not design the best pattern (not expected).
+std::vector<Fallback> BestFallbacks(const TreatmentPlan& treatment,
+                                    const pb::RunCheckpoint& checkpoint) {
+  if (treatment.layout.folding != FoldingMode::kSelfAvoiding || !checkpoint.has_best_genome())
+    return {};
+  Result<Genome> genome = GenomeFromProto(checkpoint.best_genome());
+  if (!genome) return {};
+  Result<Network> network = Network::Compile(*genome);
+  if (!network || !CheckRibbonNetwork(*network, treatment.layout, treatment.controller)) return {};
+  std::vector<Fallback> fallbacks;
+  const FoldPattern designed =
+      DesignFolds(network.value(), treatment.layout, treatment.folding, &fallbacks);
+  if (FormatFoldPattern(designed) != checkpoint.best_fold_pattern()) return {};
+  return fallbacks;
+}
+
 // The run's best robot folded again from its pattern, for the gallery.
 void AddBestRobot(const TreatmentPlan& treatment, const pb::RunCheckpoint& checkpoint,
                   pb::RunResult* out) {
@@ -43,7 +64,8 @@ void AddBestRobot(const TreatmentPlan& treatment, const pb::RunCheckpoint& check
   const auto collision = treatment.layout.collisions == CollisionMode::kOn
                              ? FindFoldCollision(ribbon, treatment.folding.overlap_tolerance_m)
                              : std::nullopt;
-  *out->mutable_best_robot() = FoldedRobotToProto(*pattern, ribbon, collision);
+  *out->mutable_best_robot() =
+      FoldedRobotToProto(*pattern, ribbon, collision, BestFallbacks(treatment, checkpoint));
 }
 
 void AddRun(const TreatmentPlan& treatment, const pb::RunCheckpoint& checkpoint,

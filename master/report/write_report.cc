@@ -223,9 +223,25 @@ Status Render(const std::vector<FigureScript>& scripts, const std::string& dir,
   return RunTool(argv, dir, dir + "/gnuplot.log");
 }
 
+// The ribbon options of `ribo-worker replay GENOME` for a treatment.
+std::vector<std::string> RibbonArguments(const RibbonLayout& layout) {
+  std::vector<std::string> argv;
+  if (layout.variable) {
+    argv.insert(argv.end(), {"--variable", std::to_string(layout.variable->min_segments) + ":" +
+                                               std::to_string(layout.variable->max_segments)});
+  } else {
+    argv.insert(argv.end(), {"--segments", std::to_string(layout.segments)});
+  }
+  if (layout.folding == FoldingMode::kSelfAvoiding)
+    argv.insert(argv.end(), {"--folding", "self-avoiding"});
+  return argv;
+}
+
 // `ribo-worker replay` of the sweep's best robot, with its treatment's ribbon and every
-// simulation setting passed as options.
+// simulation setting passed as options. The robot is its fold pattern, or with the co-evolved
+// controller its genome (written beside the replay), since a pattern does not say the drives.
 Result<std::string> RecordReplay(const ReportOptions& options, const SweepPlan& plan,
+                                 const std::map<std::uint32_t, pb::RunCheckpoint>& checkpoints,
                                  const pb::Report& report, const std::string& out) {
   const TreatmentPlan* treatment = nullptr;
   for (const TreatmentPlan& t : plan.treatments) {
@@ -238,16 +254,28 @@ Result<std::string> RecordReplay(const ReportOptions& options, const SweepPlan& 
     if (r.run() == report.replay_run()) run = &r;
   }
   if (!run) return Error{"no robot to replay"};
-  std::vector<std::string> argv = {options.worker_binary,
-                                   "replay",
-                                   "--folds",
-                                   run->best_robot().fold_pattern(),
-                                   "--spacing",
-                                   std::to_string(treatment->layout.motor_spacing),
-                                   "--every",
-                                   std::to_string(options.replay_every),
-                                   "--out",
-                                   std::filesystem::absolute(out + "/replay.json")};
+  std::vector<std::string> argv = {options.worker_binary, "replay"};
+  if (treatment->controller == Controller::kCppnPhase) {
+    const pb::RunCheckpoint* checkpoint = nullptr;
+    for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+      const bool same = plan.treatments[plan.runs[i].treatment].name == treatment->name &&
+                        plan.runs[i].run == run->run();
+      if (same && checkpoints.count(static_cast<std::uint32_t>(i)))
+        checkpoint = &checkpoints.at(static_cast<std::uint32_t>(i));
+    }
+    if (!checkpoint || !checkpoint->has_best_genome()) return Error{"no genome to replay"};
+    std::string genome;
+    google::protobuf::TextFormat::PrintToString(checkpoint->best_genome(), &genome);
+    const std::string genome_file = std::filesystem::absolute(out + "/replay-genome.txtpb");
+    if (auto written = WriteFileAtomically(genome_file, genome); !written) return written.failure();
+    argv.push_back(genome_file);
+    for (std::string& a : RibbonArguments(treatment->layout)) argv.push_back(std::move(a));
+  } else {
+    argv.insert(argv.end(), {"--folds", run->best_robot().fold_pattern()});
+  }
+  argv.insert(argv.end(), {"--spacing", std::to_string(treatment->layout.motor_spacing), "--every",
+                           std::to_string(options.replay_every), "--out",
+                           std::filesystem::absolute(out + "/replay.json")});
   if (treatment->layout.collisions == CollisionMode::kOff) argv.push_back("--no-collisions");
   const auto* reflection = treatment->simulation.GetReflection();
   std::vector<const google::protobuf::FieldDescriptor*> fields;
@@ -345,7 +373,7 @@ Result<std::string> WriteReport(const ReportOptions& options) {
     parts.chart_titles[chart.name] = chart.title;
   }
   if (options.replay && best) {
-    Result<std::string> trajectory = RecordReplay(options, *plan, report, out);
+    Result<std::string> trajectory = RecordReplay(options, *plan, *checkpoints, report, out);
     if (!trajectory) return trajectory.failure().Within("replay: ");
     parts.trajectory_json = *trajectory;
     Result<std::string> viewer = ReadFile(options.viewer_script);

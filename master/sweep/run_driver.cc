@@ -18,7 +18,8 @@ RunDriver::RunDriver(Neat neat, std::uint32_t generations, std::uint64_t seed)
 
 Result<RunDriver> RunDriver::Start(const TreatmentPlan& treatment, std::uint32_t generations,
                                    std::uint64_t seed) {
-  const Genome seed_genome = RibbonSeedGenome(treatment.layout.variable.has_value(), 0.0);
+  const Genome seed_genome =
+      RibbonSeedGenome(treatment.layout.variable.has_value(), 0.0, treatment.controller);
   Result<Neat> neat = Neat::Start(treatment.neat, seed_genome, seed);
   if (!neat) return neat.failure();
   return RunDriver(std::move(neat).value(), generations, seed);

@@ -14,6 +14,29 @@ namespace ribo {
 
 namespace pb = ::ribo::v1;
 
+namespace {
+
+// Separates the fold pattern from the drives in a cache key; never a fold character.
+constexpr char kDrivesMark = '|';
+
+// What the cache knows a robot by: its fold pattern, and with the co-evolved controller each
+// motor's drive as the bits of its doubles (the same folds with other phases are another robot).
+std::string CacheKey(const FoldPattern& pattern, const std::vector<MotorDrive>* drives) {
+  std::string key = FormatFoldPattern(pattern);
+  if (!drives) return key;
+  key += kDrivesMark;
+  for (const MotorDrive& drive : *drives) {
+    for (const double value : {drive.phase_rad, drive.limit_scale}) {
+      key.append(reinterpret_cast<const char*>(&value), sizeof value);
+    }
+  }
+  return key;
+}
+
+std::string PatternOfKey(const std::string& key) { return key.substr(0, key.find(kDrivesMark)); }
+
+}  // namespace
+
 SweepCore::SweepCore(const SweepPlan& plan, const SweepOptions& options)
     : plan_(plan),
       options_(options),
@@ -108,15 +131,23 @@ void SweepCore::Refill() {
 void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
   const std::uint32_t t = plan_.runs[run].treatment;
   const TreatmentPlan& treatment = plan_.treatments[t];
-  // The fold patterns first, all at once: decoding is pure and most of what a lookup costs.
+  // The cache keys first, all at once: decoding is pure and most of what a lookup costs.
   // Nothing is recorded before every genome is read.
-  std::vector<std::optional<std::string>> patterns(options_.cache ? jobs.size() : 0);
+  const bool drives = treatment.controller == Controller::kCppnPhase;
+  std::vector<std::optional<std::string>> keys(options_.cache ? jobs.size() : 0);
   if (options_.cache) {
     decode_->Run(jobs.size(), [&](std::size_t i) {
       Result<Network> network = Network::Compile(*jobs[i].genome);
-      if (!network || !CheckRibbonNetwork(*network, treatment.layout)) return;
-      patterns[i] =
-          FormatFoldPattern(DesignFolds(network.value(), treatment.layout, treatment.folding));
+      if (!network || !CheckRibbonNetwork(*network, treatment.layout, treatment.controller)) return;
+      const FoldPattern pattern = DesignFolds(network.value(), treatment.layout, treatment.folding);
+      if (!drives) {
+        keys[i] = CacheKey(pattern, nullptr);
+        return;
+      }
+      const std::vector<MotorDrive> motor_drives = QueryMotorDrives(
+          network.value(), treatment.layout, static_cast<std::uint32_t>(pattern.size()),
+          treatment.folding.output_sigmoid_slope);
+      keys[i] = CacheKey(pattern, &motor_drives);
     });
   }
   for (std::size_t i = 0; i < jobs.size(); ++i) {
@@ -127,26 +158,27 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
     message.mutable_key()->set_generation(job.key.generation);
     message.mutable_key()->set_individual(job.key.individual);
     if (options_.cache) {
-      if (!patterns[i]) {
+      if (!keys[i]) {
         // NEAT keeps genomes valid, so this is a bug; the robot scores 0 rather than stall the run.
         JobOutcome invalid;
         invalid.status = pb::INVALID_INPUT;
         (void)Record(run, job.key, invalid);
         continue;
       }
-      std::string pattern = std::move(*patterns[i]);
+      std::string key = std::move(*keys[i]);
       auto& [lookups, hits] = generation_cache_[run];
       ++lookups;
-      if (const CachedOutcome* hit = cache_[t].Find(pattern)) {
+      if (const CachedOutcome* hit = cache_[t].Find(key)) {
         ++hits;
         ++cache_hits_;
         JobOutcome outcome = hit->outcome;
-        outcome.fold_pattern = pattern;
+        outcome.fold_pattern = PatternOfKey(key);
         (void)Record(run, job.key, outcome, hit->unverified_worker);
         continue;
       }
-      pending_[{run, job.key.generation, job.key.individual}] = pattern;
-      message.set_fold_pattern(std::move(pattern));
+      // The pattern alone does not tell a worker the drives: it decodes them from the genome.
+      if (!drives) message.set_fold_pattern(PatternOfKey(key));
+      pending_[{run, job.key.generation, job.key.individual}] = std::move(key);
     } else {
       pending_[{run, job.key.generation, job.key.individual}];
     }
@@ -154,7 +186,7 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
     // (5) or the pattern (6), then ribbon and simulation (7, 8).
     std::string bytes = message.SerializeAsString();
     // Without a cache the master need not know the pattern: the worker decodes the genome.
-    if (!options_.cache)
+    if (!options_.cache || drives)
       AppendGenomeField(pb::EvaluationJob::kGenomeFieldNumber, *job.genome, &bytes);
     bytes += job_tail_[t];
     ready_.push_back(OutgoingJob{run, job.key.generation, job.key.individual, std::move(bytes),
@@ -162,8 +194,7 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
   }
 }
 
-Status SweepCore::Implausible(const pb::EvaluationResult& result,
-                              const std::string& pattern) const {
+Status SweepCore::Implausible(const pb::EvaluationResult& result, const std::string& key) const {
   const TreatmentPlan& treatment = plan_.treatments[plan_.runs[result.key().run()].treatment];
   const RibbonLayout& layout = treatment.layout;
   switch (result.status()) {
@@ -200,8 +231,9 @@ Status SweepCore::Implausible(const pb::EvaluationResult& result,
     return Error{std::to_string(result.motors()) + " motors on " + std::to_string(segments) +
                  " segments"};
   }
-  if (!pattern.empty()) {
-    if (result.fold_pattern() != pattern) return Error{"a fold pattern other than the job's"};
+  if (!key.empty()) {
+    if (result.fold_pattern() != PatternOfKey(key))
+      return Error{"a fold pattern other than the job's"};
   } else if (!ParseFoldPattern(result.fold_pattern(), layout.motor_spacing) ||
              result.fold_pattern().size() != segments) {
     return Error{"a fold pattern that is not one of " + std::to_string(segments) + " segments"};
@@ -263,7 +295,8 @@ Result<Acceptance> SweepCore::Accept(const pb::EvaluationResult& result,
   if (Status plausible = Implausible(result, pending->second); !plausible)
     return Acceptance{true, plausible.error()};
   // With the cache, the outcome is the pattern this core decoded.
-  const std::string pattern = options_.cache ? std::move(pending->second) : result.fold_pattern();
+  const std::string key = options_.cache ? std::move(pending->second) : std::string();
+  const std::string pattern = options_.cache ? PatternOfKey(key) : result.fold_pattern();
   pending_.erase(pending);
   JobOutcome outcome{result.status(), result.status() == pb::OK ? result.fitness() : 0.0,
                      result.segments(), result.motors(), pattern};
@@ -273,7 +306,7 @@ Result<Acceptance> SweepCore::Accept(const pb::EvaluationResult& result,
   if (options_.cache && result.status() != pb::INVALID_INPUT) {
     JobOutcome cached = outcome;
     cached.fold_pattern.clear();  // The key holds it.
-    cache_[t].Insert(pattern, CachedOutcome{std::move(cached), unverified_worker});
+    cache_[t].Insert(key, CachedOutcome{std::move(cached), unverified_worker});
   }
   Result<bool> recorded = Record(run, JobKey{result.key().generation(), result.key().individual()},
                                  outcome, unverified_worker);

@@ -119,7 +119,7 @@ class SweepCore {
   void Enqueue(std::uint32_t run, const std::vector<Job>& jobs);
   // Why `result` cannot be the outcome of the job whose pattern the core decoded (empty when
   // the cache is off), or nothing.
-  Status Implausible(const ::ribo::v1::EvaluationResult& result, const std::string& pattern) const;
+  Status Implausible(const ::ribo::v1::EvaluationResult& result, const std::string& key) const;
   // Records an outcome; `worker` names the worker it rests on when no other confirmed it.
   Result<bool> Record(std::uint32_t run, const JobKey& key, const JobOutcome& outcome,
                       const std::string& worker = {});
@@ -134,7 +134,8 @@ class SweepCore {
   std::uint32_t runs_done_ = 0;
   std::vector<std::optional<double>> final_best_;
   std::deque<OutgoingJob> ready_;
-  // Jobs handed out and not answered, with the fold pattern the core decoded (with the cache).
+  // Jobs handed out and not answered, with the cache key the core decoded (with the cache): the
+  // fold pattern, and the drives with the co-evolved controller.
   std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>, std::string> pending_;
   // Each job is built here, serialised, and cleared (held by pointer: arenas do not move).
   std::unique_ptr<ReusableArena> scratch_ = std::make_unique<ReusableArena>();

@@ -113,9 +113,9 @@ Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source) {
     Result<FoldingConfig> folding = FoldingFromProto(t.simulation);
     if (!folding) return folding.failure().Within(where.At(i, "simulation") + ": " + label + ": ");
     t.folding = *folding;
-    if (Result<PhysicsConfig> physics = PhysicsFromProto(t.simulation); !physics) {
-      return physics.failure().Within(where.At(i, "simulation") + ": " + label + ": ");
-    }
+    Result<PhysicsConfig> physics = PhysicsFromProto(t.simulation);
+    if (!physics) return physics.failure().Within(where.At(i, "simulation") + ": " + label + ": ");
+    t.controller = physics->controller;
     Result<NeatConfig> neat = NeatConfigFromProto(treatment.neat());
     if (!neat) return neat.failure().Within(where.At(i, "neat") + ": " + label + ": ");
     t.neat = *neat;

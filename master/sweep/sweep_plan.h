@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/ribbon/ribbon_config.h"
+#include "common/sim/motor_drive.h"
 #include "common/util/result.h"
 #include "master/neat/neat_config.h"
 #include "ribo/v1/sweep.pb.h"
@@ -20,6 +21,7 @@ struct TreatmentPlan {
   ::ribo::v1::SimulationSpec simulation;  // Effective, as sent in jobs.
   RibbonLayout layout;
   FoldingConfig folding;
+  Controller controller = Controller::kAntiphase;  // Sets the CPPN's outputs (decode.h).
   NeatConfig neat;
   std::uint32_t runs = 0;
 };

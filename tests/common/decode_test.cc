@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <vector>
 
 #include "common/ribbon/seed_genome.h"
 
@@ -107,7 +109,7 @@ TEST(Decode, VariableLengthQueriesOutputM) {
   RibbonLayout layout;
   layout.variable = LengthRange{60, 300};
   layout.motor_spacing = 15;
-  ASSERT_TRUE(CheckRibbonNetwork(*net, layout).ok());
+  ASSERT_TRUE(CheckRibbonNetwork(*net, layout, Controller::kAntiphase).ok());
   EXPECT_EQ(DecodeRibbon(net.value(), layout, 0.4).size(), 300u);
 }
 
@@ -118,11 +120,11 @@ TEST(Decode, OutputsMustBeBipolarSigmoids) {
     if (variable) layout.variable = LengthRange{};
     Result<Network> seed = Network::Compile(genome);
     ASSERT_TRUE(seed.ok()) << seed.error();
-    EXPECT_TRUE(CheckRibbonNetwork(*seed, layout).ok());
+    EXPECT_TRUE(CheckRibbonNetwork(*seed, layout, Controller::kAntiphase).ok());
     genome.nodes.back().activation = Activation::kSigmoid;  // The last output: lr or m.
     Result<Network> net = Network::Compile(genome);
     ASSERT_TRUE(net.ok()) << net.error();
-    EXPECT_EQ(CheckRibbonNetwork(*net, layout).error(),
+    EXPECT_EQ(CheckRibbonNetwork(*net, layout, Controller::kAntiphase).error(),
               variable
                   ? "node gene 5 (output m) has activation SIGMOID; outputs use BIPOLAR_SIGMOID"
                   : "node gene 4 (output lr) has activation SIGMOID; outputs use "
@@ -132,7 +134,7 @@ TEST(Decode, OutputsMustBeBipolarSigmoids) {
   genome.nodes[3].activation = Activation::kIdentity;  // ud.
   Result<Network> net = Network::Compile(genome);
   ASSERT_TRUE(net.ok()) << net.error();
-  EXPECT_EQ(CheckRibbonNetwork(*net, RibbonLayout{}).error(),
+  EXPECT_EQ(CheckRibbonNetwork(*net, RibbonLayout{}, Controller::kAntiphase).error(),
             "node gene 3 (output ud) has activation IDENTITY; outputs use BIPOLAR_SIGMOID");
 }
 
@@ -141,8 +143,90 @@ TEST(Decode, NetworkMustMatchTheLayout) {
   ASSERT_TRUE(fixed.ok());
   RibbonLayout variable;
   variable.variable = LengthRange{};
-  EXPECT_FALSE(CheckRibbonNetwork(*fixed, variable).ok());
-  EXPECT_TRUE(CheckRibbonNetwork(*fixed, RibbonLayout{}).ok());
+  EXPECT_FALSE(CheckRibbonNetwork(*fixed, variable, Controller::kAntiphase).ok());
+  EXPECT_TRUE(CheckRibbonNetwork(*fixed, RibbonLayout{}, Controller::kAntiphase).ok());
+}
+
+TEST(Decode, TheCoEvolvedControllerAddsPhaseAndAmplitudeOutputs) {
+  for (const bool variable : {false, true}) {
+    RibbonLayout layout;
+    if (variable) layout.variable = LengthRange{};
+    const Genome paper = RibbonSeedGenome(variable, 0.5);
+    const Genome drives = RibbonSeedGenome(variable, 0.5, Controller::kCppnPhase);
+    EXPECT_EQ(RibbonOutputCount(layout, Controller::kCppnPhase), variable ? 5u : 4u);
+    // The paper's seed is a prefix: same nodes and innovations, two outputs more.
+    ASSERT_EQ(drives.nodes.size(), paper.nodes.size() + 2);
+    EXPECT_EQ(drives.nodes.back().id, paper.nodes.back().id + 2);
+    for (std::size_t i = 0; i < paper.connections.size(); ++i)
+      EXPECT_EQ(drives.connections[i].innovation, paper.connections[i].innovation);
+    Result<Network> paper_net = Network::Compile(paper);
+    Result<Network> drive_net = Network::Compile(drives);
+    ASSERT_TRUE(paper_net.ok() && drive_net.ok());
+    EXPECT_TRUE(CheckRibbonNetwork(*drive_net, layout, Controller::kCppnPhase).ok());
+    EXPECT_EQ(CheckRibbonNetwork(*paper_net, layout, Controller::kCppnPhase).error(),
+              variable ? "the ribbon CPPN needs 2 inputs (x, d) and 5 outputs (ud, lr, m, phase, "
+                         "amplitude); the genome has 2 inputs and 3 outputs"
+                       : "the ribbon CPPN needs 2 inputs (x, d) and 4 outputs (ud, lr, phase, "
+                         "amplitude); the genome has 2 inputs and 2 outputs");
+    EXPECT_FALSE(CheckRibbonNetwork(*drive_net, layout, Controller::kAntiphase).ok());
+    // The folds read the same outputs either way.
+    EXPECT_EQ(DecodeRibbon(drive_net.value(), layout, 0.4),
+              DecodeRibbon(paper_net.value(), layout, 0.4));
+  }
+}
+
+TEST(Decode, MotorDrivesAreQueriedAtEachBoundary) {
+  // phase <- x with a steep weight, amplitude <- bias: at boundary p the phase output is
+  // BipolarSigmoid(w * x(p)) and the amplitude BipolarSigmoid(b).
+  Genome genome = RibbonSeedGenome(false, 0.0, Controller::kCppnPhase);
+  constexpr std::uint32_t kPhase = 5;
+  constexpr std::uint32_t kAmplitude = 6;
+  genome.connections.push_back({100, kNodeX, kPhase, 0.3, true});
+  for (ConnectionGene& c : genome.connections) {
+    if (c.to == kAmplitude && c.from == kNodeBias) c.weight = -0.2;
+  }
+  Result<Network> net = Network::Compile(genome);
+  ASSERT_TRUE(net.ok()) << net.error();
+  RibbonLayout layout;
+  layout.segments = 60;
+  layout.motor_spacing = 15;
+  const std::vector<MotorDrive> drives = QueryMotorDrives(net.value(), layout, 60, 4.9);
+  ASSERT_EQ(drives.size(), 3u);
+  const auto bipolar = [](double x) { return 2.0 / (1.0 + std::exp(-4.9 * x)) - 1.0; };
+  for (std::uint32_t j = 0; j < 3; ++j) {
+    const double x = InputsAt((j + 1) * 15, 60).x;
+    const MotorDrive expected = DriveFromOutputs(bipolar(0.3 * x), bipolar(-0.2));
+    EXPECT_NEAR(drives[j].phase_rad, expected.phase_rad, 1e-12) << j;
+    EXPECT_NEAR(drives[j].limit_scale, expected.limit_scale, 1e-12) << j;
+  }
+  // Motor 1 sits at the ribbon's centre, x = 0: phase output 0, phase pi.
+  EXPECT_NEAR(drives[1].phase_rad, std::numbers::pi, 1e-12);
+}
+
+TEST(MotorDrive, OutputsMapOntoPhaseAndLimitScale) {
+  EXPECT_DOUBLE_EQ(DriveFromOutputs(-1, -1).phase_rad, 0.0);
+  EXPECT_DOUBLE_EQ(DriveFromOutputs(-1, -1).limit_scale, 0.0);
+  EXPECT_DOUBLE_EQ(DriveFromOutputs(0, 0).phase_rad, std::numbers::pi);
+  EXPECT_DOUBLE_EQ(DriveFromOutputs(0, 0).limit_scale, 0.5);
+  EXPECT_DOUBLE_EQ(DriveFromOutputs(1, 1).phase_rad, 0.0);  // 2 pi wraps to 0.
+  EXPECT_DOUBLE_EQ(DriveFromOutputs(1, 1).limit_scale, 1.0);
+  EXPECT_DOUBLE_EQ(DriveFromOutputs(0.5, 0.5).phase_rad, 1.5 * std::numbers::pi);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(DriveFromOutputs(nan, nan), DriveFromOutputs(0, 0));
+  for (int i = -20; i <= 20; ++i) {
+    const MotorDrive d = DriveFromOutputs(i / 20.0, i / 20.0);
+    EXPECT_GE(d.phase_rad, 0.0);
+    EXPECT_LT(d.phase_rad, 2 * std::numbers::pi);
+  }
+}
+
+TEST(MotorDrive, AntiphaseIsThePapersGait) {
+  const std::vector<MotorDrive> drives = AntiphaseDrives(4, std::numbers::pi);
+  ASSERT_EQ(drives.size(), 4u);
+  for (std::uint32_t j = 0; j < 4; ++j) {
+    EXPECT_EQ(drives[j].phase_rad, j * std::numbers::pi);
+    EXPECT_EQ(drives[j].limit_scale, 1.0);
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // libFuzzer target: bytes from a peer as the master and the worker read them. An envelope is
-// decoded; a job in it becomes an evaluation request and, when valid, its fold pattern.
+// decoded; a job in it becomes an evaluation request and, when valid, its fold pattern and motor
+// drives.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -12,6 +13,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ribo::Result<ribo::v1::Envelope> envelope = ribo::DecodeEnvelope(bytes);
   if (!envelope || !envelope->has_job()) return 0;
   ribo::Result<ribo::EvaluationRequest> request = ribo::RequestFromJob(envelope->job());
-  if (request) (void)ribo::ResolveFoldPattern(*request);
+  if (request) (void)ribo::ResolveRobot(*request);
   return 0;
 }

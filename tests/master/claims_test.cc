@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -216,6 +217,29 @@ TEST_F(ClaimsTest, ATreatmentOfTheSameNameWithAnotherRibbonIsMissing) {
   EXPECT_THAT(c.missing(0), HasSubstr("has another ribbon"));
 }
 
+TEST_F(ClaimsTest, ATreatmentOfTheSameNameWithAnotherControllerIsMissing) {
+  // "c" of the sweep has the paper's gait; a claim about its co-evolved twin must not take it,
+  // by name or by ribbon.
+  const std::string text =
+      std::string(kClaims) +
+      "treatment { id: \"c\" ribbon { segments: 60 motor_spacing: 10 } controller: CPPN_PHASE }\n"
+      "treatment { id: \"c2\" ribbon { segments: 60 motor_spacing: 10 } controller: CPPN_PHASE }\n"
+      "claim { id: \"x\" statement: \"x\" comparisons { comparison { first: "
+      "\"a\" second: \"c\" expect: GREATER } } }\n"
+      "claim { id: \"y\" statement: \"y\" comparisons { comparison { first: "
+      "\"a\" second: \"c2\" expect: GREATER } } }\n";
+  auto claims = ParseClaims(text, "claims.txtpb");
+  ASSERT_TRUE(claims.ok()) << claims.error();
+  claims_ = *claims;
+  const pb::ClaimsReport report = Check();
+  EXPECT_EQ(Find(report, "x").final().verdict(), pb::NOT_IN_SWEEP);
+  EXPECT_THAT(Find(report, "x").missing(0), HasSubstr("has another controller"));
+  EXPECT_EQ(Find(report, "y").final().verdict(), pb::NOT_IN_SWEEP);
+  EXPECT_EQ(Find(report, "y").missing(0), "c2");
+  // The paper's gait is what a claim means when it names no controller.
+  EXPECT_NE(Find(report, "a-above-ten").final().verdict(), pb::NOT_IN_SWEEP);
+}
+
 // Errors name the file, line and field.
 std::string ParseError(const std::string& text) {
   auto claims = ParseClaims(text, "mine.txtpb");
@@ -284,6 +308,18 @@ TEST(ParseClaims, ThePapersClaimsFileParsesWithEveryFinding) {
   ASSERT_TRUE(claims.ok()) << claims.error();
   EXPECT_GE(claims->claims.claim_size(), 10);
   EXPECT_EQ(claims->claims.treatment_size(), 15);
+}
+
+TEST(ParseClaims, TheFutureWorkClaimsParseAndNameTheCoEvolvedController) {
+  std::ifstream file(RIBO_SOURCE_DIR "/deploy/claims/future.txtpb");
+  std::stringstream text;
+  text << file.rdbuf();
+  auto claims = ParseClaims(text.str(), "future.txtpb");
+  ASSERT_TRUE(claims.ok()) << claims.error();
+  EXPECT_EQ(claims->claims.claim_size(), 3);
+  EXPECT_EQ(
+      std::count(claims->controllers.begin(), claims->controllers.end(), Controller::kCppnPhase),
+      1);
 }
 
 TEST(ParseClaims, TheReproductionSweepHasEveryTreatmentThePapersClaimsName) {

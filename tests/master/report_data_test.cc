@@ -4,6 +4,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "common/cppn/network.h"
+#include "common/proto/convert.h"
+#include "common/ribbon/seed_genome.h"
+#include "common/ribbon/self_avoiding.h"
 #include "master/report/figures.h"
 #include "master/report/report_page.h"
 
@@ -143,6 +147,43 @@ TEST_F(ReportDataTest, FigureScriptsCarryTheNumbers) {
   // Six faces of four corners per segment, and a motor block.
   EXPECT_GT(std::count(robot.script.begin(), robot.script.end(), '\n'), 60 * 6 * 5);
   EXPECT_THAT(robot.script, HasSubstr("fc rgb '#d62728'"));
+}
+
+TEST(ReportData, TheFoldingFramesMarkWhereSelfAvoidingFoldingChangedAFold) {
+  Result<SweepPlan> plan = ParseSweep(R"(name: "sa"
+generations: 1
+runs_per_treatment: 1
+treatment { name: "sa" ribbon { segments: 60 motor_spacing: 10 folding: SELF_AVOIDING } }
+)",
+                                      "sa.txtpb");
+  ASSERT_TRUE(plan.ok()) << plan.error();
+  // Up at every position: the ribbon coils into itself, so the printer must change folds.
+  Genome genome = RibbonSeedGenome(false, 0.0);
+  genome.connections[1].weight = 1.0;  // bias -> ud.
+  Result<Network> network = Network::Compile(genome);
+  ASSERT_TRUE(network.ok());
+  std::vector<Fallback> fallbacks;
+  const TreatmentPlan& treatment = plan->treatments[0];
+  const FoldPattern pattern =
+      DesignFolds(network.value(), treatment.layout, treatment.folding, &fallbacks);
+  ASSERT_FALSE(fallbacks.empty());
+  std::map<std::uint32_t, pb::RunCheckpoint> checkpoints;
+  checkpoints[0] = Checkpoint(0, {4}, 60);
+  checkpoints[0].set_best_fold_pattern(FormatFoldPattern(pattern));
+  *checkpoints[0].mutable_best_genome() = GenomeToProto(genome);
+
+  const pb::Report report = BuildReport(*plan, checkpoints);
+  const pb::FoldedRobot& robot = report.treatments(0).runs(0).best_robot();
+  ASSERT_EQ(robot.fallback_size(), static_cast<int>(fallbacks.size()));
+  EXPECT_EQ(robot.fallback(0).position(), fallbacks[0].position);
+  const FigureScript frames = FoldingScript(robot, "folding", 5);
+  EXPECT_THAT(frames.script, HasSubstr(std::to_string(fallbacks.size()) + " folds changed'"));
+  EXPECT_THAT(frames.script, HasSubstr("$fallbacks5 with polygons fc rgb '#ff9f1c'"));
+  EXPECT_THAT(frames.title, HasSubstr("orange"));
+
+  // A best pattern the genome does not design (another robot's) gets no marks.
+  checkpoints[0].set_best_fold_pattern(std::string(60, '.'));
+  EXPECT_EQ(BuildReport(*plan, checkpoints).treatments(0).runs(0).best_robot().fallback_size(), 0);
 }
 
 TEST(ReportPage, EscapesAndLinksTheParts) {

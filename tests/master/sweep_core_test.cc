@@ -23,6 +23,8 @@ runs_per_treatment: 2
 defaults { simulation { steps: 60 } neat { population_size: 8 } }
 treatment { name: "a" ribbon { segments: 60 motor_spacing: 10 } }
 treatment { name: "b" ribbon { variable { } motor_spacing: 30 } }
+treatment { name: "c" ribbon { segments: 60 motor_spacing: 15 }
+            simulation { controller: CPPN_PHASE } runs: 1 }
 )";
 
 SweepPlan Plan() {
@@ -84,7 +86,7 @@ TEST(SweepCore, RunsEveryRunToItsLastGeneration) {
   Result<SweepCore> core = SweepCore::Create(plan, {}, SweepOptions{});
   ASSERT_TRUE(core.ok()) << core.error();
   const auto last = RunToEnd(plan, SweepOptions{}, 0);
-  ASSERT_EQ(last.size(), 4u);
+  ASSERT_EQ(last.size(), 5u);
   for (const auto& [run, bytes] : last) {
     pb::RunCheckpoint checkpoint;
     ASSERT_TRUE(checkpoint.ParseFromString(bytes));
@@ -92,7 +94,7 @@ TEST(SweepCore, RunsEveryRunToItsLastGeneration) {
     EXPECT_EQ(checkpoint.generations_size(), 3);
     EXPECT_EQ(checkpoint.generations(2).evaluations(), 24u);
     EXPECT_TRUE(checkpoint.has_best_genome());
-    EXPECT_EQ(checkpoint.treatment(), run < 2 ? "a" : "b");
+    EXPECT_EQ(checkpoint.treatment(), run < 2 ? "a" : run < 4 ? "b" : "c");
   }
 }
 
@@ -275,8 +277,8 @@ TEST(SweepCore, ProgressCountsRunsAndGenerations) {
   Result<SweepCore> core = SweepCore::Create(plan, {}, SweepOptions{});
   ASSERT_TRUE(core.ok());
   SweepProgress p = core->Progress();
-  EXPECT_EQ(p.runs_total, 4u);
-  EXPECT_EQ(p.generations_total, 12u);
+  EXPECT_EQ(p.runs_total, 5u);
+  EXPECT_EQ(p.generations_total, 15u);
   EXPECT_FALSE(p.best_fitness.has_value());
   while (auto job = core->NextJob()) {
     pb::EvaluationJob message;

@@ -146,6 +146,15 @@ TEST(ShippedSweeps, Figure7PairsCollisionsOnAndOff) {
   EXPECT_EQ(plan->treatments[1].layout.collisions, CollisionMode::kOff);
 }
 
+TEST(ShippedSweeps, TheFutureWorkSweepPitsTheCoEvolvedControllerAgainstThePapersGait) {
+  Result<SweepPlan> plan = ShippedSweep("future.txtpb");
+  ASSERT_TRUE(plan.ok()) << plan.error();
+  ASSERT_EQ(plan->treatments.size(), 2u);
+  EXPECT_EQ(plan->treatments[0].controller, Controller::kAntiphase);
+  EXPECT_EQ(plan->treatments[1].controller, Controller::kCppnPhase);
+  EXPECT_EQ(plan->treatments[0].layout, plan->treatments[1].layout);
+}
+
 TEST(ShippedSweeps, QuickSweepIsSmall) {
   Result<SweepPlan> plan = ShippedSweep("quick.txtpb");
   ASSERT_TRUE(plan.ok()) << plan.error();

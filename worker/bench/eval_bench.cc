@@ -179,7 +179,7 @@ void BenchRejected(std::uint32_t segments, std::uint32_t spacing, const BenchOpt
     ++attempts;
     request.robot = RandomCppn(rng);
     // A passing design would be simulated: only rejected ones are measured and marked.
-    const FoldPattern pattern = *ResolveFoldPattern(request);
+    const FoldPattern pattern = ResolveRobot(request)->pattern;
     const FoldedRibbon ribbon = FoldRibbon(pattern, spacing, request.folding);
     if (!FindFoldCollision(ribbon, request.folding.overlap_tolerance_m)) continue;
     options.marks.Begin();

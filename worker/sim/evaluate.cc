@@ -45,30 +45,46 @@ Status CheckPatternFits(const FoldPattern& pattern, const RibbonLayout& layout) 
   return Status::Ok();
 }
 
-Result<FoldPattern> ResolveFoldPattern(const EvaluationRequest& request,
-                                       std::vector<Fallback>* fallbacks) {
+Result<ResolvedRobot> ResolveRobot(const EvaluationRequest& request,
+                                   std::vector<Fallback>* fallbacks) {
   if (Status problem = ValidateLayout(request.layout); !problem) return problem.failure();
   if (Status problem = ValidateFolding(request.folding); !problem) return problem.failure();
+  const Controller controller = request.physics.controller;
   if (const auto* genome = std::get_if<Genome>(&request.robot)) {
     Result<Network> network = Network::Compile(*genome);
     const std::string where = "genome " + std::to_string(genome->id) + ": ";
     if (!network) return network.failure().Within(where);
-    if (Status problem = CheckRibbonNetwork(*network, request.layout); !problem)
+    if (Status problem = CheckRibbonNetwork(*network, request.layout, controller); !problem)
       return problem.failure().Within(where);
-    return DesignFolds(network.value(), request.layout, request.folding, fallbacks);
+    ResolvedRobot robot;
+    robot.pattern = DesignFolds(network.value(), request.layout, request.folding, fallbacks);
+    const auto segments = static_cast<std::uint32_t>(robot.pattern.size());
+    robot.drives = controller == Controller::kCppnPhase
+                       ? QueryMotorDrives(network.value(), request.layout, segments,
+                                          request.folding.output_sigmoid_slope)
+                       : AntiphaseDrives(MotorCount(segments, request.layout.motor_spacing),
+                                         request.physics.phase_offset_rad);
+    return robot;
+  }
+  if (controller == Controller::kCppnPhase) {
+    return Error{
+        "the CPPN_PHASE controller reads each motor's drive from the CPPN: give a "
+        "genome, not a fold pattern"};
   }
   const auto& pattern = std::get<FoldPattern>(request.robot);
   if (Status problem = CheckPatternFits(pattern, request.layout); !problem)
     return problem.failure();
-  return pattern;
+  const auto segments = static_cast<std::uint32_t>(pattern.size());
+  return ResolvedRobot{pattern, AntiphaseDrives(MotorCount(segments, request.layout.motor_spacing),
+                                                request.physics.phase_offset_rad)};
 }
 
 Evaluation Evaluate(const EvaluationRequest& request, PhaseObserver* observer,
                     StepObserver* steps) {
   if (Status problem = ValidatePhysics(request.physics); !problem) return Invalid(problem.error());
-  Result<FoldPattern> resolved = ResolveFoldPattern(request);
+  Result<ResolvedRobot> resolved = ResolveRobot(request);
   if (!resolved) return Invalid(resolved.error());
-  FoldPattern pattern = std::move(resolved).value();
+  FoldPattern pattern = std::move(resolved->pattern);
 
   Evaluation result;
   const std::uint32_t k = request.layout.motor_spacing;
@@ -88,8 +104,8 @@ Evaluation Evaluate(const EvaluationRequest& request, PhaseObserver* observer,
     }
   }
 
-  const SimulationOutcome sim =
-      Simulate(ribbon, request.layout.collisions, request.physics, observer, steps);
+  const SimulationOutcome sim = Simulate(ribbon, request.layout.collisions, request.physics,
+                                         resolved->drives, observer, steps);
   result.status =
       sim.status == SimulationStatus::kOk ? EvaluationStatus::kOk : EvaluationStatus::kUnstable;
   if (sim.status == SimulationStatus::kUnstable) {

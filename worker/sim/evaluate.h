@@ -52,11 +52,18 @@ struct Evaluation {
 Evaluation Evaluate(const EvaluationRequest& request, PhaseObserver* observer = nullptr,
                     StepObserver* steps = nullptr);
 
-// The fold pattern a request describes: the CPPN decoded for its layout, or the given pattern
-// checked against the layout. Fails with the reason on invalid input of any kind.
-// `fallbacks`, if given, receives where self-avoiding folding did not take the first choice.
-Result<FoldPattern> ResolveFoldPattern(const EvaluationRequest& request,
-                                       std::vector<Fallback>* fallbacks = nullptr);
+// A robot as the printer and the simulation take it: its folds and how each motor is driven.
+struct ResolvedRobot {
+  FoldPattern pattern;
+  std::vector<MotorDrive> drives;  // One per motor.
+};
+
+// The robot a request describes: the CPPN decoded for its layout and controller, or the given
+// pattern checked against the layout (with the paper's gait; the co-evolved controller needs a
+// genome). Fails with the reason on invalid input of any kind. `fallbacks`, if given, receives
+// where self-avoiding folding did not take the first choice.
+Result<ResolvedRobot> ResolveRobot(const EvaluationRequest& request,
+                                   std::vector<Fallback>* fallbacks = nullptr);
 
 // Why a fold pattern cannot be used on this layout (wrong length, a fold at position 0 or at a
 // motor boundary), or nothing.

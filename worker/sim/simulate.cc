@@ -263,13 +263,13 @@ void BuildScene(OdeScene& scene, const FoldedRibbon& ribbon, const PhysicsConfig
 }
 
 // Servo every hinge towards its sine target for `step`.
-void Actuate(const std::vector<dJointID>& hinges, const PhysicsConfig& physics,
-             std::uint32_t step) {
+void Actuate(const std::vector<dJointID>& hinges, std::span<const MotorDrive> drives,
+             const PhysicsConfig& physics, std::uint32_t step) {
   const double limit = physics.target_limit_deg * kDegree;
   for (std::uint32_t j = 0; j < hinges.size(); ++j) {
-    const double phase =
-        physics.angular_frequency_rad_per_step * step + j * physics.phase_offset_rad;
-    const double target = std::clamp(physics.amplitude_rad * std::sin(phase), -limit, limit);
+    const double phase = physics.angular_frequency_rad_per_step * step + drives[j].phase_rad;
+    const double bound = drives[j].limit_scale * limit;
+    const double target = std::clamp(physics.amplitude_rad * std::sin(phase), -bound, bound);
     const double angle = dJointGetHingeAngle(hinges[j]);
     dJointSetHingeParam(hinges[j], dParamVel, physics.servo_gain_per_s * (target - angle));
   }
@@ -278,8 +278,9 @@ void Actuate(const std::vector<dJointID>& hinges, const PhysicsConfig& physics,
 // Steps the built scene `steps` times (0: observe the start only), filling `outcome` as it
 // goes so that what was reached is known when ODE throws.
 void StepScene(OdeScene& scene, const FoldedRibbon& ribbon, const OdeRobot& robot,
-               CollisionMode collisions, const PhysicsConfig& physics, std::uint32_t steps,
-               PhaseObserver* observer, StepObserver* step_observer, SimulationOutcome& outcome) {
+               CollisionMode collisions, const PhysicsConfig& physics,
+               std::span<const MotorDrive> drives, std::uint32_t steps, PhaseObserver* observer,
+               StepObserver* step_observer, SimulationOutcome& outcome) {
   const auto enter = [observer](SimulationPhase phase) {
     if (observer) observer->Enter(phase);
   };
@@ -296,7 +297,7 @@ void StepScene(OdeScene& scene, const FoldedRibbon& ribbon, const OdeRobot& robo
     ReportPoses(robot.bodies, 0, poses, *step_observer);
   }
   for (std::uint32_t step = 0; step < steps; ++step) {
-    Actuate(robot.hinges, physics, step);
+    Actuate(robot.hinges, drives, physics, step);
     enter(SimulationPhase::kCollide);
     if (reference) {
       dSpaceCollide(scene.space(), &space_ctx, &NearCallback);
@@ -320,23 +321,25 @@ void StepScene(OdeScene& scene, const FoldedRibbon& ribbon, const OdeRobot& robo
 }
 
 void Run(const FoldedRibbon& ribbon, CollisionMode collisions, const PhysicsConfig& physics,
-         std::uint32_t steps, PhaseObserver* observer, StepObserver* step_observer,
-         SimulationOutcome& outcome) {
+         std::span<const MotorDrive> drives, std::uint32_t steps, PhaseObserver* observer,
+         StepObserver* step_observer, SimulationOutcome& outcome) {
   if (observer) observer->Enter(SimulationPhase::kBuild);
   OdeScene scene(/*with_space=*/physics.engine == SimulationEngine::kReference);
   OdeRobot robot;
   BuildScene(scene, ribbon, physics, robot);
-  StepScene(scene, ribbon, robot, collisions, physics, steps, observer, step_observer, outcome);
+  StepScene(scene, ribbon, robot, collisions, physics, drives, steps, observer, step_observer,
+            outcome);
   if (observer) observer->Enter(SimulationPhase::kDone);
 }
 
 // Run, with ODE's own failures as an unstable outcome (fitness 0) instead of an abort.
 SimulationOutcome RunGuarded(const FoldedRibbon& ribbon, CollisionMode collisions,
-                             const PhysicsConfig& physics, std::uint32_t steps,
-                             PhaseObserver* observer, StepObserver* step_observer) {
+                             const PhysicsConfig& physics, std::span<const MotorDrive> drives,
+                             std::uint32_t steps, PhaseObserver* observer,
+                             StepObserver* step_observer) {
   SimulationOutcome outcome;
   try {
-    Run(ribbon, collisions, physics, steps, observer, step_observer, outcome);
+    Run(ribbon, collisions, physics, drives, steps, observer, step_observer, outcome);
   } catch (const OdeError& e) {
     outcome.status = SimulationStatus::kUnstable;
     outcome.fitness = 0.0;
@@ -353,14 +356,14 @@ double WalkingFitness(const Eigen::Vector3d& start, const Eigen::Vector3d& end) 
 }
 
 SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,
-                           const PhysicsConfig& physics, PhaseObserver* observer,
-                           StepObserver* steps) {
-  return RunGuarded(ribbon, collisions, physics, physics.steps, observer, steps);
+                           const PhysicsConfig& physics, std::span<const MotorDrive> drives,
+                           PhaseObserver* observer, StepObserver* steps) {
+  return RunGuarded(ribbon, collisions, physics, drives, physics.steps, observer, steps);
 }
 
 void ShowStartPose(const FoldedRibbon& ribbon, CollisionMode collisions,
                    const PhysicsConfig& physics, StepObserver& steps) {
-  (void)RunGuarded(ribbon, collisions, physics, /*steps=*/0, nullptr, &steps);
+  (void)RunGuarded(ribbon, collisions, physics, /*drives=*/{}, /*steps=*/0, nullptr, &steps);
 }
 
 }  // namespace ribo

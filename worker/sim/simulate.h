@@ -6,11 +6,13 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "common/ribbon/geometry.h"
 #include "common/ribbon/ribbon_config.h"
+#include "common/sim/motor_drive.h"
 #include "common/sim/physics_config.h"
 #include "worker/sim/body_plan.h"
 
@@ -78,10 +80,11 @@ class StepObserver {
 // Builds one rigid body per part, hinge motors at the part boundaries, places the robot with its
 // lowest point drop_height above the ground, and steps it. With CollisionMode::kOn segments of
 // different parts collide (except the two that meet at a hinge); with kOff only the ground does.
-// REQUIRES: ValidatePhysics(physics) passes.
+// Hinge j follows drives[j] (motor_drive.h).
+// REQUIRES: ValidatePhysics(physics) passes; one drive per motor of the ribbon.
 SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,
-                           const PhysicsConfig& physics, PhaseObserver* observer = nullptr,
-                           StepObserver* steps = nullptr);
+                           const PhysicsConfig& physics, std::span<const MotorDrive> drives,
+                           PhaseObserver* observer = nullptr, StepObserver* steps = nullptr);
 
 // Builds the robot as Simulate does and shows it to `steps` at step 0 without stepping: the
 // start pose of a robot that is not simulated (one the fold check rejects).
