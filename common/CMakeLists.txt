@@ -15,6 +15,7 @@ add_library(ribo_common STATIC
   ribbon/self_avoiding.cc
   sim/motor_drive.cc
   sim/physics_config.cc
+  sim/terrain.cc
   util/log_limiter.cc
   util/sample_statistics.cc
   util/rng.cc)

@@ -6,6 +6,7 @@ add_library(ribo_sim STATIC
   sim/broad_phase.cc
   sim/evaluate.cc
   sim/ode_scene.cc
+  sim/ode_terrain.cc
   sim/simulate.cc)
 target_link_libraries(ribo_sim PUBLIC ribo_common PkgConfig::ODE PRIVATE ribo_warnings)
 

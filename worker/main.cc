@@ -98,8 +98,13 @@ int Replay(const ReplayOptions& replay, const ribo::RobotOptions& options) {
   if (result.status() == ribo::v1::INVALID_INPUT) {
     return Fail("replay", ribo::Error{options.Labels().front() + ": " + result.reason()});
   }
-  const ribo::v1::Trajectory trajectory =
+  ribo::v1::Trajectory trajectory =
       std::move(recorder).Finish(result, job->simulation().time_step_s());
+  // The job was valid, so its physics are.
+  if (const auto physics = ribo::PhysicsFromProto(job->simulation());
+      physics && physics->terrain.kind != ribo::TerrainKind::kFlat) {
+    *trajectory.mutable_terrain() = ribo::TerrainToProto(ribo::Terrain(physics->terrain));
+  }
   const auto written = WriteOutput(replay.out, ribo::ToJsonLine(trajectory) + "\n");
   if (!written) return Fail("replay", written.failure());
   return ribo::kExitDone;

@@ -285,6 +285,28 @@ Result<Controller> ControllerFromProto(pb::Controller controller) {
   }
 }
 
+pb::TrajectoryTerrain TerrainToProto(const Terrain& terrain) {
+  pb::TrajectoryTerrain message;
+  switch (terrain.config().kind) {
+    case TerrainKind::kFlat:
+      message.set_kind(pb::FLAT);
+      break;
+    case TerrainKind::kRough:
+      message.set_kind(pb::ROUGH);
+      message.set_samples_per_side(terrain.samples_per_side());
+      message.set_cell_m(terrain.config().rough_cell_m);
+      message.mutable_heights()->Add(terrain.heights().begin(), terrain.heights().end());
+      break;
+    case TerrainKind::kSteps:
+      message.set_kind(pb::STEPS);
+      for (const StepBox& step : terrain.steps()) {
+        for (const double v : {step.x_begin, step.x_end, step.top}) message.add_steps(v);
+      }
+      break;
+  }
+  return message;
+}
+
 Result<PhysicsConfig> PhysicsFromProto(const pb::SimulationSpec& m) {
   PhysicsConfig c;
   c.density_kg_per_m3 = m.density_kg_per_m3();
@@ -319,6 +341,36 @@ Result<PhysicsConfig> PhysicsFromProto(const pb::SimulationSpec& m) {
   Result<Controller> controller = ControllerFromProto(m.controller());
   if (!controller) return controller.failure().Within("simulation.controller: ");
   c.controller = *controller;
+  switch (m.terrain()) {
+    case pb::FLAT:
+      c.terrain.kind = TerrainKind::kFlat;
+      break;
+    case pb::ROUGH:
+      c.terrain.kind = TerrainKind::kRough;
+      break;
+    case pb::STEPS:
+      c.terrain.kind = TerrainKind::kSteps;
+      break;
+    default:
+      return Error{"simulation.terrain must be FLAT, ROUGH or STEPS"};
+  }
+  c.terrain.rough_cell_m = m.rough_cell_m();
+  c.terrain.rough_amplitude_m = m.rough_amplitude_m();
+  c.terrain.rough_size_m = m.rough_size_m();
+  c.terrain.rough_seed = m.rough_seed();
+  c.terrain.step_rise_m = m.step_rise_m();
+  c.terrain.step_tread_m = m.step_tread_m();
+  c.terrain.step_count = m.step_count();
+  switch (m.task()) {
+    case pb::DISTANCE:
+      c.task = Task::kDistance;
+      break;
+    case pb::DIRECTED:
+      c.task = Task::kDirected;
+      break;
+    default:
+      return Error{"simulation.task must be DISTANCE or DIRECTED"};
+  }
   if (Status problem = ValidatePhysics(c); !problem) return problem.failure().Within("simulation.");
   return c;
 }
@@ -345,6 +397,17 @@ void PhysicsToProto(const PhysicsConfig& c, pb::SimulationSpec* m) {
   m->set_ode_seed(c.ode_seed);
   m->set_engine(c.engine == SimulationEngine::kReference ? pb::REFERENCE : pb::FAST);
   m->set_controller(c.controller == Controller::kCppnPhase ? pb::CPPN_PHASE : pb::ANTIPHASE);
+  m->set_terrain(c.terrain.kind == TerrainKind::kRough   ? pb::ROUGH
+                 : c.terrain.kind == TerrainKind::kSteps ? pb::STEPS
+                                                         : pb::FLAT);
+  m->set_rough_cell_m(c.terrain.rough_cell_m);
+  m->set_rough_amplitude_m(c.terrain.rough_amplitude_m);
+  m->set_rough_size_m(c.terrain.rough_size_m);
+  m->set_rough_seed(c.terrain.rough_seed);
+  m->set_step_rise_m(c.terrain.step_rise_m);
+  m->set_step_tread_m(c.terrain.step_tread_m);
+  m->set_step_count(c.terrain.step_count);
+  m->set_task(c.task == Task::kDirected ? pb::DIRECTED : pb::DISTANCE);
 }
 
 pb::Vec3 Vec3ToProto(const Eigen::Vector3d& v) {

@@ -10,6 +10,7 @@
 #include "common/ribbon/ribbon_config.h"
 #include "common/ribbon/self_avoiding.h"
 #include "common/sim/physics_config.h"
+#include "common/sim/terrain.h"
 #include "common/util/result.h"
 #include "ribo/v1/ribo.pb.h"
 
@@ -40,6 +41,9 @@ void FoldingToProto(const FoldingConfig& folding, pb::SimulationSpec* message);
 Result<PhysicsConfig> PhysicsFromProto(const pb::SimulationSpec& message);
 void PhysicsToProto(const PhysicsConfig& config, pb::SimulationSpec* message);
 Result<Controller> ControllerFromProto(pb::Controller controller);
+
+// The terrain's shape, for viewers of a replay.
+pb::TrajectoryTerrain TerrainToProto(const Terrain& terrain);
 
 pb::Vec3 Vec3ToProto(const Eigen::Vector3d& v);
 

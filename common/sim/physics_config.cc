@@ -38,7 +38,7 @@ Status ValidatePhysics(const PhysicsConfig& c) {
   if (c.max_contacts_per_pair == 0 || c.max_contacts_per_pair > 64) {
     return Error{"max_contacts_per_pair must be in [1, 64]"};
   }
-  return Status::Ok();
+  return ValidateTerrain(c.terrain);
 }
 
 }  // namespace ribo

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "common/sim/motor_drive.h"
+#include "common/sim/terrain.h"
 #include "common/util/result.h"
 
 namespace ribo {
@@ -56,6 +57,8 @@ struct PhysicsConfig {
   std::uint32_t max_contacts_per_pair = 4;  // Contact points dCollide may return per geom pair.
   std::uint32_t ode_seed = 0;               // dRandSetSeed before every evaluation.
   SimulationEngine engine = SimulationEngine::kFast;
+  TerrainConfig terrain;        // The paper's flat plane by default.
+  Task task = Task::kDistance;  // Eq. (1) by default.
 
   bool operator==(const PhysicsConfig&) const = default;
 };

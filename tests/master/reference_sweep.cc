@@ -23,6 +23,10 @@ treatment { name: "b" ribbon { segments: 60 motor_spacing: 30 } }
 treatment { name: "c" ribbon { segments: 60 motor_spacing: 10 folding: SELF_AVOIDING } runs: 1 }
 treatment { name: "d" ribbon { segments: 60 motor_spacing: 15 } simulation { controller: CPPN_PHASE }
             runs: 1 }
+treatment { name: "e" ribbon { segments: 60 motor_spacing: 15 }
+            simulation { terrain: ROUGH task: DIRECTED } runs: 1 }
+treatment { name: "f" ribbon { segments: 60 motor_spacing: 15 } simulation { terrain: STEPS }
+            runs: 1 }
 )";
 
 std::map<std::string, std::string> ResultFiles(const std::string& dir) {

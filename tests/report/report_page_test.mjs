@@ -81,13 +81,14 @@ function DistinctColours(png) {
 
 const work = fs.mkdtempSync(path.join(os.tmpdir(), 'ribo-report-'));
 try {
-  // Two ribbons with the collision rule on and off (Fig. 7), a variable-length one (lengths).
+  // Two ribbons with the collision rule on and off (Fig. 7), a variable-length one (lengths), all
+  // on rough ground, so that the replay carries a terrain for the viewer to draw.
   const sweep = path.join(work, 'sweep.txtpb');
   fs.writeFileSync(sweep, `name: "report-test"
 base_seed: 5
 generations: 3
 runs_per_treatment: 3
-defaults { neat { population_size: 12 } }
+defaults { neat { population_size: 12 } simulation { terrain: ROUGH rough_amplitude_m: 0.05 } }
 treatment { name: "60x30" ribbon { segments: 60 motor_spacing: 30 } }
 treatment { name: "60x30-off" ribbon { segments: 60 motor_spacing: 30 collision_mode: COLLISIONS_OFF } }
 treatment { name: "var-x30" ribbon { variable { min_segments: 60 max_segments: 120 } motor_spacing: 30 } }
@@ -202,6 +203,7 @@ claim { id: "long-below-on" statement: "300 segments is worse"
     const replay = await tab.evaluate(() => window.riboReplay);
     assert.equal(replay.error, null);
     assert.ok(replay.frames > 100, `replay has ${replay.frames} frames`);
+    assert.equal(replay.terrain, 'ROUGH');
 
     const view = await tab.$('#replay-view');
     await view.scrollIntoViewIfNeeded();

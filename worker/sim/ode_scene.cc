@@ -85,11 +85,19 @@ dGeomID OdeScene::AddBox(double lx, double ly, double lz) {
   return box;
 }
 
+dGeomID OdeScene::AddHeightfield(dHeightfieldDataID data) {
+  heightfields_.push_back(data);
+  const dGeomID geom = dCreateHeightfield(space_, data, /*bPlaceable=*/1);
+  if (!space_) standalone_.push_back(geom);
+  return geom;
+}
+
 OdeScene::~OdeScene() {
   dJointGroupDestroy(contacts_);
   for (dGeomID geom : standalone_) dGeomDestroy(geom);
   if (space_) dSpaceDestroy(space_);  // Destroys the geoms it holds.
-  dWorldDestroy(world_);              // Destroys bodies and joints, frees its step memory.
+  for (dHeightfieldDataID data : heightfields_) dGeomHeightfieldDataDestroy(data);
+  dWorldDestroy(world_);  // Destroys bodies and joints, frees its step memory.
   if (--live_scenes == 0) {
     for (void* block : StepBlocks()) std::free(block);  // Left by a step ODE threw out of.
     StepBlocks().clear();

@@ -39,6 +39,8 @@ class OdeScene {
 
   // A box geom owned by the scene (in the space when there is one).
   dGeomID AddBox(double lx, double ly, double lz);
+  // A heightfield geom over `data`, owned by the scene with its data (freed after the geom).
+  dGeomID AddHeightfield(dHeightfieldDataID data);
 
  private:
   dWorldID world_;
@@ -46,6 +48,7 @@ class OdeScene {
   dGeomID ground_;
   dJointGroupID contacts_;
   std::vector<dGeomID> standalone_;  // Geoms in no space, destroyed by the scene.
+  std::vector<dHeightfieldDataID> heightfields_;
 };
 
 }  // namespace ribo

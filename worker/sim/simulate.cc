@@ -11,6 +11,7 @@
 #include "worker/sim/body_plan.h"
 #include "worker/sim/broad_phase.h"
 #include "worker/sim/ode_scene.h"
+#include "worker/sim/ode_terrain.h"
 
 namespace ribo {
 namespace {
@@ -24,8 +25,9 @@ void ToOde(const Eigen::Matrix3d& m, dMatrix3 out) {
   }
 }
 
-// Geom user data points at the geom's PartBox; the ground carries none.
+// Geom user data points at the geom's PartBox; the ground and the terrain carry none.
 const PartBox& BoxOf(dGeomID geom) { return *static_cast<const PartBox*>(dGeomGetData(geom)); }
+bool IsScenery(dGeomID geom) { return dGeomGetData(geom) == nullptr; }
 
 // Turns the touching points of two geoms into contact joints for this step.
 class ContactMaker {
@@ -57,13 +59,14 @@ class ContactMaker {
 // The reference engine's near callback over ODE's hash space.
 struct SpaceCallbackContext {
   ContactMaker* contacts;
-  dGeomID ground;
   bool parts_collide;
 };
 
 void NearCallback(void* data, dGeomID a, dGeomID b) {
   const auto& ctx = *static_cast<const SpaceCallbackContext*>(data);
-  const bool with_ground = a == ctx.ground || b == ctx.ground;
+  // The ground, and any terrain geom: they touch the robot's boxes, never each other.
+  const bool with_ground = IsScenery(a) || IsScenery(b);
+  if (IsScenery(a) && IsScenery(b)) return;
   if (with_ground || (ctx.parts_collide && BoxesMayTouch(BoxOf(a), BoxOf(b)))) {
     ctx.contacts->Touch(a, b);
   }
@@ -73,8 +76,12 @@ void NearCallback(void* data, dGeomID a, dGeomID b) {
 class BroadPhaseContacts {
  public:
   BroadPhaseContacts(const std::vector<PartBox>& boxes, const std::vector<dGeomID>& geoms,
-                     dGeomID ground, bool parts_collide)
-      : broad_(boxes, parts_collide), geoms_(geoms), ground_(ground), bounds_(geoms.size()) {
+                     dGeomID ground, const OdeTerrain& terrain, bool parts_collide)
+      : broad_(boxes, parts_collide),
+        geoms_(geoms),
+        ground_(ground),
+        terrain_(terrain),
+        bounds_(geoms.size()) {
     grounded_.reserve(geoms.size());
   }
 
@@ -82,6 +89,13 @@ class BroadPhaseContacts {
     for (std::size_t i = 0; i < geoms_.size(); ++i) dGeomGetAABB(geoms_[i], bounds_[i].data());
     broad_.FindGrounded(bounds_, 0.0, &grounded_);
     for (std::uint32_t i : grounded_) contacts.Touch(geoms_[i], ground_);
+    if (!terrain_.empty()) {
+      for (std::size_t i = 0; i < geoms_.size(); ++i) {
+        near_.clear();
+        terrain_.Near(bounds_[i], &near_);
+        for (dGeomID scenery : near_) contacts.Touch(geoms_[i], scenery);
+      }
+    }
     broad_.FindPairs(bounds_, &pairs_);
     for (const auto& [i, j] : pairs_) contacts.Touch(geoms_[i], geoms_[j]);
   }
@@ -90,19 +104,27 @@ class BroadPhaseContacts {
   BroadPhase broad_;
   const std::vector<dGeomID>& geoms_;
   dGeomID ground_;
+  const OdeTerrain& terrain_;
+  std::vector<dGeomID> near_;  // Scratch: the terrain geoms near one box.
   std::vector<Aabb> bounds_;
   std::vector<std::uint32_t> grounded_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;
 };
 
-// Lifts the robot so that its lowest box corner is `drop_height` above z = 0.
-double LiftToDropHeight(const FoldedRibbon& ribbon, double drop_height) {
+// Lifts the robot so that its lowest box corner is `drop_height` above z = 0, or on other
+// terrain above the terrain's highest point under the robot's footprint.
+double LiftToDropHeight(const FoldedRibbon& ribbon, double drop_height, const Terrain& terrain) {
   double lowest = INFINITY;
+  Eigen::Vector3d low = Eigen::Vector3d::Constant(INFINITY);
+  Eigen::Vector3d high = Eigen::Vector3d::Constant(-INFINITY);
   for (const SegmentBox& box : ribbon.segments) {
-    const double reach = box.axes.row(2).cwiseAbs().dot(ribbon.half_extents);
-    lowest = std::min(lowest, box.center.z() - reach);
+    const Eigen::Vector3d reach = box.axes.cwiseAbs() * ribbon.half_extents;
+    lowest = std::min(lowest, box.center.z() - box.axes.row(2).cwiseAbs().dot(ribbon.half_extents));
+    low = low.cwiseMin(box.center - reach);
+    high = high.cwiseMax(box.center + reach);
   }
-  return drop_height - lowest;
+  if (terrain.config().kind == TerrainKind::kFlat) return drop_height - lowest;
+  return terrain.MaxHeightIn(low.x(), high.x(), low.y(), high.y()) + drop_height - lowest;
 }
 
 Eigen::Vector3d CenterOfMass(const std::vector<dBodyID>& bodies, const std::vector<double>& mass) {
@@ -252,10 +274,10 @@ void BuildHinges(OdeScene& scene, const FoldedRibbon& ribbon, const PhysicsConfi
 
 // The scene: the world configured, the robot dropped to its start height.
 void BuildScene(OdeScene& scene, const FoldedRibbon& ribbon, const PhysicsConfig& physics,
-                OdeRobot& robot) {
+                const Terrain& terrain, OdeRobot& robot) {
   ConfigureWorld(scene, physics);
   const bool reference = physics.engine == SimulationEngine::kReference;
-  robot.lift = Eigen::Vector3d(0, 0, LiftToDropHeight(ribbon, physics.drop_height_m));
+  robot.lift = Eigen::Vector3d(0, 0, LiftToDropHeight(ribbon, physics.drop_height_m, terrain));
   robot.boxes =
       PlanBoxes(ribbon, reference ? BoxPlan::kOnePerSegment : BoxPlan::kStraightRunsMerged);
   BuildBodies(scene, ribbon, physics, robot);
@@ -278,7 +300,7 @@ void Actuate(const std::vector<dJointID>& hinges, std::span<const MotorDrive> dr
 // Steps the built scene `steps` times (0: observe the start only), filling `outcome` as it
 // goes so that what was reached is known when ODE throws.
 void StepScene(OdeScene& scene, const FoldedRibbon& ribbon, const OdeRobot& robot,
-               CollisionMode collisions, const PhysicsConfig& physics,
+               const OdeTerrain& terrain, CollisionMode collisions, const PhysicsConfig& physics,
                std::span<const MotorDrive> drives, std::uint32_t steps, PhaseObserver* observer,
                StepObserver* step_observer, SimulationOutcome& outcome) {
   const auto enter = [observer](SimulationPhase phase) {
@@ -287,8 +309,8 @@ void StepScene(OdeScene& scene, const FoldedRibbon& ribbon, const OdeRobot& robo
   const bool reference = physics.engine == SimulationEngine::kReference;
   const bool parts_collide = collisions == CollisionMode::kOn;
   ContactMaker contacts(scene.world(), scene.contacts(), physics);
-  SpaceCallbackContext space_ctx{&contacts, scene.ground(), parts_collide};
-  BroadPhaseContacts broad(robot.boxes, robot.geoms, scene.ground(), parts_collide);
+  SpaceCallbackContext space_ctx{&contacts, parts_collide};
+  BroadPhaseContacts broad(robot.boxes, robot.geoms, scene.ground(), terrain, parts_collide);
   outcome.start_com = CenterOfMass(robot.bodies, robot.body_mass);
   std::vector<BodyPose> poses;
   if (step_observer) {
@@ -316,7 +338,7 @@ void StepScene(OdeScene& scene, const FoldedRibbon& ribbon, const OdeRobot& robo
   }
   outcome.end_com = CenterOfMass(robot.bodies, robot.body_mass);
   outcome.fitness = outcome.status == SimulationStatus::kOk
-                        ? WalkingFitness(outcome.start_com, outcome.end_com)
+                        ? TaskFitness(physics.task, outcome.start_com, outcome.end_com)
                         : 0.0;
 }
 
@@ -325,10 +347,12 @@ void Run(const FoldedRibbon& ribbon, CollisionMode collisions, const PhysicsConf
          StepObserver* step_observer, SimulationOutcome& outcome) {
   if (observer) observer->Enter(SimulationPhase::kBuild);
   OdeScene scene(/*with_space=*/physics.engine == SimulationEngine::kReference);
+  const Terrain terrain(physics.terrain);
+  const OdeTerrain ode_terrain(scene, terrain);
   OdeRobot robot;
-  BuildScene(scene, ribbon, physics, robot);
-  StepScene(scene, ribbon, robot, collisions, physics, drives, steps, observer, step_observer,
-            outcome);
+  BuildScene(scene, ribbon, physics, terrain, robot);
+  StepScene(scene, ribbon, robot, ode_terrain, collisions, physics, drives, steps, observer,
+            step_observer, outcome);
   if (observer) observer->Enter(SimulationPhase::kDone);
 }
 
@@ -352,7 +376,7 @@ SimulationOutcome RunGuarded(const FoldedRibbon& ribbon, CollisionMode collision
 }  // namespace
 
 double WalkingFitness(const Eigen::Vector3d& start, const Eigen::Vector3d& end) {
-  return std::hypot(start.x() - end.x(), start.y() - end.y()) - std::fabs(start.z() - end.z());
+  return TaskFitness(Task::kDistance, start, end);
 }
 
 SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,

@@ -56,11 +56,54 @@ function ShowFrame(trajectory, groups, index) {
   return frame.step ?? index;
 }
 
+// The replay's terrain, when it is not the flat plane: the heightfield as a surface of two
+// triangles per cell (as ODE splits them), or a block per step (the top one drawn 50 m long).
+function BuildTerrain(trajectory, scene) {
+  const terrain = trajectory.terrain;
+  if (!terrain) return 'FLAT';
+  const material = new THREE.MeshStandardMaterial({ color: 0xb9a98f, side: THREE.DoubleSide });
+  if (terrain.kind === 'ROUGH') {
+    const n = terrain.samples_per_side;
+    const cell = terrain.cell_m;
+    const half = ((n - 1) * cell) / 2;
+    const positions = new Float32Array(n * n * 3);
+    for (let j = 0; j < n; ++j) {
+      for (let i = 0; i < n; ++i) {
+        const k = j * n + i;
+        positions.set([-half + i * cell, -half + j * cell, terrain.heights[k]], 3 * k);
+      }
+    }
+    const indices = [];
+    for (let j = 0; j + 1 < n; ++j) {
+      for (let i = 0; i + 1 < n; ++i) {
+        const a = j * n + i;
+        indices.push(a, a + 1, a + n + 1, a, a + n + 1, a + n);
+      }
+    }
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+    geometry.setIndex(indices);
+    geometry.computeVertexNormals();
+    scene.add(new THREE.Mesh(geometry, material));
+  } else if (terrain.kind === 'STEPS') {
+    const steps = terrain.steps || [];
+    for (let k = 0; k + 2 < steps.length; k += 3) {
+      const begin = steps[k];
+      const end = Math.min(steps[k + 1], begin + 50);
+      const top = steps[k + 2];
+      const block = new THREE.Mesh(new THREE.BoxGeometry(end - begin, 100, top), material);
+      block.position.set((begin + end) / 2, 0, top / 2);
+      scene.add(block);
+    }
+  }
+  return terrain.kind;
+}
+
 function Start() {
   const holder = document.getElementById('replay-view');
   const data = document.getElementById('replay-data');
   if (!holder || !data) return;
-  const status = { frames: 0, drawn: 0, error: null };
+  const status = { frames: 0, drawn: 0, error: null, terrain: null };
   window.riboReplay = status;
   try {
     const trajectory = JSON.parse(data.textContent);
@@ -80,6 +123,7 @@ function Start() {
     const grid = new THREE.GridHelper(100, 100, 0x99a3ad, 0xd5dade);  // 1 m squares.
     grid.rotation.x = Math.PI / 2;  // The ground is z = 0.
     scene.add(grid);
+    status.terrain = BuildTerrain(trajectory, scene);
 
     const groups = BuildRobot(trajectory, scene);
     if (frames.length) ShowFrame(trajectory, groups, 0);
