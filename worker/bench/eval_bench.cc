@@ -101,6 +101,8 @@ struct BenchOptions {
   PatternSet set{15, 0.1, 1, {"60x30", "150x10", "300x10"}};
   PhysicsConfig physics;
   InstructionMarks marks{false};
+  bool terrain_given = false;  // --terrain: also for recorded robots, which carry their own.
+  bool cppn_phase = false;     // --cppn-phase (recorded robots).
 };
 
 void BenchPassing(std::uint32_t segments, std::uint32_t spacing, const BenchOptions& options) {
@@ -194,6 +196,29 @@ void BenchRejected(std::uint32_t segments, std::uint32_t spacing, const BenchOpt
               reject_us.empty() ? 0.0 : Median(reject_us));
 }
 
+// For --cppn-phase: the genome gains the co-evolved controller's two outputs, linked from the
+// bias with weights that saturate them to phase 0 and the whole limit, the paper's drive of the
+// first motor (docs/model.md "Co-evolved control"). On one-motor ribbons (x30) the robot then
+// walks exactly as before, so the difference in cost is what the outputs add.
+void DriveWithThePapersFirstMotor(EvaluationRequest& request) {
+  auto* genome = std::get_if<Genome>(&request.robot);
+  if (!genome) return;
+  std::uint32_t next_id = 0;
+  std::uint64_t next_innovation = 0;
+  std::uint32_t bias = 0;
+  for (const NodeGene& n : genome->nodes) {
+    next_id = std::max(next_id, n.id + 1);
+    if (n.kind == NodeKind::kBias) bias = n.id;
+  }
+  for (const ConnectionGene& c : genome->connections)
+    next_innovation = std::max(next_innovation, c.innovation + 1);
+  for (const double weight : {-100.0, 100.0}) {
+    genome->nodes.push_back({next_id, NodeKind::kOutput, Activation::kBipolarSigmoid});
+    genome->connections.push_back({next_innovation++, bias, next_id++, weight, true});
+  }
+  request.physics.controller = Controller::kCppnPhase;
+}
+
 // Robots evolution produced, by treatment and generation: every robot as a worker evaluates it
 // (a fold collision costs its check alone), and those that pass it.
 void BenchRecorded(const ::ribo::v1::RecordedRobots& recorded, const BenchOptions& options) {
@@ -219,6 +244,8 @@ void BenchRecorded(const ::ribo::v1::RecordedRobots& recorded, const BenchOption
     if (options.physics.engine != request->physics.engine) {
       request->physics.engine = options.physics.engine;
     }
+    if (options.terrain_given) request->physics.terrain = options.physics.terrain;
+    if (options.cppn_phase) DriveWithThePapersFirstMotor(*request);
     Group& group = groups[{robot.treatment(), robot.generation()}];
     const std::string label =
         "ribo evolved " + robot.treatment() + " g" + std::to_string(robot.generation());
@@ -263,6 +290,14 @@ int Main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_flag("--rejected", rejected, "Also measure rejected designs decoded from random CPPNs");
+  std::string terrain;
+  app.add_option("--terrain", terrain,
+                 "flat, rough or steps, with the schema's defaults for its numbers (docs/model.md "
+                 "\"Terrain and task\"); recorded robots keep their own without it")
+      ->check(CLI::IsMember({"flat", "rough", "steps"}));
+  app.add_flag("--cppn-phase", options.cppn_phase,
+               "Recorded robots with the co-evolved controller's two outputs added, saturated to "
+               "the paper's drive of the first motor (the same walk on one-motor ribbons)");
   std::string from;
   std::vector<std::string> robots_files;
   std::string record;
@@ -300,6 +335,10 @@ int Main(int argc, char** argv) {
   }
   options.marks = InstructionMarks(instructions);
   options.physics.engine = EngineNamed(engine);
+  options.terrain_given = !terrain.empty();
+  options.physics.terrain.kind = terrain == "rough"   ? TerrainKind::kRough
+                                 : terrain == "steps" ? TerrainKind::kSteps
+                                                      : TerrainKind::kFlat;
   if (!from.empty() || !robots_files.empty()) {
     ::ribo::v1::RecordedRobots recorded;
     if (!from.empty()) {
