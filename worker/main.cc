@@ -149,7 +149,26 @@ int Export(const ExportOptions& mesh_options, const ribo::RobotOptions& options)
       folded->ribbon, mesh_options.per_segment ? ribo::BoxPlan::kOnePerSegment
                                                : ribo::BoxPlan::kStraightRunsMerged);
   const double scale = mesh_options.units == "mm" ? 1000.0 : 1.0;
-  const ribo::TriangleMesh mesh = ribo::BoxesToMesh(boxes, scale);
+  const ribo::PhysicsConfig& physics = folded->request.physics;
+  ribo::TriangleMesh mesh;
+  if (physics.terrain.kind == ribo::TerrainKind::kFlat) {
+    mesh = ribo::BoxesToMesh(boxes, scale);
+  } else {
+    // The robot where the simulation starts it, on the terrain around it.
+    std::vector<ribo::PartBox> placed = boxes;
+    const double lift = ribo::StartLift(folded->ribbon, physics);
+    Eigen::Vector3d low = Eigen::Vector3d::Constant(INFINITY);
+    Eigen::Vector3d high = -low;
+    for (ribo::PartBox& box : placed) {
+      box.center.z() += lift;
+      const Eigen::Vector3d reach = box.axes.cwiseAbs() * box.half_extents;
+      low = low.cwiseMin(box.center - reach);
+      high = high.cwiseMax(box.center + reach);
+    }
+    mesh = ribo::BoxesToMesh(placed, scale);
+    ribo::AddTerrainToMesh(ribo::Terrain(physics.terrain), low.x(), high.x(), low.y(), high.y(),
+                           /*margin_m=*/2.0, /*base_m=*/0.1, scale, &mesh);
+  }
   const std::string title =
       "ribo folded robot, " + std::to_string(folded->pattern.size()) + " segments, a motor every " +
       std::to_string(folded->request.layout.motor_spacing) + ", units " + mesh_options.units;

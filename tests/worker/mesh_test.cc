@@ -151,6 +151,42 @@ TEST(Mesh, ObjHasOneObjectPerBoxAndExactCoordinates) {
 }
 
 // The checker itself: it must catch what a broken writer would produce.
+TEST(Mesh, TerrainShellsAreClosedSolidsUnderTheRobot) {
+  TerrainConfig rough;
+  rough.kind = TerrainKind::kRough;
+  rough.rough_cell_m = 1.0;
+  rough.rough_size_m = 4.0;  // 5 x 5 samples.
+  rough.rough_amplitude_m = 0.3;
+  TerrainConfig steps;
+  steps.kind = TerrainKind::kSteps;
+  steps.step_count = 4;
+  for (const TerrainConfig& config : {rough, steps}) {
+    const Terrain terrain(config);
+    TriangleMesh mesh = BoxesToMesh({Box(Eigen::Matrix3d::Identity())}, 1.0);
+    AddTerrainToMesh(terrain, -1, 2.5, -1, 1, /*margin_m=*/1.0, /*base_m=*/0.1, 1.0, &mesh);
+    // ROUGH: one solid; STEPS: the blocks that start before x = 3.5 (steps at 1, 2, 3).
+    ASSERT_EQ(mesh.shells.size(), config.kind == TerrainKind::kRough ? 2u : 4u);
+    std::vector<MeshShell> shells;
+    ASSERT_EQ(testing::ParseObj(ObjText(mesh, "terrain"), &shells), std::nullopt);
+    ASSERT_EQ(shells.size(), mesh.shells.size());
+    for (std::size_t s = 1; s < shells.size(); ++s) {
+      EXPECT_TRUE(mesh.shells[s].terrain);
+      EXPECT_EQ(CheckClosedOutward(shells[s]), std::nullopt) << "shell " << s;
+    }
+    if (config.kind == TerrainKind::kRough) {
+      // 2 triangles a cell on top and below, 2 a boundary edge on the walls.
+      EXPECT_EQ(mesh.shells[1].triangle_count, 4u * 16 + 2 * 16);
+      // Its volume: the mean height of the heightfield's prisms over 16 m^2, plus the base.
+      EXPECT_GT(testing::SignedVolume(shells[1]), 16 * 0.1);
+      EXPECT_LT(testing::SignedVolume(shells[1]), 16 * 0.4);
+    } else {
+      // The second step: 2 m to 3 m along x, 4 m across (the robot's 2 and 1 m either side).
+      EXPECT_NEAR(testing::SignedVolume(shells[2]), 1.0 * 4.0 * (0.1 + 0.1), 1e-9);
+    }
+    EXPECT_THAT(ObjText(mesh, "t"), ::testing::HasSubstr("\no terrain1\n"));
+  }
+}
+
 TEST(MeshCheck, CatchesFlippedMissingAndMisnormalledTriangles) {
   std::vector<MeshTriangle> triangles =
       StlTriangles(BoxesToMesh({Box(Eigen::Matrix3d::Identity())}, 1.0));

@@ -162,6 +162,28 @@ TEST(ExportCli, BothFormatsInBothUnitsAreClosedMeshesOfTheRobot) {
   EXPECT_EQ(shells, 60U);
 }
 
+TEST(ExportCli, OnTerrainTheRobotStandsOnItsClosedBlocks) {
+  testing::TempDir dir;
+  const std::string out = dir.path() + "/stairs.obj";
+  const auto run = RunProcess({kWorker, "export", "--folds", kWalker, "--spacing", "10", "--format",
+                               "obj", "--terrain", "STEPS", "--out", out});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string obj = testing::ReadWholeFile(out);
+  std::vector<testing::MeshShell> shells;
+  ASSERT_EQ(testing::ParseObj(obj, &shells), std::nullopt);
+  ASSERT_GT(shells.size(), 12U);  // The robot's 12 boxes, then the steps.
+  double lowest = INFINITY;
+  for (std::size_t s = 0; s < shells.size(); ++s) {
+    EXPECT_EQ(testing::CheckClosedOutward(shells[s]), std::nullopt) << "shell " << s;
+    if (s >= 12) continue;
+    for (const auto& t : shells[s]) {
+      for (const auto& v : t.v) lowest = std::min(lowest, v.z());
+    }
+  }
+  EXPECT_THAT(obj, HasSubstr("\no terrain12\n"));
+  EXPECT_GE(lowest, 0.01 - 1e-9);  // Dropped from 1 cm above the ground or a step.
+}
+
 TEST(ExportCli, BadInputIsOneLineAndExitTwo) {
   testing::TempDir dir;
   const std::string dots(60, '.');

@@ -375,6 +375,10 @@ SimulationOutcome RunGuarded(const FoldedRibbon& ribbon, CollisionMode collision
 
 }  // namespace
 
+double StartLift(const FoldedRibbon& ribbon, const PhysicsConfig& physics) {
+  return LiftToDropHeight(ribbon, physics.drop_height_m, Terrain(physics.terrain));
+}
+
 double WalkingFitness(const Eigen::Vector3d& start, const Eigen::Vector3d& end) {
   return TaskFitness(Task::kDistance, start, end);
 }

@@ -92,6 +92,10 @@ SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,
 void ShowStartPose(const FoldedRibbon& ribbon, CollisionMode collisions,
                    const PhysicsConfig& physics, StepObserver& steps);
 
+// How far the simulation raises the folded robot before the first step (along z): its lowest
+// point to drop_height_m above the terrain under its footprint.
+double StartLift(const FoldedRibbon& ribbon, const PhysicsConfig& physics);
+
 // Eq. (1): horizontal distance between start and end minus the change in height.
 double WalkingFitness(const Eigen::Vector3d& start, const Eigen::Vector3d& end);
 

@@ -56,8 +56,8 @@ function ShowFrame(trajectory, groups, index) {
   return frame.step ?? index;
 }
 
-// The replay's terrain, when it is not the flat plane: the heightfield as a surface of two
-// triangles per cell (as ODE splits them), or a block per step (the top one drawn 50 m long).
+// The replay's terrain, when it is not the flat plane: the heightfield's samples joined by two
+// triangles a cell, or a block per step (the top one drawn 50 m long).
 function BuildTerrain(trajectory, scene) {
   const terrain = trajectory.terrain;
   if (!terrain) return 'FLAT';
