@@ -170,7 +170,8 @@ struct Match {
 };
 
 Match MatchTreatment(const pb::ClaimTreatment& wanted, const RibbonLayout& layout,
-                     Controller controller, const SweepPlan& plan, const pb::Report& report) {
+                     Controller controller, TerrainKind terrain, const SweepPlan& plan,
+                     const pb::Report& report) {
   Match match;
   const TreatmentPlan* found = nullptr;
   for (const TreatmentPlan& t : plan.treatments) {
@@ -184,10 +185,14 @@ Match MatchTreatment(const pb::ClaimTreatment& wanted, const RibbonLayout& layou
     match.missing = wanted.id() + " (the sweep's " + wanted.id() + " has another controller)";
     return match;
   }
+  if (found && found->terrain != terrain) {
+    match.missing = wanted.id() + " (the sweep's " + wanted.id() + " has another terrain)";
+    return match;
+  }
   if (!found) {
     int candidates = 0;
     for (const TreatmentPlan& t : plan.treatments) {
-      if (t.layout == layout && t.controller == controller) {
+      if (t.layout == layout && t.controller == controller && t.terrain == terrain) {
         found = &t;
         ++candidates;
       }
@@ -461,6 +466,20 @@ Result<ClaimsPlan> ParseClaims(std::string_view text, std::string_view source) {
       return Error{where.At({{"treatment", i}, {"controller"}}) + ": treatment \"" + t.id() +
                    "\": controller " + controller.error()};
     plan.controllers.push_back(*controller);
+    switch (t.terrain()) {
+      case pb::FLAT:
+        plan.terrains.push_back(TerrainKind::kFlat);
+        break;
+      case pb::ROUGH:
+        plan.terrains.push_back(TerrainKind::kRough);
+        break;
+      case pb::STEPS:
+        plan.terrains.push_back(TerrainKind::kSteps);
+        break;
+      default:
+        return Error{where.At({{"treatment", i}, {"terrain"}}) + ": treatment \"" + t.id() +
+                     "\": terrain must be FLAT, ROUGH or STEPS"};
+    }
   }
   std::set<std::string> ids;
   for (int c = 0; c < claims.claim_size(); ++c) {
@@ -485,7 +504,8 @@ pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
   std::map<std::string, Match> matched;
   for (int i = 0; i < plan.claims.treatment_size(); ++i) {
     const pb::ClaimTreatment& t = plan.claims.treatment(i);
-    matched[t.id()] = MatchTreatment(t, plan.layouts[i], plan.controllers[i], sweep, report);
+    matched[t.id()] =
+        MatchTreatment(t, plan.layouts[i], plan.controllers[i], plan.terrains[i], sweep, report);
   }
   for (const pb::Claim& claim : plan.claims.claim()) {
     pb::ClaimResult* r = out.add_claims();

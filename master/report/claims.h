@@ -21,6 +21,7 @@ struct ClaimsPlan {
   std::string source;                   // The file's name, for the report.
   std::vector<RibbonLayout> layouts;    // Of claims.treatment, in order.
   std::vector<Controller> controllers;  // Likewise.
+  std::vector<TerrainKind> terrains;    // Likewise.
 };
 
 // Parses and checks a claims file in protobuf text format; `source` names it in errors, which

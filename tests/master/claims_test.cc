@@ -236,6 +236,17 @@ TEST_F(ClaimsTest, ATreatmentOfTheSameNameWithAnotherControllerIsMissing) {
   EXPECT_THAT(Find(report, "x").missing(0), HasSubstr("has another controller"));
   EXPECT_EQ(Find(report, "y").final().verdict(), pb::NOT_IN_SWEEP);
   EXPECT_EQ(Find(report, "y").missing(0), "c2");
+  // Nor a claim about rough ground the sweep's flat treatment of that name.
+  auto rough = ParseClaims(std::string(kClaims) +
+                               "treatment { id: \"c\" ribbon { segments: 60 motor_spacing: 10 } "
+                               "terrain: ROUGH }\n"
+                               "claim { id: \"z\" statement: \"z\" comparisons { comparison { "
+                               "first: \"a\" second: \"c\" expect: GREATER } } }\n",
+                           "claims.txtpb");
+  ASSERT_TRUE(rough.ok()) << rough.error();
+  claims_ = *rough;
+  EXPECT_THAT(Find(Check(), "z").missing(0), HasSubstr("has another terrain"));
+  claims_ = *claims;
   // The paper's gait is what a claim means when it names no controller.
   EXPECT_NE(Find(report, "a-above-ten").final().verdict(), pb::NOT_IN_SWEEP);
 }
@@ -316,7 +327,8 @@ TEST(ParseClaims, TheFutureWorkClaimsParseAndNameTheCoEvolvedController) {
   text << file.rdbuf();
   auto claims = ParseClaims(text.str(), "future.txtpb");
   ASSERT_TRUE(claims.ok()) << claims.error();
-  EXPECT_EQ(claims->claims.claim_size(), 3);
+  EXPECT_EQ(claims->claims.claim_size(), 4);
+  EXPECT_EQ(std::count(claims->terrains.begin(), claims->terrains.end(), TerrainKind::kRough), 2);
   EXPECT_EQ(
       std::count(claims->controllers.begin(), claims->controllers.end(), Controller::kCppnPhase),
       1);

@@ -146,13 +146,16 @@ TEST(ShippedSweeps, Figure7PairsCollisionsOnAndOff) {
   EXPECT_EQ(plan->treatments[1].layout.collisions, CollisionMode::kOff);
 }
 
-TEST(ShippedSweeps, TheFutureWorkSweepPitsTheCoEvolvedControllerAgainstThePapersGait) {
+TEST(ShippedSweeps, TheFutureWorkSweepHasTheControllersAndTheRoughGround) {
   Result<SweepPlan> plan = ShippedSweep("future.txtpb");
   ASSERT_TRUE(plan.ok()) << plan.error();
-  ASSERT_EQ(plan->treatments.size(), 2u);
+  ASSERT_EQ(plan->treatments.size(), 4u);
   EXPECT_EQ(plan->treatments[0].controller, Controller::kAntiphase);
   EXPECT_EQ(plan->treatments[1].controller, Controller::kCppnPhase);
   EXPECT_EQ(plan->treatments[0].layout, plan->treatments[1].layout);
+  EXPECT_EQ(plan->treatments[2].terrain, TerrainKind::kRough);
+  EXPECT_EQ(plan->treatments[3].terrain, TerrainKind::kRough);
+  EXPECT_EQ(plan->treatments[3].layout.motor_spacing, 30u);
 }
 
 TEST(ShippedSweeps, QuickSweepIsSmall) {
