@@ -138,7 +138,8 @@ void AddTerrainToMesh(const Terrain& terrain, double x0, double x1, double y0, d
   if (c.kind == TerrainKind::kSteps) {
     const double ylo = y0 - margin_m, yhi = y1 + margin_m;
     for (const StepBox& step : terrain.steps()) {
-      const double begin = step.x_begin;
+      if (step.x_end < x0 - margin_m) continue;  // Behind the robot.
+      const double begin = std::max(step.x_begin, x0 - margin_m);
       const double end = std::min(step.x_end, x1 + margin_m);
       if (begin >= end) break;
       // A block is a grid solid of 2 x 2 samples.
