@@ -13,6 +13,7 @@
 
 #include "common/proto/convert.h"
 #include "common/proto/message_io.h"
+#include "master/neat/neat_proto.h"
 #include "master/report/statistics.h"
 
 namespace ribo {
@@ -169,37 +170,44 @@ struct Match {
   std::string missing;  // "60x10 (...)" when result is null.
 };
 
-Match MatchTreatment(const pb::ClaimTreatment& wanted, const RibbonLayout& layout,
-                     Controller controller, TerrainKind terrain, const SweepPlan& plan,
-                     const pb::Report& report) {
+// Which part of the model a sweep treatment has otherwise than a claim treatment, or nothing.
+std::optional<std::string> Differs(const TreatmentPlan& t, const ClaimsPlan::Model& wanted) {
+  if (!(t.layout == wanted.layout)) return "another ribbon";
+  // The sweep was validated, so its simulation converts.
+  Result<PhysicsConfig> converted = PhysicsFromProto(t.simulation);
+  PhysicsConfig physics = converted ? *converted : PhysicsConfig{};
+  physics.engine = wanted.physics.engine;  // The same model either way.
+  if (!(t.folding == wanted.folding) || !(physics == wanted.physics)) return "another simulation";
+  // The population is budget, as the runs and generations are: claims hold for any.
+  NeatConfig neat = t.neat;
+  neat.population_size = wanted.neat.population_size;
+  if (!(neat == wanted.neat)) return "other NEAT settings";
+  return std::nullopt;
+}
+
+Match MatchTreatment(const pb::ClaimTreatment& wanted, const ClaimsPlan::Model& model,
+                     const SweepPlan& plan, const pb::Report& report) {
   Match match;
   const TreatmentPlan* found = nullptr;
   for (const TreatmentPlan& t : plan.treatments) {
     if (t.name == wanted.id()) found = &t;
   }
-  if (found && !(found->layout == layout)) {
-    match.missing = wanted.id() + " (the sweep's " + wanted.id() + " has another ribbon)";
-    return match;
-  }
-  if (found && found->controller != controller) {
-    match.missing = wanted.id() + " (the sweep's " + wanted.id() + " has another controller)";
-    return match;
-  }
-  if (found && found->terrain != terrain) {
-    match.missing = wanted.id() + " (the sweep's " + wanted.id() + " has another terrain)";
-    return match;
-  }
-  if (!found) {
+  if (found) {
+    if (const auto differs = Differs(*found, model)) {
+      match.missing = wanted.id() + " (the sweep's " + wanted.id() + " has " + *differs + ")";
+      return match;
+    }
+  } else {
     int candidates = 0;
     for (const TreatmentPlan& t : plan.treatments) {
-      if (t.layout == layout && t.controller == controller && t.terrain == terrain) {
+      if (!Differs(t, model)) {
         found = &t;
         ++candidates;
       }
     }
     if (candidates > 1) {
-      match.missing =
-          wanted.id() + " (several treatments have its ribbon; name one " + wanted.id() + ")";
+      match.missing = wanted.id() + " (several treatments have its ribbon and settings; name one " +
+                      wanted.id() + ")";
       return match;
     }
   }
@@ -460,26 +468,16 @@ Result<ClaimsPlan> ParseClaims(std::string_view text, std::string_view source) {
     if (!layout)
       return Error{where.At({{"treatment", i}, {"ribbon"}}) + ": treatment \"" + t.id() +
                    "\": " + layout.error()};
-    plan.layouts.push_back(*layout);
-    Result<Controller> controller = ControllerFromProto(t.controller());
-    if (!controller)
-      return Error{where.At({{"treatment", i}, {"controller"}}) + ": treatment \"" + t.id() +
-                   "\": controller " + controller.error()};
-    plan.controllers.push_back(*controller);
-    switch (t.terrain()) {
-      case pb::FLAT:
-        plan.terrains.push_back(TerrainKind::kFlat);
-        break;
-      case pb::ROUGH:
-        plan.terrains.push_back(TerrainKind::kRough);
-        break;
-      case pb::STEPS:
-        plan.terrains.push_back(TerrainKind::kSteps);
-        break;
-      default:
-        return Error{where.At({{"treatment", i}, {"terrain"}}) + ": treatment \"" + t.id() +
-                     "\": terrain must be FLAT, ROUGH or STEPS"};
-    }
+    const auto field = [&](const char* name) { return where.At({{"treatment", i}, {name}}); };
+    Result<FoldingConfig> folding = FoldingFromProto(t.simulation());
+    if (!folding)
+      return Error{field("simulation") + ": treatment \"" + t.id() + "\": " + folding.error()};
+    Result<PhysicsConfig> physics = PhysicsFromProto(t.simulation());
+    if (!physics)
+      return Error{field("simulation") + ": treatment \"" + t.id() + "\": " + physics.error()};
+    Result<NeatConfig> neat = NeatConfigFromProto(t.neat());
+    if (!neat) return Error{field("neat") + ": treatment \"" + t.id() + "\": " + neat.error()};
+    plan.models.push_back({*layout, *folding, *physics, *neat});
   }
   std::set<std::string> ids;
   for (int c = 0; c < claims.claim_size(); ++c) {
@@ -504,8 +502,7 @@ pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
   std::map<std::string, Match> matched;
   for (int i = 0; i < plan.claims.treatment_size(); ++i) {
     const pb::ClaimTreatment& t = plan.claims.treatment(i);
-    matched[t.id()] =
-        MatchTreatment(t, plan.layouts[i], plan.controllers[i], plan.terrains[i], sweep, report);
+    matched[t.id()] = MatchTreatment(t, plan.models[i], sweep, report);
   }
   for (const pb::Claim& claim : plan.claims.claim()) {
     pb::ClaimResult* r = out.add_claims();

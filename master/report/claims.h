@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "common/ribbon/ribbon_config.h"
+#include "common/sim/physics_config.h"
 #include "common/util/result.h"
+#include "master/neat/neat_config.h"
 #include "master/sweep/sweep_plan.h"
 #include "ribo/v1/claims.pb.h"
 #include "ribo/v1/report.pb.h"
@@ -18,10 +20,15 @@ namespace ribo {
 
 struct ClaimsPlan {
   ::ribo::v1::Claims claims;
-  std::string source;                   // The file's name, for the report.
-  std::vector<RibbonLayout> layouts;    // Of claims.treatment, in order.
-  std::vector<Controller> controllers;  // Likewise.
-  std::vector<TerrainKind> terrains;    // Likewise.
+  std::string source;  // The file's name, for the report.
+  // What each of claims.treatment is, in order: compared with a sweep's treatments.
+  struct Model {
+    RibbonLayout layout;
+    FoldingConfig folding;
+    PhysicsConfig physics;
+    NeatConfig neat;
+  };
+  std::vector<Model> models;
 };
 
 // Parses and checks a claims file in protobuf text format; `source` names it in errors, which

@@ -116,7 +116,6 @@ Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source) {
     Result<PhysicsConfig> physics = PhysicsFromProto(t.simulation);
     if (!physics) return physics.failure().Within(where.At(i, "simulation") + ": " + label + ": ");
     t.controller = physics->controller;
-    t.terrain = physics->terrain.kind;
     Result<NeatConfig> neat = NeatConfigFromProto(treatment.neat());
     if (!neat) return neat.failure().Within(where.At(i, "neat") + ": " + label + ": ");
     t.neat = *neat;

@@ -9,7 +9,6 @@
 
 #include "common/ribbon/ribbon_config.h"
 #include "common/sim/motor_drive.h"
-#include "common/sim/terrain.h"
 #include "common/util/result.h"
 #include "master/neat/neat_config.h"
 #include "ribo/v1/sweep.pb.h"
@@ -23,7 +22,6 @@ struct TreatmentPlan {
   RibbonLayout layout;
   FoldingConfig folding;
   Controller controller = Controller::kAntiphase;  // Sets the CPPN's outputs (decode.h).
-  TerrainKind terrain = TerrainKind::kFlat;        // For claims, which name it.
   NeatConfig neat;
   std::uint32_t runs = 0;
 };

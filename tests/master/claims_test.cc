@@ -220,34 +220,59 @@ TEST_F(ClaimsTest, ATreatmentOfTheSameNameWithAnotherRibbonIsMissing) {
 TEST_F(ClaimsTest, ATreatmentOfTheSameNameWithAnotherControllerIsMissing) {
   // "c" of the sweep has the paper's gait; a claim about its co-evolved twin must not take it,
   // by name or by ribbon.
-  const std::string text =
-      std::string(kClaims) +
-      "treatment { id: \"c\" ribbon { segments: 60 motor_spacing: 10 } controller: CPPN_PHASE }\n"
-      "treatment { id: \"c2\" ribbon { segments: 60 motor_spacing: 10 } controller: CPPN_PHASE }\n"
-      "claim { id: \"x\" statement: \"x\" comparisons { comparison { first: "
-      "\"a\" second: \"c\" expect: GREATER } } }\n"
-      "claim { id: \"y\" statement: \"y\" comparisons { comparison { first: "
-      "\"a\" second: \"c2\" expect: GREATER } } }\n";
+  const std::string text = std::string(kClaims) +
+                           "treatment { id: \"c\" ribbon { segments: 60 motor_spacing: 10 } "
+                           "simulation { controller: CPPN_PHASE } }\n"
+                           "treatment { id: \"c2\" ribbon { segments: 60 motor_spacing: 10 } "
+                           "simulation { controller: CPPN_PHASE } }\n"
+                           "claim { id: \"x\" statement: \"x\" comparisons { comparison { first: "
+                           "\"a\" second: \"c\" expect: GREATER } } }\n"
+                           "claim { id: \"y\" statement: \"y\" comparisons { comparison { first: "
+                           "\"a\" second: \"c2\" expect: GREATER } } }\n";
   auto claims = ParseClaims(text, "claims.txtpb");
   ASSERT_TRUE(claims.ok()) << claims.error();
   claims_ = *claims;
   const pb::ClaimsReport report = Check();
   EXPECT_EQ(Find(report, "x").final().verdict(), pb::NOT_IN_SWEEP);
-  EXPECT_THAT(Find(report, "x").missing(0), HasSubstr("has another controller"));
+  EXPECT_THAT(Find(report, "x").missing(0), HasSubstr("has another simulation"));
   EXPECT_EQ(Find(report, "y").final().verdict(), pb::NOT_IN_SWEEP);
   EXPECT_EQ(Find(report, "y").missing(0), "c2");
   // Nor a claim about rough ground the sweep's flat treatment of that name.
   auto rough = ParseClaims(std::string(kClaims) +
                                "treatment { id: \"c\" ribbon { segments: 60 motor_spacing: 10 } "
-                               "terrain: ROUGH }\n"
+                               "simulation { terrain: ROUGH } }\n"
                                "claim { id: \"z\" statement: \"z\" comparisons { comparison { "
                                "first: \"a\" second: \"c\" expect: GREATER } } }\n",
                            "claims.txtpb");
   ASSERT_TRUE(rough.ok()) << rough.error();
   claims_ = *rough;
-  EXPECT_THAT(Find(Check(), "z").missing(0), HasSubstr("has another terrain"));
+  EXPECT_THAT(Find(Check(), "z").missing(0), HasSubstr("has another simulation"));
   claims_ = *claims;
-  // The paper's gait is what a claim means when it names no controller.
+  // Nor, by its ribbon, a treatment of other settings: a claim about a changed fold threshold is
+  // not about the sweep's default "a".
+  auto threshold =
+      ParseClaims(std::string(kClaims) +
+                      "treatment { id: \"q\" ribbon { segments: 60 motor_spacing: 30 } "
+                      "simulation { fold_threshold: 0.6 } }\n"
+                      "claim { id: \"w\" statement: \"w\" comparisons { comparison { "
+                      "first: \"q\" second: \"b\" expect: GREATER } } }\n",
+                  "claims.txtpb");
+  ASSERT_TRUE(threshold.ok()) << threshold.error();
+  claims_ = *threshold;
+  EXPECT_EQ(Find(Check(), "w").final().verdict(), pb::NOT_IN_SWEEP);
+  EXPECT_EQ(Find(Check(), "w").missing(0), "q");
+  // A population of another size is budget, and matches.
+  auto smaller = ParseClaims(std::string(kClaims) +
+                                 "treatment { id: \"p\" ribbon { segments: 60 motor_spacing: 30 } "
+                                 "neat { population_size: 30 } }\n"
+                                 "claim { id: \"u\" statement: \"u\" comparisons { comparison { "
+                                 "first: \"p\" second: \"b\" expect: GREATER } } }\n",
+                             "claims.txtpb");
+  ASSERT_TRUE(smaller.ok()) << smaller.error();
+  claims_ = *smaller;
+  EXPECT_NE(Find(Check(), "u").final().verdict(), pb::NOT_IN_SWEEP);
+  claims_ = *claims;
+  // The paper's model is what a claim means when it states no settings.
   EXPECT_NE(Find(report, "a-above-ten").final().verdict(), pb::NOT_IN_SWEEP);
 }
 
@@ -328,9 +353,14 @@ TEST(ParseClaims, TheFutureWorkClaimsParseAndNameTheCoEvolvedController) {
   auto claims = ParseClaims(text.str(), "future.txtpb");
   ASSERT_TRUE(claims.ok()) << claims.error();
   EXPECT_EQ(claims->claims.claim_size(), 4);
-  EXPECT_EQ(std::count(claims->terrains.begin(), claims->terrains.end(), TerrainKind::kRough), 2);
+  const auto& models = claims->models;
   EXPECT_EQ(
-      std::count(claims->controllers.begin(), claims->controllers.end(), Controller::kCppnPhase),
+      std::count_if(models.begin(), models.end(),
+                    [](const auto& m) { return m.physics.terrain.kind == TerrainKind::kRough; }),
+      2);
+  EXPECT_EQ(
+      std::count_if(models.begin(), models.end(),
+                    [](const auto& m) { return m.physics.controller == Controller::kCppnPhase; }),
       1);
 }
 

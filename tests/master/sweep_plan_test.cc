@@ -153,8 +153,8 @@ TEST(ShippedSweeps, TheFutureWorkSweepHasTheControllersAndTheRoughGround) {
   EXPECT_EQ(plan->treatments[0].controller, Controller::kAntiphase);
   EXPECT_EQ(plan->treatments[1].controller, Controller::kCppnPhase);
   EXPECT_EQ(plan->treatments[0].layout, plan->treatments[1].layout);
-  EXPECT_EQ(plan->treatments[2].terrain, TerrainKind::kRough);
-  EXPECT_EQ(plan->treatments[3].terrain, TerrainKind::kRough);
+  EXPECT_EQ(plan->treatments[2].simulation.terrain(), ::ribo::v1::ROUGH);
+  EXPECT_EQ(plan->treatments[3].simulation.terrain(), ::ribo::v1::ROUGH);
   EXPECT_EQ(plan->treatments[3].layout.motor_spacing, 30u);
 }
 

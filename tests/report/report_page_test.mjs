@@ -93,12 +93,13 @@ treatment { name: "60x30" ribbon { segments: 60 motor_spacing: 30 } }
 treatment { name: "60x30-off" ribbon { segments: 60 motor_spacing: 30 collision_mode: COLLISIONS_OFF } }
 treatment { name: "var-x30" ribbon { variable { min_segments: 60 max_segments: 120 } motor_spacing: 30 } }
 `);
-  // Claims of this sweep's own: one of each kind, and one whose treatment it lacks.
+  // Claims of this sweep's own (on its rough ground): one of each kind, and one whose treatment
+  // it lacks.
   fs.writeFileSync(path.join(work, 'claims.txtpb'), `name: "report-test-claims"
-treatment { id: "on" ribbon { segments: 60 motor_spacing: 30 } }
-treatment { id: "off" ribbon { segments: 60 motor_spacing: 30 collision_mode: COLLISIONS_OFF } }
-treatment { id: "var" ribbon { variable { min_segments: 60 max_segments: 120 } motor_spacing: 30 } }
-treatment { id: "long" ribbon { segments: 300 motor_spacing: 30 } }
+treatment { id: "on" ribbon { segments: 60 motor_spacing: 30 } simulation { terrain: ROUGH rough_amplitude_m: 0.05 } }
+treatment { id: "off" ribbon { segments: 60 motor_spacing: 30 collision_mode: COLLISIONS_OFF } simulation { terrain: ROUGH rough_amplitude_m: 0.05 } }
+treatment { id: "var" ribbon { variable { min_segments: 60 max_segments: 120 } motor_spacing: 30 } simulation { terrain: ROUGH rough_amplitude_m: 0.05 } }
+treatment { id: "long" ribbon { segments: 300 motor_spacing: 30 } simulation { terrain: ROUGH rough_amplitude_m: 0.05 } }
 claim { id: "off-not-worse" statement: "collisions off is not worse"
         comparisons { comparison { first: "off" second: "on" expect: NOT_LESS } } }
 claim { id: "var-picks-60" statement: "variable length builds 60 segments"
