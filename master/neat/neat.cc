@@ -94,13 +94,15 @@ Result<Neat> Neat::Start(const NeatConfig& config, const Genome& seed, std::uint
         std::max(state.innovations.next_innovation, gene.innovation + 1);
   }
 
-  // The first generation: the seed mutated once per member.
+  // The first generation: the seed with random weights, mutated initial_mutations times, per
+  // member.
   for (std::uint32_t i = 0; i < config.population_size; ++i) {
     Genome genome = seed;
     for (ConnectionGene& gene : genome.connections) {
       gene.weight = state.rng.Uniform(-config.seed_weight_range, config.seed_weight_range);
     }
-    MutateAsexual(genome, state.innovations, config, state.rng);
+    for (std::uint32_t m = 0; m < config.initial_mutations; ++m)
+      MutateAsexual(genome, state.innovations, config, state.rng);
     genome.id = state.next_genome_id++;
     state.population.push_back({std::move(genome), 0, std::nullopt});
   }

@@ -31,6 +31,8 @@ Status ValidateNeatConfig(const NeatConfig& c) {
   if (!IsPositive(c.weight_limit)) return Error{"weight_limit must be > 0"};
   if (!IsNonNegative(c.new_weight_range)) return Error{"new_weight_range must be >= 0"};
   if (!IsNonNegative(c.seed_weight_range)) return Error{"seed_weight_range must be >= 0"};
+  if (c.initial_mutations > kMaxInitialMutations)
+    return Error{"initial_mutations must be at most " + std::to_string(kMaxInitialMutations)};
   if (!IsShare(c.reenable_probability)) return Error{"reenable_probability must be in [0, 1]"};
   if (!IsNonNegative(c.excess_coefficient)) return Error{"excess_coefficient must be >= 0"};
   if (!IsNonNegative(c.disjoint_coefficient)) return Error{"disjoint_coefficient must be >= 0"};

@@ -10,6 +10,9 @@
 
 namespace ribo {
 
+// An input-sanity limit (a sweep file may ask for anything): far above any experiment.
+inline constexpr std::uint32_t kMaxInitialMutations = 1000;
+
 struct NeatConfig {
   std::uint32_t population_size = 100;
 
@@ -32,9 +35,10 @@ struct NeatConfig {
   // weight_replacement_probability, else adds a normal deviate of sd weight_perturbation_sd.
   double weight_replacement_probability = 0.1;
   double weight_perturbation_sd = 0.5;
-  double weight_limit = 8.0;       // Weights are clamped to +-this.
-  double new_weight_range = 1.0;   // Replacements and new links: uniform in +-this.
-  double seed_weight_range = 1.0;  // The first generation's weights: uniform in +-this.
+  double weight_limit = 8.0;            // Weights are clamped to +-this.
+  double new_weight_range = 1.0;        // Replacements and new links: uniform in +-this.
+  double seed_weight_range = 1.0;       // The first generation's weights: uniform in +-this.
+  std::uint32_t initial_mutations = 1;  // Asexual mutations of each first-generation member.
 
   // Crossover: a gene disabled in either parent is enabled in the child with this probability.
   double reenable_probability = 0.25;

@@ -65,6 +65,7 @@ Result<NeatConfig> NeatConfigFromProto(const pb::NeatConfig& m) {
   config.weight_limit = m.weight_limit();
   config.new_weight_range = m.new_weight_range();
   config.seed_weight_range = m.seed_weight_range();
+  config.initial_mutations = m.initial_mutations();
   config.reenable_probability = m.reenable_probability();
   config.excess_coefficient = m.excess_coefficient();
   config.disjoint_coefficient = m.disjoint_coefficient();
@@ -95,6 +96,7 @@ pb::NeatConfig NeatConfigToProto(const NeatConfig& c) {
   m.set_weight_limit(c.weight_limit);
   m.set_new_weight_range(c.new_weight_range);
   m.set_seed_weight_range(c.seed_weight_range);
+  m.set_initial_mutations(c.initial_mutations);
   m.set_reenable_probability(c.reenable_probability);
   m.set_excess_coefficient(c.excess_coefficient);
   m.set_disjoint_coefficient(c.disjoint_coefficient);

@@ -39,6 +39,27 @@ Result<double> HashFitness(const Genome& genome) {
   return std::max(0.0, std::fmod(std::fabs(sum) * 7.3, 3.0) - 1.0);
 }
 
+TEST(NeatStart, InitialMutationsSetHowFarTheFirstGenerationStrays) {
+  const Genome seed = RibbonSeedGenome(false, 0.0);
+  const auto grown = [&](std::uint32_t mutations) {
+    NeatConfig config;
+    config.initial_mutations = mutations;
+    const Result<Neat> run = Neat::Start(config, seed, 1);
+    EXPECT_TRUE(run.ok()) << run.error();
+    std::size_t genes = 0;
+    for (const Individual& individual : run->state().population)
+      genes += individual.genome.connections.size() - seed.connections.size();
+    return genes;
+  };
+  EXPECT_EQ(grown(0), 0U);  // Random weights on the seed's links, nothing more.
+  const std::size_t once = grown(1);
+  EXPECT_GT(once, 0U);
+  EXPECT_GT(grown(5), 3 * once);
+  NeatConfig absurd;
+  absurd.initial_mutations = kMaxInitialMutations + 1;
+  EXPECT_FALSE(Neat::Start(absurd, seed, 1).ok());
+}
+
 TEST(NeatStart, MutatesTheSeedIntoTheFirstGeneration) {
   const Genome seed = RibbonSeedGenome(false, 0.0);
   const Result<Neat> run = Neat::Start(NeatConfig{}, seed, 1);
