@@ -103,6 +103,7 @@ struct BenchOptions {
   InstructionMarks marks{false};
   bool terrain_given = false;  // --terrain: also for recorded robots, which carry their own.
   bool cppn_phase = false;     // --cppn-phase (recorded robots).
+  bool self_avoiding = false;  // --self-avoiding (recorded robots).
 };
 
 void BenchPassing(std::uint32_t segments, std::uint32_t spacing, const BenchOptions& options) {
@@ -246,6 +247,8 @@ void BenchRecorded(const ::ribo::v1::RecordedRobots& recorded, const BenchOption
     }
     if (options.terrain_given) request->physics.terrain = options.physics.terrain;
     if (options.cppn_phase) DriveWithThePapersFirstMotor(*request);
+    if (options.self_avoiding && request->layout.collisions == CollisionMode::kOn)
+      request->layout.folding = FoldingMode::kSelfAvoiding;
     Group& group = groups[{robot.treatment(), robot.generation()}];
     const std::string label =
         "ribo evolved " + robot.treatment() + " g" + std::to_string(robot.generation());
@@ -295,6 +298,8 @@ int Main(int argc, char** argv) {
                  "flat, rough or steps, with the schema's defaults for its numbers (docs/model.md "
                  "\"Terrain and task\"); recorded robots keep their own without it")
       ->check(CLI::IsMember({"flat", "rough", "steps"}));
+  app.add_flag("--self-avoiding", options.self_avoiding,
+               "Recorded robots printed with self-avoiding folding (docs/model.md)");
   app.add_flag("--cppn-phase", options.cppn_phase,
                "Recorded robots with the co-evolved controller's two outputs added, saturated to "
                "the paper's drive of the first motor (the same walk on one-motor ribbons)");
