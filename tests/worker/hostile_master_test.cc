@@ -109,8 +109,10 @@ TEST(HostileMaster, TheWorkerSurvivesGarbageOversizedFramesAndImpossibleJobs) {
   pb::Envelope fault;
   fault.mutable_fault()->set_reason(std::string(100000, 'r'));
   master.Send(fault);
-  // More jobs than its credit of 2: the extra are dropped, the rest answered.
-  for (std::uint32_t i = 10; i < 16; ++i) master.SendJob(i, 10);
+  // More jobs than its credit of 2: the extra are dropped, the rest answered. Each job takes the
+  // worker a while (20,000 steps), so all six arrive while the first ones still hold its credit,
+  // however fast the machine.
+  for (std::uint32_t i = 10; i < 16; ++i) master.SendJob(i, 20000);
   int answered = 0;
   while (auto message = master.Receive(seconds(3))) answered += message->has_result();
   EXPECT_GE(answered, 2);
