@@ -115,15 +115,18 @@ class BroadPhaseContacts {
 // terrain above the terrain's highest point under the robot's footprint.
 double LiftToDropHeight(const FoldedRibbon& ribbon, double drop_height, const Terrain& terrain) {
   double lowest = INFINITY;
+  for (const SegmentBox& box : ribbon.segments) {
+    lowest = std::min(lowest, box.center.z() - box.axes.row(2).cwiseAbs().dot(ribbon.half_extents));
+  }
+  if (terrain.config().kind == TerrainKind::kFlat) return drop_height - lowest;
+  // Only off the plane does the footprint matter.
   Eigen::Vector3d low = Eigen::Vector3d::Constant(INFINITY);
   Eigen::Vector3d high = Eigen::Vector3d::Constant(-INFINITY);
   for (const SegmentBox& box : ribbon.segments) {
     const Eigen::Vector3d reach = box.axes.cwiseAbs() * ribbon.half_extents;
-    lowest = std::min(lowest, box.center.z() - box.axes.row(2).cwiseAbs().dot(ribbon.half_extents));
     low = low.cwiseMin(box.center - reach);
     high = high.cwiseMax(box.center + reach);
   }
-  if (terrain.config().kind == TerrainKind::kFlat) return drop_height - lowest;
   return terrain.MaxHeightIn(low.x(), high.x(), low.y(), high.y()) + drop_height - lowest;
 }
 
