@@ -24,6 +24,7 @@ target_link_libraries(ribo_domains PUBLIC ribo_neat PRIVATE ribo_warnings)
 
 # Sweeps as pure code: the plan, the runs, the job source with its cache.
 add_library(ribo_sweep_core STATIC
+  sweep/cache_key.cc
   sweep/outcome_cache.cc
   sweep/parallel_for.cc
   sweep/run_driver.cc
@@ -101,6 +102,12 @@ if(RIBO_BUILD_BENCHMARKS)
   # Without tcmalloc: it measures glibc's heap.
   add_executable(ribo-bench-cache bench/cache_bench.cc)
   target_link_libraries(ribo-bench-cache PRIVATE ribo_sweep_core ribo_warnings)
+  # With tcmalloc, as the master decodes.
+  add_executable(ribo-bench-decode bench/decode_bench.cc)
+  target_link_libraries(ribo-bench-decode PRIVATE ribo_sweep_core CLI11::CLI11 ribo_warnings)
+  if(TARGET PkgConfig::TCMALLOC)
+    target_link_libraries(ribo-bench-decode PRIVATE PkgConfig::TCMALLOC)
+  endif()
   add_executable(ribo-bench-dispatch bench/dispatch_bench.cc)
   target_link_libraries(ribo-bench-dispatch PRIVATE ribo_sweep CLI11::CLI11 ribo_warnings)
   if(TARGET PkgConfig::TCMALLOC)

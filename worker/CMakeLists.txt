@@ -43,5 +43,6 @@ if(RIBO_BUILD_BENCHMARKS)
   add_executable(ribo-bench-eval bench/eval_bench.cc)
   target_link_libraries(ribo-bench-eval PRIVATE ribo_bench_patterns ribo_worker_job ribo_warnings)
   add_executable(ribo-bench-agreement bench/agreement_bench.cc)
-  target_link_libraries(ribo-bench-agreement PRIVATE ribo_bench_patterns ribo_warnings)
+  target_link_libraries(ribo-bench-agreement PRIVATE ribo_bench_patterns ribo_worker_job
+    ribo_warnings)
 endif()

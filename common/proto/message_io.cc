@@ -85,6 +85,31 @@ Status ReadMessageFile(const std::string& path, google::protobuf::Message* messa
   return ParseMessage(text.str(), path, message);
 }
 
+Status ReadBinaryMessageFile(const std::string& path, std::string_view what,
+                             google::protobuf::Message* message) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path + ": cannot open file"};
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (in.bad() || !message->ParseFromString(bytes.str()))
+    return Error{path + ": not " + std::string(what)};
+  return Status::Ok();
+}
+
+Status ReadRecordedRobots(const std::string& path, ::ribo::v1::RecordedRobots* robots) {
+  ::ribo::v1::RecordedRobots read;
+  const Status parsed = path.ends_with(".pb")
+                            ? ReadBinaryMessageFile(path, "a binary ribo.v1.RecordedRobots", &read)
+                            : ReadMessageFile(path, &read);
+  if (!parsed) return parsed;
+  for (auto& robot : *read.mutable_robots()) *robots->add_robots() = std::move(robot);
+  if (!read.source().empty()) {
+    robots->set_source(robots->source().empty() ? read.source()
+                                                : robots->source() + "; " + read.source());
+  }
+  return Status::Ok();
+}
+
 std::string ToJsonLine(const google::protobuf::Message& message) {
   google::protobuf::util::JsonPrintOptions options;
   options.preserve_proto_field_names = true;

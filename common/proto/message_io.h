@@ -1,5 +1,5 @@
-// Reading schema messages from text: protobuf text format or JSON, with errors that name the
-// file, line and column.
+// Reading schema messages from text (protobuf text format or JSON, with errors that name the
+// file, line and column) and from binary files.
 #pragma once
 
 #include <google/protobuf/message.h>
@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "common/util/result.h"
+#include "ribo/v1/ribo.pb.h"
 
 namespace ribo {
 
@@ -29,6 +30,14 @@ bool IsPlainName(std::string_view name);
 
 // Reads and parses a file; a missing or unreadable file is an error naming it.
 Status ReadMessageFile(const std::string& path, google::protobuf::Message* message);
+
+// Reads a binary message; `what` names it in the error when the bytes are not one.
+Status ReadBinaryMessageFile(const std::string& path, std::string_view what,
+                             google::protobuf::Message* message);
+
+// Appends the robots of a RecordedRobots file (binary when its name ends in .pb, else text or
+// JSON), and its source to the sources read before: the benchmarks' robots evolution produced.
+Status ReadRecordedRobots(const std::string& path, ::ribo::v1::RecordedRobots* robots);
 
 // One-line JSON with the schema's field names, for results printed by the tools.
 std::string ToJsonLine(const google::protobuf::Message& message);

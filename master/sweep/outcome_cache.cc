@@ -36,4 +36,9 @@ void OutcomeCache::EraseIf(const std::function<bool(const CachedOutcome&)>& drop
   }
 }
 
+void OutcomeCache::Release() {
+  index_ = {};  // Assigning an empty map frees the buckets; clear() would keep them.
+  entries_.clear();
+}
+
 }  // namespace ribo

@@ -34,6 +34,8 @@ class OutcomeCache {
   void Insert(const std::string& pattern, CachedOutcome outcome);
   // Removes every entry `drop` is true of.
   void EraseIf(const std::function<bool(const CachedOutcome&)>& drop);
+  // Removes every entry and gives its memory back (the counts stay).
+  void Release();
 
   std::size_t size() const { return index_.size(); }
   std::uint64_t evictions() const { return evictions_; }

@@ -3,39 +3,14 @@
 
 #include <cmath>
 
-#include "common/cppn/network.h"
 #include "common/proto/convert.h"
-#include "common/ribbon/decode.h"
 #include "common/ribbon/fold_pattern.h"
-#include "common/ribbon/self_avoiding.h"
 #include "common/util/rng.h"
+#include "master/sweep/cache_key.h"
 
 namespace ribo {
 
 namespace pb = ::ribo::v1;
-
-namespace {
-
-// Separates the fold pattern from the drives in a cache key; never a fold character.
-constexpr char kDrivesMark = '|';
-
-// What the cache knows a robot by: its fold pattern, and with the co-evolved controller each
-// motor's drive as the bits of its doubles (the same folds with other phases are another robot).
-std::string CacheKey(const FoldPattern& pattern, const std::vector<MotorDrive>* drives) {
-  std::string key = FormatFoldPattern(pattern);
-  if (!drives) return key;
-  key += kDrivesMark;
-  for (const MotorDrive& drive : *drives) {
-    for (const double value : {drive.phase_rad, drive.limit_scale}) {
-      key.append(reinterpret_cast<const char*>(&value), sizeof value);
-    }
-  }
-  return key;
-}
-
-std::string PatternOfKey(const std::string& key) { return key.substr(0, key.find(kDrivesMark)); }
-
-}  // namespace
 
 SweepCore::SweepCore(const SweepPlan& plan, const SweepOptions& options)
     : plan_(plan),
@@ -43,7 +18,9 @@ SweepCore::SweepCore(const SweepPlan& plan, const SweepOptions& options)
       final_best_(plan.runs.size()),
       cache_(plan.treatments.size(),
              OutcomeCache(std::max<std::size_t>(options.cache_capacity, 1))),
+      runs_unfinished_(plan.treatments.size(), 0),
       decode_(std::make_unique<ParallelFor>(options.decode_threads)) {
+  for (const RunId& id : plan_.runs) ++runs_unfinished_[id.treatment];
   for (const TreatmentPlan& treatment : plan_.treatments) {
     pb::EvaluationJob tail;
     *tail.mutable_ribbon() = treatment.ribbon;
@@ -70,7 +47,7 @@ Result<SweepCore> SweepCore::Create(const SweepPlan& plan,
       if (!core.best_ || best > *core.best_) core.best_ = best;
     }
     if (driver->finished()) {
-      ++core.runs_done_;
+      core.Finished(run);
       core.final_best_[run] = driver->best_fitness();
     } else {
       core.active_.emplace(run, std::move(driver).value());
@@ -136,19 +113,8 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
   const bool drives = treatment.controller == Controller::kCppnPhase;
   std::vector<std::optional<std::string>> keys(options_.cache ? jobs.size() : 0);
   if (options_.cache) {
-    decode_->Run(jobs.size(), [&](std::size_t i) {
-      Result<Network> network = Network::Compile(*jobs[i].genome);
-      if (!network || !CheckRibbonNetwork(*network, treatment.layout, treatment.controller)) return;
-      const FoldPattern pattern = DesignFolds(network.value(), treatment.layout, treatment.folding);
-      if (!drives) {
-        keys[i] = CacheKey(pattern, nullptr);
-        return;
-      }
-      const std::vector<MotorDrive> motor_drives = QueryMotorDrives(
-          network.value(), treatment.layout, static_cast<std::uint32_t>(pattern.size()),
-          treatment.folding.output_sigmoid_slope);
-      keys[i] = CacheKey(pattern, &motor_drives);
-    });
+    decode_->Run(jobs.size(),
+                 [&](std::size_t i) { keys[i] = CacheKeyOfGenome(*jobs[i].genome, treatment); });
   }
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     const Job& job = jobs[i];
@@ -352,10 +318,16 @@ Result<bool> SweepCore::Record(std::uint32_t run, const JobKey& key, const JobOu
   completed_.push_back(std::move(done));
   if (driver.finished()) {
     final_best_[run] = driver.best_fitness();
-    ++runs_done_;
+    Finished(run);
     active_.erase(it);
   }
   return true;
+}
+
+void SweepCore::Finished(std::uint32_t run) {
+  ++runs_done_;
+  const std::uint32_t t = plan_.runs[run].treatment;
+  if (--runs_unfinished_[t] == 0) cache_[t].Release();
 }
 
 std::vector<CompletedGeneration> SweepCore::TakeCompleted() {

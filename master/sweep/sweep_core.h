@@ -120,6 +120,8 @@ class SweepCore {
   // Why `result` cannot be the outcome of the job whose pattern the core decoded (empty when
   // the cache is off), or nothing.
   Status Implausible(const ::ribo::v1::EvaluationResult& result, const std::string& key) const;
+  // Counts run `run` finished; the last of its treatment releases the treatment's cache.
+  void Finished(std::uint32_t run);
   // Records an outcome; `worker` names the worker it rests on when no other confirmed it.
   Result<bool> Record(std::uint32_t run, const JobKey& key, const JobOutcome& outcome,
                       const std::string& worker = {});
@@ -143,6 +145,8 @@ class SweepCore {
   // every job's bytes (the highest field numbers come last, so the bytes stay canonical).
   std::vector<std::string> job_tail_;
   std::vector<OutcomeCache> cache_;  // Per treatment.
+  // Per treatment, its runs not finished: at 0 no lookup can come, and its cache is released.
+  std::vector<std::uint32_t> runs_unfinished_;
   // Decodes a batch of genomes at once (a pointer: SweepCore moves, the pool's threads not).
   std::unique_ptr<ParallelFor> decode_;
   // Per active run, the outcomes of its current generation that rest on one worker's word:

@@ -56,6 +56,20 @@ TEST(OutcomeCache, EraseIfDropsWhatItSays) {
   EXPECT_EQ(cache.Find("a")->outcome.fitness, 4.0);
 }
 
+TEST(OutcomeCache, ReleaseEmptiesItAndKeepsTheCounts) {
+  OutcomeCache cache(1);
+  cache.Insert("a", Outcome(1));
+  cache.Insert("b", Outcome(2));
+  cache.Release();
+  EXPECT_EQ(cache.size(), 0u);
+  EXPECT_EQ(cache.evictions(), 1u);
+  EXPECT_EQ(cache.Find("b"), nullptr);
+  cache.Insert("c", Outcome(3));  // Still usable, with its bound.
+  cache.Insert("d", Outcome(4));
+  EXPECT_EQ(cache.size(), 1u);
+  EXPECT_EQ(cache.Find("d")->outcome.fitness, 4.0);
+}
+
 TEST(ParallelFor, EveryIndexOnceForAnyNumberOfThreads) {
   for (const std::size_t threads : {0u, 1u, 3u}) {
     ParallelFor pool(threads);

@@ -290,5 +290,36 @@ TEST(SweepCore, ProgressCountsRunsAndGenerations) {
   EXPECT_TRUE(p.best_fitness.has_value());
 }
 
+TEST(SweepCore, ATreatmentsCacheIsReleasedWhenItsLastRunFinishes) {
+  const SweepPlan plan = Plan();
+  SweepOptions one_at_a_time;  // Runs in plan order: a0, a1, b0, b1, c0.
+  one_at_a_time.max_active_runs = 1;
+  Result<SweepCore> core = SweepCore::Create(plan, {}, one_at_a_time);
+  ASSERT_TRUE(core.ok()) << core.error();
+  std::uint64_t most_entries = 0;
+  bool a_finished = false;
+  while (!core->Done()) {
+    std::vector<pb::EvaluationJob> jobs;
+    while (auto job = core->NextJob()) {
+      jobs.emplace_back();
+      ASSERT_TRUE(jobs.back().ParseFromString(job->job));
+    }
+    ASSERT_FALSE(jobs.empty());
+    for (const pb::EvaluationJob& job : jobs) {
+      ASSERT_TRUE(core->Accept(EvaluateJob(job)).ok());
+      most_entries = std::max(most_entries, core->Progress().cache_entries);
+      for (const CompletedGeneration& done : core->TakeCompleted()) {
+        if (done.run != 1 || !done.checkpoint->finished()) continue;
+        // Treatment a's last run: only a's patterns were cached, and none is left.
+        a_finished = true;
+        EXPECT_EQ(core->Progress().cache_entries, 0u);
+      }
+    }
+  }
+  EXPECT_TRUE(a_finished);
+  EXPECT_GT(most_entries, 0u);
+  EXPECT_EQ(core->Progress().cache_entries, 0u);
+}
+
 }  // namespace
 }  // namespace ribo

@@ -71,7 +71,7 @@ TEST(BroadPhase, SeparateBoundsGiveNoPairs) {
 }
 
 TEST(BroadPhase, AgreesWithTestingEveryPair) {
-  // Random bounds: culling by part bounds never loses a pair, and the order is fixed.
+  // Random bounds: culling by part bounds never loses a pair, and the order is the rule's.
   Rng rng(7);
   const std::vector<PartBox> boxes = Chain(8, 4);
   BroadPhase broad(boxes, true);
@@ -80,21 +80,28 @@ TEST(BroadPhase, AgreesWithTestingEveryPair) {
     for (std::size_t i = 0; i < boxes.size(); ++i) {
       bounds.push_back(At(rng.Uniform(0, 10), rng.Uniform(0, 3), rng.Uniform(0.1, 1.0)));
     }
+    // Every pair, in the order contacts are made: part pairs (p < q), then p's boxes, then q's.
+    // The order is part of the physics (QuickStep takes the contact joints in it).
     Pairs expected;
-    for (std::uint32_t i = 0; i < boxes.size(); ++i) {
-      for (std::uint32_t j = i + 1; j < boxes.size(); ++j) {
-        if (BoxesMayTouch(boxes[i], boxes[j]) && Overlaps(bounds[i], bounds[j])) {
-          expected.emplace_back(i, j);
+    const std::uint32_t parts = boxes.back().part + 1;
+    for (std::uint32_t p = 0; p < parts; ++p) {
+      for (std::uint32_t q = p + 1; q < parts; ++q) {
+        for (std::uint32_t i = 0; i < boxes.size(); ++i) {
+          for (std::uint32_t j = 0; j < boxes.size(); ++j) {
+            if (boxes[i].part == p && boxes[j].part == q && BoxesMayTouch(boxes[i], boxes[j]) &&
+                Overlaps(bounds[i], bounds[j])) {
+              expected.emplace_back(i, j);
+            }
+          }
         }
       }
     }
     Pairs pairs;
     broad.FindPairs(bounds, &pairs);
+    EXPECT_EQ(pairs, expected) << "trial " << trial;
     Pairs again;
     broad.FindPairs(bounds, &again);
     EXPECT_EQ(pairs, again);
-    std::sort(pairs.begin(), pairs.end());
-    EXPECT_EQ(pairs, expected) << "trial " << trial;
   }
 }
 

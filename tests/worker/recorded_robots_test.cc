@@ -42,6 +42,29 @@ TEST(RecordedRobots, TheShippedFilesHoldTheirRibbonsRobotsOfOneGeneration) {
   EXPECT_EQ(files, 9u);
 }
 
+TEST(RecordedRobots, ASampleIsDrawnByTheSeedPerTreatmentAndKeepsTheOrder) {
+  ::ribo::v1::RecordedRobots robots;
+  const fs::path dir = fs::path(RIBO_SOURCE_DIR) / "worker/bench/robots";
+  for (const char* file : {"60x30-g50.pb", "60x10-g50.pb"}) {
+    const Status read = ReadRecordedRobots((dir / file).string(), &robots);
+    ASSERT_TRUE(read.ok()) << read.error();
+  }
+  const auto sample = SampleRobots(robots, 8, 3);
+  ASSERT_EQ(sample.robots_size(), 16);
+  // Treatments by name; within one, the file's order.
+  for (int i = 0; i < 16; ++i) EXPECT_EQ(sample.robots(i).treatment(), i < 8 ? "60x10" : "60x30");
+  for (int i = 1; i < 16; ++i) {
+    if (i == 8) continue;
+    const auto& a = sample.robots(i - 1);
+    const auto& b = sample.robots(i);
+    EXPECT_LT(std::make_pair(a.run(), a.individual()), std::make_pair(b.run(), b.individual()));
+  }
+  EXPECT_EQ(SampleRobots(robots, 8, 3).SerializeAsString(), sample.SerializeAsString());
+  EXPECT_NE(SampleRobots(robots, 8, 4).SerializeAsString(), sample.SerializeAsString());
+  EXPECT_EQ(SampleRobots(robots, 0, 3).robots_size(), 200);
+  EXPECT_EQ(SampleRobots(robots, 500, 3).robots_size(), 200);
+}
+
 TEST(RecordedRobots, AFileThatIsNotRobotsIsAnErrorNamingIt) {
   ::ribo::v1::RecordedRobots robots;
   const Status read =

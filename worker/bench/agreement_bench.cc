@@ -2,7 +2,8 @@
 // the model's own arbitrariness. The baseline is the default simulation; the yardstick is the
 // baseline again with another ode_seed (which only reorders QuickStep's constraints, an equally
 // valid simulation of the same robot); the candidate is the baseline with the changes given on
-// the command line (engine, solver iterations, contact points). It prints, per configuration and
+// the command line (engine, solver iterations, contact points). The robots are random legal
+// patterns or, with --robots, robots evolution produced. It prints, per configuration and
 // pooled, the measures and bounds of tests/worker/engine_comparison_test.cc for the candidate
 // and the yardstick. A figure printer: it asserts nothing.
 #include <CLI/CLI.hpp>
@@ -12,9 +13,11 @@
 #include <vector>
 
 #include "common/cli/guarded_main.h"
+#include "common/proto/message_io.h"
 #include "common/util/rng.h"
 #include "common/util/sample_statistics.h"
 #include "worker/bench/pattern_set.h"
+#include "worker/evaluate_job.h"
 #include "worker/sim/evaluate.h"
 
 namespace ribo {
@@ -51,31 +54,36 @@ struct Samples {
 
 struct Options {
   PatternSet set{50, 0.1, 2013, {"60x30", "60x10", "150x10", "300x10"}};
-  PhysicsConfig candidate;
+  // What the candidate changes; the rest of each robot's physics stays its own.
+  std::string engine = "fast";
+  std::uint32_t quickstep_iterations = PhysicsConfig{}.quickstep_iterations;
+  std::uint32_t max_contacts_per_pair = PhysicsConfig{}.max_contacts_per_pair;
 };
 
-Evaluation Run(const FoldPattern& pattern, std::uint32_t segments, std::uint32_t spacing,
-               const PhysicsConfig& physics, std::uint32_t steps) {
-  EvaluationRequest request;
-  request.robot = pattern;
-  request.layout.segments = segments;
-  request.layout.motor_spacing = spacing;
+PhysicsConfig Candidate(PhysicsConfig physics, const Options& options) {
+  physics.engine = EngineNamed(options.engine);
+  physics.quickstep_iterations = options.quickstep_iterations;
+  physics.max_contacts_per_pair = options.max_contacts_per_pair;
+  return physics;
+}
+
+Evaluation Run(EvaluationRequest request, const PhysicsConfig& physics, std::uint32_t steps) {
   request.physics = physics;
   request.physics.steps = steps;
   return Evaluate(request);
 }
 
-Samples Collect(std::uint32_t segments, std::uint32_t spacing, const Options& options) {
-  Rng rng(options.set.seed);
-  const PhysicsConfig baseline;
-  PhysicsConfig yardstick;
-  yardstick.ode_seed = baseline.ode_seed + 1;
+// Each robot three ways: as given (the baseline), reseeded (the yardstick), the candidate.
+Samples Collect(const std::vector<EvaluationRequest>& robots, const Options& options) {
   Samples samples;
-  for (int i = 0; i < options.set.patterns; ++i) {
-    const FoldPattern pattern = RandomFoldPattern(rng, segments, spacing, options.set.fold_chance);
+  for (const EvaluationRequest& robot : robots) {
+    const PhysicsConfig& baseline = robot.physics;
+    PhysicsConfig yardstick = baseline;
+    yardstick.ode_seed = baseline.ode_seed + 1;
+    const PhysicsConfig candidate = Candidate(baseline, options);
     const std::uint32_t steps = baseline.steps;
-    const Evaluation b = Run(pattern, segments, spacing, baseline, steps);
-    const Evaluation c = Run(pattern, segments, spacing, options.candidate, steps);
+    const Evaluation b = Run(robot, baseline, steps);
+    const Evaluation c = Run(robot, candidate, steps);
     if ((b.status == EvaluationStatus::kFoldCollision) !=
         (c.status == EvaluationStatus::kFoldCollision)) {
       ++samples.verdicts_differ;
@@ -85,16 +93,15 @@ Samples Collect(std::uint32_t segments, std::uint32_t spacing, const Options& op
       ++samples.rejected;
       continue;
     }
-    const Evaluation y = Run(pattern, segments, spacing, yardstick, steps);
+    const Evaluation y = Run(robot, yardstick, steps);
     if (b.status != EvaluationStatus::kOk || c.status != EvaluationStatus::kOk ||
         y.status != EvaluationStatus::kOk) {
       ++samples.unstable;
       continue;
     }
-    const Eigen::Vector3d early_b = Run(pattern, segments, spacing, baseline, kEarlySteps).end_com;
-    const Eigen::Vector3d early_c =
-        Run(pattern, segments, spacing, options.candidate, kEarlySteps).end_com;
-    const Eigen::Vector3d early_y = Run(pattern, segments, spacing, yardstick, kEarlySteps).end_com;
+    const Eigen::Vector3d early_b = Run(robot, baseline, kEarlySteps).end_com;
+    const Eigen::Vector3d early_c = Run(robot, candidate, kEarlySteps).end_com;
+    const Eigen::Vector3d early_y = Run(robot, yardstick, kEarlySteps).end_com;
     samples.baseline.push_back(b.fitness);
     samples.candidate.push_back(c.fitness);
     samples.yardstick.push_back(y.fitness);
@@ -102,6 +109,18 @@ Samples Collect(std::uint32_t segments, std::uint32_t spacing, const Options& op
     samples.early_yardstick.push_back((early_y - early_b).norm());
   }
   return samples;
+}
+
+// The random legal patterns of one layout, with the default physics.
+std::vector<EvaluationRequest> RandomRobots(const BenchLayout& layout, const PatternSet& set) {
+  Rng rng(set.seed);
+  std::vector<EvaluationRequest> robots(static_cast<std::size_t>(set.patterns));
+  for (EvaluationRequest& robot : robots) {
+    robot.robot = RandomFoldPattern(rng, layout.segments, layout.spacing, set.fold_chance);
+    robot.layout.segments = layout.segments;
+    robot.layout.motor_spacing = layout.spacing;
+  }
+  return robots;
 }
 
 const char* Verdict(bool within) { return within ? "within" : "OUTSIDE"; }
@@ -139,37 +158,67 @@ int Main(int argc, char** argv) {
       "ribo-bench-agreement: how far a change of the simulation moves fitness, next to how far "
       "another ode_seed moves it (candidate vs yardstick, both against the default simulation)"};
   Options options;
-  std::string engine = "fast";
   AddPatternSetOptions(app, options.set, "Random legal patterns per configuration");
-  AddEngineOption(app, engine, "The candidate's engine: fast or reference");
-  app.add_option("--quickstep-iterations", options.candidate.quickstep_iterations,
+  AddEngineOption(app, options.engine, "The candidate's engine: fast or reference");
+  app.add_option("--quickstep-iterations", options.quickstep_iterations,
                  "The candidate's QuickStep iterations")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--max-contacts-per-pair", options.candidate.max_contacts_per_pair,
+  app.add_option("--max-contacts-per-pair", options.max_contacts_per_pair,
                  "The candidate's contact points per geom pair")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  std::vector<std::string> robots_files;
+  app.add_option("--robots", robots_files,
+                 "Robots evolution produced, recorded in files (ribo.v1.RecordedRobots; "
+                 "worker/bench/robots/ has some), each under its own physics, instead of random "
+                 "patterns")
+      ->type_name("FILE");
   CLI11_PARSE(app, argc, argv);
-  const Result<std::vector<BenchLayout>> layouts = ParseLayouts(options.set.layouts);
-  if (!layouts) {
-    std::fprintf(stderr, "ribo-bench-agreement: %s\n", layouts.error().c_str());
-    return 2;
-  }
-  options.candidate.engine = EngineNamed(engine);
   std::printf(
       "candidate: engine %s, %u QuickStep iterations, %u contacts per pair; yardstick: "
-      "the default with ode_seed %u\n",
-      engine.c_str(), options.candidate.quickstep_iterations,
-      options.candidate.max_contacts_per_pair, PhysicsConfig{}.ode_seed + 1);
+      "the baseline with ode_seed + 1\n",
+      options.engine.c_str(), options.quickstep_iterations, options.max_contacts_per_pair);
+  // Named groups of robots: the layouts' random patterns, or the recorded robots by treatment
+  // and generation.
+  std::vector<std::pair<std::string, std::vector<EvaluationRequest>>> groups;
+  if (robots_files.empty()) {
+    const Result<std::vector<BenchLayout>> layouts = ParseLayouts(options.set.layouts);
+    if (!layouts) {
+      std::fprintf(stderr, "ribo-bench-agreement: %s\n", layouts.error().c_str());
+      return 2;
+    }
+    for (const BenchLayout& layout : *layouts)
+      groups.emplace_back(layout.name, RandomRobots(layout, options.set));
+  } else {
+    ::ribo::v1::RecordedRobots recorded;
+    for (const std::string& file : robots_files) {
+      if (Status read = ReadRecordedRobots(file, &recorded); !read) {
+        std::fprintf(stderr, "ribo-bench-agreement: %s\n", read.error().c_str());
+        return 2;
+      }
+    }
+    for (const auto& robot : recorded.robots()) {
+      Result<EvaluationRequest> request = RequestFromJob(robot.job());
+      if (!request) {
+        std::fprintf(stderr, "ribo-bench-agreement: %s run %u individual %u: %s\n",
+                     robot.treatment().c_str(), robot.run(), robot.individual(),
+                     request.error().c_str());
+        return 2;
+      }
+      const std::string name = robot.treatment() + " g" + std::to_string(robot.generation());
+      if (groups.empty() || groups.back().first != name) groups.emplace_back(name, {});
+      groups.back().second.push_back(std::move(request).value());
+    }
+  }
   Samples pooled;
-  for (const BenchLayout& layout : *layouts) {
-    const Samples samples = Collect(layout.segments, layout.spacing, options);
-    Print(layout.name, samples);
-    std::fflush(stdout);  // Progress: one configuration can take minutes.
+  for (const auto& [name, robots] : groups) {
+    const Samples samples = Collect(robots, options);
+    Print(name, samples);
+    std::fflush(stdout);  // Progress: one group can take minutes.
     pooled.Append(samples);
   }
-  if (layouts->size() > 1) Print("pooled", pooled);
+  if (groups.size() > 1) Print("pooled", pooled);
   return 0;
 }
 

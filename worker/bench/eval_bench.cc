@@ -102,8 +102,10 @@ struct BenchOptions {
   PhysicsConfig physics;
   InstructionMarks marks{false};
   bool terrain_given = false;  // --terrain: also for recorded robots, which carry their own.
+  bool solver_given = false;   // --quickstep-iterations or --max-contacts-per-pair: likewise.
   bool cppn_phase = false;     // --cppn-phase (recorded robots).
   bool self_avoiding = false;  // --self-avoiding (recorded robots).
+  bool each = false;           // --each: a line per recorded robot.
 };
 
 void BenchPassing(std::uint32_t segments, std::uint32_t spacing, const BenchOptions& options) {
@@ -232,6 +234,11 @@ void BenchRecorded(const ::ribo::v1::RecordedRobots& recorded, const BenchOption
     double pass_s = 0;
     int collisions = 0;
     std::uint32_t segments = 0;
+    // Of each passing robot, per step: contact joints, and QuickStep's constraint rows (three a
+    // contact with friction, six a hinge servo: ODE's getInfo1 of the two joints).
+    std::vector<double> contacts;
+    std::vector<double> part_contacts;
+    std::vector<double> rows;
   };
   std::map<std::pair<std::string, std::uint32_t>, Group> groups;
   for (const auto& robot : recorded.robots()) {
@@ -246,6 +253,10 @@ void BenchRecorded(const ::ribo::v1::RecordedRobots& recorded, const BenchOption
       request->physics.engine = options.physics.engine;
     }
     if (options.terrain_given) request->physics.terrain = options.physics.terrain;
+    if (options.solver_given) {
+      request->physics.quickstep_iterations = options.physics.quickstep_iterations;
+      request->physics.max_contacts_per_pair = options.physics.max_contacts_per_pair;
+    }
     if (options.cppn_phase) DriveWithThePapersFirstMotor(*request);
     if (options.self_avoiding && request->layout.collisions == CollisionMode::kOn)
       request->layout.folding = FoldingMode::kSelfAvoiding;
@@ -260,9 +271,26 @@ void BenchRecorded(const ::ribo::v1::RecordedRobots& recorded, const BenchOption
     options.marks.End(label);
     group.all_ms.push_back(1e3 * seconds);
     group.segments = e.segments;
+    const double steps = std::max<double>(e.steps_simulated, 1);
+    const double contacts = static_cast<double>(e.scenery_contacts + e.part_contacts) / steps;
+    const double part_contacts = static_cast<double>(e.part_contacts) / steps;
+    const double rows = (request->physics.friction_mu > 0 ? 3.0 : 1.0) * contacts + 6.0 * e.motors;
+    if (options.each) {
+      std::printf(
+          "%s run %u individual %u: %s, %.1f ms, %u steps, per step %.2f contacts (%.2f "
+          "between parts), %.1f rows\n",
+          robot.treatment().c_str(), robot.run(), robot.individual(),
+          e.status == EvaluationStatus::kOk              ? "ok"
+          : e.status == EvaluationStatus::kFoldCollision ? "fold collision"
+                                                         : "not ok",
+          1e3 * seconds, e.steps_simulated, contacts, part_contacts, rows);
+    }
     if (e.status == EvaluationStatus::kFoldCollision) ++group.collisions;
     if (e.status != EvaluationStatus::kOk) continue;
     group.pass_ms.push_back(1e3 * seconds);
+    group.contacts.push_back(contacts);
+    group.part_contacts.push_back(part_contacts);
+    group.rows.push_back(rows);
     group.pass_s += seconds;
     group.build_s += timer.seconds(SimulationPhase::kBuild);
     group.collide_s += timer.seconds(SimulationPhase::kCollide);
@@ -272,11 +300,15 @@ void BenchRecorded(const ::ribo::v1::RecordedRobots& recorded, const BenchOption
     const double pass_s = g.pass_s > 0 ? g.pass_s : 1.0;
     std::printf(
         "%-14s gen %3u | robots n=%3zu mean %7.2f ms, fold collisions %3.0f%% | passing n=%3zu "
-        "median %7.1f ms  build %4.1f%%  collide %4.1f%%  step %4.1f%%\n",
+        "median %7.1f ms  build %4.1f%%  collide %4.1f%%  step %4.1f%% | per step: contacts "
+        "median %5.1f (between parts %5.1f), QuickStep rows median %5.1f\n",
         key.first.c_str(), key.second, g.all_ms.size(), Mean(g.all_ms),
         100.0 * g.collisions / static_cast<double>(g.all_ms.size()), g.pass_ms.size(),
         g.pass_ms.empty() ? 0.0 : Median(g.pass_ms), 100 * g.build_s / pass_s,
-        100 * g.collide_s / pass_s, 100 * g.step_s / pass_s);
+        100 * g.collide_s / pass_s, 100 * g.step_s / pass_s,
+        g.contacts.empty() ? 0.0 : Median(g.contacts),
+        g.part_contacts.empty() ? 0.0 : Median(g.part_contacts),
+        g.rows.empty() ? 0.0 : Median(g.rows));
   }
 }
 
@@ -288,10 +320,17 @@ int Main(int argc, char** argv) {
   bool rejected = false;
   AddPatternSetOptions(app, options.set, "Measured evaluations per configuration");
   AddEngineOption(app, engine, "fast or reference");
-  app.add_option("--quickstep-iterations", options.physics.quickstep_iterations,
-                 "QuickStep iterations (changes the physics; see ribo-bench-agreement)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  CLI::Option* iterations =
+      app.add_option("--quickstep-iterations", options.physics.quickstep_iterations,
+                     "QuickStep iterations (changes the physics; see ribo-bench-agreement)")
+          ->check(CLI::PositiveNumber)
+          ->capture_default_str();
+  CLI::Option* contacts =
+      app.add_option("--max-contacts-per-pair", options.physics.max_contacts_per_pair,
+                     "Contact points per geom pair (changes the physics; see "
+                     "ribo-bench-agreement)")
+          ->check(CLI::PositiveNumber)
+          ->capture_default_str();
   app.add_flag("--rejected", rejected, "Also measure rejected designs decoded from random CPPNs");
   std::string terrain;
   app.add_option("--terrain", terrain,
@@ -318,12 +357,16 @@ int Main(int argc, char** argv) {
       ->excludes("--from");
   app.add_option("--treatment", record_options.treatments, "With --from: only these treatments");
   app.add_option("--sample", record_options.sample,
-                 "With --from: robots per treatment, drawn by --seed (0: all)")
+                 "With --from or --robots: robots per treatment, drawn by --seed (0: all)")
       ->capture_default_str();
   app.add_option("--record", record,
-                 "With --from: write the robots to FILE (binary ribo.v1.RecordedRobots) instead of "
-                 "timing; --robots reads several such files, or text ones")
+                 "With --from or --robots: write the robots to FILE (binary "
+                 "ribo.v1.RecordedRobots) instead of timing; --robots reads several such files, "
+                 "or text ones")
       ->type_name("FILE");
+  app.add_flag("--each", options.each,
+               "Recorded robots: a line for each robot simulated, in the order of callgrind's "
+               "dumps with --instructions");
   app.add_flag("--instructions", instructions,
                "Mark each evaluation for callgrind (run by worker/bench/instructions.sh)");
   CLI11_PARSE(app, argc, argv);
@@ -341,6 +384,7 @@ int Main(int argc, char** argv) {
   options.marks = InstructionMarks(instructions);
   options.physics.engine = EngineNamed(engine);
   options.terrain_given = !terrain.empty();
+  options.solver_given = iterations->count() > 0 || contacts->count() > 0;
   options.physics.terrain.kind = terrain == "rough"   ? TerrainKind::kRough
                                  : terrain == "steps" ? TerrainKind::kSteps
                                                       : TerrainKind::kFlat;
@@ -361,9 +405,16 @@ int Main(int argc, char** argv) {
         return 2;
       }
     }
+    if (!robots_files.empty() && record_options.sample > 0)
+      recorded = SampleRobots(recorded, record_options.sample, options.set.seed);
     if (!record.empty()) {
-      recorded.set_source("ribo-bench-eval --from " +
-                          std::filesystem::path(from).filename().string() + " --sample " +
+      std::string sources = "--from " + std::filesystem::path(from).filename().string();
+      if (from.empty()) {
+        sources = "--robots";
+        for (const std::string& file : robots_files)
+          sources += " " + std::filesystem::path(file).filename().string();
+      }
+      recorded.set_source("ribo-bench-eval " + sources + " --sample " +
                           std::to_string(record_options.sample) + " --seed " +
                           std::to_string(options.set.seed));
       // Binary, which is a fifth of the text format's size; `protoc --decode` shows it.

@@ -3,49 +3,16 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "common/proto/message_io.h"
 #include "common/util/rng.h"
 #include "ribo/v1/sweep.pb.h"
 
 namespace ribo {
-namespace {
 
 namespace fs = std::filesystem;
 namespace pb = ::ribo::v1;
-
-// A binary message read from a file; `what` names it in the error.
-Status ReadBinaryMessage(const std::string& path, const std::string& what,
-                         google::protobuf::Message* message) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (!in || !message->ParseFromString(bytes.str())) return Error{path + ": not " + what};
-  return Status::Ok();
-}
-
-}  // namespace
-
-Status ReadRecordedRobots(const std::string& path, pb::RecordedRobots* robots) {
-  pb::RecordedRobots read;
-  if (path.ends_with(".pb")) {
-    if (Status parsed = ReadBinaryMessage(path, "a binary ribo.v1.RecordedRobots", &read);
-        !parsed) {
-      return parsed;
-    }
-  } else if (Status parsed = ReadMessageFile(path, &read); !parsed) {
-    return parsed;
-  }
-  for (pb::RecordedRobot& robot : *read.mutable_robots()) *robots->add_robots() = std::move(robot);
-  if (!read.source().empty()) {
-    robots->set_source(robots->source().empty() ? read.source()
-                                                : robots->source() + "; " + read.source());
-  }
-  return Status::Ok();
-}
 
 Result<pb::RecordedRobots> RecordFromSweep(const std::string& dir, const RecordOptions& options) {
   pb::Sweep sweep;
@@ -71,10 +38,11 @@ Result<pb::RecordedRobots> RecordFromSweep(const std::string& dir, const RecordO
   if (error) return Error{dir + "/state: " + error.message()};
   std::sort(files.begin(), files.end());
 
-  std::map<std::string, std::vector<pb::RecordedRobot>> by_treatment;
+  pb::RecordedRobots all;
   for (const fs::path& file : files) {
     pb::RunCheckpoint checkpoint;
-    if (Status read = ReadBinaryMessage(file.string(), "a run checkpoint", &checkpoint); !read) {
+    if (Status read = ReadBinaryMessageFile(file.string(), "a run checkpoint", &checkpoint);
+        !read) {
       return read.failure();
     }
     const auto tail = tails.find(checkpoint.treatment());
@@ -95,24 +63,33 @@ Result<pb::RecordedRobots> RecordFromSweep(const std::string& dir, const RecordO
       *robot.mutable_job()->mutable_genome() = state.population(i).genome();
       robot.mutable_job()->mutable_key()->set_generation(state.generation());
       robot.mutable_job()->mutable_key()->set_individual(static_cast<std::uint32_t>(i));
-      by_treatment[tail->first].push_back(std::move(robot));
+      *all.add_robots() = std::move(robot);
     }
   }
+  return SampleRobots(all, options.sample, options.seed);
+}
+
+pb::RecordedRobots SampleRobots(const pb::RecordedRobots& robots, std::uint32_t sample,
+                                std::uint64_t seed) {
+  std::map<std::string, std::vector<const pb::RecordedRobot*>> by_treatment;
+  for (const pb::RecordedRobot& robot : robots.robots())
+    by_treatment[robot.treatment()].push_back(&robot);
   pb::RecordedRobots out;
-  Rng rng(options.seed);
-  for (auto& [name, robots] : by_treatment) {
-    if (options.sample > 0 && robots.size() > options.sample) {
-      // A seeded partial shuffle; the sample keeps the checkpoints' order.
-      std::vector<std::size_t> order(robots.size());
+  out.set_source(robots.source());
+  Rng rng(seed);
+  for (auto& [name, group] : by_treatment) {
+    if (sample > 0 && group.size() > sample) {
+      // A seeded partial shuffle; the sample keeps the robots' order.
+      std::vector<std::size_t> order(group.size());
       for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-      for (std::size_t i = 0; i < options.sample; ++i) {
+      for (std::size_t i = 0; i < sample; ++i) {
         std::swap(order[i], order[i + rng.Below(order.size() - i)]);
       }
-      order.resize(options.sample);
+      order.resize(sample);
       std::sort(order.begin(), order.end());
-      for (std::size_t i : order) *out.add_robots() = robots[i];
+      for (std::size_t i : order) *out.add_robots() = *group[i];
     } else {
-      for (pb::RecordedRobot& robot : robots) *out.add_robots() = std::move(robot);
+      for (const pb::RecordedRobot* robot : group) *out.add_robots() = *robot;
     }
   }
   return out;

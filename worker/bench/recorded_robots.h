@@ -1,12 +1,14 @@
 // Robots evolution produced, for the evaluation benchmarks: read from a sweep directory's
-// checkpoints (the population each run holds: the one bred after its last generation), or from
-// a RecordedRobots file the repository ships (deploy/bench/).
+// checkpoints (the population each run holds: the one bred after its last generation). The
+// files the repository ships (worker/bench/robots/) are read by ReadRecordedRobots
+// (common/proto/message_io.h).
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "common/proto/message_io.h"
 #include "common/util/result.h"
 #include "ribo/v1/ribo.pb.h"
 
@@ -23,8 +25,9 @@ struct RecordOptions {
 Result<::ribo::v1::RecordedRobots> RecordFromSweep(const std::string& dir,
                                                    const RecordOptions& options);
 
-// Appends the robots of a RecordedRobots file (binary when its name ends in .pb, else text),
-// and its source to the sources read before.
-Status ReadRecordedRobots(const std::string& path, ::ribo::v1::RecordedRobots* robots);
+// `sample` robots of each treatment (0, or at least as many as it has: all), drawn by `seed`
+// and kept in their order; treatments in the order of their names.
+::ribo::v1::RecordedRobots SampleRobots(const ::ribo::v1::RecordedRobots& robots,
+                                        std::uint32_t sample, std::uint64_t seed);
 
 }  // namespace ribo

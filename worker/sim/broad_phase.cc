@@ -17,13 +17,25 @@ bool Overlaps(const Aabb& a, const Aabb& b) {
          b[4] <= a[5];
 }
 
-BroadPhase::BroadPhase(const std::vector<PartBox>& boxes, bool parts_collide)
-    : boxes_(boxes), parts_collide_(parts_collide) {
-  for (std::uint32_t i = 0; i < boxes_.size(); ++i) {
-    if (i == 0 || boxes_[i].part != boxes_[i - 1].part) part_begin_.push_back(i);
+BroadPhase::BroadPhase(const std::vector<PartBox>& boxes, bool parts_collide) {
+  for (std::uint32_t i = 0; i < boxes.size(); ++i) {
+    if (i == 0 || boxes[i].part != boxes[i - 1].part) part_begin_.push_back(i);
   }
-  part_begin_.push_back(static_cast<std::uint32_t>(boxes_.size()));
-  part_bounds_.resize(part_begin_.size() - 1);
+  part_begin_.push_back(static_cast<std::uint32_t>(boxes.size()));
+  const std::size_t parts = part_begin_.size() - 1;
+  part_bounds_.resize(parts);
+  if (!parts_collide) return;
+  for (std::size_t p = 0; p < parts; ++p) {
+    for (std::size_t q = p + 1; q < parts; ++q) {
+      rule_begin_.push_back(rule_pairs_.size());
+      for (std::uint32_t i = part_begin_[p]; i < part_begin_[p + 1]; ++i) {
+        for (std::uint32_t j = part_begin_[q]; j < part_begin_[q + 1]; ++j) {
+          if (BoxesMayTouch(boxes[i], boxes[j])) rule_pairs_.emplace_back(i, j);
+        }
+      }
+    }
+  }
+  rule_begin_.push_back(rule_pairs_.size());
 }
 
 void BroadPhase::FindGrounded(std::span<const Aabb> bounds, double ground_z,
@@ -37,7 +49,7 @@ void BroadPhase::FindGrounded(std::span<const Aabb> bounds, double ground_z,
 void BroadPhase::FindPairs(std::span<const Aabb> bounds,
                            std::vector<std::pair<std::uint32_t, std::uint32_t>>* out) {
   out->clear();
-  if (!parts_collide_) return;
+  if (rule_pairs_.empty()) return;
   const std::size_t parts = part_bounds_.size();
   for (std::size_t p = 0; p < parts; ++p) {
     Aabb& u = part_bounds_[p];
@@ -49,15 +61,13 @@ void BroadPhase::FindPairs(std::span<const Aabb> bounds,
       }
     }
   }
+  std::size_t k = 0;  // The part pair (p, q), counted in order.
   for (std::size_t p = 0; p < parts; ++p) {
-    for (std::size_t q = p + 1; q < parts; ++q) {
+    for (std::size_t q = p + 1; q < parts; ++q, ++k) {
       if (!Overlaps(part_bounds_[p], part_bounds_[q])) continue;
-      for (std::uint32_t i = part_begin_[p]; i < part_begin_[p + 1]; ++i) {
-        for (std::uint32_t j = part_begin_[q]; j < part_begin_[q + 1]; ++j) {
-          if (BoxesMayTouch(boxes_[i], boxes_[j]) && Overlaps(bounds[i], bounds[j])) {
-            out->emplace_back(i, j);
-          }
-        }
+      for (std::size_t c = rule_begin_[k]; c < rule_begin_[k + 1]; ++c) {
+        const auto [i, j] = rule_pairs_[c];
+        if (Overlaps(bounds[i], bounds[j])) out->push_back(rule_pairs_[c]);
       }
     }
   }

@@ -1,6 +1,7 @@
 // BroadPhase: which box pairs, and which boxes and the ground, are worth asking ODE's narrow
 // phase about at one step. Bounding boxes of whole parts first, then of the boxes of parts whose
-// bounds meet, within the collision rule. Pure: bounds in, pairs out; no ODE, no allocation
+// bounds meet, within the collision rule (which depends on the boxes alone, so its pairs are
+// listed once, when the robot is built). Pure: bounds in, pairs out; no ODE, no allocation
 // once the output vectors have grown to their working size.
 #pragma once
 
@@ -32,10 +33,12 @@ class BroadPhase {
                  std::vector<std::pair<std::uint32_t, std::uint32_t>>* out);
 
  private:
-  std::vector<PartBox> boxes_;
   std::vector<std::uint32_t> part_begin_;  // Boxes of part p: [part_begin_[p], part_begin_[p+1]).
-  std::vector<Aabb> part_bounds_;          // Scratch.
-  bool parts_collide_;
+  // The box pairs the collision rule allows, part pair by part pair (p < q, in order), each in
+  // the order of the boxes: those of the k-th part pair are [rule_begin_[k], rule_begin_[k+1]).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> rule_pairs_;
+  std::vector<std::size_t> rule_begin_;
+  std::vector<Aabb> part_bounds_;  // Scratch.
 };
 
 bool Overlaps(const Aabb& a, const Aabb& b);

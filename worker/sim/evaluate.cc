@@ -119,6 +119,8 @@ Evaluation Evaluate(const EvaluationRequest& request, PhaseObserver* observer,
   result.start_com = sim.start_com;
   result.end_com = sim.end_com;
   result.steps_simulated = sim.steps_simulated;
+  result.scenery_contacts = sim.scenery_contacts;
+  result.part_contacts = sim.part_contacts;
   return result;
 }
 

@@ -43,6 +43,8 @@ struct Evaluation {
   Eigen::Vector3d end_com{0, 0, 0};
   std::uint32_t steps_simulated = 0;
   std::optional<SegmentPair> collision;
+  std::uint64_t scenery_contacts = 0;  // Contact joints over all steps (SimulationOutcome).
+  std::uint64_t part_contacts = 0;
 };
 
 // Expected failures are statuses, never exceptions. Deterministic: the same request gives the

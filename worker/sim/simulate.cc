@@ -40,6 +40,7 @@ class ContactMaker {
         dCollide(a, b, static_cast<int>(buffer_.size()), &buffer_[0].geom, sizeof(dContact));
     const dBodyID body_a = dGeomGetBody(a);
     const dBodyID body_b = dGeomGetBody(b);
+    (IsScenery(a) || IsScenery(b) ? scenery_ : between_parts_) += static_cast<std::uint64_t>(n);
     for (int c = 0; c < n; ++c) {
       dContact& contact = buffer_[static_cast<std::size_t>(c)];
       contact.surface.mode = 0;
@@ -49,11 +50,17 @@ class ContactMaker {
     }
   }
 
+  // Contact joints made so far, with scenery and between parts.
+  std::uint64_t scenery() const { return scenery_; }
+  std::uint64_t between_parts() const { return between_parts_; }
+
  private:
   dWorldID world_;
   dJointGroupID group_;
   const PhysicsConfig& physics_;
   std::vector<dContact> buffer_;  // Reused: dCollide fills the geometry, Touch the surface.
+  std::uint64_t scenery_ = 0;
+  std::uint64_t between_parts_ = 0;
 };
 
 // The reference engine's near callback over ODE's hash space.
@@ -340,6 +347,8 @@ void StepScene(OdeScene& scene, const FoldedRibbon& ribbon, const OdeRobot& robo
     }
   }
   outcome.end_com = CenterOfMass(robot.bodies, robot.body_mass);
+  outcome.scenery_contacts = contacts.scenery();
+  outcome.part_contacts = contacts.between_parts();
   outcome.fitness = outcome.status == SimulationStatus::kOk
                         ? TaskFitness(physics.task, outcome.start_com, outcome.end_com)
                         : 0.0;

@@ -30,6 +30,10 @@ struct SimulationOutcome {
   Eigen::Vector3d end_com{0, 0, 0};    // After the last step simulated. m.
   std::uint32_t steps_simulated = 0;
   std::string ode_error;  // ODE's message when ODE itself failed (kUnstable); else empty.
+  // Contact joints made over all steps, with the ground or terrain and between parts: each is
+  // three of QuickStep's constraint rows (docs/performance.md). For benchmarks.
+  std::uint64_t scenery_contacts = 0;
+  std::uint64_t part_contacts = 0;
 };
 
 // Where the simulation spends its time, for benchmarks: the simulation calls Enter as it moves
