@@ -207,7 +207,8 @@ int Main(int argc, char** argv) {
         return 2;
       }
       const std::string name = robot.treatment() + " g" + std::to_string(robot.generation());
-      if (groups.empty() || groups.back().first != name) groups.emplace_back(name, {});
+      if (groups.empty() || groups.back().first != name)
+        groups.emplace_back(name, std::vector<EvaluationRequest>{});
       groups.back().second.push_back(std::move(request).value());
     }
   }
