@@ -141,13 +141,13 @@ void Print(const std::string& name, const Samples& s) {
   const double tail_c = Quantile(s.early_candidate, 0.9);
   const double tail_y = Quantile(s.early_yardstick, 0.9);
   std::printf(
-      "%-7s n=%3zu rejected %3d unstable %2d verdicts differ %d\n"
+      "%-7s n=%3zu rejected %3d unstable %2d verdicts differ %d | baseline mean fitness %.3f\n"
       "        fitness: Spearman %.3f vs %.3f (%s: >= yardstick - 0.05) | median |d| %.3f vs %.3f "
       "= %.2fx (%s: <= 1.25x) | mean d %+.3f vs %+.3f (%s: <= max(2x, 0.1))\n"
       "        centre of mass after %u steps, m: median %.2e vs %.2e (%s: <= 0.1x) | 90th "
       "percentile %.2e vs %.2e (%s: <= 1.25x)\n",
-      name.c_str(), s.baseline.size(), s.rejected, s.unstable, s.verdicts_differ, rank_c, rank_y,
-      Verdict(rank_c >= rank_y - 0.05), diff_c, diff_y, diff_c / diff_y,
+      name.c_str(), s.baseline.size(), s.rejected, s.unstable, s.verdicts_differ, Mean(s.baseline),
+      rank_c, rank_y, Verdict(rank_c >= rank_y - 0.05), diff_c, diff_y, diff_c / diff_y,
       Verdict(diff_c <= 1.25 * diff_y), mean_c, mean_y,
       Verdict(std::fabs(mean_c) <= std::max(2 * std::fabs(mean_y), 0.1)), kEarlySteps, early_c,
       early_y, Verdict(early_c <= 0.1 * early_y), tail_c, tail_y, Verdict(tail_c <= 1.25 * tail_y));
