@@ -19,7 +19,7 @@
 #                     OUT_DIR/endpoint)
 #   RIBO_MASTER_HOST  the name or address workers connect to (default: the master node's
 #                     hostname)
-#   RIBO_MASTER_ARGS, RIBO_WORKER_ARGS  extra options, e.g. RIBO_MASTER_ARGS=--no-cache
+#   RIBO_MASTER_ARGS, RIBO_WORKER_ARGS  extra options, e.g. RIBO_MASTER_ARGS="--max-active-runs 128"
 #
 #SBATCH --job-name=ribo-sweep
 #SBATCH --ntasks=9

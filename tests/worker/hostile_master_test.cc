@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <string>
@@ -110,11 +111,17 @@ TEST(HostileMaster, TheWorkerSurvivesGarbageOversizedFramesAndImpossibleJobs) {
   fault.mutable_fault()->set_reason(std::string(100000, 'r'));
   master.Send(fault);
   // More jobs than its credit of 2: the extra are dropped, the rest answered. Each job takes the
-  // worker a while (20,000 steps), so all six arrive while the first ones still hold its credit,
-  // however fast the machine.
-  for (std::uint32_t i = 10; i < 16; ++i) master.SendJob(i, 20000);
+  // worker a while (5,000 steps), so all six arrive while the first ones still hold its credit,
+  // however fast the machine; and however slow it is, the answers are awaited for three times
+  // as long as the first one took.
+  const auto sent = std::chrono::steady_clock::now();
+  for (std::uint32_t i = 10; i < 16; ++i) master.SendJob(i, 5000);
   int answered = 0;
-  while (auto message = master.Receive(seconds(3))) answered += message->has_result();
+  if (auto first = master.Receive(seconds(120))) answered += first->has_result();
+  const auto one_job =
+      std::chrono::duration_cast<milliseconds>(std::chrono::steady_clock::now() - sent);
+  const milliseconds wait = std::max<milliseconds>(seconds(3), 3 * one_job);
+  while (auto message = master.Receive(wait)) answered += message->has_result();
   EXPECT_GE(answered, 2);
   EXPECT_LE(answered, 3);  // One running, two queued at the most.
   EXPECT_TRUE(worker.running());
