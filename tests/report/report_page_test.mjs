@@ -208,7 +208,12 @@ claim { id: "long-below-on" statement: "300 segments is worse"
 
     const view = await tab.$('#replay-view');
     await view.scrollIntoViewIfNeeded();
-    const shot = await view.screenshot();
+    // The page clipped to the view, not the element's own screenshot: that waits for the element
+    // to hold still over two animation frames, which a playing replay rendered in software on a
+    // loaded machine may not do within its timeout.
+    const box = await view.boundingBox();
+    assert.ok(box && box.width > 0 && box.height > 0, 'the 3D view has no size');
+    const shot = await tab.screenshot({ clip: box, timeout: 120000 });
     if (screenshots) {
       fs.mkdirSync(screenshots, { recursive: true });
       fs.writeFileSync(path.join(screenshots, 'replay.png'), shot);
