@@ -39,10 +39,9 @@ target_compile_definitions(ribo-worker PRIVATE RIBO_VERSION="${PROJECT_VERSION}"
 if(RIBO_BUILD_BENCHMARKS)
   add_library(ribo_bench_patterns STATIC bench/pattern_set.cc bench/recorded_robots.cc)
   target_link_libraries(ribo_bench_patterns PUBLIC ribo_sim ribo_common_proto CLI11::CLI11
-    PRIVATE ribo_warnings)
+    PRIVATE ribo_worker_job ribo_warnings)
   add_executable(ribo-bench-eval bench/eval_bench.cc)
-  target_link_libraries(ribo-bench-eval PRIVATE ribo_bench_patterns ribo_worker_job ribo_warnings)
+  target_link_libraries(ribo-bench-eval PRIVATE ribo_bench_patterns ribo_warnings)
   add_executable(ribo-bench-agreement bench/agreement_bench.cc)
-  target_link_libraries(ribo-bench-agreement PRIVATE ribo_bench_patterns ribo_worker_job
-    ribo_warnings)
+  target_link_libraries(ribo-bench-agreement PRIVATE ribo_bench_patterns ribo_warnings)
 endif()

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,7 @@ using Clock = std::chrono::steady_clock;
 // A genome with the treatment its robot was recorded under.
 struct Decodable {
   Genome genome;
-  const TreatmentPlan* treatment = nullptr;
+  TreatmentPlan treatment;
 };
 
 // The treatment of a recorded job: what decoding needs of its ribbon and simulation.
@@ -59,7 +60,7 @@ double Rate(ParallelFor& pool, const std::vector<Decodable>& all, std::size_t ba
     const std::size_t first = next;
     const std::size_t n = std::min(batch, all.size() - first);
     pool.Run(n, [&](std::size_t i) {
-      keys[first + i] = CacheKeyOfGenome(all[first + i].genome, *all[first + i].treatment);
+      keys[first + i] = CacheKeyOfGenome(all[first + i].genome, all[first + i].treatment);
     });
     decoded += n;
     next = first + n == all.size() ? 0 : first + n;
@@ -96,7 +97,7 @@ int Main(int argc, char** argv) {
       return 2;
     }
   }
-  std::vector<std::unique_ptr<TreatmentPlan>> treatments;
+  std::set<std::string> treatments;
   std::vector<Decodable> all;
   for (const pb::RecordedRobot& robot : recorded.robots()) {
     Result<Genome> genome = GenomeFromProto(robot.job().genome());
@@ -107,13 +108,8 @@ int Main(int argc, char** argv) {
                    (!genome ? genome.error() : treatment.error()).c_str());
       return 2;
     }
-    if (treatments.empty() || treatments.back()->name != treatment->name ||
-        !(treatments.back()->layout == treatment->layout) ||
-        !(treatments.back()->folding == treatment->folding) ||
-        treatments.back()->controller != treatment->controller) {
-      treatments.push_back(std::make_unique<TreatmentPlan>(std::move(treatment).value()));
-    }
-    all.push_back({std::move(genome).value(), treatments.back().get()});
+    treatments.insert(robot.treatment());
+    all.push_back({std::move(genome).value(), std::move(treatment).value()});
   }
   if (all.empty()) {
     std::fprintf(stderr, "ribo-bench-decode: the files hold no robots\n");
@@ -126,7 +122,7 @@ int Main(int argc, char** argv) {
       pools.size(), std::vector<std::optional<std::string>>(all.size()));
   for (std::size_t p = 0; p < pools.size(); ++p) {  // Every key once, before the clock runs.
     pools[p]->Run(all.size(), [&](std::size_t i) {
-      keys[p][i] = CacheKeyOfGenome(all[i].genome, *all[i].treatment);
+      keys[p][i] = CacheKeyOfGenome(all[i].genome, all[i].treatment);
     });
   }
   std::vector<std::vector<double>> rates(pools.size());

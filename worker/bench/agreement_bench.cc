@@ -17,7 +17,7 @@
 #include "common/util/rng.h"
 #include "common/util/sample_statistics.h"
 #include "worker/bench/pattern_set.h"
-#include "worker/evaluate_job.h"
+#include "worker/bench/recorded_robots.h"
 #include "worker/sim/evaluate.h"
 
 namespace ribo {
@@ -199,11 +199,9 @@ int Main(int argc, char** argv) {
       }
     }
     for (const auto& robot : recorded.robots()) {
-      Result<EvaluationRequest> request = RequestFromJob(robot.job());
+      Result<EvaluationRequest> request = RecordedRequest(robot);
       if (!request) {
-        std::fprintf(stderr, "ribo-bench-agreement: %s run %u individual %u: %s\n",
-                     robot.treatment().c_str(), robot.run(), robot.individual(),
-                     request.error().c_str());
+        std::fprintf(stderr, "ribo-bench-agreement: %s\n", request.error().c_str());
         return 2;
       }
       const std::string name = robot.treatment() + " g" + std::to_string(robot.generation());

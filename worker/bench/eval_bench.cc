@@ -25,7 +25,6 @@
 #include "common/util/sample_statistics.h"
 #include "worker/bench/pattern_set.h"
 #include "worker/bench/recorded_robots.h"
-#include "worker/evaluate_job.h"
 #include "worker/sim/evaluate.h"
 
 namespace ribo {
@@ -242,11 +241,9 @@ void BenchRecorded(const ::ribo::v1::RecordedRobots& recorded, const BenchOption
   };
   std::map<std::pair<std::string, std::uint32_t>, Group> groups;
   for (const auto& robot : recorded.robots()) {
-    Result<EvaluationRequest> request = RequestFromJob(robot.job());
+    Result<EvaluationRequest> request = RecordedRequest(robot);
     if (!request) {
-      std::fprintf(stderr, "ribo-bench-eval: %s run %u individual %u: %s\n",
-                   robot.treatment().c_str(), robot.run(), robot.individual(),
-                   request.error().c_str());
+      std::fprintf(stderr, "ribo-bench-eval: %s\n", request.error().c_str());
       continue;
     }
     if (options.physics.engine != request->physics.engine) {

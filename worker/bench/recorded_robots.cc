@@ -8,6 +8,7 @@
 #include "common/proto/message_io.h"
 #include "common/util/rng.h"
 #include "ribo/v1/sweep.pb.h"
+#include "worker/evaluate_job.h"
 
 namespace ribo {
 
@@ -93,6 +94,15 @@ pb::RecordedRobots SampleRobots(const pb::RecordedRobots& robots, std::uint32_t 
     }
   }
   return out;
+}
+
+Result<EvaluationRequest> RecordedRequest(const pb::RecordedRobot& robot) {
+  Result<EvaluationRequest> request = RequestFromJob(robot.job());
+  if (!request) {
+    return request.failure().Within(robot.treatment() + " run " + std::to_string(robot.run()) +
+                                    " individual " + std::to_string(robot.individual()) + ": ");
+  }
+  return request;
 }
 
 }  // namespace ribo

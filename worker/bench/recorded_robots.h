@@ -11,6 +11,7 @@
 #include "common/proto/message_io.h"
 #include "common/util/result.h"
 #include "ribo/v1/ribo.pb.h"
+#include "worker/sim/evaluate.h"
 
 namespace ribo {
 
@@ -29,5 +30,9 @@ Result<::ribo::v1::RecordedRobots> RecordFromSweep(const std::string& dir,
 // and kept in their order; treatments in the order of their names.
 ::ribo::v1::RecordedRobots SampleRobots(const ::ribo::v1::RecordedRobots& robots,
                                         std::uint32_t sample, std::uint64_t seed);
+
+// The request a worker would evaluate for `robot`; an error names the robot (treatment, run,
+// individual).
+Result<EvaluationRequest> RecordedRequest(const ::ribo::v1::RecordedRobot& robot);
 
 }  // namespace ribo

@@ -38,6 +38,7 @@ class ContactMaker {
   void Touch(dGeomID a, dGeomID b) {
     const int n =
         dCollide(a, b, static_cast<int>(buffer_.size()), &buffer_[0].geom, sizeof(dContact));
+    if (n == 0) return;  // Most pairs the broad phase passes do not touch.
     const dBodyID body_a = dGeomGetBody(a);
     const dBodyID body_b = dGeomGetBody(b);
     (IsScenery(a) || IsScenery(b) ? scenery_ : between_parts_) += static_cast<std::uint64_t>(n);
