@@ -13,6 +13,7 @@ add_library(ribo_common STATIC
   ribbon/ribbon_config.cc
   ribbon/seed_genome.cc
   ribbon/self_avoiding.cc
+  sim/hinge_drive.cc
   sim/motor_drive.cc
   sim/physics_config.cc
   sim/terrain.cc

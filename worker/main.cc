@@ -136,7 +136,7 @@ int Export(const ExportOptions& mesh_options, const ribo::RobotOptions& options)
     const ribo::FoldingConfig& folding = folded->request.folding;
     const ribo::RibbonMaterial material{folding.segment_width_m, folding.segment_thickness_m,
                                         folded->request.physics.density_kg_per_m3,
-                                        folded->request.layout.motor_spacing};
+                                        folded->request.layout.motor_spacing, folding.geometry};
     const auto steps = ribo::PrintSequence(folded->pattern, material.motor_spacing, folding);
     const auto written =
         WriteOutput(mesh_options.out, format == "bend" ? ribo::PrintCsv(steps, material)

@@ -183,9 +183,9 @@ Result<Network> Network::Compile(const Genome& genome) {
 }
 
 void Network::Activate(std::span<const double> inputs, std::span<double> outputs,
-                       double output_slope) {
+                       double output_slope, double bias) {
   std::copy(inputs.begin(), inputs.end(), values_.begin());
-  std::fill_n(values_.begin() + static_cast<std::ptrdiff_t>(num_inputs_), num_bias_, 1.0);
+  std::fill_n(values_.begin() + static_cast<std::ptrdiff_t>(num_inputs_), num_bias_, bias);
   for (const Unit& unit : units_) {
     double sum = 0.0;
     for (std::uint32_t i = unit.first_link; i < unit.end_link; ++i) {

@@ -25,12 +25,13 @@ class Network {
   // The output node genes, in node id order.
   std::span<const NodeGene> output_nodes() const { return output_nodes_; }
 
-  // Sets the inputs (in node id order), the bias nodes to 1, and computes every node once in
-  // topological order. The output nodes' sigmoids have slope `output_slope`, the hidden nodes'
-  // kNeatSigmoidSlope. REQUIRES: inputs.size() == num_inputs(), outputs.size() ==
-  // num_outputs(). Not thread-safe: uses the network's own scratch values.
+  // Sets the inputs (in node id order), the bias nodes to `bias` (NEAT's 1 unless a user feeds
+  // them otherwise), and computes every node once in topological order. The output nodes'
+  // sigmoids have slope `output_slope`, the hidden nodes' kNeatSigmoidSlope. REQUIRES:
+  // inputs.size() == num_inputs(), outputs.size() == num_outputs(). Not thread-safe: uses the
+  // network's own scratch values.
   void Activate(std::span<const double> inputs, std::span<double> outputs,
-                double output_slope = kNeatSigmoidSlope);
+                double output_slope = kNeatSigmoidSlope, double bias = 1.0);
 
  private:
   struct Link {

@@ -259,6 +259,26 @@ Result<FoldingConfig> FoldingFromProto(const pb::SimulationSpec& message) {
   folding.fold_threshold = message.fold_threshold();
   folding.overlap_tolerance_m = message.overlap_tolerance_m();
   folding.output_sigmoid_slope = message.output_sigmoid_slope();
+  switch (message.fold_geometry()) {
+    case pb::PERPENDICULAR:
+      folding.geometry = FoldGeometry::kPerpendicular;
+      break;
+    case pb::DIAGONAL_CREASE:
+      folding.geometry = FoldGeometry::kDiagonalCrease;
+      break;
+    default:
+      return Error{"simulation.fold_geometry must be PERPENDICULAR or DIAGONAL_CREASE"};
+  }
+  switch (message.bias_input()) {
+    case pb::CONSTANT:
+      folding.bias_input = BiasInput::kConstant;
+      break;
+    case pb::ABS_POSITION:
+      folding.bias_input = BiasInput::kAbsPosition;
+      break;
+    default:
+      return Error{"simulation.bias_input must be CONSTANT or ABS_POSITION"};
+  }
   if (Status problem = ValidateFolding(folding); !problem)
     return problem.failure().Within("simulation.");
   return folding;
@@ -272,6 +292,10 @@ void FoldingToProto(const FoldingConfig& folding, pb::SimulationSpec* message) {
   message->set_fold_threshold(folding.fold_threshold);
   message->set_overlap_tolerance_m(folding.overlap_tolerance_m);
   message->set_output_sigmoid_slope(folding.output_sigmoid_slope);
+  // Set only when not the default, so that the messages of existing sweeps keep their bytes.
+  if (folding.geometry == FoldGeometry::kDiagonalCrease)
+    message->set_fold_geometry(pb::DIAGONAL_CREASE);
+  if (folding.bias_input == BiasInput::kAbsPosition) message->set_bias_input(pb::ABS_POSITION);
 }
 
 Result<Controller> ControllerFromProto(pb::Controller controller) {
@@ -341,6 +365,16 @@ Result<PhysicsConfig> PhysicsFromProto(const pb::SimulationSpec& m) {
   Result<Controller> controller = ControllerFromProto(m.controller());
   if (!controller) return controller.failure().Within("simulation.controller: ");
   c.controller = *controller;
+  switch (m.drive()) {
+    case pb::ANGLE_TARGET:
+      c.drive = Drive::kAngleTarget;
+      break;
+    case pb::VELOCITY_SINE:
+      c.drive = Drive::kVelocitySine;
+      break;
+    default:
+      return Error{"simulation.drive must be ANGLE_TARGET or VELOCITY_SINE"};
+  }
   switch (m.terrain()) {
     case pb::FLAT:
       c.terrain.kind = TerrainKind::kFlat;
@@ -397,6 +431,8 @@ void PhysicsToProto(const PhysicsConfig& c, pb::SimulationSpec* m) {
   m->set_ode_seed(c.ode_seed);
   m->set_engine(c.engine == SimulationEngine::kReference ? pb::REFERENCE : pb::FAST);
   m->set_controller(c.controller == Controller::kCppnPhase ? pb::CPPN_PHASE : pb::ANTIPHASE);
+  // Set only when not the default, so that the messages of existing sweeps keep their bytes.
+  if (c.drive == Drive::kVelocitySine) m->set_drive(pb::VELOCITY_SINE);
   m->set_terrain(c.terrain.kind == TerrainKind::kRough   ? pb::ROUGH
                  : c.terrain.kind == TerrainKind::kSteps ? pb::STEPS
                                                          : pb::FLAT);

@@ -16,6 +16,17 @@ CppnInputs InputsAt(std::uint32_t position, std::uint32_t segments) {
   return {x, std::fabs(x)};
 }
 
+CppnReading ReadingOf(const FoldingConfig& folding) {
+  return CppnReading{folding.output_sigmoid_slope, folding.bias_input};
+}
+
+void QueryAt(Network& network, const CppnInputs& in, const CppnReading& reading,
+             std::span<double> outputs) {
+  const std::array<double, kRibbonInputs> inputs{in.x, in.d};
+  const double bias = reading.bias == BiasInput::kAbsPosition ? in.d : 1.0;
+  network.Activate(inputs, outputs, reading.output_slope, bias);
+}
+
 Fold FoldFromOutputs(double ud, double lr, double threshold) {
   if (!std::isfinite(ud)) ud = 0.0;
   if (!std::isfinite(lr)) lr = 0.0;
@@ -65,20 +76,20 @@ Status CheckRibbonNetwork(const Network& network, const RibbonLayout& layout,
   return Status::Ok();
 }
 
-std::uint32_t QueryRibbonLength(Network& network, const RibbonLayout& layout, double output_slope) {
+std::uint32_t QueryRibbonLength(Network& network, const RibbonLayout& layout,
+                                const CppnReading& reading) {
   if (!layout.variable) return layout.segments;
   std::array<double, kMaxRibbonOutputs> out{};
   const std::span<double> outputs(out.data(), network.num_outputs());
-  const std::array<double, kRibbonInputs> origin{0.0, 0.0};
-  network.Activate(origin, outputs, output_slope);
+  QueryAt(network, CppnInputs{0.0, 0.0}, reading, outputs);
   return LengthFromOutput(out[2], *layout.variable, layout.motor_spacing);
 }
 
 FoldPattern DecodeRibbon(Network& network, const RibbonLayout& layout, double fold_threshold,
-                         double output_slope) {
-  const std::uint32_t segments = QueryRibbonLength(network, layout, output_slope);
+                         const CppnReading& reading) {
+  const std::uint32_t segments = QueryRibbonLength(network, layout, reading);
   FoldPattern pattern(segments, Fold::kNone);
-  QueryRibbonFolds(network, layout, segments, output_slope,
+  QueryRibbonFolds(network, layout, segments, reading,
                    [&](std::uint32_t p, double ud, double lr) {
                      pattern[p] = FoldFromOutputs(ud, lr, fold_threshold);
                    });
@@ -86,7 +97,7 @@ FoldPattern DecodeRibbon(Network& network, const RibbonLayout& layout, double fo
 }
 
 std::vector<MotorDrive> QueryMotorDrives(Network& network, const RibbonLayout& layout,
-                                         std::uint32_t segments, double output_slope) {
+                                         std::uint32_t segments, const CppnReading& reading) {
   const std::uint32_t k = layout.motor_spacing;
   const std::uint32_t motors = MotorCount(segments, k);
   std::array<double, kMaxRibbonOutputs> out{};
@@ -95,9 +106,7 @@ std::vector<MotorDrive> QueryMotorDrives(Network& network, const RibbonLayout& l
   std::vector<MotorDrive> drives;
   drives.reserve(motors);
   for (std::uint32_t j = 0; j < motors; ++j) {
-    const CppnInputs in = InputsAt((j + 1) * k, segments);
-    const std::array<double, kRibbonInputs> inputs{in.x, in.d};
-    network.Activate(inputs, outputs, output_slope);
+    QueryAt(network, InputsAt((j + 1) * k, segments), reading, outputs);
     drives.push_back(DriveFromOutputs(out[phase], out[phase + 1]));
   }
   return drives;

@@ -32,6 +32,17 @@ struct CppnInputs {
 };
 CppnInputs InputsAt(std::uint32_t position, std::uint32_t segments);
 
+// How the printer reads the CPPN: its outputs' sigmoid slope and what its bias node carries.
+struct CppnReading {
+  double output_slope = kNeatSigmoidSlope;  // FoldingConfig::output_sigmoid_slope.
+  BiasInput bias = BiasInput::kConstant;    // FoldingConfig::bias_input.
+};
+CppnReading ReadingOf(const FoldingConfig& folding);
+
+// Queries the network at `in` with the reading's bias value (1, or |x| = d).
+void QueryAt(Network& network, const CppnInputs& in, const CppnReading& reading,
+             std::span<double> outputs);
+
 // The fold of the larger of |ud|, |lr| when it exceeds the threshold; a tie goes to lr, as the
 // paper's rule reads ("if |ud| > |lr|" folds up or down). A non-finite output counts as 0.
 Fold FoldFromOutputs(double ud, double lr, double threshold);
@@ -49,35 +60,33 @@ Status CheckRibbonNetwork(const Network& network, const RibbonLayout& layout,
 
 // The length the CPPN chooses: the layout's fixed length, or for a variable layout its output
 // m queried once at x = d = 0. REQUIRES: CheckRibbonNetwork passes for the layout.
-std::uint32_t QueryRibbonLength(Network& network, const RibbonLayout& layout, double output_slope);
+std::uint32_t QueryRibbonLength(Network& network, const RibbonLayout& layout,
+                                const CppnReading& reading);
 
 // Queries the CPPN at every position p >= 1 of a ribbon of `segments` that is not a motor
 // boundary, in order, calling at(p, ud, lr) with its fold outputs.
 template <class At>
 void QueryRibbonFolds(Network& network, const RibbonLayout& layout, std::uint32_t segments,
-                      double output_slope, At&& at) {
+                      const CppnReading& reading, At&& at) {
   std::array<double, kMaxRibbonOutputs> out{};
   const std::span<double> outputs(out.data(), network.num_outputs());
   for (std::uint32_t p = 1; p < segments; ++p) {
     if (p % layout.motor_spacing == 0) continue;  // Control elements are never bent.
-    const CppnInputs in = InputsAt(p, segments);
-    const std::array<double, kRibbonInputs> inputs{in.x, in.d};
-    network.Activate(inputs, outputs, output_slope);
+    QueryAt(network, InputsAt(p, segments), reading, outputs);
     at(p, out[0], out[1]);
   }
 }
 
 // Decodes the whole ribbon: its length (queried once at x = d = 0 for variable length), then a
-// fold for every position p >= 1 that is not a motor boundary. The outputs' sigmoids have slope
-// `output_slope` (FoldingConfig::output_sigmoid_slope).
+// fold for every position p >= 1 that is not a motor boundary, read as `reading` says.
 // REQUIRES: ValidateLayout(layout) and CheckRibbonNetwork pass.
 FoldPattern DecodeRibbon(Network& network, const RibbonLayout& layout, double fold_threshold,
-                         double output_slope = kNeatSigmoidSlope);
+                         const CppnReading& reading = {});
 
 // The drive of every motor of a ribbon of `segments` (Controller::kCppnPhase): the CPPN's last
 // two outputs queried at motor j's boundary position (j + 1) * k, through DriveFromOutputs.
 // REQUIRES: CheckRibbonNetwork(network, layout, Controller::kCppnPhase) passes.
 std::vector<MotorDrive> QueryMotorDrives(Network& network, const RibbonLayout& layout,
-                                         std::uint32_t segments, double output_slope);
+                                         std::uint32_t segments, const CppnReading& reading);
 
 }  // namespace ribo

@@ -8,24 +8,36 @@
 
 namespace ribo {
 
-std::array<Eigen::Matrix3d, 5> FoldTurns(double fold_angle_deg) {
+std::array<Eigen::Matrix3d, 5> FoldTurns(double fold_angle_deg, FoldGeometry geometry) {
   const double angle = fold_angle_deg * std::numbers::pi / 180.0;
   // Rotations in the turtle's own frame, applied on the right: R' = R * turn.
+  const Eigen::Vector3d f_axis = Eigen::Vector3d::UnitX();
   const Eigen::Vector3d l_axis = Eigen::Vector3d::UnitY();
   const Eigen::Vector3d n_axis = Eigen::Vector3d::UnitZ();
+  const Eigen::Matrix3d up = Eigen::AngleAxisd(-angle, l_axis).toRotationMatrix();
+  const Eigen::Matrix3d down = Eigen::AngleAxisd(angle, l_axis).toRotationMatrix();
+  if (geometry == FoldGeometry::kPerpendicular) {
+    return {
+        Eigen::Matrix3d::Identity(), up, down,
+        Eigen::AngleAxisd(angle, n_axis).toRotationMatrix(),   // Left: f towards +l.
+        Eigen::AngleAxisd(-angle, n_axis).toRotationMatrix(),  // Right: f towards -l.
+    };
+  }
+  // A crease along a diagonal folds the next segment out of the plane towards +n, as up does,
+  // and so sideways: f goes to (1 + cos a)/2 f +- (1 - cos a)/2 l + sin(a)/sqrt 2 n.
+  const Eigen::Vector3d left_crease = (f_axis + l_axis).normalized();
+  const Eigen::Vector3d right_crease = (f_axis - l_axis).normalized();
   return {
-      Eigen::Matrix3d::Identity(),
-      Eigen::AngleAxisd(-angle, l_axis).toRotationMatrix(),  // Up: f towards +n.
-      Eigen::AngleAxisd(angle, l_axis).toRotationMatrix(),   // Down: f towards -n.
-      Eigen::AngleAxisd(angle, n_axis).toRotationMatrix(),   // Left: f towards +l.
-      Eigen::AngleAxisd(-angle, n_axis).toRotationMatrix(),  // Right: f towards -l.
+      Eigen::Matrix3d::Identity(), up, down,
+      Eigen::AngleAxisd(-angle, left_crease).toRotationMatrix(),  // Left: f towards +l, +n.
+      Eigen::AngleAxisd(angle, right_crease).toRotationMatrix(),  // Right: f towards -l, +n.
   };
 }
 
 FoldedRibbon FoldRibbon(const FoldPattern& pattern, std::uint32_t motor_spacing,
                         const FoldingConfig& folding) {
   const double length = folding.segment_length_m;
-  const std::array<Eigen::Matrix3d, 5> turn = FoldTurns(folding.fold_angle_deg);
+  const std::array<Eigen::Matrix3d, 5> turn = FoldTurns(folding.fold_angle_deg, folding.geometry);
 
   FoldedRibbon ribbon;
   ribbon.motor_spacing = motor_spacing;

@@ -36,13 +36,15 @@ struct FoldedRibbon {
 };
 
 // The printer's turns in its own frame, applied on the right (R' = R * turn), by Fold: none,
-// then up and down about l (f towards +n, -n), left and right about n (f towards +l, -l).
-std::array<Eigen::Matrix3d, 5> FoldTurns(double fold_angle_deg);
+// then up and down about l (f towards +n, -n), then left and right, which turn f towards +l and
+// -l: about n (kPerpendicular), or as creases along the diagonals (f + l)/sqrt 2 and
+// (f - l)/sqrt 2 that fold the next segment towards +n, as up does (kDiagonalCrease;
+// docs/model.md "Geometry").
+std::array<Eigen::Matrix3d, 5> FoldTurns(double fold_angle_deg, FoldGeometry geometry);
 
 // Lays the segments end to end from the origin, starting with f = +x, l = +y, n = +z. A fold
-// before segment p rotates the frame: up and down turn f towards +n and -n about l, left and
-// right turn f towards +l and -l about n. REQUIRES: pattern.size() is a positive multiple of
-// motor_spacing.
+// before segment p rotates the frame by its turn (FoldTurns) about the boundary where segment p
+// starts. REQUIRES: pattern.size() is a positive multiple of motor_spacing.
 FoldedRibbon FoldRibbon(const FoldPattern& pattern, std::uint32_t motor_spacing,
                         const FoldingConfig& folding);
 

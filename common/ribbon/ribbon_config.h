@@ -20,6 +20,19 @@ enum class FoldingMode : std::uint8_t {
   kSelfAvoiding,  // A fold that would collide gives way to the next most desired one.
 };
 
+// How a left or right fold turns the ribbon (docs/model.md "Geometry"). Up and down turn about
+// the width axis l in both.
+enum class FoldGeometry : std::uint8_t {
+  kPerpendicular,   // Left and right turn about the normal n: the ribbon bends in its plane.
+  kDiagonalCrease,  // Left and right crease along an in-plane diagonal, (f + l) or (f - l).
+};
+
+// What the CPPN's bias node carries (docs/model.md "CPPN").
+enum class BiasInput : std::uint8_t {
+  kConstant,     // 1, NEAT's bias.
+  kAbsPosition,  // |x|, as the authors' simulator feeds its node labelled bias.
+};
+
 // The longest ribbon a layout may ask for. An input sanity limit, not a model number: 33 times
 // the paper's longest ribbon (300 segments), so that a mistyped length is an error instead of
 // an allocation that fails or a decode that never ends.
@@ -51,6 +64,8 @@ struct FoldingConfig {
   double fold_threshold = 0.4;         // An output folds only when its magnitude exceeds this.
   double overlap_tolerance_m = 0.001;  // Boxes that only touch (or overlap less) don't collide.
   double output_sigmoid_slope = 4.9;   // s of the outputs' bipolar sigmoid 2/(1+e^(-s x)) - 1.
+  FoldGeometry geometry = FoldGeometry::kPerpendicular;
+  BiasInput bias_input = BiasInput::kConstant;
 
   bool operator==(const FoldingConfig&) const = default;
 };

@@ -30,7 +30,7 @@ SelfAvoidingFolds FoldSelfAvoiding(const std::vector<std::array<Fold, 5>>& choic
                                    std::uint32_t motor_spacing, const FoldingConfig& folding) {
   const std::uint32_t k = motor_spacing;
   const auto segments = static_cast<std::uint32_t>(choices.size());
-  const std::array<Eigen::Matrix3d, 5> turn = FoldTurns(folding.fold_angle_deg);
+  const std::array<Eigen::Matrix3d, 5> turn = FoldTurns(folding.fold_angle_deg, folding.geometry);
   const double length = folding.segment_length_m;
   const Eigen::Vector3d half(length / 2, folding.segment_width_m / 2,
                              folding.segment_thickness_m / 2);
@@ -86,11 +86,11 @@ SelfAvoidingFolds FoldSelfAvoiding(const std::vector<std::array<Fold, 5>>& choic
 FoldPattern DesignFolds(Network& network, const RibbonLayout& layout, const FoldingConfig& folding,
                         std::vector<Fallback>* fallbacks) {
   if (layout.folding == FoldingMode::kAsDesigned || layout.collisions == CollisionMode::kOff) {
-    return DecodeRibbon(network, layout, folding.fold_threshold, folding.output_sigmoid_slope);
+    return DecodeRibbon(network, layout, folding.fold_threshold, ReadingOf(folding));
   }
-  const std::uint32_t segments = QueryRibbonLength(network, layout, folding.output_sigmoid_slope);
+  const std::uint32_t segments = QueryRibbonLength(network, layout, ReadingOf(folding));
   std::vector<std::array<Fold, 5>> choices(segments, std::array<Fold, 5>{});
-  QueryRibbonFolds(network, layout, segments, folding.output_sigmoid_slope,
+  QueryRibbonFolds(network, layout, segments, ReadingOf(folding),
                    [&](std::uint32_t p, double ud, double lr) {
                      choices[p] = RankedFolds(ud, lr, folding.fold_threshold);
                    });

@@ -30,6 +30,15 @@ enum class SimulationEngine : std::uint8_t {
 inline constexpr std::uint32_t kMaxSteps = 1000000;
 inline constexpr std::uint32_t kMaxQuickstepIterations = 1000;
 
+// How a hinge motor follows its sine (docs/model.md "Actuation").
+enum class Drive : std::uint8_t {
+  // The sine is an angle target: velocity = servo_gain * (clamp(A sin, +-limit) - angle).
+  kAngleTarget,
+  // The sine is the motor's velocity, A sin in rad/s (times the drive's limit scale), under the
+  // same maximum torque and joint stops; target_limit_deg and servo_gain_per_s are unused.
+  kVelocitySine,
+};
+
 struct PhysicsConfig {
   double density_kg_per_m3 = 0.1;  // Of every segment (paper, Table 1).
 
@@ -37,6 +46,7 @@ struct PhysicsConfig {
   // the paper's antiphase gait; with kCppnPhase the CPPN sets each hinge's phase and limit
   // scale instead (motor_drive.h), and phase_offset_rad is unused.
   Controller controller = Controller::kAntiphase;
+  Drive drive = Drive::kAngleTarget;
   double amplitude_rad = 5.0;                    // The paper's "5 sin(t)".
   double angular_frequency_rad_per_step = 0.03;  // w.
   double phase_offset_rad = std::numbers::pi;    // Consecutive hinges in antiphase.

@@ -34,7 +34,7 @@ std::optional<std::string> CacheKeyOfGenome(const Genome& genome, const Treatmen
   if (treatment.controller != Controller::kCppnPhase) return CacheKey(pattern, nullptr);
   const std::vector<MotorDrive> drives = QueryMotorDrives(
       network.value(), treatment.layout, static_cast<std::uint32_t>(pattern.size()),
-      treatment.folding.output_sigmoid_slope);
+      ReadingOf(treatment.folding));
   return CacheKey(pattern, &drives);
 }
 

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -80,8 +81,8 @@ TEST(Decode, OutputSlopeDecidesWhetherAWeakOutputFolds) {
   ASSERT_LT(2.0 / (1.0 + std::exp(-0.49)) - 1.0, 0.4);
   ASSERT_GT(2.0 / (1.0 + std::exp(-1.0)) - 1.0, 0.4);
   EXPECT_EQ(FormatFoldPattern(DecodeRibbon(net.value(), layout, 0.4)), std::string(30, '.'));
-  EXPECT_EQ(FormatFoldPattern(DecodeRibbon(net.value(), layout, 0.4, 4.9)), std::string(30, '.'));
-  EXPECT_EQ(FormatFoldPattern(DecodeRibbon(net.value(), layout, 0.4, 10.0)),
+  EXPECT_EQ(FormatFoldPattern(DecodeRibbon(net.value(), layout, 0.4, CppnReading{4.9})), std::string(30, '.'));
+  EXPECT_EQ(FormatFoldPattern(DecodeRibbon(net.value(), layout, 0.4, CppnReading{10.0})),
             ".UUUUUUUUU.UUUUUUUUU.UUUUUUUUU");
 }
 
@@ -190,7 +191,7 @@ TEST(Decode, MotorDrivesAreQueriedAtEachBoundary) {
   RibbonLayout layout;
   layout.segments = 60;
   layout.motor_spacing = 15;
-  const std::vector<MotorDrive> drives = QueryMotorDrives(net.value(), layout, 60, 4.9);
+  const std::vector<MotorDrive> drives = QueryMotorDrives(net.value(), layout, 60, CppnReading{});
   ASSERT_EQ(drives.size(), 3u);
   const auto bipolar = [](double x) { return 2.0 / (1.0 + std::exp(-4.9 * x)) - 1.0; };
   for (std::uint32_t j = 0; j < 3; ++j) {
@@ -201,6 +202,36 @@ TEST(Decode, MotorDrivesAreQueriedAtEachBoundary) {
   }
   // Motor 1 sits at the ribbon's centre, x = 0: phase output 0, phase pi.
   EXPECT_NEAR(drives[1].phase_rad, std::numbers::pi, 1e-12);
+}
+
+TEST(Decode, TheAbsPositionBiasCarriesTheDistanceInput) {
+  // Bias -> ud with weight w read as |x| folds as d -> ud with weight w read with the constant
+  // bias (whose links then weigh 0); with the constant bias it folds everywhere alike.
+  constexpr double kWeight = 0.6;
+  const auto weighted = [](std::uint32_t from) {
+    Genome genome = RibbonSeedGenome(false, 0.0);
+    for (ConnectionGene& c : genome.connections) {
+      if (c.from == from && c.to == kNodeUpDown) c.weight = kWeight;
+    }
+    return genome;
+  };
+  Result<Network> from_bias = Network::Compile(weighted(kNodeBias));
+  Result<Network> from_d = Network::Compile(weighted(kNodeD));
+  ASSERT_TRUE(from_bias.ok() && from_d.ok());
+  RibbonLayout layout;
+  layout.segments = 60;
+  layout.motor_spacing = 10;
+  const CppnReading abs_position{kNeatSigmoidSlope, BiasInput::kAbsPosition};
+  const FoldPattern read_abs = DecodeRibbon(from_bias.value(), layout, 0.4, abs_position);
+  EXPECT_EQ(read_abs, DecodeRibbon(from_d.value(), layout, 0.4));
+  // Near the centre |x| is small, so fewer positions fold than with a constant 1.
+  const std::string constant = FormatFoldPattern(DecodeRibbon(from_bias.value(), layout, 0.4));
+  const std::string abs = FormatFoldPattern(read_abs);
+  EXPECT_EQ(std::count(constant.begin(), constant.end(), 'U'), 54);
+  EXPECT_LT(std::count(abs.begin(), abs.end(), 'U'), 54);
+  EXPECT_GT(std::count(abs.begin(), abs.end(), 'U'), 0);
+  EXPECT_EQ(abs[30 - 1], '.');  // |x| = 1/30 beside the centre.
+  EXPECT_EQ(abs[1], 'U');       // |x| = 29/30 near the end.
 }
 
 TEST(MotorDrive, OutputsMapOntoPhaseAndLimitScale) {

@@ -60,6 +60,49 @@ TEST(Geometry, EachFoldTurnsTheFeedDirectionBy45Degrees) {
   EXPECT_TRUE(feed_after('R').isApprox(Eigen::Vector3d(c, -c, 0)));
 }
 
+FoldingConfig Creased() {
+  FoldingConfig folding;
+  folding.geometry = FoldGeometry::kDiagonalCrease;
+  return folding;
+}
+
+TEST(Geometry, DiagonalCreasesTurnSidewaysAndOutOfThePlane) {
+  // A crease along (f +- l)/sqrt 2 by 45 degrees: f goes to (1 + c)/2 f +- (1 - c)/2 l + s/sqrt 2 n
+  // with c = cos 45, s = sin 45; up and down are those of the perpendicular geometry.
+  const double c = std::sqrt(0.5);
+  const auto frame_after = [](char fold, const FoldingConfig& folding) {
+    const std::string text = testing::PatternWith(10, {{1, fold}});
+    return FoldRibbon(Parse(text, 10), 10, folding).segments[1].axes;
+  };
+  const Eigen::Vector3d left((1 + c) / 2, (1 - c) / 2, 0.5);
+  const Eigen::Vector3d right((1 + c) / 2, -(1 - c) / 2, 0.5);
+  EXPECT_TRUE(frame_after('L', Creased()).col(0).isApprox(left));
+  EXPECT_TRUE(frame_after('R', Creased()).col(0).isApprox(right));
+  for (char fold : {'U', 'D'}) {
+    EXPECT_TRUE(frame_after(fold, Creased()).isApprox(frame_after(fold, FoldingConfig{})));
+  }
+  // The crease itself is the rotation's axis: it lies in both segments' planes.
+  const Eigen::Vector3d crease = Eigen::Vector3d(1, 1, 0).normalized();
+  EXPECT_TRUE((frame_after('L', Creased()) * crease).isApprox(crease));
+  EXPECT_NEAR(frame_after('L', Creased()).col(2).dot(crease), 0.0, 1e-12);
+}
+
+TEST(Geometry, EightEqualFoldsCloseIntoAnOctagonFlatButIntoAHelixCreased) {
+  // Eight identical folds turn the frame once around. About an axis perpendicular to the feed
+  // the ribbon comes back onto itself; about a diagonal it advances 8 L / sqrt 2 along it.
+  std::string text(30, '.');
+  for (std::uint32_t p = 1; p <= 8; ++p) text[p] = 'L';
+  const FoldPattern pattern = Parse(text, 30);
+  const FoldedRibbon flat = FoldRibbon(pattern, 30, FoldingConfig{});
+  EXPECT_LT((flat.segments[8].center - flat.segments[0].center).norm(), 1e-12);
+  EXPECT_TRUE(flat.segments[8].axes.isApprox(flat.segments[0].axes, 1e-12));
+  const FoldedRibbon creased = FoldRibbon(pattern, 30, Creased());
+  EXPECT_TRUE(creased.segments[8].axes.isApprox(creased.segments[0].axes, 1e-12));
+  const Eigen::Vector3d advance = creased.segments[8].center - creased.segments[0].center;
+  EXPECT_NEAR(advance.norm(), 8 * 0.5 / std::sqrt(2.0), 1e-12);
+  EXPECT_TRUE(advance.normalized().isApprox(Eigen::Vector3d(1, 1, 0).normalized(), 1e-12));
+}
+
 TEST(Geometry, SegmentsStartWhereThePreviousEnded) {
   const FoldedRibbon ribbon =
       FoldRibbon(Parse(testing::PatternWith(30, {{3, 'U'}, {4, 'L'}, {17, 'R'}, {22, 'D'}}), 10),
@@ -83,12 +126,20 @@ TEST(Geometry, FourLeftFoldsTurnTheRibbonBack) {
   EXPECT_NEAR(ribbon.segments[15].center.y(), 0.5 * (1 + std::sqrt(2.0)), 1e-12);
 }
 
-TEST(Geometry, MirroredPatternGivesMirroredGeometry) {
+class GeometryMirror : public ::testing::TestWithParam<FoldGeometry> {};
+
+INSTANTIATE_TEST_SUITE_P(BothGeometries, GeometryMirror,
+                         ::testing::Values(FoldGeometry::kPerpendicular,
+                                           FoldGeometry::kDiagonalCrease));
+
+TEST_P(GeometryMirror, MirroredPatternGivesMirroredGeometry) {
   const std::string text = testing::PatternWith(
       60, {{2, 'L'}, {5, 'U'}, {7, 'R'}, {11, 'L'}, {12, 'D'}, {33, 'R'}, {47, 'L'}});
   const FoldPattern pattern = Parse(text, 10);
-  const FoldedRibbon a = FoldRibbon(pattern, 10, FoldingConfig{});
-  const FoldedRibbon b = FoldRibbon(MirrorLeftRight(pattern), 10, FoldingConfig{});
+  FoldingConfig folding;
+  folding.geometry = GetParam();
+  const FoldedRibbon a = FoldRibbon(pattern, 10, folding);
+  const FoldedRibbon b = FoldRibbon(MirrorLeftRight(pattern), 10, folding);
   const Eigen::Vector3d flip(1, -1, 1);
   // Reflected in the xz plane, the right-handed frame (f, l, n) becomes (M f, -M l, M n): the
   // width axis, and with it every hinge axis, changes sign so that the frame stays right-handed.

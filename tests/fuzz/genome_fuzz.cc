@@ -19,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!network) return 0;
   ribo::RibbonLayout layout;
   if (ribo::CheckRibbonNetwork(*network, layout, ribo::Controller::kAntiphase).ok()) {
-    (void)ribo::DecodeRibbon(*network, layout, 0.4, 4.9);
+    (void)ribo::DecodeRibbon(*network, layout, 0.4);
   }
   return 0;
 }

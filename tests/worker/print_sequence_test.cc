@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -38,6 +39,21 @@ struct Turtle {
       const double s = towards == "left" ? 1.0 : -1.0;
       f = std::cos(a) * old_f + s * std::sin(a) * l;
       l = std::cos(a) * l - s * std::sin(a) * old_f;
+    } else if (towards == "left-crease" || towards == "right-crease") {
+      // The documented crease: the frame turns about the diagonal (f + l)/sqrt 2 (left) or
+      // (f - l)/sqrt 2 (right) by the angle whose sense takes f towards +n.
+      const Eigen::Vector3d k = (f + (towards == "left-crease" ? 1.0 : -1.0) * l).normalized();
+      const auto turn = [&](const Eigen::Vector3d& v, double angle) {  // Rodrigues' formula.
+        return (std::cos(angle) * v + std::sin(angle) * k.cross(v) +
+                (1 - std::cos(angle)) * k.dot(v) * k)
+            .eval();
+      };
+      const double angle = turn(f, a).dot(n) > 0 ? a : -a;
+      const Eigen::Vector3d new_l = turn(l, angle);
+      const Eigen::Vector3d new_n = turn(n, angle);
+      f = turn(f, angle);
+      l = new_l;
+      n = new_n;
     }
   }
   void Feed(double length) {
@@ -60,11 +76,25 @@ FoldPattern Pattern(std::uint64_t seed, std::uint32_t segments, std::uint32_t sp
   return RandomFoldPattern(rng, segments, spacing, 0.3);
 }
 
-TEST(PrintSequence, TheCsvReplayedGivesTheFoldedPoses) {
-  const FoldingConfig folding;
+class PrintSequenceGeometry : public ::testing::TestWithParam<FoldGeometry> {};
+
+INSTANTIATE_TEST_SUITE_P(BothGeometries, PrintSequenceGeometry,
+                         ::testing::Values(FoldGeometry::kPerpendicular,
+                                           FoldGeometry::kDiagonalCrease));
+
+RibbonMaterial MaterialOf(FoldGeometry geometry) {
+  RibbonMaterial material;
+  material.geometry = geometry;
+  return material;
+}
+
+TEST_P(PrintSequenceGeometry, TheCsvReplayedGivesTheFoldedPoses) {
+  FoldingConfig folding;
+  folding.geometry = GetParam();
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const FoldPattern pattern = Pattern(seed, 150, 10);
-    const std::string csv = PrintCsv(PrintSequence(pattern, 10, folding), RibbonMaterial{});
+    const std::string csv =
+        PrintCsv(PrintSequence(pattern, 10, folding), MaterialOf(folding.geometry));
     std::istringstream lines(csv);
     std::string line;
     Turtle turtle;
@@ -96,26 +126,36 @@ TEST(PrintSequence, TheCsvReplayedGivesTheFoldedPoses) {
   }
 }
 
-TEST(PrintSequence, TheGcodeReplayedGivesTheFoldedPoses) {
+TEST_P(PrintSequenceGeometry, TheGcodeReplayedGivesTheFoldedPoses) {
   FoldingConfig folding;
+  folding.geometry = GetParam();
   folding.segment_length_m = 0.37;  // Not a round number of millimetres per segment.
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const FoldPattern pattern = Pattern(seed, 60, 15);
-    const std::string gcode = PrintGcode(PrintSequence(pattern, 15, folding), RibbonMaterial{});
+    const std::string gcode =
+        PrintGcode(PrintSequence(pattern, 15, folding), MaterialOf(folding.geometry));
     EXPECT_THAT(gcode, HasSubstr("G21"));
     EXPECT_THAT(gcode, HasSubstr("G90"));
     std::istringstream lines(gcode);
     std::string line;
     Turtle turtle;
     double c = 0.0;
+    double a = 0.0;  // The head's axis turned in the ribbon's plane: 45 left crease, -45 right.
     double fed = 0.0;
     int motors = 0;
     while (std::getline(lines, line)) {
       if (const auto comment = line.find(';'); comment != std::string::npos) line.resize(comment);
-      if (line.starts_with("G0 C")) c = std::stod(line.substr(4));
+      if (line.starts_with("G0 C")) {
+        c = std::stod(line.substr(4));
+        const auto at = line.find(" A");
+        a = at == std::string::npos ? 0.0 : std::stod(line.substr(at + 2));
+      }
       if (line.starts_with("G1 B")) {
         const double b = std::stod(line.substr(4));
-        if (b != 0.0) {
+        if (b != 0.0 && a != 0.0) {
+          EXPECT_GT(b, 0.0) << "a crease folds towards the normal";
+          turtle.Bend(a > 0 ? "left-crease" : "right-crease", std::fabs(b));
+        } else if (b != 0.0) {
           const bool about_width = c == 0.0;
           turtle.Bend(about_width ? (b > 0 ? "up" : "down") : (b > 0 ? "left" : "right"),
                       std::fabs(b));
@@ -133,6 +173,15 @@ TEST(PrintSequence, TheGcodeReplayedGivesTheFoldedPoses) {
     EXPECT_EQ(motors, static_cast<int>(ribbon.motors.size()));
     EXPECT_TRUE(gcode.ends_with("M30\n"));
   }
+}
+
+TEST(PrintSequence, TheDefaultGeometryKeepsTheFormatsAsTheyWere) {
+  // Perpendicular folds print as before the creases existed: no A axis, no crease names.
+  const FoldPattern pattern = Pattern(3, 60, 15);
+  const auto steps = PrintSequence(pattern, 15, FoldingConfig{});
+  EXPECT_THAT(PrintGcode(steps, RibbonMaterial{}), ::testing::Not(HasSubstr(" A")));
+  EXPECT_THAT(PrintCsv(steps, RibbonMaterial{}), ::testing::Not(HasSubstr("crease")));
+  EXPECT_THAT(PrintCsv(steps, MaterialOf(FoldGeometry::kDiagonalCrease)), HasSubstr(",left-crease,"));
 }
 
 TEST(PrintSequence, TheHeaderStatesTheRibbon) {

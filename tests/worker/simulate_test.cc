@@ -2,6 +2,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -195,6 +197,54 @@ TEST(Evaluate, InvalidInputsAreStatusesWithReasons) {
   request = PatternRequest(std::string(60, '.'), 30);
   request.layout.segments = 90;
   EXPECT_THAT(Evaluate(request).reason, HasSubstr("60 segments but the ribbon has 90"));
+}
+
+}  // namespace
+}  // namespace ribo
+
+namespace ribo {
+namespace {
+
+// The angle between the first two bodies, from their poses: what the hinge joining them did.
+class HingeAngleRecorder : public StepObserver {
+ public:
+  void Built(const BuiltRobot&) override {}
+  void Stepped(std::uint32_t step, const std::vector<BodyPose>& poses) override {
+    const Eigen::Quaterniond a(poses[0].quaternion[0], poses[0].quaternion[1],
+                               poses[0].quaternion[2], poses[0].quaternion[3]);
+    const Eigen::Quaterniond b(poses[1].quaternion[0], poses[1].quaternion[1],
+                               poses[1].quaternion[2], poses[1].quaternion[3]);
+    angles.resize(step + 1);
+    angles[step] = a.angularDistance(b);
+  }
+  std::vector<double> angles;  // By steps done.
+};
+
+TEST(Drive, AVelocitySineMovesTheHingeByItsIntegral) {
+  // Two light parts (a hinge at the middle of 20 segments): the motor's torque is ample, so the
+  // hinge turns at the commanded A sin(w t) and its angle after n steps is the sum of those
+  // velocities times the step, below the 45-degree stops for A = 0.5 rad/s.
+  EvaluationRequest request = PatternRequest(std::string(20, '.'), 10);
+  request.physics.drive = Drive::kVelocitySine;
+  request.physics.amplitude_rad = 0.5;
+  request.physics.steps = 160;
+  HingeAngleRecorder hinge;
+  const Evaluation result = Evaluate(request, nullptr, &hinge);
+  ASSERT_EQ(result.status, EvaluationStatus::kOk) << result.reason;
+  double integral = 0.0;
+  double widest = 0.0;
+  for (std::uint32_t n = 1; n <= 160; ++n) {
+    integral += 0.5 * std::sin(0.03 * (n - 1)) * 0.01;
+    widest = std::max(widest, integral);
+    if (n % 20 == 0) EXPECT_NEAR(hinge.angles[n], integral, 0.01) << "after " << n << " steps";
+  }
+  EXPECT_GT(widest, 0.3);  // It swung well past the tolerance, and back.
+  // The angle-target drive of the same robot swings to the stops instead.
+  request.physics.drive = Drive::kAngleTarget;
+  request.physics.amplitude_rad = 5.0;
+  HingeAngleRecorder servo;
+  ASSERT_EQ(Evaluate(request, nullptr, &servo).status, EvaluationStatus::kOk);
+  EXPECT_GT(servo.angles[52], 0.7);
 }
 
 }  // namespace

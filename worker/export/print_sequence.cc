@@ -6,7 +6,8 @@
 namespace ribo {
 namespace {
 
-const char* BendName(Fold fold) {
+const char* BendName(Fold fold, FoldGeometry geometry) {
+  const bool crease = geometry == FoldGeometry::kDiagonalCrease;
   switch (fold) {
     case Fold::kNone:
       return "none";
@@ -15,9 +16,9 @@ const char* BendName(Fold fold) {
     case Fold::kDown:
       return "down";
     case Fold::kLeft:
-      return "left";
+      return crease ? "left-crease" : "left";
     case Fold::kRight:
-      return "right";
+      return crease ? "right-crease" : "right";
   }
   return "none";
 }
@@ -35,8 +36,11 @@ std::string Header(const RibbonMaterial& m, std::size_t segments, const char* co
          Number(1e3 * m.width_m) + " mm wide x " + Number(1e3 * m.thickness_m) +
          " mm thick, density " + Number(m.density_kg_per_m3) + " kg/m^3; lengths in mm\n" + c +
          " a bend turns the feed direction before the segment is fed, in the ribbon's own frame:"
-         " up/down about the width axis towards/away from the ribbon's normal, left/right about"
-         " the normal towards/away from its width axis\n";
+         " up/down about the width axis towards/away from the ribbon's normal, " +
+         (m.geometry == FoldGeometry::kDiagonalCrease
+              ? "left/right creases along the diagonal (feed + width)/sqrt 2 or (feed - width)/"
+                "sqrt 2, folding the next segment towards the normal as up does\n"
+              : "left/right about the normal towards/away from its width axis\n");
 }
 
 }  // namespace
@@ -62,7 +66,8 @@ std::string PrintCsv(const std::vector<PrintStep>& steps, const RibbonMaterial& 
   out += "step,segment,bend,angle_deg,feed,motor\n";
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const PrintStep& s = steps[i];
-    out += std::to_string(i) + "," + std::to_string(s.segment) + "," + BendName(s.bend) + "," +
+    out += std::to_string(i) + "," + std::to_string(s.segment) + "," +
+           BendName(s.bend, material.geometry) + "," +
            Number(s.bend_deg) + "," + Number(1e3 * s.feed_m) + "," + (s.motor_before ? "1" : "0") +
            "\n";
   }
@@ -71,9 +76,12 @@ std::string PrintCsv(const std::vector<PrintStep>& steps, const RibbonMaterial& 
 
 std::string PrintGcode(const std::vector<PrintStep>& steps, const RibbonMaterial& material) {
   std::string out = Header(material, steps.size(), ";");
-  out +=
-      "; C0: bend about the width axis, B+ towards the normal (up); C90: bend about the normal,"
-      " B+ towards the width axis (left)\n";
+  const bool creases = material.geometry == FoldGeometry::kDiagonalCrease;
+  out += creases ? "; C0: bend about the width axis turned in the ribbon's plane by A towards the"
+                   " feed (A45: the diagonal (feed + width)/sqrt 2, the left crease; A-45: (feed -"
+                   " width)/sqrt 2, the right crease), B+ towards the normal\n"
+                 : "; C0: bend about the width axis, B+ towards the normal (up); C90: bend about"
+                   " the normal, B+ towards the width axis (left)\n";
   out += "; X: ribbon fed so far; C: the bend head's axis; B: its bend angle (all absolute)\n";
   out += "G21 ; millimetres\nG90 ; absolute positions\n";
   std::uint32_t motor = 0;
@@ -82,9 +90,16 @@ std::string PrintGcode(const std::vector<PrintStep>& steps, const RibbonMaterial
     out += "; segment " + std::to_string(s.segment) + "\n";
     if (s.bend != Fold::kNone) {
       const bool about_width = s.bend == Fold::kUp || s.bend == Fold::kDown;
-      const bool positive = s.bend == Fold::kUp || s.bend == Fold::kLeft;
-      out += std::string("G0 C") + (about_width ? "0" : "90") + "\n";
-      out += "G1 B" + Number(positive ? s.bend_deg : -s.bend_deg) + "\nG1 B0\n";
+      if (creases) {
+        // Up and down at A0; both creases fold towards the normal, as up does.
+        const char* a = about_width ? "0" : s.bend == Fold::kLeft ? "45" : "-45";
+        out += std::string("G0 C0 A") + a + "\n";
+        out += "G1 B" + Number(s.bend == Fold::kDown ? -s.bend_deg : s.bend_deg) + "\nG1 B0\n";
+      } else {
+        const bool positive = s.bend == Fold::kUp || s.bend == Fold::kLeft;
+        out += std::string("G0 C") + (about_width ? "0" : "90") + "\n";
+        out += "G1 B" + Number(positive ? s.bend_deg : -s.bend_deg) + "\nG1 B0\n";
+      }
     }
     if (s.motor_before) out += "M100 P" + std::to_string(motor++) + " ; embed hinge motor\n";
     fed_m += s.feed_m;

@@ -31,15 +31,18 @@ struct RibbonMaterial {
   double thickness_m = 0.1;
   double density_kg_per_m3 = 0.1;
   std::uint32_t motor_spacing = 1;
+  FoldGeometry geometry = FoldGeometry::kPerpendicular;  // What a left or right bend is.
 };
 
 // CSV: '#' header lines (the ribbon's cross-section and material, the units, what a bend
-// means), then `step,segment,bend,angle_deg,feed,motor` with bend none, up, down, left or right,
-// the feed in millimetres, and motor 1 where a hinge motor is embedded before the segment.
+// means), then `step,segment,bend,angle_deg,feed,motor` with bend none, up, down, left or right
+// (left-crease or right-crease with FoldGeometry::kDiagonalCrease), the feed in millimetres,
+// and motor 1 where a hinge motor is embedded before the segment.
 std::string PrintCsv(const std::vector<PrintStep>& steps, const RibbonMaterial& material);
 
 // G-code (ribo's generic dialect, docs/model.md "Printing"): G21 G90, then per segment: for a
-// bend, `G0 C0` or `G0 C90` (the bend head's axis: the ribbon's width or its normal),
+// bend, `G0 C0` or `G0 C90` (the bend head's axis: the ribbon's width or its normal; with
+// diagonal creases `G0 C0 A<0|45|-45>`, the axis turned in the ribbon's plane onto a diagonal),
 // `G1 B<+-angle>` and `G1 B0` back; `M100 P<motor>` to embed motor j; `G1 X<fed>` with the
 // ribbon fed so far. Ends with M30.
 std::string PrintGcode(const std::vector<PrintStep>& steps, const RibbonMaterial& material);

@@ -61,7 +61,7 @@ Result<ResolvedRobot> ResolveRobot(const EvaluationRequest& request,
     const auto segments = static_cast<std::uint32_t>(robot.pattern.size());
     robot.drives = controller == Controller::kCppnPhase
                        ? QueryMotorDrives(network.value(), request.layout, segments,
-                                          request.folding.output_sigmoid_slope)
+                                          ReadingOf(request.folding))
                        : AntiphaseDrives(MotorCount(segments, request.layout.motor_spacing),
                                          request.physics.phase_offset_rad);
     return robot;

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <vector>
 
+#include "common/sim/hinge_drive.h"
 #include "worker/sim/body_plan.h"
 #include "worker/sim/broad_phase.h"
 #include "worker/sim/ode_scene.h"
@@ -295,16 +296,12 @@ void BuildScene(OdeScene& scene, const FoldedRibbon& ribbon, const PhysicsConfig
   BuildHinges(scene, ribbon, physics, robot);
 }
 
-// Servo every hinge towards its sine target for `step`.
+// Drives every hinge for `step` (hinge_drive.h).
 void Actuate(const std::vector<dJointID>& hinges, std::span<const MotorDrive> drives,
              const PhysicsConfig& physics, std::uint32_t step) {
-  const double limit = physics.target_limit_deg * kDegree;
   for (std::uint32_t j = 0; j < hinges.size(); ++j) {
-    const double phase = physics.angular_frequency_rad_per_step * step + drives[j].phase_rad;
-    const double bound = drives[j].limit_scale * limit;
-    const double target = std::clamp(physics.amplitude_rad * std::sin(phase), -bound, bound);
-    const double angle = dJointGetHingeAngle(hinges[j]);
-    dJointSetHingeParam(hinges[j], dParamVel, physics.servo_gain_per_s * (target - angle));
+    const double velocity = HingeVelocity(physics, drives[j], step, dJointGetHingeAngle(hinges[j]));
+    dJointSetHingeParam(hinges[j], dParamVel, velocity);
   }
 }
 
