@@ -70,7 +70,8 @@ Status ParseTextWithLocations(std::string_view text, std::string_view source,
 }
 
 bool IsPlainName(std::string_view name) {
-  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+  const bool only_dots = name.find_first_not_of('.') == std::string_view::npos;
+  return !only_dots && std::all_of(name.begin(), name.end(), [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
            c == '_' || c == '.';
   });

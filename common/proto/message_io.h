@@ -24,8 +24,8 @@ Status ParseTextWithLocations(std::string_view text, std::string_view source,
                               google::protobuf::Message* message,
                               google::protobuf::TextFormat::ParseInfoTree* locations);
 
-// Whether `name` is non-empty letters, digits, '-', '_' and '.': names that become file names
-// and identifiers (treatments, claims).
+// Whether `name` is non-empty letters, digits, '-', '_' and '.', and not only dots: names that
+// become file names and identifiers (treatments, claims), so "." and ".." never name a folder.
 bool IsPlainName(std::string_view name);
 
 // Reads and parses a file; a missing or unreadable file is an error naming it.

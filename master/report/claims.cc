@@ -459,7 +459,7 @@ Result<ClaimsPlan> ParseClaims(std::string_view text, std::string_view source) {
     const pb::ClaimTreatment& t = claims.treatment(i);
     if (!IsPlainName(t.id())) {
       return Error{where.At({{"treatment", i}, {"id"}}) + ": treatment id \"" + t.id() +
-                   "\" must be non-empty letters, digits, '-', '_' or '.'"};
+                   "\" must be letters, digits, '-', '_' or '.', not only dots"};
     }
     if (!declared.insert(t.id()).second)
       return Error{where.At({{"treatment", i}, {"id"}}) + ": treatment \"" + t.id() +
@@ -484,7 +484,7 @@ Result<ClaimsPlan> ParseClaims(std::string_view text, std::string_view source) {
     const pb::Claim& claim = claims.claim(c);
     if (!IsPlainName(claim.id())) {
       return Error{where.At({{"claim", c}, {"id"}}) + ": claim id \"" + claim.id() +
-                   "\" must be non-empty letters, digits, '-', '_' or '.'"};
+                   "\" must be letters, digits, '-', '_' or '.', not only dots"};
     }
     if (!ids.insert(claim.id()).second)
       return Error{where.At({{"claim", c}, {"id"}}) + ": claim \"" + claim.id() +

@@ -97,7 +97,7 @@ Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source) {
     const std::string label = "treatment \"" + t.name + "\"";
     if (!IsPlainName(t.name)) {
       return Error{where.At(i, "name") + ": treatment " + std::to_string(i + 1) + ": name \"" +
-                   t.name + "\" must be non-empty letters, digits, '-', '_' or '.'"};
+                   t.name + "\" must be letters, digits, '-', '_' or '.', not only dots"};
     }
     if (!names.insert(t.name).second) {
       return Error{where.At(i, "name") + ": " + label + " appears more than once"};

@@ -392,3 +392,49 @@ TEST(ParseClaims, TheReproductionSweepHasEveryTreatmentThePapersClaimsName) {
 
 }  // namespace
 }  // namespace ribo
+
+namespace ribo {
+namespace {
+
+TEST(ParseClaims, TheReadingsSweepHasEveryTreatmentItsClaimsNameUnderItsReading) {
+  std::ifstream claims_file(RIBO_SOURCE_DIR "/deploy/claims/readings.txtpb");
+  std::ifstream sweep_file(RIBO_SOURCE_DIR "/deploy/sweeps/readings.txtpb");
+  std::stringstream claims_text, sweep_text;
+  claims_text << claims_file.rdbuf();
+  sweep_text << sweep_file.rdbuf();
+  auto claims = ParseClaims(claims_text.str(), "readings.txtpb");
+  auto sweep = ParseSweep(sweep_text.str(), "readings.txtpb");
+  ASSERT_TRUE(claims.ok()) << claims.error();
+  ASSERT_TRUE(sweep.ok()) << sweep.error();
+  EXPECT_EQ(claims->claims.claim_size(), 9);
+  ASSERT_EQ(sweep->treatments.size(), 18u);
+  const auto count = [&](auto&& pred) {
+    return std::count_if(sweep->treatments.begin(), sweep->treatments.end(), pred);
+  };
+  EXPECT_EQ(count([](const TreatmentPlan& t) {
+              return t.folding.geometry == FoldGeometry::kDiagonalCrease;
+            }),
+            6);
+  EXPECT_EQ(count([](const TreatmentPlan& t) { return t.simulation.drive() == pb::VELOCITY_SINE; }),
+            6);
+  EXPECT_EQ(count([](const TreatmentPlan& t) { return t.simulation.amplitude_rad() == 1.0; }), 6);
+  pb::Report report;
+  for (const TreatmentPlan& t : sweep->treatments) {
+    pb::TreatmentResult* result = report.add_treatments();
+    result->set_name(t.name);
+    for (int r = 0; r < 2; ++r) {
+      pb::RunResult* run = result->add_runs();
+      run->add_best_so_far(r);
+      run->add_best_segments_so_far(150);
+      run->add_fold_collision_share(0.5);
+    }
+  }
+  const pb::ClaimsReport checked = CheckClaims(*claims, *sweep, report);
+  ASSERT_EQ(checked.claims_size(), 9);
+  for (const pb::ClaimResult& c : checked.claims()) {
+    EXPECT_TRUE(c.missing().empty()) << c.id() << ": " << c.missing(0);
+  }
+}
+
+}  // namespace
+}  // namespace ribo

@@ -106,6 +106,15 @@ TEST(SweepPlan, NamesMustBeUniqueAndUsableInFileNames) {
   std::string slash = kSweep;
   slash.replace(slash.find("name: \"b\""), 9, "name: \"b/c\"");
   EXPECT_THAT(ParseSweep(slash, "t.txtpb").error(), HasSubstr("t.txtpb:11:"));
+  // "." and ".." would write a treatment's files into runs/ itself or the output's root.
+  for (const char* dots : {".", "..", "..."}) {
+    std::string text = kSweep;
+    text.replace(text.find("name: \"b\""), 9, std::string("name: \"") + dots + "\"");
+    EXPECT_THAT(ParseSweep(text, "t.txtpb").error(), HasSubstr("not only dots")) << dots;
+  }
+  std::string dotted = kSweep;
+  dotted.replace(dotted.find("name: \"b\""), 9, "name: \"b.2\"");
+  EXPECT_TRUE(ParseSweep(dotted, "t.txtpb").ok());
   EXPECT_THAT(ParseSweep("generations: 0 treatment { name: \"x\" }", "t.txtpb").error(),
               HasSubstr("generations must be at least 1"));
   EXPECT_THAT(ParseSweep("name: \"x\"", "t.txtpb").error(), HasSubstr("no treatment"));
