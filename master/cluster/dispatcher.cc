@@ -68,6 +68,31 @@ void Dispatcher::Poll(std::chrono::milliseconds timeout, JobSource& source) {
   if (items[0].revents & ZMQ_POLLIN) Receive(source);
   Expire();
   Dispatch(source);
+  CheckVerificationWait();
+}
+
+void Dispatcher::CheckVerificationWait() {
+  VerificationWait wait;
+  for (const auto& [key, flight] : in_flight_) {
+    if (!flight.verify || !flight.holders.empty()) continue;
+    const bool someone_may = std::any_of(workers_.begin(), workers_.end(), [&](const auto& w) {
+      return !flight.AnsweredBy(w.first);
+    });
+    if (someone_may) continue;
+    // Two answers that agree are needed; after a disagreement, one more than there are.
+    const std::size_t needed = flight.answers.size() < 2 ? 2 : flight.answers.size() + 1;
+    ++wait.jobs;
+    wait.more_workers = std::max(wait.more_workers, needed - flight.answers.size());
+  }
+  if (wait.jobs > 0 && wait_.jobs == 0) {
+    spdlog::warn(
+        "{} jobs to verify wait for {} more workers: each of the {} connected has answered them, "
+        "and a verified answer needs two workers that agree; they go on when one joins",
+        wait.jobs, wait.more_workers, workers_.size());
+  } else if (wait.jobs == 0 && wait_.jobs > 0) {
+    spdlog::info("no job to verify waits for another worker any more");
+  }
+  wait_ = wait;
 }
 
 void Dispatcher::Receive(JobSource& source) {

@@ -91,6 +91,15 @@ struct DispatcherCounters {
   std::uint64_t quarantined = 0;    // Workers refused for the rest of the sweep.
 };
 
+// Jobs to verify that no connected worker may answer: every one of them has answered already.
+// They go on the moment enough other workers join.
+struct VerificationWait {
+  std::size_t jobs = 0;          // Jobs waiting so.
+  std::size_t more_workers = 0;  // Workers more that the neediest of them waits for.
+
+  bool operator==(const VerificationWait&) const = default;
+};
+
 class Dispatcher {
  public:
   // Binds `endpoint` (e.g. tcp://127.0.0.1:* picks a free port). Throws zmq::error_t when the
@@ -110,6 +119,8 @@ class Dispatcher {
   std::size_t workers() const { return workers_.size(); }
   std::size_t jobs_in_flight() const { return in_flight_.size(); }
   const DispatcherCounters& counters() const { return counters_; }
+  // As of the last poll.
+  const VerificationWait& verification_wait() const { return wait_; }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -167,6 +178,8 @@ class Dispatcher {
   bool MayLog(const std::string& peer);
   void Expire();
   void Lose(const std::string& peer, const char* why);
+  // Finds the jobs to verify that wait for more workers, and says so when that begins or ends.
+  void CheckVerificationWait();
   bool Send(const std::string& peer, ::ribo::v1::Envelope& envelope);
   bool SendBytes(const std::string& peer, const std::string& bytes);
   void SendJob(const std::string& peer, const Key& key, InFlight& flight, bool resend);
@@ -181,6 +194,7 @@ class Dispatcher {
   std::map<Key, InFlight> in_flight_;
   std::deque<Key> retry_;  // Jobs to send again before new ones.
   DispatcherCounters counters_;
+  VerificationWait wait_;
   Clock::time_point last_expire_;
   ReusableArena arena_;  // Holds each received envelope; reset after handling it.
   LogLimiter log_limiter_{5, 50, std::chrono::seconds(60)};

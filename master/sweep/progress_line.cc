@@ -12,7 +12,8 @@ ProgressLine::ProgressLine(bool enabled)
     : enabled_(enabled), terminal_(isatty(STDERR_FILENO) != 0) {}
 
 std::string ProgressLine::Format(const SweepProgress& p, std::size_t workers,
-                                 double evaluations_per_s, double seconds_left) {
+                                 double evaluations_per_s, double seconds_left,
+                                 std::string_view waiting) {
   std::string active;
   constexpr std::size_t kShown = 6;
   for (std::size_t i = 0; i < p.active.size() && i < kShown; ++i) {
@@ -32,10 +33,12 @@ std::string ProgressLine::Format(const SweepProgress& p, std::size_t workers,
                 "runs %u/%u [%s] | %.1f eval/s | %zu workers | best %s | left %s", p.runs_done,
                 p.runs_total, active.empty() ? "-" : active.c_str(), evaluations_per_s, workers,
                 best, left);
-  return line;
+  if (waiting.empty()) return line;
+  return std::string(line) + " | " + std::string(waiting);
 }
 
-void ProgressLine::Update(const SweepProgress& progress, std::size_t workers) {
+void ProgressLine::Update(const SweepProgress& progress, std::size_t workers,
+                          std::string_view waiting) {
   if (!enabled_) return;
   const auto now = Clock::now();
   if (!started_) {
@@ -60,7 +63,7 @@ void ProgressLine::Update(const SweepProgress& progress, std::size_t workers) {
           ? elapsed / static_cast<double>(done_here) *
                 static_cast<double>(progress.generations_total - progress.generations_done)
           : NAN;
-  const std::string text = Format(progress, workers, rate, left);
+  const std::string text = Format(progress, workers, rate, left, waiting);
   if (terminal_) {
     std::fprintf(stderr, "\r\033[K%s", text.c_str());
   } else {

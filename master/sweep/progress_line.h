@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <deque>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "master/sweep/sweep_core.h"
@@ -16,14 +17,16 @@ namespace ribo {
 class ProgressLine {
  public:
   explicit ProgressLine(bool enabled);
-  // Redraws if due: every 0.5 s on a terminal, every 30 s otherwise.
-  void Update(const SweepProgress& progress, std::size_t workers);
+  // Redraws if due: every 0.5 s on a terminal, every 30 s otherwise. `waiting` (may be empty)
+  // says what holds the sweep back, for example jobs that wait for more workers.
+  void Update(const SweepProgress& progress, std::size_t workers, std::string_view waiting = {});
   // Ends the line so that what follows starts on its own.
   void Finish() const;
 
   // The text of the line, for tests: pure.
   static std::string Format(const SweepProgress& progress, std::size_t workers,
-                            double evaluations_per_s, double seconds_left);
+                            double evaluations_per_s, double seconds_left,
+                            std::string_view waiting = {});
 
  private:
   using Clock = std::chrono::steady_clock;

@@ -214,6 +214,13 @@ Result<std::vector<std::string>> LocalWorkerKeys(const SweepDir& dir,
   return std::vector<std::string>{"--curve-secret", prefix + ".key", "--master-key", master_key};
 }
 
+// What the progress line says of jobs to verify that wait for more workers; empty when none do.
+std::string WaitNote(const VerificationWait& wait) {
+  if (wait.jobs == 0) return {};
+  return std::to_string(wait.jobs) + " jobs to verify wait for " +
+         std::to_string(wait.more_workers) + " more workers";
+}
+
 // Results in, jobs out, generations written, until the sweep is done, stopped, or fails.
 Status Drive(SweepCore& core, Dispatcher& dispatcher, LocalWorkers& workers,
              const OpenedSweep& sweep, bool quiet, const std::atomic<bool>& stop) {
@@ -229,7 +236,8 @@ Status Drive(SweepCore& core, Dispatcher& dispatcher, LocalWorkers& workers,
       LogGeneration(sweep.plan, done);
     }
     workers.Reap();
-    progress.Update(core.Progress(), dispatcher.workers());
+    progress.Update(core.Progress(), dispatcher.workers(),
+                    WaitNote(dispatcher.verification_wait()));
   }
   progress.Finish();
   const DispatcherCounters& c = dispatcher.counters();
@@ -257,7 +265,20 @@ void SayGoodbye(Dispatcher& dispatcher, SweepCore& core, LocalWorkers& workers) 
 
 }  // namespace
 
+// Verification needs two workers: with local workers alone, fewer can never answer a marked job.
+Status CheckVerificationWorkers(const SweepRunOptions& options) {
+  if (options.verify_share <= 0.0 || !options.bind.empty()) return Status::Ok();
+  const int local = LocalWorkerCount(options);
+  if (local >= 2) return Status::Ok();
+  return Error{
+      "--verify-share " + fmt::format("{:g}", options.verify_share) +
+      " needs at least 2 workers (a marked job counts when two agree), and --local-workers " +
+      std::to_string(local) + " starts " + std::to_string(local) +
+      " with no --bind for others to join"};
+}
+
 Result<SweepEnd> RunSweep(const SweepRunOptions& options, const std::atomic<bool>& stop) {
+  if (Status enough = CheckVerificationWorkers(options); !enough) return enough.failure();
   Result<Listening> listening = CheckListening(options);
   if (!listening) return listening.failure();
   Result<OpenedSweep> sweep = OpenSweep(options);

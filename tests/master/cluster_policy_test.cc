@@ -1,9 +1,12 @@
-// The pure parts of a master's admission: which endpoints need keys, and the ZAP decisions.
+// The pure parts of a master: which endpoints need keys, the ZAP decisions, the progress line.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "master/cluster/endpoint_policy.h"
 #include "master/cluster/zap_handler.h"
+#include "master/sweep/progress_line.h"
 
 namespace ribo {
 namespace {
@@ -84,6 +87,23 @@ TEST(ResolveBindEndpoint, NamesBecomeAddressesAndTheRestStays) {
   const auto unknown = ResolveBindEndpoint("tcp://no-such-host.invalid:5555");
   ASSERT_FALSE(unknown.ok());
   EXPECT_NE(unknown.error().find("no-such-host.invalid is neither"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ribo
+
+namespace ribo {
+namespace {
+
+TEST(ProgressLine, SaysWhatHoldsTheSweepBack) {
+  SweepProgress progress;
+  progress.runs_total = 4;
+  const std::string plain = ProgressLine::Format(progress, 1, 10.0, 60.0);
+  EXPECT_EQ(plain.find(" | 3 jobs"), std::string::npos);
+  const std::string waiting =
+      ProgressLine::Format(progress, 1, 0.0, NAN, "3 jobs to verify wait for 1 more workers");
+  EXPECT_EQ(waiting, ProgressLine::Format(progress, 1, 0.0, NAN) +
+                         " | 3 jobs to verify wait for 1 more workers");
 }
 
 }  // namespace

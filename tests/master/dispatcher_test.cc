@@ -504,3 +504,42 @@ TEST_F(DispatcherTest, MessagesOverTheSizeLimitNeverReachTheParser) {
 
 }  // namespace
 }  // namespace ribo
+
+namespace ribo {
+namespace {
+
+// One worker alone cannot verify: its marked job waits, the dispatcher says for how many more
+// workers, and the job goes on the moment another joins.
+TEST_F(DispatcherTest, AJobToVerifyThatOnlyAnotherWorkerMayAnswerIsReportedAsWaiting) {
+  Dispatcher dispatcher(context_, Endpoint(), Config());
+  CountingSource source(1);
+  source.verify = true;
+  ScriptedWorker only(context_, dispatcher.endpoint());
+  only.Hello(1);
+  auto job = only.NextJob(dispatcher, source);
+  ASSERT_TRUE(job);
+  EXPECT_EQ(dispatcher.verification_wait(), VerificationWait{});  // Held: not waiting.
+  only.Answer(*job);
+  PollFor(dispatcher, source, milliseconds(50));
+  EXPECT_EQ(dispatcher.verification_wait(), (VerificationWait{1, 1}));
+  ScriptedWorker joined(context_, dispatcher.endpoint());
+  joined.Hello(1);
+  auto copy = joined.NextJob(dispatcher, source);
+  ASSERT_TRUE(copy);
+  EXPECT_EQ(dispatcher.verification_wait(), VerificationWait{});
+  joined.Answer(*copy, 0, 42.0);  // A disagreement: now a third worker is needed.
+  PollFor(dispatcher, source, milliseconds(50));
+  EXPECT_EQ(dispatcher.verification_wait(), (VerificationWait{1, 1}));
+  EXPECT_TRUE(source.accepted.empty());
+  ScriptedWorker judge(context_, dispatcher.endpoint());
+  judge.Hello(1);
+  auto third = judge.NextJob(dispatcher, source);
+  ASSERT_TRUE(third);
+  judge.Answer(*third);
+  PollFor(dispatcher, source, milliseconds(50));
+  EXPECT_EQ(source.accepted.size(), 1u);
+  EXPECT_EQ(dispatcher.verification_wait(), VerificationWait{});
+}
+
+}  // namespace
+}  // namespace ribo

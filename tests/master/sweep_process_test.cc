@@ -161,6 +161,9 @@ TEST_F(SweepProcessTest, BadInputExitsTwoWithOneLine) {
       {kMaster, "run", sweep_file_, "--out", Out("flag"), "--max-active-runs", "0"},
       {kMaster, "report", Out("never-made")},
       {kMaster, "xor", "--population-size", "0"},
+      // Verification with one local worker and no --bind: no marked job could ever count.
+      {kMaster, "run", sweep_file_, "--out", Out("alone"), "--local-workers", "1", "--verify-share",
+       "0.1"},
   };
   for (const auto& command : commands) {
     const auto run = RunProcess(command);
@@ -168,6 +171,7 @@ TEST_F(SweepProcessTest, BadInputExitsTwoWithOneLine) {
     EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
   }
   EXPECT_FALSE(fs::exists(Out("bad")));  // A bad sweep file leaves nothing behind.
+  EXPECT_FALSE(fs::exists(Out("alone")));
 }
 
 TEST_F(SweepProcessTest, GarbageOnTheMastersSocketCrashesNothing) {
