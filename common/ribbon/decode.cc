@@ -89,10 +89,9 @@ FoldPattern DecodeRibbon(Network& network, const RibbonLayout& layout, double fo
                          const CppnReading& reading) {
   const std::uint32_t segments = QueryRibbonLength(network, layout, reading);
   FoldPattern pattern(segments, Fold::kNone);
-  QueryRibbonFolds(network, layout, segments, reading,
-                   [&](std::uint32_t p, double ud, double lr) {
-                     pattern[p] = FoldFromOutputs(ud, lr, fold_threshold);
-                   });
+  QueryRibbonFolds(network, layout, segments, reading, [&](std::uint32_t p, double ud, double lr) {
+    pattern[p] = FoldFromOutputs(ud, lr, fold_threshold);
+  });
   return pattern;
 }
 

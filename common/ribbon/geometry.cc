@@ -18,7 +18,9 @@ std::array<Eigen::Matrix3d, 5> FoldTurns(double fold_angle_deg, FoldGeometry geo
   const Eigen::Matrix3d down = Eigen::AngleAxisd(angle, l_axis).toRotationMatrix();
   if (geometry == FoldGeometry::kPerpendicular) {
     return {
-        Eigen::Matrix3d::Identity(), up, down,
+        Eigen::Matrix3d::Identity(),
+        up,
+        down,
         Eigen::AngleAxisd(angle, n_axis).toRotationMatrix(),   // Left: f towards +l.
         Eigen::AngleAxisd(-angle, n_axis).toRotationMatrix(),  // Right: f towards -l.
     };
@@ -28,7 +30,9 @@ std::array<Eigen::Matrix3d, 5> FoldTurns(double fold_angle_deg, FoldGeometry geo
   const Eigen::Vector3d left_crease = (f_axis + l_axis).normalized();
   const Eigen::Vector3d right_crease = (f_axis - l_axis).normalized();
   return {
-      Eigen::Matrix3d::Identity(), up, down,
+      Eigen::Matrix3d::Identity(),
+      up,
+      down,
       Eigen::AngleAxisd(-angle, left_crease).toRotationMatrix(),  // Left: f towards +l, +n.
       Eigen::AngleAxisd(angle, right_crease).toRotationMatrix(),  // Right: f towards -l, +n.
   };

@@ -32,9 +32,9 @@ std::optional<std::string> CacheKeyOfGenome(const Genome& genome, const Treatmen
     return std::nullopt;
   const FoldPattern pattern = DesignFolds(network.value(), treatment.layout, treatment.folding);
   if (treatment.controller != Controller::kCppnPhase) return CacheKey(pattern, nullptr);
-  const std::vector<MotorDrive> drives = QueryMotorDrives(
-      network.value(), treatment.layout, static_cast<std::uint32_t>(pattern.size()),
-      ReadingOf(treatment.folding));
+  const std::vector<MotorDrive> drives =
+      QueryMotorDrives(network.value(), treatment.layout,
+                       static_cast<std::uint32_t>(pattern.size()), ReadingOf(treatment.folding));
   return CacheKey(pattern, &drives);
 }
 

@@ -81,7 +81,8 @@ TEST(Decode, OutputSlopeDecidesWhetherAWeakOutputFolds) {
   ASSERT_LT(2.0 / (1.0 + std::exp(-0.49)) - 1.0, 0.4);
   ASSERT_GT(2.0 / (1.0 + std::exp(-1.0)) - 1.0, 0.4);
   EXPECT_EQ(FormatFoldPattern(DecodeRibbon(net.value(), layout, 0.4)), std::string(30, '.'));
-  EXPECT_EQ(FormatFoldPattern(DecodeRibbon(net.value(), layout, 0.4, CppnReading{4.9})), std::string(30, '.'));
+  EXPECT_EQ(FormatFoldPattern(DecodeRibbon(net.value(), layout, 0.4, CppnReading{4.9})),
+            std::string(30, '.'));
   EXPECT_EQ(FormatFoldPattern(DecodeRibbon(net.value(), layout, 0.4, CppnReading{10.0})),
             ".UUUUUUUUU.UUUUUUUUU.UUUUUUUUU");
 }

@@ -42,7 +42,8 @@ TEST(HingeDrive, TheVelocitySineIsTheVelocityItselfWhateverTheAngle) {
   PhysicsConfig other = physics;
   other.target_limit_deg = 1.0;
   other.servo_gain_per_s = 100.0;
-  EXPECT_EQ(HingeVelocity(other, MotorDrive{}, 40, 0.3), HingeVelocity(physics, MotorDrive{}, 40, 0.3));
+  EXPECT_EQ(HingeVelocity(other, MotorDrive{}, 40, 0.3),
+            HingeVelocity(physics, MotorDrive{}, 40, 0.3));
 }
 
 }  // namespace

@@ -181,7 +181,8 @@ TEST(PrintSequence, TheDefaultGeometryKeepsTheFormatsAsTheyWere) {
   const auto steps = PrintSequence(pattern, 15, FoldingConfig{});
   EXPECT_THAT(PrintGcode(steps, RibbonMaterial{}), ::testing::Not(HasSubstr(" A")));
   EXPECT_THAT(PrintCsv(steps, RibbonMaterial{}), ::testing::Not(HasSubstr("crease")));
-  EXPECT_THAT(PrintCsv(steps, MaterialOf(FoldGeometry::kDiagonalCrease)), HasSubstr(",left-crease,"));
+  EXPECT_THAT(PrintCsv(steps, MaterialOf(FoldGeometry::kDiagonalCrease)),
+              HasSubstr(",left-crease,"));
 }
 
 TEST(PrintSequence, TheHeaderStatesTheRibbon) {

@@ -67,9 +67,8 @@ std::string PrintCsv(const std::vector<PrintStep>& steps, const RibbonMaterial& 
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const PrintStep& s = steps[i];
     out += std::to_string(i) + "," + std::to_string(s.segment) + "," +
-           BendName(s.bend, material.geometry) + "," +
-           Number(s.bend_deg) + "," + Number(1e3 * s.feed_m) + "," + (s.motor_before ? "1" : "0") +
-           "\n";
+           BendName(s.bend, material.geometry) + "," + Number(s.bend_deg) + "," +
+           Number(1e3 * s.feed_m) + "," + (s.motor_before ? "1" : "0") + "\n";
   }
   return out;
 }
