@@ -196,6 +196,14 @@ int Main(int argc, char** argv) {
                "Exit when the master ends its sweep (for workers a master starts itself)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
       ->capture_default_str();
+  app.add_option("--test-slowdown", serve.straggler.slowdown,
+                 "Testing only: send each result after F times its evaluation's time")
+      ->type_name("F")
+      ->check(CLI::Range(1.0, 1000.0))
+      ->group("Testing");
+  app.add_flag("--test-stall", serve.straggler.stall,
+               "Testing only: take jobs and never answer them (heartbeats go on)")
+      ->group("Testing");
   std::string curve_secret;
   std::string master_key;
   app.add_option("--curve-secret", curve_secret,

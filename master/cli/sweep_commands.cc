@@ -69,6 +69,12 @@ void SweepCommands::AddShared(CLI::App& command) {
                   "Send a job unanswered this long to another worker as well")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  command
+      .add_option("--backup-after", options_.backup_after,
+                  "An idle worker takes a backup copy of a job out this many median job times; "
+                  "the first answer counts (0: no backups)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   command.add_option("--max-active-runs", options_.max_active_runs, "Runs in progress at once")
       ->capture_default_str()
       ->check(CLI::Range(1U, 100000U));

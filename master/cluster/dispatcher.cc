@@ -212,7 +212,7 @@ void Dispatcher::HandleResult(const std::string& peer, const pb::EvaluationResul
   auto held = worker == workers_.end() ? decltype(worker->second.outstanding)::iterator()
                                        : worker->second.outstanding.find(key);
   if (worker == workers_.end() || held == worker->second.outstanding.end() ||
-      held->second != result.attempt()) {
+      held->second.attempt != result.attempt()) {
     ++counters_.unsolicited;
     if (MayLog(peer)) {
       spdlog::warn("dropped a result of job {} attempt {} from {}, which does not hold it{}",
@@ -222,6 +222,7 @@ void Dispatcher::HandleResult(const std::string& peer, const pb::EvaluationResul
     }
     return;
   }
+  const Clock::duration job_time = config_.clock() - held->second.sent;
   worker->second.outstanding.erase(held);
   ready_.push_back(peer);  // Credit comes back.
   auto flight = in_flight_.find(key);
@@ -239,6 +240,7 @@ void Dispatcher::HandleResult(const std::string& peer, const pb::EvaluationResul
     RefuseFaulty(peer, key, flight->second, result, verdict.reason);
     return;
   }
+  Timed(peer, flight->second, job_time);
   Answered(peer, key);
 }
 
@@ -258,6 +260,19 @@ void Dispatcher::RefuseFaulty(const std::string& peer, const Key& key, InFlight&
   fault.mutable_fault()->set_attempt(result.attempt());
   fault.mutable_fault()->set_reason(reason);
   Send(peer, fault);
+}
+
+void Dispatcher::Timed(const std::string& peer, InFlight& flight, Clock::duration job_time) {
+  job_times_s_.push_back(std::chrono::duration<double>(job_time).count());
+  if (job_times_s_.size() > kJobTimesKept) job_times_s_.pop_front();
+  if (flight.backed_up.empty() || flight.backed_up == peer) return;
+  if (!flight.holders.contains(flight.backed_up)) return;  // It had answered, or was lost.
+  // The backup won: its straggling holder is given fewer jobs until it answers one first.
+  ++counters_.backups_won;
+  if (auto w = workers_.find(flight.backed_up);
+      w != workers_.end() && w->second.misses + 1 < w->second.credit) {
+    ++w->second.misses;
+  }
 }
 
 void Dispatcher::Answered(const std::string& peer, const Key& key) {
@@ -404,12 +419,19 @@ void Dispatcher::Dispatch(JobSource& source) {
     // Jobs to send again come first.
     if (std::optional<Key> key = TakeRetry(peer)) {
       ready_.pop_front();
-      SendJob(peer, *key, in_flight_.at(*key), /*resend=*/true);
+      SendJob(peer, *key, in_flight_.at(*key), SendKind::kResend);
       untried = ready_.size();
       continue;
     }
     std::optional<OutgoingJob> job = source.NextJob();
     if (!job) {
+      // Nothing new: an idle credit backs up a job that is out too long.
+      if (std::optional<Key> key = TakeBackup(peer)) {
+        ready_.pop_front();
+        SendJob(peer, *key, in_flight_.at(*key), SendKind::kBackup);
+        untried = ready_.size();
+        continue;
+      }
       if (retry_.empty()) return;
       ready_.pop_front();
       ready_.push_back(peer);
@@ -422,20 +444,45 @@ void Dispatcher::Dispatch(JobSource& source) {
     flight.attempt = 0;
     flight.verify = job->verify;
     ready_.pop_front();
-    SendJob(peer, key, flight, /*resend=*/false);
+    SendJob(peer, key, flight, SendKind::kFirst);
     untried = ready_.size();
   }
 }
 
-void Dispatcher::SendJob(const std::string& peer, const Key& key, InFlight& flight, bool resend) {
-  if (resend) {
-    ++flight.attempt;
-    ++counters_.resent;
+std::optional<Dispatcher::Key> Dispatcher::TakeBackup(const std::string& peer) {
+  if (config_.backup_after <= 0.0 || job_times_s_.size() < kJobTimesNeeded) return std::nullopt;
+  std::vector<double> times(job_times_s_.begin(), job_times_s_.end());
+  std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2),
+                   times.end());
+  const auto patience = std::chrono::duration_cast<Clock::duration>(
+      Seconds(config_.backup_after * times[times.size() / 2]));
+  const auto now = config_.clock();
+  std::optional<Key> oldest;
+  Clock::time_point oldest_sent;
+  for (const auto& [key, flight] : in_flight_) {
+    // A verified job goes to two workers anyway; a backup is no verification.
+    if (flight.verify || flight.holders.size() != 1 || !flight.backed_up.empty()) continue;
+    if (flight.holders.contains(peer) || flight.avoid.contains(peer)) continue;
+    if (now - flight.sent < patience) continue;
+    if (!oldest || flight.sent < oldest_sent) {
+      oldest = key;
+      oldest_sent = flight.sent;
+    }
   }
+  if (oldest) in_flight_.at(*oldest).backed_up = in_flight_.at(*oldest).holders.begin()->first;
+  return oldest;
+}
+
+void Dispatcher::SendJob(const std::string& peer, const Key& key, InFlight& flight, SendKind kind) {
+  if (kind != SendKind::kFirst) ++flight.attempt;
+  if (kind == SendKind::kResend) ++counters_.resent;
+  if (kind == SendKind::kBackup) ++counters_.backups;
+  const auto now = config_.clock();
   flight.holders[peer] = flight.attempt;
-  flight.deadline = config_.clock() +
-                    std::chrono::duration_cast<Clock::duration>(Seconds(config_.job_deadline_s));
-  workers_.at(peer).outstanding[key] = flight.attempt;
+  flight.sent = now;
+  flight.deadline =
+      now + std::chrono::duration_cast<Clock::duration>(Seconds(config_.job_deadline_s));
+  workers_.at(peer).outstanding[key] = Holding{flight.attempt, now};
   ++counters_.jobs_sent;
   const std::string bytes =
       EncodeJobEnvelope(flight.job, config_.sweep_id, config_.epoch, flight.attempt);

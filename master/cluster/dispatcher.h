@@ -62,6 +62,10 @@ struct DispatcherConfig {
   double heartbeat_interval_s = 1.0;
   std::uint32_t missed_beats = 3;  // Silent this many beats: the worker is lost.
   double job_deadline_s = 120.0;   // A job unanswered this long is sent to another worker too.
+  // A worker with free credit and nothing to send takes a backup copy of the oldest job that
+  // has been out this many median job times (of the last kJobTimesKept answers); the first
+  // answer counts. 0: no backups.
+  double backup_after = 4.0;
   // Set: CURVE encryption, and only workers whose public keys are listed may connect.
   struct Curve {
     CurveKeyPair server;  // The master's key pair.
@@ -89,6 +93,8 @@ struct DispatcherCounters {
   std::uint64_t verified = 0;       // Jobs whose answer two workers gave.
   std::uint64_t disagreements = 0;  // Answers to a verified job unlike every other so far.
   std::uint64_t quarantined = 0;    // Workers refused for the rest of the sweep.
+  std::uint64_t backups = 0;        // Backup copies sent of jobs out too long.
+  std::uint64_t backups_won = 0;    // Backups answered while the first holder still had the job.
 };
 
 // Jobs to verify that no connected worker may answer: every one of them has answered already.
@@ -102,6 +108,10 @@ struct VerificationWait {
 
 class Dispatcher {
  public:
+  // Answers whose job times make the median that backups are measured against.
+  static constexpr std::size_t kJobTimesKept = 64;
+  static constexpr std::size_t kJobTimesNeeded = 8;  // Fewer: no backups yet.
+
   // Binds `endpoint` (e.g. tcp://127.0.0.1:* picks a free port). Throws zmq::error_t when the
   // endpoint cannot be bound: a start-up failure for main to report.
   Dispatcher(zmq::context_t& context, const std::string& endpoint, DispatcherConfig config);
@@ -127,12 +137,16 @@ class Dispatcher {
   using Key =
       std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>;  // run, generation, individual
 
+  struct Holding {
+    std::uint32_t attempt = 0;
+    Clock::time_point sent;
+  };
   struct Worker {
     std::string name;          // host:pid, for logs (printable, bounded).
     std::uint32_t credit = 1;  // As asked in its hello, at most kMaxCredit.
     // Deadlines missed since its last good result; each costs a credit until it answers.
     std::uint32_t misses = 0;
-    std::map<Key, std::uint32_t> outstanding;  // Jobs sent to it and not answered: attempt.
+    std::map<Key, Holding> outstanding;  // Jobs sent to it and not answered.
     Clock::time_point last_heard;
     Clock::time_point last_sent;
     std::uint32_t usable_credit() const { return credit > misses ? credit - misses : 0; }
@@ -143,6 +157,8 @@ class Dispatcher {
     std::map<std::string, std::uint32_t> holders;  // Workers that have it: the attempt each has.
     std::set<std::string> avoid;  // Workers that missed its deadline or answered it impossibly.
     Clock::time_point deadline;
+    Clock::time_point sent;  // Of the latest send.
+    std::string backed_up;   // The holder a backup copy was sent for, if one was.
     bool verify = false;
     // A verified job's answers so far, one per worker: who gave it, and its outcome as bytes
     // (the result without attempt and compute time).
@@ -182,7 +198,14 @@ class Dispatcher {
   void CheckVerificationWait();
   bool Send(const std::string& peer, ::ribo::v1::Envelope& envelope);
   bool SendBytes(const std::string& peer, const std::string& bytes);
-  void SendJob(const std::string& peer, const Key& key, InFlight& flight, bool resend);
+  enum class SendKind : std::uint8_t { kFirst, kResend, kBackup };
+  void SendJob(const std::string& peer, const Key& key, InFlight& flight, SendKind kind);
+  // The oldest unverified job with one holder, not `peer`, out for backup_after median job
+  // times, if there is one.
+  std::optional<Key> TakeBackup(const std::string& peer);
+  // A counted answer to `key` from `peer`, `job_time` after it was sent: the time kept, and
+  // when it beat the holder a backup was sent for, that holder loses a credit (it keeps one).
+  void Timed(const std::string& peer, InFlight& flight, Clock::duration job_time);
 
   DispatcherConfig config_;
   std::optional<ZapHandler> zap_;  // Before the socket, which it authenticates.
@@ -194,6 +217,7 @@ class Dispatcher {
   std::map<Key, InFlight> in_flight_;
   std::deque<Key> retry_;  // Jobs to send again before new ones.
   DispatcherCounters counters_;
+  std::deque<double> job_times_s_;  // Of the last kJobTimesKept counted answers.
   VerificationWait wait_;
   Clock::time_point last_expire_;
   ReusableArena arena_;  // Holds each received envelope; reset after handling it.

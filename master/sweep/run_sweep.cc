@@ -245,11 +245,12 @@ Status Drive(SweepCore& core, Dispatcher& dispatcher, LocalWorkers& workers,
       "jobs sent {}, results {}, resent {}, stale {}, duplicates {}, unsolicited {}, faulty {}, "
       "deadlines missed {}, malformed {}, refused {}, keys refused {}, workers lost {}, cache hits "
       "{} (entries {}, evicted {}), verified {}, disagreements {}, quarantined {}, outcomes taken "
-      "back {}, log lines left out {}",
+      "back {}, backups {} (won {}), log lines left out {}",
       c.jobs_sent, c.results, c.resent, c.stale, c.duplicates, c.unsolicited, c.faulty,
       c.deadlines_missed, c.malformed, c.refused, c.keys_refused, c.workers_lost,
       core.Progress().cache_hits, core.Progress().cache_entries, core.Progress().cache_evictions,
-      c.verified, c.disagreements, c.quarantined, core.retracted(), c.log_lines_suppressed);
+      c.verified, c.disagreements, c.quarantined, core.retracted(), c.backups, c.backups_won,
+      c.log_lines_suppressed);
   // The core's own error was logged as it happened (CoreSource).
   if (source.failed()) return Failure("the sweep could not record a result; see above");
   return Status::Ok();
@@ -309,6 +310,7 @@ Result<SweepEnd> RunSweep(const SweepRunOptions& options, const std::atomic<bool
   config.epoch = sweep->epoch;
   config.heartbeat_interval_s = options.heartbeat_interval_s;
   config.job_deadline_s = options.job_deadline_s;
+  config.backup_after = options.backup_after;
   if (listening->curve.has_value()) {
     spdlog::info("CURVE on: master public key {}, {} authorized worker keys",
                  listening->curve->server.public_key, listening->curve->authorized.size());

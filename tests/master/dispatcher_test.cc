@@ -543,3 +543,95 @@ TEST_F(DispatcherTest, AJobToVerifyThatOnlyAnotherWorkerMayAnswerIsReportedAsWai
 
 }  // namespace
 }  // namespace ribo
+
+namespace ribo {
+namespace {
+
+// Straggler backups on the given clock: with the recent median job time at 1 s and backups after
+// 4 of them, a job out for 5 s goes to an idle worker too; its answer counts, the straggler's
+// late one is a duplicate, and the straggler is given fewer jobs.
+TEST_F(DispatcherTest, AnIdleWorkerBacksUpAJobOutForTooLongAndTheFirstAnswerCounts) {
+  auto now = std::make_shared<std::chrono::steady_clock::time_point>(
+      std::chrono::steady_clock::time_point() + std::chrono::hours(1));
+  DispatcherConfig config = Config();
+  config.heartbeat_interval_s = 1000;
+  config.job_deadline_s = 1000;
+  config.clock = [now] { return *now; };
+  Dispatcher dispatcher(context_, Endpoint(), config);
+  const std::uint32_t timed = Dispatcher::kJobTimesNeeded;
+  CountingSource source(timed + 1);
+  ScriptedWorker straggler(context_, dispatcher.endpoint());
+  straggler.beating = false;
+  straggler.Hello(1);
+  // The straggler answers the first jobs in 1 s each: the median job time.
+  for (std::uint32_t i = 0; i < timed; ++i) {
+    auto job = straggler.NextJob(dispatcher, source);
+    ASSERT_TRUE(job) << i;
+    *now += std::chrono::seconds(1);
+    straggler.Answer(*job);
+  }
+  // It holds the last job.
+  const std::optional<pb::EvaluationJob> held = straggler.NextJob(dispatcher, source);
+  ASSERT_TRUE(held);
+  ASSERT_EQ(held->key().individual(), timed);
+  ScriptedWorker idle(context_, dispatcher.endpoint());
+  idle.beating = false;
+  idle.Hello(1);
+  EXPECT_FALSE(idle.NextJob(dispatcher, source, milliseconds(150)).has_value());  // 0 s: patient.
+  *now += std::chrono::seconds(3);
+  EXPECT_FALSE(idle.NextJob(dispatcher, source, milliseconds(150)).has_value());  // 3 s < 4.
+  *now += std::chrono::seconds(2);
+  auto backup = idle.NextJob(dispatcher, source);
+  ASSERT_TRUE(backup);
+  EXPECT_EQ(backup->key().individual(), timed);
+  EXPECT_EQ(backup->attempt(), held->attempt() + 1);
+  EXPECT_EQ(dispatcher.counters().backups, 1u);
+  EXPECT_EQ(dispatcher.counters().resent, 0u);
+  idle.Answer(*backup);
+  PollFor(dispatcher, source, milliseconds(30));
+  straggler.Answer(*held);
+  PollFor(dispatcher, source, milliseconds(30));
+  ASSERT_EQ(source.accepted.size(), timed + 1u);
+  EXPECT_EQ(source.accepted.back().attempt(), backup->attempt());
+  EXPECT_EQ(dispatcher.counters().backups_won, 1u);
+  EXPECT_EQ(dispatcher.counters().duplicates, 1u);
+  EXPECT_EQ(dispatcher.counters().deadlines_missed, 0u);
+}
+
+TEST_F(DispatcherTest, NoBackupsWhenTurnedOffOrForJobsToVerify) {
+  for (const bool verify : {false, true}) {
+    auto now = std::make_shared<std::chrono::steady_clock::time_point>(
+        std::chrono::steady_clock::time_point() + std::chrono::hours(1));
+    DispatcherConfig config = Config();
+    config.heartbeat_interval_s = 1000;
+    config.job_deadline_s = 1000;
+    config.backup_after = verify ? 4.0 : 0.0;
+    config.clock = [now] { return *now; };
+    Dispatcher dispatcher(context_, Endpoint(), config);
+    const std::uint32_t timed = Dispatcher::kJobTimesNeeded;
+    CountingSource source(timed + 1);
+    ScriptedWorker first(context_, dispatcher.endpoint());
+    first.beating = false;
+    first.Hello(1);
+    for (std::uint32_t i = 0; i < timed; ++i) {
+      auto job = first.NextJob(dispatcher, source);
+      ASSERT_TRUE(job) << i;
+      *now += std::chrono::seconds(1);
+      first.Answer(*job);
+    }
+    source.verify = verify;
+    auto held = first.NextJob(dispatcher, source);
+    ASSERT_TRUE(held);
+    ScriptedWorker idle(context_, dispatcher.endpoint());
+    idle.beating = false;
+    idle.Hello(1);
+    *now += std::chrono::seconds(100);
+    // A job to verify goes to a second worker once the first has answered, never as a backup.
+    EXPECT_FALSE(idle.NextJob(dispatcher, source, milliseconds(150)).has_value())
+        << "verify " << verify;
+    EXPECT_EQ(dispatcher.counters().backups, 0u) << "verify " << verify;
+  }
+}
+
+}  // namespace
+}  // namespace ribo

@@ -2,6 +2,7 @@
 #include "worker/serve/evaluator_thread.h"
 
 #include <atomic>
+#include <chrono>
 
 #include "common/net/envelope.h"
 #include "worker/evaluate_job.h"
@@ -29,8 +30,12 @@ class StopWatch : public PhaseObserver {
 };
 }  // namespace
 
-EvaluatorThread::EvaluatorThread(zmq::context_t& context, std::size_t capacity)
-    : context_(context), results_(context, zmq::socket_type::pair), capacity_(capacity) {
+EvaluatorThread::EvaluatorThread(zmq::context_t& context, std::size_t capacity,
+                                 StragglerTest straggler)
+    : context_(context),
+      results_(context, zmq::socket_type::pair),
+      capacity_(capacity),
+      straggler_(straggler) {
   const std::string address = UniqueInprocAddress();
   results_.set(zmq::sockopt::linger, 0);
   results_.bind(address);
@@ -79,10 +84,22 @@ void EvaluatorThread::Loop(const std::string& address) {
     }
     ::ribo::v1::Envelope envelope;
     StopWatch watch(stopping_);
+    const auto started = std::chrono::steady_clock::now();
     try {
       *envelope.mutable_result() = EvaluateJob(job, nullptr, &watch);
     } catch (const Abandoned&) {
       return;  // The worker is stopping; the master sends the job to another.
+    }
+    if (straggler_.stall || straggler_.slowdown > 1.0) {
+      const auto extra = (std::chrono::steady_clock::now() - started) * (straggler_.slowdown - 1.0);
+      std::unique_lock lock(mutex_);
+      const auto stopping = [this] { return stopping_.load(); };
+      if (straggler_.stall) {
+        wake_.wait(lock, stopping);
+      } else {
+        wake_.wait_for(lock, extra, stopping);
+      }
+      if (stopping_) return;
     }
     const std::string bytes = EncodeEnvelope(std::move(envelope));
     out.send(zmq::buffer(bytes), zmq::send_flags::none);

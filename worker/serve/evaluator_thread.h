@@ -16,9 +16,16 @@
 
 namespace ribo {
 
+// Test-only misbehaviour, for measuring how a sweep copes with stragglers: results unchanged,
+// only late or never.
+struct StragglerTest {
+  double slowdown = 1.0;  // Each result waits (slowdown - 1) times its evaluation's time first.
+  bool stall = false;     // Results are never sent; jobs are taken and held.
+};
+
 class EvaluatorThread {
  public:
-  EvaluatorThread(zmq::context_t& context, std::size_t capacity);
+  EvaluatorThread(zmq::context_t& context, std::size_t capacity, StragglerTest straggler = {});
   // Abandons the running job (within a simulation step), drops the queue, joins.
   ~EvaluatorThread();
   EvaluatorThread(const EvaluatorThread&) = delete;
@@ -41,6 +48,7 @@ class EvaluatorThread {
   std::condition_variable wake_;
   std::deque<::ribo::v1::EvaluationJob> queue_;
   std::size_t capacity_;
+  StragglerTest straggler_;
   std::atomic<bool> stopping_{false};
   std::thread thread_;
 };

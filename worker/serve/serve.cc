@@ -124,7 +124,7 @@ void SleepUnlessStopped(double seconds, const std::atomic<bool>& stop) {
 
 int Serve(const ServeOptions& options, const std::atomic<bool>& stop) {
   zmq::context_t context(1);
-  EvaluatorThread evaluator(context, std::max<std::uint32_t>(options.credit, 1));
+  EvaluatorThread evaluator(context, std::max<std::uint32_t>(options.credit, 1), options.straggler);
   SessionConfig config;
   config.credit = options.credit;
   config.heartbeat_interval_s = options.heartbeat_interval_s;

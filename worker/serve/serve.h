@@ -10,6 +10,7 @@
 
 #include "common/cli/exit_status.h"
 #include "common/net/curve_keys.h"
+#include "worker/serve/evaluator_thread.h"
 
 namespace ribo {
 
@@ -27,6 +28,7 @@ struct ServeOptions {
     std::string master_key;  // Z85 public key.
   };
   std::optional<Curve> curve;
+  StragglerTest straggler;  // Test-only: late or withheld results.
 };
 
 // Exit codes of Serve.
