@@ -24,7 +24,7 @@ run() {  # run NAME BACKUP_AFTER THIRD_WORKER_FLAGS...
   start=$(date +%s.%N)
   "$master" run "$sweep" --out "$out" --quiet --log-file "$work/$name.log" --log-level info \
     --local-workers 2 --bind 'tcp://127.0.0.1:*' --backup-after "$backup" \
-    --job-deadline-s "$deadline" &
+    --job-deadline-s "$deadline" 2>/dev/null &
   local pid=$!
   while [[ ! -s $out/endpoint ]]; do sleep 0.05; done
   "$worker" --connect "$(head -1 "$out/endpoint")" --exit-with-master --log-level warn "$@" &
