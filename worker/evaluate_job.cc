@@ -91,8 +91,8 @@ pb::EvaluationResult ResultToProto(const Evaluation& e, const pb::EvaluationJob&
   return result;
 }
 
-pb::EvaluationResult EvaluateJob(const pb::EvaluationJob& job, StepObserver* steps,
-                                 PhaseObserver* phases) {
+pb::EvaluationResult EvaluateJob(const pb::EvaluationJob& job, PhaseObserver* phases,
+                                 StepObserver* steps) {
   const auto begin = std::chrono::steady_clock::now();
   Result<EvaluationRequest> request = RequestFromJob(job);
   Evaluation evaluation;

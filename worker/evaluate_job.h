@@ -30,9 +30,9 @@ pb::EvaluationResult ResultToProto(const Evaluation& evaluation, const pb::Evalu
 
 // Evaluates a job; invalid jobs give INVALID_INPUT results, never exceptions (but those an
 // observer throws). Measures its own wall time into compute_time_s, the one field that differs
-// between identical runs. `steps` and `phases`, if given, watch the simulation (see Evaluate)
-// without changing the result.
-pb::EvaluationResult EvaluateJob(const pb::EvaluationJob& job, StepObserver* steps = nullptr,
-                                 PhaseObserver* phases = nullptr);
+// between identical runs. `phases` and `steps`, if given, watch the simulation in the order
+// Evaluate takes them, without changing the result.
+pb::EvaluationResult EvaluateJob(const pb::EvaluationJob& job, PhaseObserver* phases = nullptr,
+                                 StepObserver* steps = nullptr);
 
 }  // namespace ribo

@@ -94,7 +94,7 @@ int Replay(const ReplayOptions& replay, const ribo::RobotOptions& options) {
   const auto job = options.OneJob();
   if (!job) return Fail("replay", job.failure());
   ribo::TrajectoryRecorder recorder(replay.every_steps);
-  const ribo::v1::EvaluationResult result = ribo::EvaluateJob(*job, &recorder);
+  const ribo::v1::EvaluationResult result = ribo::EvaluateJob(*job, nullptr, &recorder);
   if (result.status() == ribo::v1::INVALID_INPUT) {
     return Fail("replay", ribo::Error{options.Labels().front() + ": " + result.reason()});
   }

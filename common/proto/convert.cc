@@ -145,7 +145,8 @@ constexpr std::uint32_t Tag(int field, std::uint32_t wire_type) {
 }
 
 // Field numbers of ribo.v1.NodeGene, ConnectionGene and Genome (proto/ribo/v1/ribo.proto);
-// wire_test.cc checks these bytes against the generated serializer.
+// tests/common/convert_test.cc (GenomeWireBytesAreTheSerializersBytes) checks these bytes
+// against the generated serializer.
 std::size_t NodeSize(const NodeGene& node) {
   return 3 + CodedOutputStream::VarintSize32(node.id) +
          CodedOutputStream::VarintSize32(static_cast<std::uint32_t>(KindToProto(node.kind))) +

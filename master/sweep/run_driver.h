@@ -17,7 +17,7 @@ namespace ribo {
 // What the master keeps of one evaluation.
 struct JobOutcome {
   ::ribo::v1::EvaluationStatus status = ::ribo::v1::OK;
-  double fitness = 0.0;  // Eq. (1) for OK; 0 otherwise.
+  double fitness = 0.0;  // The task's score (eq. (1) by default) for OK; 0 otherwise.
   std::uint32_t segments = 0;
   std::uint32_t motors = 0;
   std::string fold_pattern;

@@ -86,7 +86,7 @@ void EvaluatorThread::Loop(const std::string& address) {
     StopWatch watch(stopping_);
     const auto started = std::chrono::steady_clock::now();
     try {
-      *envelope.mutable_result() = EvaluateJob(job, nullptr, &watch);
+      *envelope.mutable_result() = EvaluateJob(job, &watch);
     } catch (const Abandoned&) {
       return;  // The worker is stopping; the master sends the job to another.
     }

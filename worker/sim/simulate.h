@@ -25,7 +25,7 @@ enum class SimulationStatus : std::uint8_t {
 
 struct SimulationOutcome {
   SimulationStatus status = SimulationStatus::kOk;
-  double fitness = 0.0;                // Eq. (1) when kOk; 0 when unstable.
+  double fitness = 0.0;  // The task's score (eq. (1) by default) when kOk; 0 when unstable.
   Eigen::Vector3d start_com{0, 0, 0};  // Mass-weighted centre of mass at step 0. m.
   Eigen::Vector3d end_com{0, 0, 0};    // After the last step simulated. m.
   std::uint32_t steps_simulated = 0;
