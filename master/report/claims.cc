@@ -539,6 +539,12 @@ pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
       t->mutable_final_best()->set_sd(s.sd);
       t->mutable_final_best()->set_min(s.min);
       t->mutable_final_best()->set_max(s.max);
+      for (const pb::PaperFigures& paper : claim.paper()) {
+        if (paper.treatment() != id || !paper.has_mean()) continue;
+        t->mutable_paper()->set_mean(paper.mean());
+        if (paper.has_sd()) t->mutable_paper()->set_sd(paper.sd());
+        if (paper.has_runs()) t->mutable_paper()->set_n(paper.runs());
+      }
     }
     for (int g = 0; g <= last; ++g) *r->add_budget() = CheckAt(claim, matches, g);
     *r->mutable_final() = r->budget(last);

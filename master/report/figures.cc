@@ -282,9 +282,50 @@ FigureScript ClaimsBudgetChart(const pb::ClaimsReport& claims) {
           script};
 }
 
+namespace {
+
+// Each claim treatment the paper gives figures for, once: this sweep's final best beside the
+// paper's (mean and standard deviation).
+FigureScript PaperChart(const pb::ClaimsReport& claims) {
+  std::string data = "$paper << EOD\n";
+  std::vector<std::string> drawn;
+  for (const pb::ClaimResult& claim : claims.claims()) {
+    for (const pb::ClaimTreatmentResult& t : claim.treatments()) {
+      if (!t.has_paper() || std::find(drawn.begin(), drawn.end(), t.id()) != drawn.end()) continue;
+      drawn.push_back(t.id());
+      data += DataString(t.id()) + " " + Number(t.final_best().mean()) + " " +
+              Number(t.final_best().sd()) + " " + Number(t.paper().mean()) + " " +
+              Number(t.paper().sd()) + "\n";
+    }
+  }
+  data += "EOD\n";
+  const int width = std::max(900, 60 * static_cast<int>(drawn.size()) + 200);
+  return {"claims-paper",
+          "This sweep's final best fitness beside the paper's, for each claim treatment the paper "
+          "gives a figure for (mean and standard deviation)",
+          Header("claims-paper", width, 460) + data +
+              "set style data histogram\nset style histogram errorbars gap 2 lw 1\n"
+              "set style fill solid 0.6 border -1\nset grid ytics\nset yrange [0:*]\n"
+              "set ylabel 'final best fitness'\nset xtics rotate by -30 left noenhanced\n"
+              "set bmargin 9\nset rmargin 12\nset key top right noenhanced\n"
+              "plot $paper using 2:3:xtic(1) title 'this sweep' lc rgb '#4c72b0', "
+              "'' using 4:5 title 'the paper' lc rgb '#8c8c8c'\n"};
+}
+
+bool HasPaperFigures(const pb::ClaimsReport& claims) {
+  return std::any_of(claims.claims().begin(), claims.claims().end(), [](const auto& claim) {
+    return std::any_of(claim.treatments().begin(), claim.treatments().end(),
+                       [](const auto& t) { return t.has_paper(); });
+  });
+}
+
+}  // namespace
+
 std::vector<FigureScript> ChartScripts(const pb::Report& report) {
   std::vector<FigureScript> scripts = {FinalBestChart(report), CurvesChart(report)};
   if (report.has_claims()) scripts.push_back(ClaimsBudgetChart(report.claims()));
+  if (report.has_claims() && HasPaperFigures(report.claims()))
+    scripts.push_back(PaperChart(report.claims()));
   if (!report.collision_contrasts().empty()) scripts.push_back(CollisionChart(report));
   const bool variable = std::any_of(report.treatments().begin(), report.treatments().end(),
                                     [](const auto& t) { return t.variable_length(); });

@@ -294,7 +294,9 @@ std::string RenderPage(const pb::Report& report, const PageParts& parts) {
             ". Each claim is checked on every run's best fitness so far at the last generation all "
             "its runs reached. Verdicts: holds; contradicted (the opposite is significant); not "
             "significant (neither is); not in this sweep (names the treatments it lacks).</p>\n" +
-            ClaimsTable(report.claims()) + Chart(parts, "claims-budget") + "</section>\n";
+            ClaimsTable(report.claims()) + Chart(parts, "claims-budget") +
+            (parts.chart_svgs.count("claims-paper") ? Chart(parts, "claims-paper") : "") +
+            "</section>\n";
   }
   html +=
       "<section id=\"tests\"><h2>Pairwise comparisons of final best fitness</h2>\n<p "

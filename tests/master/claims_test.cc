@@ -434,6 +434,12 @@ TEST(ParseClaims, TheReadingsSweepHasEveryTreatmentItsClaimsNameUnderItsReading)
   for (const pb::ClaimResult& c : checked.claims()) {
     EXPECT_TRUE(c.missing().empty()) << c.id() << ": " << c.missing(0);
   }
+  // The paper's figures travel with each treatment that has them, for the report's chart.
+  ASSERT_EQ(checked.claims(0).treatments_size(), 2);
+  EXPECT_EQ(checked.claims(0).treatments(0).paper().mean(), 24.33);
+  EXPECT_EQ(checked.claims(0).treatments(0).paper().n(), 40u);
+  EXPECT_EQ(checked.claims(0).treatments(1).paper().sd(), 2.74);
+  EXPECT_FALSE(checked.claims(8).treatments(0).has_paper());  // "what motors are worth".
 }
 
 }  // namespace

@@ -149,6 +149,31 @@ TEST_F(ReportDataTest, FigureScriptsCarryTheNumbers) {
   EXPECT_THAT(robot.script, HasSubstr("fc rgb '#d62728'"));
 }
 
+TEST_F(ReportDataTest, ClaimsWithThePapersFiguresGetAChartBesideThisSweeps) {
+  pb::Report report = BuildReport(plan_, checkpoints_);
+  EXPECT_EQ(ChartScripts(report).size(), 4u);
+  pb::ClaimsReport& claims = *report.mutable_claims();
+  pb::ClaimTreatmentResult* none = claims.add_claims()->add_treatments();
+  none->set_id("without");
+  EXPECT_EQ(ChartScripts(report).size(), 5u);  // The budget chart, no paper chart.
+  pb::ClaimResult& claim = *claims.add_claims();
+  for (int i = 0; i < 2; ++i) {  // The same treatment in two claims is drawn once.
+    pb::ClaimTreatmentResult* t = (i == 0 ? claim : *claims.add_claims()).add_treatments();
+    t->set_id("150x10");
+    t->mutable_final_best()->set_mean(11.19);
+    t->mutable_final_best()->set_sd(5.2);
+    t->mutable_paper()->set_mean(24.33);
+    t->mutable_paper()->set_sd(3.79);
+  }
+  const std::vector<FigureScript> charts = ChartScripts(report);
+  ASSERT_EQ(charts.size(), 6u);
+  EXPECT_EQ(charts[3].name, "claims-paper");
+  EXPECT_THAT(charts[3].script, HasSubstr("\"150x10\" 11.19 5.2 24.33 3.79\n"));
+  EXPECT_EQ(charts[3].script.find("\"150x10\"", charts[3].script.find("\"150x10\"") + 1),
+            std::string::npos);
+  EXPECT_EQ(charts[3].script.find("without"), std::string::npos);
+}
+
 TEST(ReportData, TheFoldingFramesMarkWhereSelfAvoidingFoldingChangedAFold) {
   Result<SweepPlan> plan = ParseSweep(R"(name: "sa"
 generations: 1
