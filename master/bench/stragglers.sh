@@ -2,17 +2,17 @@
 # What a straggling worker costs a sweep, with and without backup copies: the sweep runs with two
 # honest local workers and a third started beside them that is honest, ten times slower
 # (--test-slowdown 10) or never answers (--test-stall), each with --backup-after A (the default
-# 4, or what is given) and 0 (no backups). Prints each wall time, its ratio to the honest run
+# 2, or what is given) and 0 (no backups). Prints each wall time, its ratio to the honest run
 # with the same setting, the jobs sent twice (backups, and resends after a deadline), and
 # whether every run wrote the honest run's files.
-#   master/bench/stragglers.sh [SWEEP] [A] [DEADLINE_S]   (quick.txtpb, 4, 120)
+#   master/bench/stragglers.sh [SWEEP] [A] [DEADLINE_S]   (quick.txtpb, 2, 120)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build=${RIBO_BUILD_DIR:-$root/build}
 master=$build/master/ribo-master
 worker=$build/worker/ribo-worker
 sweep=${1:-$root/deploy/sweeps/quick.txtpb}
-after=${2:-4}
+after=${2:-2}
 deadline=${3:-120}
 work=$(mktemp -d)
 trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
@@ -26,7 +26,10 @@ run() {  # run NAME BACKUP_AFTER THIRD_WORKER_FLAGS...
     --local-workers 2 --bind 'tcp://127.0.0.1:*' --backup-after "$backup" \
     --job-deadline-s "$deadline" 2>/dev/null &
   local pid=$!
-  while [[ ! -s $out/endpoint ]]; do sleep 0.05; done
+  while [[ ! -s $out/endpoint ]]; do
+    kill -0 "$pid" 2>/dev/null || { echo "stragglers: the master of $name exited; see $work/$name.log" >&2; exit 1; }
+    sleep 0.05
+  done
   "$worker" --connect "$(head -1 "$out/endpoint")" --exit-with-master --log-level warn "$@" &
   wait "$pid"
   end=$(date +%s.%N)

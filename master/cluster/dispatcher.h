@@ -65,7 +65,7 @@ struct DispatcherConfig {
   // A worker with free credit and nothing to send takes a backup copy of the oldest job that
   // has been out this many median job times (of the last kJobTimesKept answers); the first
   // answer counts. 0: no backups.
-  double backup_after = 4.0;
+  double backup_after = 2.0;
   // Set: CURVE encryption, and only workers whose public keys are listed may connect.
   struct Curve {
     CurveKeyPair server;  // The master's key pair.

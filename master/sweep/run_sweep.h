@@ -21,7 +21,7 @@ struct SweepRunOptions {
   bool quiet = false;
   double heartbeat_interval_s = 1.0;
   double job_deadline_s = 120.0;
-  double backup_after = 4.0;  // Median job times before an idle worker backs up a job; 0: never.
+  double backup_after = 2.0;  // Median job times before an idle worker backs up a job; 0: never.
   std::uint32_t max_active_runs = 64;
   bool cache = true;
   double verify_share = 0.0;           // Of jobs a second worker evaluates too (SweepOptions).

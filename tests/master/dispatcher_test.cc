@@ -556,6 +556,7 @@ TEST_F(DispatcherTest, AnIdleWorkerBacksUpAJobOutForTooLongAndTheFirstAnswerCoun
   DispatcherConfig config = Config();
   config.heartbeat_interval_s = 1000;
   config.job_deadline_s = 1000;
+  config.backup_after = 4.0;
   config.clock = [now] { return *now; };
   Dispatcher dispatcher(context_, Endpoint(), config);
   const std::uint32_t timed = Dispatcher::kJobTimesNeeded;
