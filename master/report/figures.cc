@@ -299,7 +299,7 @@ FigureScript PaperChart(const pb::ClaimsReport& claims) {
     }
   }
   data += "EOD\n";
-  const int width = std::max(900, 60 * static_cast<int>(drawn.size()) + 200);
+  const int width = std::max(900, 60 * static_cast<int>(drawn.size()) + 400);
   return {"claims-paper",
           "This sweep's final best fitness beside the paper's, for each claim treatment the paper "
           "gives a figure for (mean and standard deviation)",
@@ -307,7 +307,7 @@ FigureScript PaperChart(const pb::ClaimsReport& claims) {
               "set style data histogram\nset style histogram errorbars gap 2 lw 1\n"
               "set style fill solid 0.6 border -1\nset grid ytics\nset yrange [0:*]\n"
               "set ylabel 'final best fitness'\nset xtics rotate by -30 left noenhanced\n"
-              "set bmargin 9\nset rmargin 12\nset key top right noenhanced\n"
+              "set bmargin 9\nset rmargin 30\nset key top left noenhanced\n"
               "plot $paper using 2:3:xtic(1) title 'this sweep' lc rgb '#4c72b0', "
               "'' using 4:5 title 'the paper' lc rgb '#8c8c8c'\n"};
 }

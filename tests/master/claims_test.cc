@@ -396,17 +396,40 @@ TEST(ParseClaims, TheReproductionSweepHasEveryTreatmentThePapersClaimsName) {
 namespace ribo {
 namespace {
 
-TEST(ParseClaims, TheReadingsSweepHasEveryTreatmentItsClaimsNameUnderItsReading) {
+// A report of `sweep` with two runs of every treatment, for checking which claims it can test.
+pb::Report TwoRunsOfEach(const SweepPlan& sweep, std::uint32_t segments) {
+  pb::Report report;
+  for (const TreatmentPlan& t : sweep.treatments) {
+    pb::TreatmentResult* result = report.add_treatments();
+    result->set_name(t.name);
+    for (int r = 0; r < 2; ++r) {
+      pb::RunResult* run = result->add_runs();
+      run->add_best_so_far(r);
+      run->add_best_segments_so_far(segments);
+      run->add_fold_collision_share(0.5);
+    }
+  }
+  return report;
+}
+
+Result<SweepPlan> ShippedSweepFile(const std::string& name) {
+  std::ifstream file(std::string(RIBO_SOURCE_DIR) + "/deploy/sweeps/" + name);
+  std::stringstream text;
+  text << file.rdbuf();
+  return ParseSweep(text.str(), name);
+}
+
+TEST(ParseClaims, TheReadingsSweepsHaveEveryTreatmentTheirClaimsNameUnderItsReading) {
   std::ifstream claims_file(RIBO_SOURCE_DIR "/deploy/claims/readings.txtpb");
-  std::ifstream sweep_file(RIBO_SOURCE_DIR "/deploy/sweeps/readings.txtpb");
-  std::stringstream claims_text, sweep_text;
+  std::stringstream claims_text;
   claims_text << claims_file.rdbuf();
-  sweep_text << sweep_file.rdbuf();
   auto claims = ParseClaims(claims_text.str(), "readings.txtpb");
-  auto sweep = ParseSweep(sweep_text.str(), "readings.txtpb");
   ASSERT_TRUE(claims.ok()) << claims.error();
+  auto sweep = ShippedSweepFile("readings.txtpb");
+  auto second = ShippedSweepFile("readings-bias.txtpb");
   ASSERT_TRUE(sweep.ok()) << sweep.error();
-  EXPECT_EQ(claims->claims.claim_size(), 9);
+  ASSERT_TRUE(second.ok()) << second.error();
+  EXPECT_EQ(claims->claims.claim_size(), 14);
   ASSERT_EQ(sweep->treatments.size(), 18u);
   const auto count = [&](auto&& pred) {
     return std::count_if(sweep->treatments.begin(), sweep->treatments.end(), pred);
@@ -418,28 +441,32 @@ TEST(ParseClaims, TheReadingsSweepHasEveryTreatmentItsClaimsNameUnderItsReading)
   EXPECT_EQ(count([](const TreatmentPlan& t) { return t.simulation.drive() == pb::VELOCITY_SINE; }),
             6);
   EXPECT_EQ(count([](const TreatmentPlan& t) { return t.simulation.amplitude_rad() == 1.0; }), 6);
-  pb::Report report;
-  for (const TreatmentPlan& t : sweep->treatments) {
-    pb::TreatmentResult* result = report.add_treatments();
-    result->set_name(t.name);
-    for (int r = 0; r < 2; ++r) {
-      pb::RunResult* run = result->add_runs();
-      run->add_best_so_far(r);
-      run->add_best_segments_so_far(150);
-      run->add_fold_collision_share(0.5);
-    }
+  EXPECT_EQ(std::count_if(second->treatments.begin(), second->treatments.end(),
+                          [](const TreatmentPlan& t) {
+                            return t.folding.bias_input == BiasInput::kAbsPosition;
+                          }),
+            4);
+  // Each claim is tested by exactly one of the two sweeps, under the reading it names.
+  const pb::ClaimsReport first_checked = CheckClaims(*claims, *sweep, TwoRunsOfEach(*sweep, 150));
+  const pb::ClaimsReport second_checked =
+      CheckClaims(*claims, *second, TwoRunsOfEach(*second, 150));
+  int tested_first = 0;
+  int tested_second = 0;
+  for (int i = 0; i < claims->claims.claim_size(); ++i) {
+    const bool first = first_checked.claims(i).missing().empty();
+    const bool in_second = second_checked.claims(i).missing().empty();
+    EXPECT_NE(first, in_second) << first_checked.claims(i).id();
+    tested_first += first;
+    tested_second += in_second;
   }
-  const pb::ClaimsReport checked = CheckClaims(*claims, *sweep, report);
-  ASSERT_EQ(checked.claims_size(), 9);
-  for (const pb::ClaimResult& c : checked.claims()) {
-    EXPECT_TRUE(c.missing().empty()) << c.id() << ": " << c.missing(0);
-  }
+  EXPECT_EQ(tested_first, 9);
+  EXPECT_EQ(tested_second, 5);
   // The paper's figures travel with each treatment that has them, for the report's chart.
-  ASSERT_EQ(checked.claims(0).treatments_size(), 2);
-  EXPECT_EQ(checked.claims(0).treatments(0).paper().mean(), 24.33);
-  EXPECT_EQ(checked.claims(0).treatments(0).paper().n(), 40u);
-  EXPECT_EQ(checked.claims(0).treatments(1).paper().sd(), 2.74);
-  EXPECT_FALSE(checked.claims(8).treatments(0).has_paper());  // "what motors are worth".
+  ASSERT_EQ(first_checked.claims(0).treatments_size(), 2);
+  EXPECT_EQ(first_checked.claims(0).treatments(0).paper().mean(), 24.33);
+  EXPECT_EQ(first_checked.claims(0).treatments(0).paper().n(), 40u);
+  EXPECT_EQ(first_checked.claims(0).treatments(1).paper().sd(), 2.74);
+  EXPECT_FALSE(first_checked.claims(8).treatments(0).has_paper());  // What motors are worth.
 }
 
 }  // namespace
