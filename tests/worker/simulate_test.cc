@@ -236,7 +236,9 @@ TEST(Drive, AVelocitySineMovesTheHingeByItsIntegral) {
   for (std::uint32_t n = 1; n <= 160; ++n) {
     integral += 0.5 * std::sin(0.03 * (n - 1)) * 0.01;
     widest = std::max(widest, integral);
-    if (n % 20 == 0) EXPECT_NEAR(hinge.angles[n], integral, 0.01) << "after " << n << " steps";
+    if (n % 20 == 0) {
+      EXPECT_NEAR(hinge.angles[n], integral, 0.01) << "after " << n << " steps";
+    }
   }
   EXPECT_GT(widest, 0.3);  // It swung well past the tolerance, and back.
   // The angle-target drive of the same robot swings to the stops instead.
