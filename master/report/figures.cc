@@ -46,6 +46,19 @@ std::string Header(const std::string& name, int width, int height) {
          Quoted(name + ".svg") + "\nset encoding utf8\n";
 }
 
+// Margins that hold x tic labels rotated by -30 degrees, the longest `longest` characters: it
+// reaches down half its length (in character widths, about 2.5 to a line) and right cos 30 of it.
+std::string RotatedLabelMargins(std::size_t longest) {
+  const auto chars = static_cast<double>(longest);
+  return "set bmargin " + std::to_string(static_cast<int>(chars / 5.0) + 3) + "\nset rmargin " +
+         std::to_string(static_cast<int>(chars * 0.87) + 2) + "\n";
+}
+
+// A width that gives each of `bars` bars about 50 pixels beside the right margin's labels.
+int ChartWidth(std::size_t bars, std::size_t longest) {
+  return std::max(900, static_cast<int>(50 * bars + 7 * longest + 150));
+}
+
 std::string Label(const pb::TreatmentResult& t) {
   if (t.variable_length()) return t.name() + " (variable)";
   return t.name() + " (" + std::to_string(t.motors()) + (t.motors() == 1 ? " motor)" : " motors)");
@@ -53,18 +66,25 @@ std::string Label(const pb::TreatmentResult& t) {
 
 FigureScript FinalBestChart(const pb::Report& report) {
   std::string data = "$final << EOD\n";
+  std::size_t bars = 0;
+  std::size_t longest = 0;
   for (const pb::TreatmentResult& t : report.treatments()) {
     if (t.runs().empty()) continue;
+    ++bars;
+    longest = std::max(longest, Label(t).size());
     data += DataString(Label(t)) + " " + Number(t.final_best().mean()) + " " +
             Number(t.final_best().sd()) + "\n";
   }
   data += "EOD\n";
-  return {"fig5-final-best", "Final best fitness per treatment (mean and standard deviation)",
-          Header("fig5-final-best", 900, 420) + data +
-              "set style fill solid 0.6 border -1\nset boxwidth 0.6\nset grid ytics\n"
-              "set ylabel 'final best fitness'\nset xtics rotate by -30 left noenhanced\n"
-              "set yrange [0:*]\nset offsets 0.6, 0.6, 0, 0\nset key off\nset bmargin 7\n"
-              "plot $final using 0:2:3:xtic(1) with boxerrorbars lc rgb '#4c72b0'\n"};
+  return {
+      "fig5-final-best", "Final best fitness per treatment (mean and standard deviation)",
+      Header("fig5-final-best", ChartWidth(bars, longest), 360 + 4 * static_cast<int>(longest)) +
+          data +
+          "set style fill solid 0.6 border -1\nset boxwidth 0.6\nset grid ytics\n"
+          "set ylabel 'final best fitness'\nset xtics rotate by -30 left noenhanced\n"
+          "set yrange [0:*]\nset offsets 0.6, 0.6, 0, 0\nset key off\n" +
+          RotatedLabelMargins(longest) +
+          "plot $final using 0:2:3:xtic(1) with boxerrorbars lc rgb '#4c72b0'\n"};
 }
 
 FigureScript CurvesChart(const pb::Report& report) {
@@ -299,15 +319,19 @@ FigureScript PaperChart(const pb::ClaimsReport& claims) {
     }
   }
   data += "EOD\n";
-  const int width = std::max(900, 60 * static_cast<int>(drawn.size()) + 400);
+  std::size_t longest = 0;
+  for (const std::string& id : drawn) longest = std::max(longest, id.size());
   return {"claims-paper",
           "This sweep's final best fitness beside the paper's, for each claim treatment the paper "
           "gives a figure for (mean and standard deviation)",
-          Header("claims-paper", width, 460) + data +
+          Header("claims-paper", ChartWidth(2 * drawn.size(), longest),
+                 360 + 4 * static_cast<int>(longest)) +
+              data +
               "set style data histogram\nset style histogram errorbars gap 2 lw 1\n"
               "set style fill solid 0.6 border -1\nset grid ytics\nset yrange [0:*]\n"
               "set ylabel 'final best fitness'\nset xtics rotate by -30 left noenhanced\n"
-              "set bmargin 9\nset rmargin 30\nset key top left noenhanced\n"
+              "set key top left noenhanced\n" +
+              RotatedLabelMargins(longest) +
               "plot $paper using 2:3:xtic(1) title 'this sweep' lc rgb '#4c72b0', "
               "'' using 4:5 title 'the paper' lc rgb '#8c8c8c'\n"};
 }

@@ -140,6 +140,8 @@ TEST_F(ReportDataTest, FigureScriptsCarryTheNumbers) {
   EXPECT_EQ(charts[0].name, "fig5-final-best");
   EXPECT_THAT(charts[0].script, HasSubstr("\"on (1 motor)\" 4 1.41421"));
   EXPECT_THAT(charts[0].script, HasSubstr("set output 'fig5-final-best.svg'"));
+  // Room for the rotated labels, the longest "var (variable)" of 14 characters.
+  EXPECT_THAT(charts[0].script, HasSubstr("set bmargin 5\nset rmargin 14\n"));
   EXPECT_THAT(charts[2].script, HasSubstr("\"on / off\" 4 1.41421 8 1.41421"));
   EXPECT_THAT(charts[3].script, HasSubstr("120 1"));
   const FigureScript robot =
