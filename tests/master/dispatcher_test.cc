@@ -547,30 +547,47 @@ TEST_F(DispatcherTest, AJobToVerifyThatOnlyAnotherWorkerMayAnswerIsReportedAsWai
 namespace ribo {
 namespace {
 
-// Straggler backups on the given clock: with the recent median job time at 1 s and backups after
-// 4 of them, a job out for 5 s goes to an idle worker too; its answer counts, the straggler's
-// late one is a duplicate, and the straggler is given fewer jobs.
-TEST_F(DispatcherTest, AnIdleWorkerBacksUpAJobOutForTooLongAndTheFirstAnswerCounts) {
-  auto now = std::make_shared<std::chrono::steady_clock::time_point>(
+// A clock the test moves by hand, an hour after its epoch.
+using HandClock = std::shared_ptr<std::chrono::steady_clock::time_point>;
+HandClock StartedClock() {
+  return std::make_shared<std::chrono::steady_clock::time_point>(
       std::chrono::steady_clock::time_point() + std::chrono::hours(1));
-  DispatcherConfig config = Config();
+}
+
+// Backups after `backup_after` median job times on `clock`, with beats and deadlines too long to
+// matter.
+DispatcherConfig BackupConfig(DispatcherConfig config, const HandClock& clock,
+                              double backup_after) {
   config.heartbeat_interval_s = 1000;
   config.job_deadline_s = 1000;
-  config.backup_after = 4.0;
-  config.clock = [now] { return *now; };
-  Dispatcher dispatcher(context_, Endpoint(), config);
+  config.backup_after = backup_after;
+  config.clock = [clock] { return *clock; };
+  return config;
+}
+
+// `worker` answers the next kJobTimesNeeded jobs in 1 s each: the median job time is 1 s.
+void AnswerInOneSecondEach(ScriptedWorker& worker, Dispatcher& dispatcher, JobSource& source,
+                           const HandClock& clock) {
+  for (std::uint32_t i = 0; i < Dispatcher::kJobTimesNeeded; ++i) {
+    auto job = worker.NextJob(dispatcher, source);
+    ASSERT_TRUE(job) << i;
+    *clock += std::chrono::seconds(1);
+    worker.Answer(*job);
+  }
+}
+
+// Straggler backups on the given clock: with the recent median job time at 1 s and backups after
+// 4 of them, a job out for 5 s goes to an idle worker too; its answer counts, the straggler's
+// late one is a duplicate.
+TEST_F(DispatcherTest, AnIdleWorkerBacksUpAJobOutForTooLongAndTheFirstAnswerCounts) {
+  const HandClock now = StartedClock();
+  Dispatcher dispatcher(context_, Endpoint(), BackupConfig(Config(), now, 4.0));
   const std::uint32_t timed = Dispatcher::kJobTimesNeeded;
   CountingSource source(timed + 1);
   ScriptedWorker straggler(context_, dispatcher.endpoint());
   straggler.beating = false;
   straggler.Hello(1);
-  // The straggler answers the first jobs in 1 s each: the median job time.
-  for (std::uint32_t i = 0; i < timed; ++i) {
-    auto job = straggler.NextJob(dispatcher, source);
-    ASSERT_TRUE(job) << i;
-    *now += std::chrono::seconds(1);
-    straggler.Answer(*job);
-  }
+  AnswerInOneSecondEach(straggler, dispatcher, source, now);
   // It holds the last job.
   const std::optional<pb::EvaluationJob> held = straggler.NextJob(dispatcher, source);
   ASSERT_TRUE(held);
@@ -601,28 +618,15 @@ TEST_F(DispatcherTest, AnIdleWorkerBacksUpAJobOutForTooLongAndTheFirstAnswerCoun
 
 TEST_F(DispatcherTest, NoBackupsWhenTurnedOffOrForJobsToVerify) {
   for (const bool verify : {false, true}) {
-    auto now = std::make_shared<std::chrono::steady_clock::time_point>(
-        std::chrono::steady_clock::time_point() + std::chrono::hours(1));
-    DispatcherConfig config = Config();
-    config.heartbeat_interval_s = 1000;
-    config.job_deadline_s = 1000;
-    config.backup_after = verify ? 4.0 : 0.0;
-    config.clock = [now] { return *now; };
-    Dispatcher dispatcher(context_, Endpoint(), config);
-    const std::uint32_t timed = Dispatcher::kJobTimesNeeded;
-    CountingSource source(timed + 1);
+    const HandClock now = StartedClock();
+    Dispatcher dispatcher(context_, Endpoint(), BackupConfig(Config(), now, verify ? 4.0 : 0.0));
+    CountingSource source(Dispatcher::kJobTimesNeeded + 1);
     ScriptedWorker first(context_, dispatcher.endpoint());
     first.beating = false;
     first.Hello(1);
-    for (std::uint32_t i = 0; i < timed; ++i) {
-      auto job = first.NextJob(dispatcher, source);
-      ASSERT_TRUE(job) << i;
-      *now += std::chrono::seconds(1);
-      first.Answer(*job);
-    }
+    AnswerInOneSecondEach(first, dispatcher, source, now);
     source.verify = verify;
-    auto held = first.NextJob(dispatcher, source);
-    ASSERT_TRUE(held);
+    ASSERT_TRUE(first.NextJob(dispatcher, source));
     ScriptedWorker idle(context_, dispatcher.endpoint());
     idle.beating = false;
     idle.Hello(1);
