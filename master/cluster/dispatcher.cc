@@ -458,18 +458,18 @@ std::optional<Dispatcher::Key> Dispatcher::TakeBackup(const std::string& peer) {
       Seconds(config_.backup_after * times[times.size() / 2]));
   const auto now = config_.clock();
   std::optional<Key> oldest;
-  Clock::time_point oldest_sent;
-  for (const auto& [key, flight] : in_flight_) {
+  InFlight* oldest_flight = nullptr;
+  for (auto& [key, flight] : in_flight_) {
     // A verified job goes to two workers anyway; a backup is no verification.
     if (flight.verify || flight.holders.size() != 1 || !flight.backed_up.empty()) continue;
     if (flight.holders.contains(peer) || flight.avoid.contains(peer)) continue;
     if (now - flight.sent < patience) continue;
-    if (!oldest || flight.sent < oldest_sent) {
+    if (!oldest_flight || flight.sent < oldest_flight->sent) {
       oldest = key;
-      oldest_sent = flight.sent;
+      oldest_flight = &flight;
     }
   }
-  if (oldest) in_flight_.at(*oldest).backed_up = in_flight_.at(*oldest).holders.begin()->first;
+  if (oldest_flight) oldest_flight->backed_up = oldest_flight->holders.begin()->first;
   return oldest;
 }
 
