@@ -1,37 +1,57 @@
-# ribo-master and ribo-worker in one image: built on Debian 12 with the project's package list,
-# run on Debian 12 slim as an unprivileged user. From the checkout:
+# ribo-master and ribo-worker in one image, and ribo-worker alone in a smaller one: built on
+# Debian 12, run on Debian 12 slim as an unprivileged user. From the checkout:
 #   docker build -f deploy/container/Dockerfile -t ribo:latest .
-# Masters and workers must run the same build: fitness is compared bit for bit across processes.
-# For nodes that only run workers, a smaller image of ribo-worker alone, built without the master
-# (RIBO_BUILD_MASTER=OFF: no nodejs, npm or gnuplot) by the same compiler from the same checkout;
-# build both images together so that they get the same packages:
 #   docker build -f deploy/container/Dockerfile --target worker -t ribo-worker:latest .
+# (podman build takes the same arguments.) Masters and workers must run the same build: fitness
+# is compared bit for bit across processes. Both images carry the one ribo-worker binary, built
+# once in the build-worker stage; build them from the same checkout.
+#
+# Behind a proxy that re-signs TLS (a company's, say), the build's npm step needs that proxy's CA.
+# Give it as a build secret, which is mounted for that step alone and kept out of every layer:
+#   docker build --secret id=ca-certificates,src=/etc/ssl/certs/ca-certificates.crt ...
 
-FROM debian:12 AS build
-COPY deploy/debian-packages.txt /tmp/debian-packages.txt
-# Debian's nodejs comes without npm, which the report viewer's build needs (deploy/local/setup.sh
-# adds it the same way where it is missing).
-RUN apt-get update \
- && grep -v '^#' /tmp/debian-packages.txt | xargs apt-get install -y --no-install-recommends npm \
- && rm -rf /var/lib/apt/lists/*
-COPY . /src
-RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRIBO_WERROR=ON \
-      -DRIBO_BUILD_TESTS=OFF -DRIBO_BUILD_BENCHMARKS=OFF \
- && cmake --build /build --target ribo-master ribo-worker \
- && strip --strip-debug /build/master/ribo-master /build/worker/ribo-worker
-
-# The worker alone: the build packages but those of the report, and -DRIBO_BUILD_MASTER=OFF.
-FROM debian:12 AS build-worker
+# The compiler and the libraries both programs build with (the "build" part of the list).
+FROM debian:12 AS build-base
 COPY deploy/debian-packages.txt /tmp/debian-packages.txt
 RUN apt-get update \
- && grep -v -x -E '#.*|gnuplot-nox|nodejs|npm|chromium' /tmp/debian-packages.txt \
+ && awk '!/^#/ && $2 == "build" { print $1 }' /tmp/debian-packages.txt \
     | xargs apt-get install -y --no-install-recommends \
  && rm -rf /var/lib/apt/lists/*
-COPY . /src
+
+# ribo-worker, without the master (RIBO_BUILD_MASTER=OFF). Only the sources it builds from are
+# copied, so that a change elsewhere (docs, tests, master/) keeps this stage's layers.
+FROM build-base AS build-worker
+COPY CMakeLists.txt LICENSE /src/
+COPY proto /src/proto
+COPY common /src/common
+COPY worker /src/worker
 RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRIBO_WERROR=ON \
       -DRIBO_BUILD_MASTER=OFF -DRIBO_BUILD_TESTS=OFF -DRIBO_BUILD_BENCHMARKS=OFF \
  && cmake --build /build --target ribo-worker \
- && strip --strip-debug /build/worker/ribo-worker
+ && mkdir /out && strip --strip-debug -o /out/ribo-worker /build/worker/ribo-worker
+
+# ribo-master in the same build tree: the "master" part of the list is added, the worker's
+# objects are reused as they are.
+FROM build-base AS build
+COPY deploy/debian-packages.txt /tmp/debian-packages.txt
+RUN apt-get update \
+ && awk '!/^#/ && $2 == "master" { print $1 }' /tmp/debian-packages.txt \
+    | xargs apt-get install -y --no-install-recommends \
+ && rm -rf /var/lib/apt/lists/*
+COPY --from=build-worker /src /src
+COPY --from=build-worker /build /build
+COPY --from=build-worker /out /out
+COPY master /src/master
+COPY deploy/claims /src/deploy/claims
+COPY deploy/sweeps /src/deploy/sweeps
+RUN --mount=type=secret,id=ca-certificates \
+    if [ -f /run/secrets/ca-certificates ]; then \
+      export NODE_EXTRA_CA_CERTS=/run/secrets/ca-certificates; \
+    fi \
+ && cmake -S /src -B /build -DRIBO_BUILD_MASTER=ON \
+ && cmake --build /build --target ribo-master \
+ && strip --strip-debug -o /out/ribo-master /build/master/ribo-master \
+ && cp /build/master/report-viewer.js /out/
 
 FROM debian:12-slim AS worker
 # The shared libraries ribo-worker links.
@@ -39,7 +59,7 @@ RUN apt-get update \
  && apt-get install -y --no-install-recommends libode8 libzmq5 libprotobuf32 libspdlog1.10 libfmt9 \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 --user-group --home-dir /data --create-home ribo
-COPY --from=build-worker /build/worker/ribo-worker /usr/local/bin/
+COPY --from=build-worker /out/ribo-worker /usr/local/bin/
 USER 10001:10001
 WORKDIR /data
 CMD ["ribo-worker", "--help"]
@@ -55,8 +75,7 @@ RUN apt-get update \
  && useradd --system --uid 10001 --user-group --home-dir /data --create-home ribo
 # What ribo-master finds beside itself: ribo-worker, the report's viewer and the claims file
 # (the same layout as `cmake --install`).
-COPY --from=build /build/master/ribo-master /build/master/report-viewer.js /build/worker/ribo-worker \
-     /usr/local/bin/
+COPY --from=build /out/ribo-master /out/report-viewer.js /out/ribo-worker /usr/local/bin/
 COPY --from=build /src/deploy/claims/ribosomal-robots.txtpb /usr/local/bin/claims/
 COPY --from=build /src/deploy/sweeps /usr/local/share/ribo/sweeps
 USER 10001:10001

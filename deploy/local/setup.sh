@@ -9,14 +9,13 @@ ribo_build=${RIBO_BUILD_DIR:-$ribo_root/build}
 
 ribo_install_packages() {
   local missing=()
-  local pkg
-  while read -r pkg; do
+  local pkg _part
+  while read -r pkg _part; do
     [[ -z "$pkg" || "$pkg" == \#* ]] && continue
+    # Some builds of nodejs (NodeSource's, say) bring their own npm, which Debian's would clash with.
+    [[ "$pkg" == npm ]] && command -v npm >/dev/null && continue
     dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
   done <"$ribo_root/deploy/debian-packages.txt"
-  # npm comes with some builds of nodejs (e.g. NodeSource's); Debian's own nodejs needs the npm
-  # package beside it.
-  command -v npm >/dev/null || missing+=(npm)
   [[ ${#missing[@]} -eq 0 ]] && return 0
   echo "setup: installing ${missing[*]}"
   local sudo=()

@@ -1,9 +1,14 @@
-# Tests of deploy/: Slurm for real on a one-node cluster started by the test, the files for
-# containers, Kubernetes and systemd parsed and checked against the binaries' options, and the
+# Tests of deploy/: Slurm for real on a one-node cluster started by the test, the container
+# images and the Kubernetes manifests run with podman, the files for containers, Kubernetes and
+# systemd parsed and checked against the binaries' options and the Kubernetes schema, and the
 # Debian package installed into a scratch root and run.
 add_test(NAME sweep_cost_tool
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cost_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(sweep_cost_tool PROPERTIES LABELS multiprocess TIMEOUT 60)
+# The manifests against the Kubernetes API's schema (npm packages into the build tree).
+add_test(NAME k8s_schema
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/k8s_schema_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(k8s_schema PROPERTIES LABELS multiprocess TIMEOUT 180)
 
 # The rest run ribo-master: not in a worker-only build (RIBO_BUILD_MASTER=OFF).
 if(NOT RIBO_BUILD_MASTER)
@@ -18,6 +23,13 @@ add_test(NAME deploy_files
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/deploy_files_test.py
           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(deploy_files PROPERTIES LABELS multiprocess TIMEOUT 120)
+# The images built and run with podman, and the manifests through podman kube play (root;
+# skipped where podman cannot run a container). A cold build takes most of its time; podman's
+# layer cache keeps the next run short. Alone, as it builds and times.
+add_test(NAME containers
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/container_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(containers PROPERTIES LABELS "multiprocess;container" TIMEOUT 2400
+  RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 # Network faults between a master and two workers in network namespaces (root; skipped without).
 add_test(NAME netns_faults
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh ${PROJECT_BINARY_DIR})

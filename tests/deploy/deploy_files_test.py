@@ -193,16 +193,37 @@ class Dockerfile(unittest.TestCase):
     def test_multi_stage_on_debian_12(self):
         stages = self.stages()
         self.assertGreaterEqual(len(stages), 2)
+        named = set()
         for stage in stages:
-            self.assertRegex(stage[0][1], r"^debian:12(-slim)?\b")
+            words = stage[0][1].split()
+            if words[0] not in named:
+                self.assertRegex(words[0], r"^debian:12(-slim)?$")
+            if len(words) == 3:
+                named.add(words[2])
+
+    def packages(self, name):
+        """The packages stage `name` and the stages it starts from install from the list,
+        by running their selections on the real deploy/debian-packages.txt."""
+        stage = self.stage(name)
+        parent = stage[0][1].split()[0]
+        inherited = [] if parent.startswith("debian:") else self.packages(parent)
+        selects = re.findall(r"(awk '[^']*' /tmp/debian-packages.txt)", self.runs(stage))
+        listed = os.path.join(SOURCE, "deploy/debian-packages.txt")
+        own = []
+        for select in selects:
+            select = select.replace("/tmp/debian-packages.txt", shlex.quote(listed))
+            own += subprocess.run(["bash", "-c", select], capture_output=True, text=True,
+                                  check=True).stdout.split()
+        self.assertFalse([p for p in own if p.startswith("#")])
+        return inherited + own
 
     def test_runs_as_a_non_root_user(self):
         self.assertNotIn(self.final_user(), ("0", "root"))
 
     def test_final_image_holds_both_binaries(self):
         copies = " ".join(rest for op, rest in self.stages()[-1] if op == "COPY")
-        self.assertIn("/build/master/ribo-master", copies)
-        self.assertIn("/build/worker/ribo-worker", copies)
+        self.assertIn("/out/ribo-master", copies)
+        self.assertIn("/out/ribo-worker", copies)
 
     def test_final_image_holds_what_the_master_finds_beside_itself(self):
         # The layout of `cmake --install`: ribo-worker, report-viewer.js, claims/ beside it.
@@ -224,23 +245,35 @@ class Dockerfile(unittest.TestCase):
         self.assertIn("-DRIBO_BUILD_MASTER=OFF", runs)
         self.assertIn("--target ribo-worker", runs)
         self.assertNotIn("master", runs.replace("RIBO_BUILD_MASTER", ""))
-        # Its package list, run on the real one: no nodejs or npm.
-        select = re.search(r"(grep .*?/tmp/debian-packages.txt)", runs).group(1)
-        select = select.replace("/tmp/debian-packages.txt",
-                                shlex.quote(os.path.join(SOURCE, "deploy/debian-packages.txt")))
-        packages = subprocess.run(["bash", "-c", select], capture_output=True, text=True,
-                                  check=True).stdout.split()
+        # Its packages, from the real list: the compiler and libraries, no nodejs or npm.
+        packages = self.packages("build-worker")
         self.assertIn("libode-dev", packages)
         self.assertIn("cmake", packages)
-        for pkg in ("nodejs", "npm", "chromium"):
+        for pkg in ("nodejs", "npm", "chromium", "libgtest-dev"):
             self.assertNotIn(pkg, packages)
-        self.assertFalse([p for p in packages if p.startswith("#")])
+
+    def test_the_full_build_installs_what_building_needs_alone(self):
+        packages = self.packages("build")
+        for pkg in ("libode-dev", "cmake", "nodejs", "npm", "libgoogle-perftools-dev"):
+            self.assertIn(pkg, packages)
+        # The tests' and the report's packages (Chromium's desktop libraries with it) stay out.
+        for pkg in ("chromium", "clang", "libgtest-dev", "gnuplot-nox", "python3-yaml"):
+            self.assertNotIn(pkg, packages)
+
+    def test_the_master_reuses_the_workers_build(self):
+        copies = [rest for op, rest in self.stage("build") if op == "COPY"]
+        self.assertTrue(any(c.startswith("--from=build-worker /build ") for c in copies), copies)
+
+    def test_npm_gets_the_ca_bundle_as_a_secret(self):
+        runs = self.runs(self.stage("build"))
+        self.assertIn("--mount=type=secret,id=ca-certificates", runs)
+        self.assertIn("NODE_EXTRA_CA_CERTS=/run/secrets/ca-certificates", runs)
 
     def test_worker_image_holds_the_worker_alone(self):
         worker = self.stage("worker")
         self.assertRegex(worker[0][1], r"^debian:12-slim\b")
         copies = " ".join(rest for op, rest in worker if op == "COPY")
-        self.assertIn("--from=build-worker /build/worker/ribo-worker", copies)
+        self.assertIn("--from=build-worker /out/ribo-worker", copies)
         self.assertNotIn("ribo-master", copies)
         self.assertEqual(self.final_user(worker), self.final_user())
         cmd = [rest for op, rest in worker if op == "CMD"]

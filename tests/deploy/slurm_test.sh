@@ -56,16 +56,7 @@ cleanup() {
 }
 trap cleanup EXIT
 
-# The sweep: 4 runs x 10 generations of 16, short simulations; seconds with two workers.
-cat >"$T/sweep.txtpb" <<'SWEEP'
-name: "slurm"
-base_seed: 5
-generations: 10
-runs_per_treatment: 2
-defaults { simulation { steps: 600 } neat { population_size: 16 } }
-treatment { name: "a" ribbon { segments: 60 motor_spacing: 10 } }
-treatment { name: "b" ribbon { segments: 60 motor_spacing: 30 } }
-SWEEP
+cp "$root/tests/deploy/two-ribbons.txtpb" "$T/sweep.txtpb"
 # The reference, while the daemons start.
 "$master_bin" run "$T/sweep.txtpb" --out "$T/reference" --local-workers 2 --quiet \
   >"$T/log/reference.log" 2>&1 &
