@@ -11,6 +11,7 @@
 #include "common/cli/version.h"
 #include "master/cli/keygen_command.h"
 #include "master/cli/report_command.h"
+#include "master/cli/status_command.h"
 #include "master/cli/sweep_commands.h"
 #include "master/domains/fold_target.h"
 #include "master/domains/trials.h"
@@ -77,6 +78,7 @@ int Main(int argc, char** argv) {
   ribo::SweepCommands sweeps(app);
   const ribo::KeygenCommand keygen(app);
   ribo::ReportCommand report(app);
+  const ribo::StatusCommand status(app);
 
   try {
     app.parse(argc, argv);
@@ -87,6 +89,7 @@ int Main(int argc, char** argv) {
   if (sweeps.parsed()) return sweeps.Run();
   if (keygen.parsed()) return keygen.Run();
   if (report.parsed()) return report.Run();
+  if (status.parsed()) return status.Run();
   if (xor_command->parsed()) return RunTrialCommand("xor", ribo::XorProblem(), xor_options);
   return RunTrialCommand("fold-target", ribo::FoldTargetProblem(ribo::DefaultFoldTarget()),
                          fold_options);

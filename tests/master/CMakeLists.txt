@@ -9,7 +9,7 @@ ribo_add_test(domains_test LABEL unit
   SOURCES domains_test.cc
   LIBS ribo_domains)
 ribo_add_test(sweep_core_test LABEL unit
-  SOURCES sweep_plan_test.cc sweep_core_test.cc outcome_cache_test.cc
+  SOURCES sweep_plan_test.cc sweep_core_test.cc outcome_cache_test.cc sweep_progress_test.cc
   LIBS ribo_sweep_core ribo_worker_job)
 ribo_add_test(dispatcher_test LABEL integration
   SOURCES dispatcher_test.cc

@@ -25,6 +25,7 @@ using testing::Checkpoints;
 using testing::ChildProcess;
 using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing::ReadWholeFile;
 using testing::ReferenceFiles;
 using testing::ResultFiles;
@@ -97,11 +98,22 @@ TEST_F(SweepProcessTest, AMasterKilledMidSweepResumesToTheSameFiles) {
     master.Wait(seconds(10));
   }
   ASSERT_FALSE(fs::exists(out + "/summary.csv")) << "the sweep ended before the kill";
+  // `status` reads how far it came: some run-generations, not all.
+  const auto stopped = RunProcess({kMaster, "status", out}, seconds(30));
+  ASSERT_EQ(stopped.exit_code, 0) << stopped.err;
+  EXPECT_THAT(stopped.out, HasSubstr("sweep not done"));
+  EXPECT_THAT(stopped.out, ContainsRegex("\nall +[0-9]+ +[1-9][0-9]* +[0-9]+ +[1-9][0-9]* / "));
+  EXPECT_THAT(stopped.out, Not(HasSubstr("100.0%")));
   const auto resumed =
       RunProcess({kMaster, "resume", out, "--quiet", "--local-workers", "2"}, seconds(240));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_THAT(resumed.err, HasSubstr("resuming"));
   EXPECT_EQ(ResultFiles(out), ReferenceFiles());
+  const auto done = RunProcess({kMaster, "status", out}, seconds(30));
+  ASSERT_EQ(done.exit_code, 0) << done.err;
+  EXPECT_THAT(done.out, HasSubstr("sweep done"));
+  EXPECT_THAT(done.out, ContainsRegex("\nall .* 100.0%"));
+  EXPECT_EQ(RunProcess({kMaster, "status", Out("no-such-sweep")}, seconds(30)).exit_code, 2);
 }
 
 TEST_F(SweepProcessTest, WorkersStartedElsewhereServeTheResumedMaster) {
