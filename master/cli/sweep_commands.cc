@@ -40,6 +40,12 @@ SweepCommands::SweepCommands(CLI::App& app) {
   AddShared(*run_);
   resume_ = app.add_subcommand("resume", "Continue a stopped sweep from its checkpoints");
   AddShared(*resume_);
+  resume_
+      ->add_option("--generations", options_.extend_generations,
+                   "First raise the sweep's generations to N (in DIR/sweep.txtpb): finished runs "
+                   "go on as if it had asked for N from the start")
+      ->type_name("N")
+      ->check(CLI::Range(1U, 1000000U));
 }
 
 void SweepCommands::AddShared(CLI::App& command) {

@@ -34,7 +34,9 @@ Result<RunDriver> RunDriver::Restore(const TreatmentPlan& treatment, std::uint32
   }
   RunDriver driver(std::move(neat).value(), generations, checkpoint.seed());
   driver.records_.assign(checkpoint.generations().begin(), checkpoint.generations().end());
-  driver.finished_ = checkpoint.finished() || driver.records_.size() >= generations;
+  // By the generations done, not the checkpoint's flag: a sweep extended to more generations
+  // (`resume --generations`) continues its finished runs.
+  driver.finished_ = driver.records_.size() >= generations;
   if (checkpoint.has_best_genome()) {
     Result<Genome> best = GenomeFromProto(checkpoint.best_genome());
     if (!best) return best.failure().Within("best_genome: ");

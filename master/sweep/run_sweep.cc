@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <thread>
 #include <zmq.hpp>
 
@@ -143,12 +144,40 @@ Result<std::pair<SweepDir, std::string>> CreateOrOpen(const SweepRunOptions& opt
   return std::make_pair(std::move(dir).value(), std::move(text).value());
 }
 
+// Raises the sweep's generations in DIR/sweep.txtpb (under the directory's lock) and removes the
+// summary, which the extended sweep writes again when it is done; returns the new text.
+Result<std::string> ExtendGenerations(const SweepDir& dir, const std::string& text,
+                                      std::uint32_t generations) {
+  const std::string source = dir.path() + "/sweep.txtpb";
+  Result<SweepPlan> plan = ParseSweep(text, source);
+  if (!plan) return plan.failure();
+  if (generations < plan->generations) {
+    return Error{"--generations " + std::to_string(generations) + ": the sweep has " +
+                 std::to_string(plan->generations) + "; a sweep can be extended, not cut"};
+  }
+  if (generations == plan->generations) return text;
+  Result<std::string> extended = WithGenerations(text, source, generations);
+  if (!extended) return extended.failure();
+  if (Status written = WriteFileAtomically(source, *extended); !written) return written.failure();
+  std::error_code error;
+  std::filesystem::remove(dir.path() + "/summary.csv", error);
+  if (error) return Failure(dir.path() + "/summary.csv: cannot remove: " + error.message());
+  spdlog::info("extending {} from {} to {} generations", dir.path(), plan->generations,
+               generations);
+  return extended;
+}
+
 Result<OpenedSweep> OpenSweep(const SweepRunOptions& options) {
   Result<std::pair<SweepDir, std::string>> opened = CreateOrOpen(options);
   if (!opened) return opened.failure();
   auto& [dir, text] = *opened;
   Result<std::uint64_t> epoch = dir.LockAndBumpEpoch();
   if (!epoch) return epoch.failure();
+  if (options.extend_generations) {
+    Result<std::string> extended = ExtendGenerations(dir, text, *options.extend_generations);
+    if (!extended) return extended.failure();
+    text = std::move(extended).value();
+  }
   Result<SweepPlan> plan = ParseSweep(text, dir.path() + "/sweep.txtpb");
   if (!plan) return plan.failure();
   Result<std::map<std::uint32_t, pb::RunCheckpoint>> checkpoints = dir.LoadCheckpoints();

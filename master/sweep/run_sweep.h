@@ -15,6 +15,9 @@ namespace ribo {
 struct SweepRunOptions {
   std::string dir;
   std::optional<std::string> sweep_file;  // Set for `run`; unset for `resume`.
+  // `resume` only: first raise the sweep's generations to this (never lower them); finished runs
+  // go on from their last generation as if the sweep had asked for this many from the start.
+  std::optional<std::uint32_t> extend_generations;
   std::string bind;           // Empty: tcp://127.0.0.1:*; on resume, the endpoint used before.
   int local_workers = -1;     // -1: one per core without --bind, none with it.
   std::string worker_binary;  // Empty: DefaultWorkerBinary().

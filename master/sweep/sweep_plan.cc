@@ -126,6 +126,39 @@ Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source) {
   return plan;
 }
 
+Result<std::string> WithGenerations(std::string_view text, std::string_view source,
+                                    std::uint32_t generations) {
+  pb::Sweep sweep;
+  TextFormat::ParseInfoTree tree;
+  if (Status parsed = ParseTextWithLocations(text, source, &sweep, &tree); !parsed)
+    return parsed.failure();
+  const std::string value = std::to_string(generations);
+  std::string out(text);
+  const auto location =
+      tree.GetLocation(pb::Sweep::descriptor()->FindFieldByName("generations"), -1);
+  if (location.line < 0) {
+    if (!out.empty() && out.back() != '\n') out += '\n';
+    return out + "generations: " + value + "\n";
+  }
+  std::size_t at = 0;  // The start of the field's line, then of its name.
+  for (int line = 0; line < location.line; ++line) at = out.find('\n', at) + 1;
+  at += static_cast<std::size_t>(location.column);
+  const std::size_t digits = out.find_first_of("0123456789", out.find(':', at));
+  if (digits == std::string::npos) return Error{std::string(source) + ": no generations value"};
+  const std::size_t end = out.find_first_not_of("0123456789", digits);
+  out.replace(digits, (end == std::string::npos ? out.size() : end) - digits, value);
+  // The same sweep but for the one field, or the file is written in a way this does not read.
+  pb::Sweep changed;
+  TextFormat::ParseInfoTree unused;
+  sweep.set_generations(generations);
+  if (!ParseTextWithLocations(out, source, &changed, &unused).ok() ||
+      changed.SerializeAsString() != sweep.SerializeAsString()) {
+    return Error{std::string(source) + ":" + std::to_string(location.line + 1) +
+                 ": cannot set generations here; write it as `generations: " + value + "`"};
+  }
+  return out;
+}
+
 std::uint64_t RunSeed(const SweepPlan& plan, const RunId& id) {
   return Rng::DeriveSeed(Rng::DeriveSeed(plan.base_seed, Fnv1a(plan.treatments[id.treatment].name)),
                          id.run);

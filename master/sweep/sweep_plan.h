@@ -46,6 +46,12 @@ struct SweepPlan {
 // Parses and checks a sweep in protobuf text format; `source` names it in errors.
 Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source);
 
+// The sweep file's text with its top-level `generations` set to `generations`: the value on
+// the field's line replaced, every other byte (comments included) kept; appended where the file
+// leaves the field at its default. For extending a sweep (`ribo-master resume --generations`).
+Result<std::string> WithGenerations(std::string_view text, std::string_view source,
+                                    std::uint32_t generations);
+
 // The seed of a run: derived from the base seed, the treatment's name and the run's index, so
 // adding or reordering treatments leaves the other runs unchanged.
 std::uint64_t RunSeed(const SweepPlan& plan, const RunId& id);

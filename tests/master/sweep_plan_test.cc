@@ -174,5 +174,34 @@ TEST(ShippedSweeps, QuickSweepIsSmall) {
             6000u);
 }
 
+TEST(SweepPlan, WithGenerationsChangesTheOneValueAndKeepsTheRest) {
+  const std::string text =
+      "# 150 generations, for now\nname: \"g\"\ngenerations:  150  # the budget\n"
+      "treatment { name: \"a\" ribbon { segments: 60 } }\n";
+  Result<std::string> extended = WithGenerations(text, "g.txtpb", 500);
+  ASSERT_TRUE(extended.ok()) << extended.error();
+  EXPECT_EQ(*extended,
+            "# 150 generations, for now\nname: \"g\"\ngenerations:  500  # the budget\n"
+            "treatment { name: \"a\" ribbon { segments: 60 } }\n");
+}
+
+TEST(SweepPlan, WithGenerationsAppendsTheFieldWhereTheFileLeavesItOut) {
+  Result<std::string> extended =
+      WithGenerations("name: \"g\"\ntreatment { name: \"a\" }", "g.txtpb", 900);
+  ASSERT_TRUE(extended.ok()) << extended.error();
+  EXPECT_EQ(*extended, "name: \"g\"\ntreatment { name: \"a\" }\ngenerations: 900\n");
+  Result<SweepPlan> plan = ParseSweep(*extended, "g.txtpb");
+  ASSERT_TRUE(plan.ok()) << plan.error();
+  EXPECT_EQ(plan->generations, 900u);
+}
+
+TEST(SweepPlan, WithGenerationsRefusesWhatItCannotRewriteSafely) {
+  // A hexadecimal value: the digits it would replace are not the whole value.
+  Result<std::string> hex = WithGenerations("name: \"g\"\ngenerations: 0x96\n", "g.txtpb", 500);
+  ASSERT_FALSE(hex.ok());
+  EXPECT_THAT(hex.error(), HasSubstr("g.txtpb:2: cannot set generations here"));
+  EXPECT_FALSE(WithGenerations("generations: [", "g.txtpb", 500).ok());
+}
+
 }  // namespace
 }  // namespace ribo

@@ -116,6 +116,30 @@ TEST_F(SweepProcessTest, AMasterKilledMidSweepResumesToTheSameFiles) {
   EXPECT_EQ(RunProcess({kMaster, "status", Out("no-such-sweep")}, seconds(30)).exit_code, 2);
 }
 
+TEST_F(SweepProcessTest, ASweepExtendedToMoreGenerationsIsTheLongerSweep) {
+  // The sweep at half its generations, run to the end, then extended: the files of the sweep
+  // that asked for all of them from the start (its sweep.txtpb included, byte for byte).
+  std::string shorter = kSweep;
+  const std::size_t at = shorter.find("generations: 6");
+  ASSERT_NE(at, std::string::npos);
+  shorter.replace(at, std::string("generations: 6").size(), "generations: 3");
+  const std::string out = Out("extended");
+  const auto first = RunProcess({kMaster, "run", dir_.Write("shorter.txtpb", shorter), "--out", out,
+                                 "--quiet", "--local-workers", "2"},
+                                seconds(240));
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  ASSERT_TRUE(fs::exists(out + "/summary.csv"));
+  const auto cut = RunProcess({kMaster, "resume", out, "--generations", "2"}, seconds(30));
+  EXPECT_EQ(cut.exit_code, 2);
+  EXPECT_THAT(cut.err, HasSubstr("extended, not cut"));
+  const auto extended =
+      RunProcess({kMaster, "resume", out, "--generations", "6", "--quiet", "--local-workers", "2"},
+                 seconds(240));
+  ASSERT_EQ(extended.exit_code, 0) << extended.err;
+  EXPECT_THAT(extended.err, HasSubstr("from 3 to 6 generations"));
+  EXPECT_EQ(ResultFiles(out), ReferenceFiles());
+}
+
 TEST_F(SweepProcessTest, WorkersStartedElsewhereServeTheResumedMaster) {
   const std::string out = Out("restarted");
   std::string endpoint;
