@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <map>
 #include <string>
 
 #include "master/report/claims.h"
@@ -64,27 +65,97 @@ std::string Label(const pb::TreatmentResult& t) {
   return t.name() + " (" + std::to_string(t.motors()) + (t.motors() == 1 ? " motor)" : " motors)");
 }
 
+// The group a treatment's bar stands in on Fig. 5: its ribbon's length, and the collision rule
+// when it is off.
+std::string LengthGroup(const pb::TreatmentResult& t) {
+  std::string group =
+      t.variable_length() ? "variable length" : std::to_string(t.segments()) + " segments";
+  return t.collisions() ? group : group + ", collisions off";
+}
+
+// The paper's final best (mean, sd) of each sweep treatment that a claim gives it for.
+std::map<std::string, pb::SampleSummary> PaperFinalBest(const pb::Report& report) {
+  std::map<std::string, pb::SampleSummary> paper;
+  for (const pb::ClaimResult& claim : report.claims().claims()) {
+    for (const pb::ClaimTreatmentResult& t : claim.treatments()) {
+      if (t.has_paper() && !t.treatment().empty()) paper.emplace(t.treatment(), t.paper());
+    }
+  }
+  return paper;
+}
+
+// Fig. 5 as the paper draws it: bars grouped by ribbon length (the group's name above it), one
+// colour a motor spacing, the number of motors above each bar, and the paper's value as a black
+// point beside the bar where the claims give one.
 FigureScript FinalBestChart(const pb::Report& report) {
-  std::string data = "$final << EOD\n";
-  std::size_t bars = 0;
-  std::size_t longest = 0;
+  static constexpr std::array<const char*, 6> kColours = {"#4c72b0", "#dd8452", "#55a868",
+                                                          "#c44e52", "#8172b3", "#937860"};
+  std::vector<std::string> groups;  // In the sweep's order of first appearance.
+  std::vector<std::uint32_t> spacings;
   for (const pb::TreatmentResult& t : report.treatments()) {
     if (t.runs().empty()) continue;
-    ++bars;
-    longest = std::max(longest, Label(t).size());
-    data += DataString(Label(t)) + " " + Number(t.final_best().mean()) + " " +
-            Number(t.final_best().sd()) + "\n";
+    if (std::find(groups.begin(), groups.end(), LengthGroup(t)) == groups.end())
+      groups.push_back(LengthGroup(t));
+    if (std::find(spacings.begin(), spacings.end(), t.motor_spacing()) == spacings.end())
+      spacings.push_back(t.motor_spacing());
   }
-  data += "EOD\n";
-  return {
-      "fig5-final-best", "Final best fitness per treatment (mean and standard deviation)",
-      Header("fig5-final-best", ChartWidth(bars, longest), 360 + 4 * static_cast<int>(longest)) +
-          data +
-          "set style fill solid 0.6 border -1\nset boxwidth 0.6\nset grid ytics\n"
-          "set ylabel 'final best fitness'\nset xtics rotate by -30 left noenhanced\n"
-          "set yrange [0:*]\nset offsets 0.6, 0.6, 0, 0\nset key off\n" +
-          RotatedLabelMargins(longest) +
-          "plot $final using 0:2:3:xtic(1) with boxerrorbars lc rgb '#4c72b0'\n"};
+  std::sort(spacings.begin(), spacings.end());
+  const std::map<std::string, pb::SampleSummary> paper = PaperFinalBest(report);
+  std::map<std::uint32_t, std::string> bars;  // By spacing: x, mean, sd, motors above it.
+  std::string tics;
+  std::string group_labels;
+  std::string paper_points;
+  std::size_t longest = 0;
+  int x = 0;
+  for (const std::string& group : groups) {
+    const int first = x + 1;
+    for (const pb::TreatmentResult& t : report.treatments()) {
+      if (t.runs().empty() || LengthGroup(t) != group) continue;
+      ++x;
+      longest = std::max(longest, t.name().size());
+      const std::string motors = t.variable_length() ? "" : std::to_string(t.motors());
+      bars[t.motor_spacing()] += std::to_string(x) + " " + Number(t.final_best().mean()) + " " +
+                                 Number(t.final_best().sd()) + " " + DataString(motors) + "\n";
+      tics += std::string(tics.empty() ? "" : ", ") + Quoted(t.name()) + " " + std::to_string(x);
+      if (const auto it = paper.find(t.name()); it != paper.end()) {
+        paper_points += Number(x + 0.38) + " " + Number(it->second.mean()) + " " +
+                        Number(it->second.sd()) + "\n";
+      }
+    }
+    group_labels += "set label " + Quoted(group) + " at " + Number((first + x) / 2.0) +
+                    ", graph 0.96 center noenhanced\n";
+    ++x;  // A gap between groups.
+  }
+  std::string data;
+  std::string plot = "plot ";
+  for (std::size_t i = 0; i < spacings.size(); ++i) {
+    const std::string block = "$x" + std::to_string(spacings[i]);
+    data += block + " << EOD\n" + bars[spacings[i]] + "EOD\n";
+    const std::string colour = "lc rgb '" + std::string(kColours[i % kColours.size()]) + "'";
+    plot += std::string(i == 0 ? "" : ", \\\n     ") + block + " using 1:2:3 with boxerrorbars " +
+            colour + " title " +
+            Quoted("a motor every " + std::to_string(spacings[i]) + " segments") + ", \\\n     " +
+            block + " using 1:($2+$3):4 with labels offset 0,0.8 notitle";
+  }
+  if (!paper_points.empty()) {
+    data += "$paper << EOD\n" + paper_points + "EOD\n";
+    plot +=
+        ", \\\n     $paper using 1:2:3 with yerrorbars pt 7 ps 0.8 lc rgb 'black' "
+        "title 'the paper (mean and sd, from its text)'";
+  }
+  if (spacings.empty()) plot = "set label 'no run yet' at graph 0.5,0.5 center\nplot NaN notitle";
+  return {"fig5-final-best",
+          "Final best fitness per treatment, grouped by ribbon length (mean and standard "
+          "deviation over runs; the number of motors above each bar)",
+          Header("fig5-final-best", ChartWidth(static_cast<std::size_t>(x), longest),
+                 400 + 4 * static_cast<int>(longest)) +
+              data +
+              "set title 'Final best fitness (Fig. 5)'\n"
+              "set style fill solid 0.7 border -1\nset boxwidth 0.6\nset grid ytics\n"
+              "set ylabel 'final best fitness (m, eq. 1)'\nset yrange [0:*]\n"
+              "set offsets 0.6, 0.6, graph 0.12, 0\nset key tmargin center horizontal noenhanced\n"
+              "set xtics nomirror rotate by -30 left noenhanced (" +
+              tics + ")\n" + group_labels + RotatedLabelMargins(longest) + plot + "\n"};
 }
 
 FigureScript CurvesChart(const pb::Report& report) {

@@ -171,6 +171,7 @@ pb::Report BuildReport(const SweepPlan& plan,
     t->set_ribbon(DescribeRibbon(treatment.layout));
     t->set_motor_spacing(treatment.layout.motor_spacing);
     t->set_variable_length(treatment.layout.variable.has_value());
+    t->set_segments(treatment.layout.variable ? 0 : treatment.layout.segments);
     t->set_motors(treatment.layout.variable
                       ? 0
                       : MotorCount(treatment.layout.segments, treatment.layout.motor_spacing));

@@ -138,10 +138,19 @@ TEST_F(ReportDataTest, FigureScriptsCarryTheNumbers) {
   const std::vector<FigureScript> charts = ChartScripts(report);
   ASSERT_EQ(charts.size(), 4u);  // Fig. 5, Fig. 6, collisions, lengths.
   EXPECT_EQ(charts[0].name, "fig5-final-best");
-  EXPECT_THAT(charts[0].script, HasSubstr("\"on (1 motor)\" 4 1.41421"));
+  // Fig. 5: one bar a treatment at x = 1, 3, 5 (a gap between the three length groups), in the
+  // block of its spacing, the motors above it; the group names above the groups.
+  EXPECT_THAT(charts[0].script, HasSubstr("$x30 << EOD\n1 4 1.41421 \"1\"\n3 8 1.41421 \"1\"\n"));
+  EXPECT_THAT(charts[0].script, HasSubstr("5 4 0 \"\"\nEOD\n"));  // No motor count.
+  EXPECT_THAT(charts[0].script, HasSubstr("('on' 1, 'off' 3, 'var' 5)"));
+  EXPECT_THAT(charts[0].script, HasSubstr("set label '60 segments' at 1, graph"));
+  EXPECT_THAT(charts[0].script, HasSubstr("set label '60 segments, collisions off' at 3, graph"));
+  EXPECT_THAT(charts[0].script, HasSubstr("set label 'variable length' at 5, graph"));
+  EXPECT_THAT(charts[0].script, HasSubstr("title 'a motor every 30 segments'"));
+  EXPECT_EQ(charts[0].script.find("$paper"), std::string::npos);  // No claims, no paper points.
   EXPECT_THAT(charts[0].script, HasSubstr("set output 'fig5-final-best.svg'"));
-  // Room for the rotated labels, the longest "var (variable)" of 14 characters.
-  EXPECT_THAT(charts[0].script, HasSubstr("set bmargin 5\nset rmargin 14\n"));
+  // Room for the rotated labels, the longest "off" of 3 characters.
+  EXPECT_THAT(charts[0].script, HasSubstr("set bmargin 3\nset rmargin 4\n"));
   EXPECT_THAT(charts[2].script, HasSubstr("\"on / off\" 4 1.41421 8 1.41421"));
   EXPECT_THAT(charts[3].script, HasSubstr("120 1"));
   const FigureScript robot =
@@ -174,6 +183,10 @@ TEST_F(ReportDataTest, ClaimsWithThePapersFiguresGetAChartBesideThisSweeps) {
   EXPECT_EQ(charts[3].script.find("\"150x10\"", charts[3].script.find("\"150x10\"") + 1),
             std::string::npos);
   EXPECT_EQ(charts[3].script.find("without"), std::string::npos);
+  // Fig. 5 draws the paper's value beside the bar of the treatment the claim matched.
+  EXPECT_EQ(charts[0].script.find("$paper"), std::string::npos);
+  claim.mutable_treatments(0)->set_treatment("off");
+  EXPECT_THAT(ChartScripts(report)[0].script, HasSubstr("$paper << EOD\n3.38 24.33 3.79\nEOD\n"));
 }
 
 TEST(ReportData, TheFoldingFramesMarkWhereSelfAvoidingFoldingChangedAFold) {
