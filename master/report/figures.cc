@@ -190,19 +190,31 @@ FigureScript CurvesChart(const pb::Report& report) {
 
 FigureScript CollisionChart(const pb::Report& report) {
   std::string data = "$pairs << EOD\n";
+  std::size_t longest = 0;
   for (const pb::CollisionContrast& c : report.collision_contrasts()) {
     const pb::TreatmentResult* on = FindTreatment(report, c.collisions_on());
     const pb::TreatmentResult* off = FindTreatment(report, c.collisions_off());
-    data += DataString(c.collisions_on() + " / " + c.collisions_off()) + " " +
-            Number(on->final_best().mean()) + " " + Number(on->final_best().sd()) + " " +
-            Number(off->final_best().mean()) + " " + Number(off->final_best().sd()) + "\n";
+    const std::string label = c.collisions_on() + " / " + c.collisions_off();
+    longest = std::max(longest, label.size());
+    data += DataString(label) + " " + Number(on->final_best().mean()) + " " +
+            Number(on->final_best().sd()) + " " + Number(off->final_best().mean()) + " " +
+            Number(off->final_best().sd()) + "\n";
   }
   data += "EOD\n";
-  return {"fig7-collisions", "Collision rule on and off for the same ribbons",
-          Header("fig7-collisions", 900, 420) + data +
+  const auto pairs = static_cast<std::size_t>(report.collision_contrasts_size());
+  return {"fig7-collisions",
+          "Final best fitness with the collision rule on and off for the same ribbons (mean and "
+          "standard deviation over runs)",
+          Header("fig7-collisions", ChartWidth(2 * pairs, longest),
+                 400 + 4 * static_cast<int>(longest)) +
+              data +
+              "set title 'Final best fitness, collisions on and off (Fig. 7)'\n"
               "set style data histogram\nset style histogram errorbars gap 2 lw 1\n"
-              "set style fill solid 0.6 border -1\nset grid ytics\nset yrange [0:*]\n"
-              "set ylabel 'final best fitness'\nset xtics noenhanced\nset key noenhanced\n"
+              "set style fill solid 0.7 border -1\nset grid ytics\nset yrange [0:*]\n"
+              "set ylabel 'final best fitness (m, eq. 1)'\n"
+              "set xtics nomirror rotate by -30 left noenhanced\n"
+              "set key tmargin center horizontal noenhanced\n" +
+              RotatedLabelMargins(longest) +
               "plot $pairs using 2:3:xtic(1) title 'collisions on' lc rgb '#4c72b0', "
               "'' using 4:5 title 'collisions off' lc rgb '#dd8452'\n"};
 }

@@ -1,6 +1,8 @@
 // From checkpoints to the report's numbers.
 #include "master/report/report_data.h"
 
+#include <google/protobuf/util/message_differencer.h>
+
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -143,12 +145,15 @@ void AddComparison(const pb::TreatmentResult& a, const pb::TreatmentResult& b, p
   c->set_welch_p(welch->p);
 }
 
+// Treatments that differ in the collision rule and nothing else: ribbon, folding, simulation,
+// controller and NEAT the same.
 bool SameRibbonButCollisions(const TreatmentPlan& a, const TreatmentPlan& b) {
   RibbonLayout x = a.layout;
   RibbonLayout y = b.layout;
   if (x.collisions == y.collisions) return false;
   x.collisions = y.collisions;
-  return x == y;
+  return x == y && a.folding == b.folding && a.controller == b.controller && a.neat == b.neat &&
+         google::protobuf::util::MessageDifferencer::Equals(a.simulation, b.simulation);
 }
 
 }  // namespace

@@ -111,6 +111,24 @@ TEST_F(ReportDataTest, PairwiseTestsContrastsAndTheReplayedRobot) {
   EXPECT_EQ(report.replay_run(), 1u);
 }
 
+TEST(ReportData, OnlyTreatmentsThatDifferInTheCollisionRuleAloneArePaired) {
+  // "off-sine" has the ribbon of "on" without collisions, but another drive: not Fig. 7's pair.
+  Result<SweepPlan> plan = ParseSweep(R"(name: "pairs"
+generations: 1
+runs_per_treatment: 1
+treatment { name: "on" ribbon { segments: 60 motor_spacing: 30 } }
+treatment { name: "off-sine" ribbon { segments: 60 motor_spacing: 30 collision_mode: COLLISIONS_OFF }
+            simulation { drive: VELOCITY_SINE } }
+treatment { name: "off" ribbon { segments: 60 motor_spacing: 30 collision_mode: COLLISIONS_OFF } }
+)",
+                                      "pairs.txtpb");
+  ASSERT_TRUE(plan.ok()) << plan.error();
+  const pb::Report report = BuildReport(*plan, {});
+  ASSERT_EQ(report.collision_contrasts_size(), 1);
+  EXPECT_EQ(report.collision_contrasts(0).collisions_on(), "on");
+  EXPECT_EQ(report.collision_contrasts(0).collisions_off(), "off");
+}
+
 TEST_F(ReportDataTest, RunsWithoutCheckpointsAreLeftOut) {
   checkpoints_.erase(1);
   const pb::Report report = BuildReport(plan_, checkpoints_);
