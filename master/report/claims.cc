@@ -494,6 +494,32 @@ Result<ClaimsPlan> ParseClaims(std::string_view text, std::string_view source) {
   return plan;
 }
 
+// The figure that shows a claim: Fig. 7 for comparisons that all set a treatment with the
+// collision rule against its twin without, Fig. 5 for other comparisons, the lengths chosen
+// for a length share; none for the fold check's share of rejections.
+std::string ClaimFigure(const pb::Claim& claim, const Matches& matches, const pb::Report& report) {
+  switch (claim.kind_case()) {
+    case pb::Claim::kComparisons: {
+      const auto contrasted = [&](const pb::TreatmentComparison& x) {
+        const std::string& a = matches.at(x.first())->name();
+        const std::string& b = matches.at(x.second())->name();
+        return std::any_of(report.collision_contrasts().begin(), report.collision_contrasts().end(),
+                           [&](const auto& c) {
+                             return (c.collisions_on() == a && c.collisions_off() == b) ||
+                                    (c.collisions_on() == b && c.collisions_off() == a);
+                           });
+      };
+      const auto& comparisons = claim.comparisons().comparison();
+      return std::all_of(comparisons.begin(), comparisons.end(), contrasted) ? "fig7-collisions"
+                                                                             : "fig5-final-best";
+    }
+    case pb::Claim::kLengthShare:
+      return "lengths-chosen";
+    default:
+      return "";
+  }
+}
+
 pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
                              const pb::Report& report) {
   pb::ClaimsReport out;
@@ -546,6 +572,7 @@ pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
         if (paper.has_runs()) t->mutable_paper()->set_n(paper.runs());
       }
     }
+    r->set_figure(ClaimFigure(claim, matches, report));
     for (int g = 0; g <= last; ++g) *r->add_budget() = CheckAt(claim, matches, g);
     *r->mutable_final() = r->budget(last);
   }

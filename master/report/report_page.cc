@@ -142,6 +142,14 @@ std::string VerdictClass(pb::ClaimVerdict verdict) {
   return name;
 }
 
+// How the claims table names a figure it links to.
+std::string FigureName(const std::string& figure) {
+  if (figure == "fig5-final-best") return "Fig. 5";
+  if (figure == "fig7-collisions") return "Fig. 7";
+  if (figure == "lengths-chosen") return "lengths chosen";
+  return figure;
+}
+
 // One row per claim: the statement, the paper's figures, this sweep's, the tests and a verdict.
 std::string ClaimsTable(const pb::ClaimsReport& claims) {
   std::string html =
@@ -176,10 +184,15 @@ std::string ClaimsTable(const pb::ClaimsReport& claims) {
       verdict += ": ";
       for (int i = 0; i < claim.missing_size(); ++i) verdict += (i ? ", " : "") + claim.missing(i);
     }
+    const std::string figure = claim.figure().empty()
+                                   ? ""
+                                   : " <a class=\"figure-link\" href=\"#figure-" +
+                                         EscapeHtml(claim.figure()) + "\">" +
+                                         EscapeHtml(FigureName(claim.figure())) + "</a>";
     html += "<tr data-claim=\"" + EscapeHtml(claim.id()) + "\"><td><b>" + EscapeHtml(claim.id()) +
             "</b>: " + EscapeHtml(claim.statement()) + " <span class=\"note\">(" +
             EscapeHtml(claim.source()) + "; level " + Level(claim.level()) + ", " +
-            (claim.test() == pb::WELCH ? "Welch" : "Student") + ")</span></td><td>" +
+            (claim.test() == pb::WELCH ? "Welch" : "Student") + ")</span>" + figure + "</td><td>" +
             EscapeHtml(claim.paper()) + "</td><td>" + figures + "</td><td>" + tests +
             "</td><td class=\"" + VerdictClass(last.verdict()) + "\">" + EscapeHtml(verdict) +
             "</td></tr>\n";
@@ -191,8 +204,9 @@ std::string Chart(const PageParts& parts, const std::string& name) {
   const auto svg = parts.chart_svgs.find(name);
   if (svg == parts.chart_svgs.end()) return "";
   const auto title = parts.chart_titles.find(name);
-  return "<figure class=\"chart\" data-figure=\"" + name + "\">" + InlineSvg(svg->second) +
-         "<figcaption>" + EscapeHtml(title == parts.chart_titles.end() ? name : title->second) +
+  return "<figure class=\"chart\" id=\"figure-" + name + "\" data-figure=\"" + name + "\">" +
+         InlineSvg(svg->second) + "<figcaption>" +
+         EscapeHtml(title == parts.chart_titles.end() ? name : title->second) +
          " (<a href=\"figures/" + name + ".svg\">SVG</a>, <a href=\"figures/" + name +
          ".gp\">gnuplot</a>)</figcaption></figure>\n";
 }

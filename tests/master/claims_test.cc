@@ -131,6 +131,44 @@ TEST_F(ClaimsTest, AClaimThatHolds) {
   EXPECT_DOUBLE_EQ(c.treatments(0).final_best().mean(), 11.5);
 }
 
+TEST_F(ClaimsTest, EachClaimNamesTheFigureThatShowsIt) {
+  const pb::ClaimsReport report = Check();
+  EXPECT_EQ(Find(report, "a-above-b").figure(), "fig5-final-best");
+  EXPECT_EQ(Find(report, "v-picks-60").figure(), "lengths-chosen");
+  EXPECT_EQ(Find(report, "a-rejects").figure(), "");
+}
+
+TEST(Claims, AComparisonOfCollisionsOnAndOffIsShownByFig7) {
+  Result<SweepPlan> plan = ParseSweep(R"(name: "s"
+generations: 1
+runs_per_treatment: 1
+treatment { name: "on" ribbon { segments: 60 motor_spacing: 30 } }
+treatment { name: "off" ribbon { segments: 60 motor_spacing: 30 collision_mode: COLLISIONS_OFF } }
+treatment { name: "ten" ribbon { segments: 60 motor_spacing: 10 } }
+)",
+                                      "s.txtpb");
+  ASSERT_TRUE(plan.ok()) << plan.error();
+  Result<ClaimsPlan> claims = ParseClaims(R"(name: "fig7"
+treatment { id: "on" ribbon { segments: 60 motor_spacing: 30 } }
+treatment { id: "off" ribbon { segments: 60 motor_spacing: 30 collision_mode: COLLISIONS_OFF } }
+treatment { id: "ten" ribbon { segments: 60 motor_spacing: 10 } }
+claim { id: "off-above-on" statement: "off beats on"
+        comparisons { comparison { first: "off" second: "on" expect: GREATER } } }
+claim { id: "mixed" statement: "off beats on and ten"
+        comparisons { comparison { first: "off" second: "on" expect: GREATER }
+                      comparison { first: "off" second: "ten" expect: GREATER } } }
+)",
+                                          "fig7.txtpb");
+  ASSERT_TRUE(claims.ok()) << claims.error();
+  std::map<std::uint32_t, pb::RunCheckpoint> checkpoints;
+  for (std::uint32_t run = 0; run < 3; ++run)
+    checkpoints[run] = Checkpoint(0, {{1.0 + run}, {}, {}});
+  const pb::ClaimsReport report = CheckClaims(*claims, *plan, BuildReport(*plan, checkpoints));
+  ASSERT_EQ(report.claims_size(), 2);
+  EXPECT_EQ(report.claims(0).figure(), "fig7-collisions");
+  EXPECT_EQ(report.claims(1).figure(), "fig5-final-best");  // Not every pair is on against off.
+}
+
 TEST_F(ClaimsTest, AClaimWhoseOppositeIsSignificantIsContradicted) {
   EXPECT_EQ(Find(Check(), "b-above-a").final().verdict(), pb::CONTRADICTED);
 }

@@ -252,7 +252,8 @@ TEST(ReportPage, EscapesAndLinksTheParts) {
   parts.trajectory_json = R"({"a":"</script>"})";
   const std::string html = RenderPage(report, parts);
   EXPECT_THAT(html, HasSubstr("&lt;b&gt;&amp;"));
-  EXPECT_THAT(html, HasSubstr("<figure class=\"chart\" data-figure=\"fig5-final-best\"><svg"));
+  EXPECT_THAT(html, HasSubstr("<figure class=\"chart\" id=\"figure-fig5-final-best\" "
+                              "data-figure=\"fig5-final-best\"><svg"));
   EXPECT_THAT(html, ::testing::Not(HasSubstr("<?xml")));
   EXPECT_THAT(html, HasSubstr(R"({"a":"<\/script>"})"));
 }

@@ -198,6 +198,14 @@ claim { id: "long-below-on" statement: "300 segments is worse"
     assert.deepEqual(claims.map((c) => c.id),
                      ['off-not-worse', 'var-picks-60', 'on-rejects-few', 'long-below-on']);
     assert.equal(claims[3].verdict, 'not-in-this-sweep');
+    // Each claim links to the figure that shows it, and the link leads to a figure on the page.
+    const links = await tab.$$eval('#claims tr[data-claim]', (r) => r.map((row) => {
+      const a = row.querySelector('a.figure-link');
+      if (!a) return null;
+      const target = document.querySelector(a.getAttribute('href'));
+      return target ? target.dataset.figure : `missing ${a.getAttribute('href')}`;
+    }));
+    assert.deepEqual(links, ['fig7-collisions', 'lengths-chosen', null, null]);
 
     const rows = await tab.$$eval('#comparisons tr', (r) => r.length);
     assert.equal(rows, 1 + 3, 'one row per pair of treatments');
