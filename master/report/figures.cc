@@ -41,8 +41,10 @@ std::string DataString(const std::string& s) {
   return out + "\"";
 }
 
+// Every script starts from gnuplot's defaults: the report renders them all in one gnuplot
+// process, where one script's labels, tics and key would otherwise carry into the next.
 std::string Header(const std::string& name, int width, int height) {
-  return "set terminal svg size " + std::to_string(width) + "," + std::to_string(height) +
+  return "reset\nset terminal svg size " + std::to_string(width) + "," + std::to_string(height) +
          " dynamic enhanced font 'sans,12' background rgb 'white'\nset output " +
          Quoted(name + ".svg") + "\nset encoding utf8\n";
 }
@@ -181,7 +183,9 @@ FigureScript CurvesChart(const pb::Report& report) {
   return {"fig6-best-over-evaluations",
           "Best fitness over evaluations (mean over runs, band: one standard deviation)",
           Header("fig6-best-over-evaluations", 900, 420) + data +
-              "set grid\nset xlabel 'evaluations'\nset ylabel 'best fitness so far'\n"
+              "set title 'Best fitness over evaluations (Fig. 6)'\n"
+              "set grid\nset xlabel 'evaluations (robots simulated or rejected)'\n"
+              "set ylabel 'best fitness so far (m, eq. 1)'\n"
               "set key outside right noenhanced\n" +
               (index ? plot + "\n"
                      : "set label 'no generation finished yet' at graph 0.5,0.5 "
@@ -238,8 +242,9 @@ FigureScript LengthsChart(const pb::Report& report) {
   }
   return {"lengths-chosen", "Ribbon lengths of the best robots of variable-length runs",
           Header("lengths-chosen", 900, 360) + data +
+              "set title 'Ribbon length of each run''s best robot, variable-length treatments'\n"
               "set style fill solid 0.7 border -1\nset boxwidth 3\nset grid ytics\n"
-              "set xlabel 'segments'\nset ylabel 'runs'\nset yrange [0:*]\nset key noenhanced\n" +
+              "set xlabel 'segments of the best robot'\nset ylabel 'runs'\nset yrange [0:*]\nset key noenhanced\n" +
               plot + "\n"};
 }
 

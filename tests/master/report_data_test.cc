@@ -167,6 +167,10 @@ TEST_F(ReportDataTest, FigureScriptsCarryTheNumbers) {
   EXPECT_THAT(charts[0].script, HasSubstr("title 'a motor every 30 segments'"));
   EXPECT_EQ(charts[0].script.find("$paper"), std::string::npos);  // No claims, no paper points.
   EXPECT_THAT(charts[0].script, HasSubstr("set output 'fig5-final-best.svg'"));
+  // One gnuplot process renders them all: each starts from the defaults, or Fig. 5's labels
+  // and tics would be drawn on Fig. 6.
+  for (const FigureScript& chart : charts)
+    EXPECT_TRUE(chart.script.starts_with("reset\n")) << chart.name;
   // Room for the rotated labels, the longest "off" of 3 characters.
   EXPECT_THAT(charts[0].script, HasSubstr("set bmargin 3\nset rmargin 4\n"));
   EXPECT_THAT(charts[2].script, HasSubstr("\"on / off\" 4 1.41421 8 1.41421"));
