@@ -244,7 +244,8 @@ FigureScript LengthsChart(const pb::Report& report) {
           Header("lengths-chosen", 900, 360) + data +
               "set title 'Ribbon length of each run''s best robot, variable-length treatments'\n"
               "set style fill solid 0.7 border -1\nset boxwidth 3\nset grid ytics\n"
-              "set xlabel 'segments of the best robot'\nset ylabel 'runs'\nset yrange [0:*]\nset key noenhanced\n" +
+              "set xlabel 'segments of the best robot'\nset ylabel 'runs'\nset yrange [0:*]\nset "
+              "key noenhanced\n" +
               plot + "\n"};
 }
 
