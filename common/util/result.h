@@ -33,11 +33,17 @@ struct Error {
 // An error of what ribo depends on rather than of its input (ErrorKind::kFailed).
 inline Error Failure(std::string message) { return Error{std::move(message), ErrorKind::kFailed}; }
 
+// The message of an outcome that is not a failure.
+inline const std::string& NoMessage() {
+  static const std::string empty;
+  return empty;
+}
+
 class [[nodiscard]] Status {
  public:
   Status() = default;                                // Success.
   Status(Error error) : error_(std::move(error)) {}  // NOLINT(google-explicit-constructor)
-  static Status Ok() { return Status(); }
+  static Status Ok() { return {}; }
 
   bool ok() const { return !error_.has_value(); }
   explicit operator bool() const { return ok(); }
@@ -45,10 +51,9 @@ class [[nodiscard]] Status {
   // REQUIRES: !ok().
   const Error& failure() const { return *error_; }
   // The message; empty when ok().
-  const std::string& error() const { return ok() ? kNoMessage : error_->message; }
+  const std::string& error() const { return ok() ? NoMessage() : error_->message; }
 
  private:
-  static inline const std::string kNoMessage;
   std::optional<Error> error_;
 };
 
@@ -72,7 +77,8 @@ class [[nodiscard]] Result {
 
   // REQUIRES: !ok().
   const Error& failure() const { return std::get<Error>(state_); }
-  const std::string& error() const { return failure().message; }
+  // The message; empty when ok(), as Status::error().
+  const std::string& error() const { return ok() ? NoMessage() : failure().message; }
   // The outcome without the value.
   Status status() const { return ok() ? Status::Ok() : Status(failure()); }
 

@@ -20,10 +20,10 @@ OdeTerrain::OdeTerrain(OdeScene& scene, const Terrain& terrain) : terrain_(terra
     // z = -side/2 + r * cell. The geom is turned so local y is world z and local z is world -y,
     // so row r holds the terrain's row n - 1 - r.
     std::vector<double> rows(terrain.heights().size());
-    for (int r = 0; r < n; ++r) {
-      for (int i = 0; i < n; ++i)
-        rows[static_cast<std::size_t>(r * n + i)] =
-            terrain.heights()[static_cast<std::size_t>((n - 1 - r) * n + i)];
+    const auto samples = static_cast<std::size_t>(n);
+    for (std::size_t r = 0; r < samples; ++r) {
+      for (std::size_t i = 0; i < samples; ++i)
+        rows[r * samples + i] = terrain.heights()[(samples - 1 - r) * samples + i];
     }
     const dHeightfieldDataID data = dGeomHeightfieldDataCreate();
     dGeomHeightfieldDataBuildDouble(data, rows.data(), /*bCopyHeightData=*/1, side, side, n, n,
