@@ -16,8 +16,8 @@
 # bootstrapped from the package archive where no registry has them, and the host's CA bundle
 # given to the build as a secret. Images stay (podman's layer cache makes the next run fast);
 # containers, pods, the network and the volumes are removed on exit.
-# Installs podman, runc and debootstrap when missing (root); skipped (exit 77) where podman
-# cannot run a container.   Usage: container_test.sh BUILD_DIR
+# Installs podman, runc, debootstrap and podman's network stack when missing (root); skipped
+# (exit 77) where podman cannot run a container.   Usage: container_test.sh BUILD_DIR
 set -euo pipefail
 build=$(realpath "${1:?usage: container_test.sh BUILD_DIR}")
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -28,15 +28,16 @@ fail() { say "FAILED: $*" >&2; exit 1; }
 skip() { say "skipped: $*"; exit 77; }
 
 [[ $(id -u) -eq 0 ]] || skip "needs root (rootful podman, debootstrap)"
+# netavark and aardvark-dns by name: without recommends, apt would pick CNI for podman's network
+# stack, where container names do not resolve on a network of one's own.
 missing=()
-for pkg in podman runc debootstrap; do
-  command -v "$pkg" >/dev/null || missing+=("$pkg")
+for pkg in podman runc debootstrap netavark aardvark-dns iptables uidmap; do
+  dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
 done
 if [[ ${#missing[@]} -gt 0 ]]; then
   say "installing ${missing[*]}"
   { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
-      --no-install-recommends "${missing[@]}" fuse-overlayfs uidmap; } >/dev/null 2>&1 ||
-    skip "cannot install ${missing[*]}"
+      --no-install-recommends "${missing[@]}"; } >/dev/null 2>&1 || skip "cannot install ${missing[*]}"
 fi
 
 T=$(mktemp -d /tmp/ribo-container-test-XXXXXX)
