@@ -20,16 +20,10 @@ StatusCommand::StatusCommand(CLI::App& app) {
 
 int StatusCommand::Run() const {
   constexpr const char* kTool = "ribo-master status";
-  Result<SweepDir> dir = SweepDir::Open(dir_);
-  if (!dir) return ReportError(kTool, dir.failure());
-  Result<std::string> text = dir->SweepText();
-  if (!text) return ReportError(kTool, text.failure());
-  Result<SweepPlan> plan = ParseSweep(*text, dir->path() + "/sweep.txtpb");
-  if (!plan) return ReportError(kTool, plan.failure());
-  Result<std::map<std::uint32_t, ::ribo::v1::RunCheckpoint>> checkpoints = dir->LoadCheckpoints();
-  if (!checkpoints) return ReportError(kTool, checkpoints.failure());
-  std::fputs(ProgressTable(SweepProgress(*plan, *checkpoints)).c_str(), stdout);
-  const bool done = std::filesystem::exists(dir->path() + "/summary.csv");
+  Result<SweepOnDisk> sweep = ReadSweepDir(dir_);
+  if (!sweep) return ReportError(kTool, sweep.failure());
+  std::fputs(ProgressTable(SweepProgress(sweep->plan, sweep->checkpoints)).c_str(), stdout);
+  const bool done = std::filesystem::exists(sweep->dir.path() + "/summary.csv");
   std::printf("%s\n", done ? "sweep done: summary.csv written" : "sweep not done");
   return kExitDone;
 }

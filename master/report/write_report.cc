@@ -309,21 +309,17 @@ Result<std::string> WriteReport(const ReportOptions& options) {
   const auto say = [&options](const std::string& line) {
     if (options.progress) options.progress(line);
   };
-  Result<SweepDir> dir = SweepDir::Open(options.sweep_dir);
-  if (!dir) return dir.failure();
-  Result<std::string> text = dir->SweepText();
-  if (!text) return text.failure();
-  Result<SweepPlan> plan = ParseSweep(*text, options.sweep_dir + "/sweep.txtpb");
-  if (!plan) return plan.failure();
-  auto checkpoints = dir->LoadCheckpoints();
-  if (!checkpoints) return checkpoints.failure();
-  pb::Report report = BuildReport(*plan, *checkpoints);
+  Result<SweepOnDisk> sweep = ReadSweepDir(options.sweep_dir);
+  if (!sweep) return sweep.failure();
+  const SweepPlan& plan = sweep->plan;
+  const auto& checkpoints = sweep->checkpoints;
+  pb::Report report = BuildReport(plan, checkpoints);
   if (!options.claims_file.empty()) {
     Result<std::string> claims_text = ReadFile(options.claims_file);
     if (!claims_text) return claims_text.failure().Within("--claims: ");
     Result<ClaimsPlan> claims = ParseClaims(*claims_text, options.claims_file);
     if (!claims) return claims.failure();
-    *report.mutable_claims() = CheckClaims(*claims, *plan, report);
+    *report.mutable_claims() = CheckClaims(*claims, plan, report);
   }
 
   const std::string out = options.sweep_dir + "/report";
@@ -373,7 +369,7 @@ Result<std::string> WriteReport(const ReportOptions& options) {
     parts.chart_titles[chart.name] = chart.title;
   }
   if (options.replay && best) {
-    Result<std::string> trajectory = RecordReplay(options, *plan, *checkpoints, report, out);
+    Result<std::string> trajectory = RecordReplay(options, plan, checkpoints, report, out);
     if (!trajectory) return trajectory.failure().Within("replay: ");
     parts.trajectory_json = *trajectory;
     Result<std::string> viewer = ReadFile(options.viewer_script);

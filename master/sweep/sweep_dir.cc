@@ -156,6 +156,19 @@ Result<std::map<std::uint32_t, pb::RunCheckpoint>> SweepDir::LoadCheckpoints() c
   return checkpoints;
 }
 
+Result<SweepOnDisk> ReadSweepDir(const std::string& dir) {
+  Result<SweepDir> opened = SweepDir::Open(dir);
+  if (!opened) return opened.failure();
+  Result<std::string> text = opened->SweepText();
+  if (!text) return text.failure();
+  Result<SweepPlan> plan = ParseSweep(*text, opened->path() + "/sweep.txtpb");
+  if (!plan) return plan.failure();
+  Result<std::map<std::uint32_t, pb::RunCheckpoint>> checkpoints = opened->LoadCheckpoints();
+  if (!checkpoints) return checkpoints.failure();
+  return SweepOnDisk{std::move(opened).value(), std::move(plan).value(),
+                     std::move(checkpoints).value()};
+}
+
 std::string RunCsv(const pb::RunCheckpoint& checkpoint) {
   std::string csv =
       "generation,evaluations,best_fitness,mean_fitness,species,fold_collision_share,"

@@ -59,6 +59,15 @@ class SweepDir {
   std::shared_ptr<int> lock_fd_;  // Held open while locked; closing releases the lock.
 };
 
+// A sweep directory read as it stands, without its lock: for readers beside a running master
+// (`ribo-master report`, `ribo-master status`).
+struct SweepOnDisk {
+  SweepDir dir;
+  SweepPlan plan;  // Of DIR/sweep.txtpb.
+  std::map<std::uint32_t, ::ribo::v1::RunCheckpoint> checkpoints;
+};
+Result<SweepOnDisk> ReadSweepDir(const std::string& dir);
+
 // The CSV of a run's generation records, header included.
 std::string RunCsv(const ::ribo::v1::RunCheckpoint& checkpoint);
 

@@ -40,11 +40,14 @@ std::vector<TreatmentProgress> SweepProgress(
 std::string ProgressTable(const std::vector<TreatmentProgress>& progress) {
   std::size_t width = std::string("treatment").size();
   for (const TreatmentProgress& t : progress) width = std::max(width, t.name.size());
-  std::string table;
-  char line[256];
-  std::snprintf(line, sizeof line, "%-*s %6s %8s %9s %21s %7s\n", static_cast<int>(width),
-                "treatment", "runs", "started", "finished", "run-generations", "done");
-  table += line;
+  const auto name = [width](const std::string& s) {
+    return s + std::string(width - s.size(), ' ');
+  };
+  std::string table = name("treatment");
+  char numbers[160];
+  std::snprintf(numbers, sizeof numbers, " %6s %8s %9s %21s %7s\n", "runs", "started", "finished",
+                "run-generations", "done");
+  table += numbers;
   for (const TreatmentProgress& t : progress) {
     const double share = t.run_generations == 0
                              ? 100.0
@@ -52,10 +55,9 @@ std::string ProgressTable(const std::vector<TreatmentProgress>& progress) {
                                    static_cast<double>(t.run_generations);
     const std::string generations =
         std::to_string(t.run_generations_done) + " / " + std::to_string(t.run_generations);
-    std::snprintf(line, sizeof line, "%-*s %6u %8u %9u %21s %6.1f%%\n", static_cast<int>(width),
-                  t.name.c_str(), t.runs, t.runs_started, t.runs_finished, generations.c_str(),
-                  share);
-    table += line;
+    std::snprintf(numbers, sizeof numbers, " %6u %8u %9u %21s %6.1f%%\n", t.runs, t.runs_started,
+                  t.runs_finished, generations.c_str(), share);
+    table += name(t.name) + numbers;
   }
   return table;
 }
