@@ -93,17 +93,14 @@ FigureScript FinalBestChart(const pb::Report& report) {
   static constexpr std::array<const char*, 6> kColours = {"#4c72b0", "#dd8452", "#55a868",
                                                           "#c44e52", "#8172b3", "#937860"};
   std::vector<std::string> groups;  // In the sweep's order of first appearance.
-  std::vector<std::uint32_t> spacings;
   for (const pb::TreatmentResult& t : report.treatments()) {
-    if (t.runs().empty()) continue;
-    if (std::find(groups.begin(), groups.end(), LengthGroup(t)) == groups.end())
+    if (!t.runs().empty() &&
+        std::find(groups.begin(), groups.end(), LengthGroup(t)) == groups.end())
       groups.push_back(LengthGroup(t));
-    if (std::find(spacings.begin(), spacings.end(), t.motor_spacing()) == spacings.end())
-      spacings.push_back(t.motor_spacing());
   }
-  std::sort(spacings.begin(), spacings.end());
   const std::map<std::string, pb::SampleSummary> paper = PaperFinalBest(report);
-  std::map<std::uint32_t, std::string> bars;  // By spacing: x, mean, sd, motors above it.
+  // By spacing, smallest first (the colours' order): x, mean, sd, the motors above the bar.
+  std::map<std::uint32_t, std::string> bars;
   std::string tics;
   std::string group_labels;
   std::string paper_points;
@@ -130,14 +127,15 @@ FigureScript FinalBestChart(const pb::Report& report) {
   }
   std::string data;
   std::string plot = "plot ";
-  for (std::size_t i = 0; i < spacings.size(); ++i) {
-    const std::string block = "$x" + std::to_string(spacings[i]);
-    data += block + " << EOD\n" + bars[spacings[i]] + "EOD\n";
+  std::size_t i = 0;
+  for (const auto& [spacing, rows] : bars) {
+    const std::string block = "$x" + std::to_string(spacing);
+    data += block + " << EOD\n" + rows + "EOD\n";
     const std::string colour = "lc rgb '" + std::string(kColours[i % kColours.size()]) + "'";
     plot += std::string(i == 0 ? "" : ", \\\n     ") + block + " using 1:2:3 with boxerrorbars " +
-            colour + " title " +
-            Quoted("a motor every " + std::to_string(spacings[i]) + " segments") + ", \\\n     " +
-            block + " using 1:($2+$3):4 with labels offset 0,0.8 notitle";
+            colour + " title " + Quoted("a motor every " + std::to_string(spacing) + " segments") +
+            ", \\\n     " + block + " using 1:($2+$3):4 with labels offset 0,0.8 notitle";
+    ++i;
   }
   if (!paper_points.empty()) {
     data += "$paper << EOD\n" + paper_points + "EOD\n";
@@ -145,7 +143,7 @@ FigureScript FinalBestChart(const pb::Report& report) {
         ", \\\n     $paper using 1:2:3 with yerrorbars pt 7 ps 0.8 lc rgb 'black' "
         "title 'the paper (mean and sd, from its text)'";
   }
-  if (spacings.empty()) plot = "set label 'no run yet' at graph 0.5,0.5 center\nplot NaN notitle";
+  if (bars.empty()) plot = "set label 'no run yet' at graph 0.5,0.5 center\nplot NaN notitle";
   return {"fig5-final-best",
           "Final best fitness per treatment, grouped by ribbon length (mean and standard "
           "deviation over runs; the number of motors above each bar)",
