@@ -27,12 +27,17 @@ target_link_libraries(ribo_worker_serve PUBLIC ribo_worker_job ribo_worker_sessi
 add_library(ribo_worker_replay STATIC replay/trajectory_recorder.cc)
 target_link_libraries(ribo_worker_replay PUBLIC ribo_sim ribo_proto PRIVATE ribo_warnings)
 
+# Replays as videos: a software raster of the report's 3D scene (pure), and ffmpeg fed frames.
+add_library(ribo_video STATIC video/raster.cc video/camera.cc video/replay_scene.cc
+  video/render_video.cc video/video_file.cc)
+target_link_libraries(ribo_video PUBLIC ribo_common ribo_proto Eigen3::Eigen PRIVATE ribo_warnings)
+
 # Folded robots as triangle meshes (STL, OBJ); pure, bytes in memory.
 add_library(ribo_export STATIC export/mesh.cc export/print_sequence.cc)
 target_link_libraries(ribo_export PUBLIC ribo_sim PRIVATE ribo_warnings)
 
-add_executable(ribo-worker main.cc cli/robot_options.cc)
-target_link_libraries(ribo-worker PRIVATE ribo_worker_serve ribo_worker_replay ribo_export
+add_executable(ribo-worker main.cc cli/robot_options.cc cli/replay_command.cc cli/write_output.cc)
+target_link_libraries(ribo-worker PRIVATE ribo_worker_serve ribo_worker_replay ribo_video ribo_export
   ribo_common_cli ribo_warnings)
 target_compile_definitions(ribo-worker PRIVATE RIBO_VERSION="${PROJECT_VERSION}")
 

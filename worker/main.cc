@@ -5,7 +5,6 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
-#include <fstream>
 #include <functional>
 #include <iostream>
 
@@ -16,11 +15,12 @@
 #include "common/proto/message_io.h"
 #include "common/ribbon/fold_collision.h"
 #include "common/ribbon/geometry.h"
+#include "worker/cli/replay_command.h"
 #include "worker/cli/robot_options.h"
+#include "worker/cli/write_output.h"
 #include "worker/evaluate_job.h"
 #include "worker/export/mesh.h"
 #include "worker/export/print_sequence.h"
-#include "worker/replay/trajectory_recorder.h"
 #include "worker/serve/serve.h"
 
 namespace {
@@ -70,46 +70,6 @@ ribo::Result<std::string> FoldLine(const ribo::v1::EvaluationJob& job) {
       ribo::FoldedRobotToProto(folded->pattern, folded->ribbon, collision, folded->fallbacks));
 }
 
-// Writes `bytes` to `path`, or to stdout for "-".
-ribo::Status WriteOutput(const std::string& path, const std::string& bytes) {
-  if (path == "-") {
-    std::cout << bytes << std::flush;
-    if (!std::cout) return ribo::Failure("cannot write to stdout");
-    return ribo::Status::Ok();
-  }
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << bytes;
-  out.close();
-  if (!out) return ribo::Error{"--out " + path + ": cannot write the file"};  // The path given.
-  return ribo::Status::Ok();
-}
-
-struct ReplayOptions {
-  std::uint32_t every_steps = 5;
-  std::string out = "-";
-};
-
-// The robot simulated as `eval` simulates it, with its poses: one JSON object.
-int Replay(const ReplayOptions& replay, const ribo::RobotOptions& options) {
-  const auto job = options.OneJob();
-  if (!job) return Fail("replay", job.failure());
-  ribo::TrajectoryRecorder recorder(replay.every_steps);
-  const ribo::v1::EvaluationResult result = ribo::EvaluateJob(*job, nullptr, &recorder);
-  if (result.status() == ribo::v1::INVALID_INPUT) {
-    return Fail("replay", ribo::Error{options.Labels().front() + ": " + result.reason()});
-  }
-  ribo::v1::Trajectory trajectory =
-      std::move(recorder).Finish(result, job->simulation().time_step_s());
-  // The job was valid, so its physics are.
-  if (const auto physics = ribo::PhysicsFromProto(job->simulation());
-      physics && physics->terrain.kind != ribo::TerrainKind::kFlat) {
-    *trajectory.mutable_terrain() = ribo::TerrainToProto(ribo::Terrain(physics->terrain));
-  }
-  const auto written = WriteOutput(replay.out, ribo::ToJsonLine(trajectory) + "\n");
-  if (!written) return Fail("replay", written.failure());
-  return ribo::kExitDone;
-}
-
 struct ExportOptions {
   std::string format;
   std::string units = "m";
@@ -139,8 +99,8 @@ int Export(const ExportOptions& mesh_options, const ribo::RobotOptions& options)
                                         folded->request.layout.motor_spacing, folding.geometry};
     const auto steps = ribo::PrintSequence(folded->pattern, material.motor_spacing, folding);
     const auto written =
-        WriteOutput(mesh_options.out, format == "bend" ? ribo::PrintCsv(steps, material)
-                                                       : ribo::PrintGcode(steps, material));
+        ribo::WriteOutput(mesh_options.out, format == "bend" ? ribo::PrintCsv(steps, material)
+                                                             : ribo::PrintGcode(steps, material));
     if (!written) return fail(written.failure());
     return ribo::kExitDone;
   }
@@ -176,7 +136,7 @@ int Export(const ExportOptions& mesh_options, const ribo::RobotOptions& options)
       mesh_options.format == "stl"
           ? ribo::BinaryStl(mesh, title)
           : ribo::ObjText(mesh, title + ", folds " + ribo::FormatFoldPattern(folded->pattern));
-  const auto written = WriteOutput(mesh_options.out, bytes);
+  const auto written = ribo::WriteOutput(mesh_options.out, bytes);
   if (!written) return fail(written.failure());
   return ribo::kExitDone;
 }
@@ -220,22 +180,7 @@ int Main(int argc, char** argv) {
       "fold", "Print the folded geometry as JSON: segments, motors, collision verdict");
   const ribo::RobotOptions fold_options(*fold);
 
-  CLI::App* replay = app.add_subcommand(
-      "replay",
-      "Simulate one robot as eval does and record every body's pose: one JSON object "
-      "(ribo.v1.Trajectory) with the result, the bodies' boxes, the motors and the frames");
-  const ribo::RobotOptions replay_options(*replay);
-  ReplayOptions replay_settings;
-  replay
-      ->add_option("--every", replay_settings.every_steps,
-                   "Record every N-th step (step 0 and the last step always)")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1000000))
-      ->group("Output");
-  replay->add_option("--out", replay_settings.out, "Write to FILE; - is stdout")
-      ->type_name("FILE")
-      ->capture_default_str()
-      ->group("Output");
+  const ribo::ReplayCommand replay(app);
 
   CLI::App* mesh = app.add_subcommand(
       "export",
@@ -268,7 +213,7 @@ int Main(int argc, char** argv) {
   }
   if (eval->parsed()) return ForEachJob("eval", eval_options, EvalLine);
   if (fold->parsed()) return ForEachJob("fold", fold_options, FoldLine);
-  if (replay->parsed()) return Replay(replay_settings, replay_options);
+  if (replay.parsed()) return replay.Run();
   if (mesh->parsed()) return Export(export_settings, export_options);
   if (serve.endpoint.empty()) {
     return ribo::ReportError("ribo-worker",

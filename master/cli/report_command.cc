@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "common/cli/exit_status.h"
+#include "common/cli/progress_bar.h"
 #include "master/cluster/local_workers.h"
 
 namespace ribo {
@@ -20,6 +21,9 @@ ReportCommand::ReportCommand(CLI::App& app) {
                        "A claims file (ribo.v1.Claims) to check against the sweep (default: the "
                        "paper's, claims/ribosomal-robots.txtpb beside ribo-master)");
   command_->add_flag("--no-claims", no_claims_, "Check no claims")->excludes("--claims");
+  command_->add_flag("--videos", options_.videos,
+                     "Also render a video of every run's best robot (videos/*.mp4) and a GIF "
+                     "thumbnail in the gallery; needs ffmpeg");
   command_->add_option("--worker-binary", options_.worker_binary,
                        "The ribo-worker for the replay (default: beside ribo-master)");
 }
@@ -34,6 +38,10 @@ int ReportCommand::Run() {
     options_.claims_file = DefaultClaimsFile();
   }
   options_.progress = [](const std::string& line) { std::cerr << "report: " << line << "\n"; };
+  ProgressBar videos("report: videos", stderr);
+  options_.video_progress = [&videos](std::size_t done, std::size_t total) {
+    videos.Update(done, total);
+  };
   const Result<std::string> page = WriteReport(options_);
   if (!page) return ReportError("ribo-master report", page.failure());
   std::cout << *page << "\n";

@@ -211,7 +211,7 @@ std::string Chart(const PageParts& parts, const std::string& name) {
          ".gp\">gnuplot</a>)</figcaption></figure>\n";
 }
 
-std::string Gallery(const pb::Report& report) {
+std::string Gallery(const pb::Report& report, const std::set<std::string>& videos) {
   std::string html;
   for (const pb::TreatmentResult& t : report.treatments()) {
     if (t.runs().empty()) continue;
@@ -219,8 +219,14 @@ std::string Gallery(const pb::Report& report) {
             "</span></h3>\n<div class=\"gallery\">\n";
     for (const pb::RunResult& run : t.runs()) {
       if (!run.has_best_robot()) continue;
+      const std::string name = GalleryName(t.name(), run.run());
+      const std::string video =
+          videos.count(name) == 0 ? ""
+                                  : "<a class=\"video\" href=\"videos/" + name +
+                                        ".mp4\"><img alt=\"run " + std::to_string(run.run()) +
+                                        " walking (video)\" src=\"gallery/" + name + ".gif\"></a>";
       html += "<figure><img alt=\"best robot of run " + std::to_string(run.run()) +
-              "\" src=\"gallery/" + GalleryName(t.name(), run.run()) + ".svg\"><figcaption>run " +
+              "\" src=\"gallery/" + name + ".svg\">" + video + "<figcaption>run " +
               std::to_string(run.run()) + ": fitness " + Fixed(run.final_best_fitness(), 2) + ", " +
               std::to_string(run.best_segments()) + " segments, " +
               std::to_string(run.best_motors()) + " motors" +
@@ -319,8 +325,11 @@ std::string RenderPage(const pb::Report& report, const PageParts& parts) {
       ComparisonTable(report) + "</section>\n";
   html +=
       "<section id=\"gallery\"><h2>The best robot of every run</h2>\n<p class=\"note\">As "
-      "folded, before the simulation; motors in red.</p>\n" +
-      Gallery(report);
+      "folded, before the simulation; motors in red." +
+      (parts.videos.empty() ? std::string()
+                            : " Below each, its walk at three times the speed; click it for the "
+                              "video.") +
+      "</p>\n" + Gallery(report, parts.videos);
   if (!parts.folding_image.empty()) {
     html +=
         "<h3>Folding, segment by segment</h3>\n<figure class=\"folding\"><img alt=\"folding\" "

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <set>
 #include <string>
 
 #include "ribo/v1/report.pb.h"
@@ -15,6 +16,8 @@ struct PageParts {
   std::string folding_image;    // Relative path of the folding figure; empty for none.
   std::string trajectory_json;  // The replay (ribo.v1.Trajectory as JSON); empty for none.
   std::string viewer_script;    // The 3D viewer bundle, inlined; empty for none.
+  // Gallery names with a video at videos/NAME.mp4 and a thumbnail at gallery/NAME.gif.
+  std::set<std::string> videos;
 };
 
 // Gallery images are expected at gallery/<GalleryName(...)>.svg beside the page.

@@ -7,6 +7,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <set>
+#include <utility>
 #include <vector>
 
 #include "common/proto/message_io.h"
@@ -237,21 +239,23 @@ std::vector<std::string> RibbonArguments(const RibbonLayout& layout) {
   return argv;
 }
 
-// `ribo-worker replay` of the sweep's best robot, with its treatment's ribbon and every
-// simulation setting passed as options. The robot is its fold pattern, or with the co-evolved
-// controller its genome (written beside the replay), since a pattern does not say the drives.
-Result<std::string> RecordReplay(const ReportOptions& options, const SweepPlan& plan,
-                                 const std::map<std::uint32_t, pb::RunCheckpoint>& checkpoints,
-                                 const pb::Report& report, const std::string& out) {
+// The command line of `ribo-worker replay` for one run's best robot, with its treatment's
+// ribbon and every simulation setting passed as options; the output options are the caller's.
+// The robot is its fold pattern, or with the co-evolved controller its genome (written to
+// `genome_file`), since a pattern does not say the drives.
+Result<std::vector<std::string>> ReplayArguments(
+    const ReportOptions& options, const SweepPlan& plan,
+    const std::map<std::uint32_t, pb::RunCheckpoint>& checkpoints, const pb::Report& report,
+    const std::string& treatment_name, std::uint32_t run_index, const std::string& genome_file) {
   const TreatmentPlan* treatment = nullptr;
   for (const TreatmentPlan& t : plan.treatments) {
-    if (t.name == report.replay_treatment()) treatment = &t;
+    if (t.name == treatment_name) treatment = &t;
   }
-  const pb::TreatmentResult* result = FindTreatment(report, report.replay_treatment());
+  const pb::TreatmentResult* result = FindTreatment(report, treatment_name);
   if (!treatment || !result) return Error{"no robot to replay"};
   const pb::RunResult* run = nullptr;
   for (const pb::RunResult& r : result->runs()) {
-    if (r.run() == report.replay_run()) run = &r;
+    if (r.run() == run_index) run = &r;
   }
   if (!run) return Error{"no robot to replay"};
   std::vector<std::string> argv = {options.worker_binary, "replay"};
@@ -266,16 +270,14 @@ Result<std::string> RecordReplay(const ReportOptions& options, const SweepPlan& 
     if (!checkpoint || !checkpoint->has_best_genome()) return Error{"no genome to replay"};
     std::string genome;
     google::protobuf::TextFormat::PrintToString(checkpoint->best_genome(), &genome);
-    const std::string genome_file = std::filesystem::absolute(out + "/replay-genome.txtpb");
-    if (auto written = WriteFileAtomically(genome_file, genome); !written) return written.failure();
-    argv.push_back(genome_file);
+    const std::string absolute = std::filesystem::absolute(genome_file);
+    if (auto written = WriteFileAtomically(absolute, genome); !written) return written.failure();
+    argv.push_back(absolute);
     for (std::string& a : RibbonArguments(treatment->layout)) argv.push_back(std::move(a));
   } else {
     argv.insert(argv.end(), {"--folds", run->best_robot().fold_pattern()});
   }
-  argv.insert(argv.end(), {"--spacing", std::to_string(treatment->layout.motor_spacing), "--every",
-                           std::to_string(options.replay_every), "--out",
-                           std::filesystem::absolute(out + "/replay.json")});
+  argv.insert(argv.end(), {"--spacing", std::to_string(treatment->layout.motor_spacing)});
   if (treatment->layout.collisions == CollisionMode::kOff) argv.push_back("--no-collisions");
   const auto* reflection = treatment->simulation.GetReflection();
   std::vector<const google::protobuf::FieldDescriptor*> fields;
@@ -288,8 +290,59 @@ Result<std::string> RecordReplay(const ReportOptions& options, const SweepPlan& 
     argv.push_back(flag);
     argv.push_back(value);
   }
-  if (auto ran = RunTool(argv, out, out + "/replay.log"); !ran) return ran.failure();
+  return argv;
+}
+
+// `ribo-worker replay` of the sweep's best robot, as JSON for the 3D view.
+Result<std::string> RecordReplay(const ReportOptions& options, const SweepPlan& plan,
+                                 const std::map<std::uint32_t, pb::RunCheckpoint>& checkpoints,
+                                 const pb::Report& report, const std::string& out) {
+  Result<std::vector<std::string>> argv =
+      ReplayArguments(options, plan, checkpoints, report, report.replay_treatment(),
+                      report.replay_run(), out + "/replay-genome.txtpb");
+  if (!argv) return argv.failure();
+  argv->insert(argv->end(), {"--every", std::to_string(options.replay_every), "--out",
+                             std::filesystem::absolute(out + "/replay.json")});
+  if (auto ran = RunTool(*argv, out, out + "/replay.log"); !ran) return ran.failure();
   return ReadFile(out + "/replay.json");
+}
+
+// A video of every run's best robot (videos/NAME.mp4) and a short looping thumbnail of it for
+// the gallery (gallery/NAME.gif: the whole walk at three times the speed, from a still camera,
+// which keeps the GIF small). Returns the gallery names that have them.
+Result<std::set<std::string>> RecordVideos(
+    const ReportOptions& options, const SweepPlan& plan,
+    const std::map<std::uint32_t, pb::RunCheckpoint>& checkpoints, const pb::Report& report,
+    const std::string& out) {
+  std::vector<std::pair<std::string, std::uint32_t>> robots;
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    for (const pb::RunResult& run : t.runs()) {
+      if (run.has_best_robot()) robots.emplace_back(t.name(), run.run());
+    }
+  }
+  std::set<std::string> done;
+  for (const auto& [treatment, run] : robots) {
+    const std::string name = GalleryName(treatment, run);
+    Result<std::vector<std::string>> argv =
+        ReplayArguments(options, plan, checkpoints, report, treatment, run,
+                        out + "/videos/" + name + "-genome.txtpb");
+    if (!argv) return argv.failure().Within(treatment + " run " + std::to_string(run) + ": ");
+    std::vector<std::string> video = *argv;
+    video.insert(video.end(),
+                 {"--video", std::filesystem::absolute(out + "/videos/" + name + ".mp4")});
+    std::vector<std::string> thumbnail = *argv;
+    thumbnail.insert(
+        thumbnail.end(),
+        {"--video", std::filesystem::absolute(out + "/gallery/" + name + ".gif"), "--video-size",
+         "240x180", "--video-fps", "10", "--video-speed", "3", "--video-camera", "still"});
+    for (const auto& command : {video, thumbnail}) {
+      if (auto ran = RunTool(command, out, out + "/videos/video.log"); !ran)
+        return ran.failure().Within(treatment + " run " + std::to_string(run) + ": ");
+    }
+    done.insert(name);
+    if (options.video_progress) options.video_progress(done.size(), robots.size());
+  }
+  return done;
 }
 
 }  // namespace
@@ -324,7 +377,9 @@ Result<std::string> WriteReport(const ReportOptions& options) {
 
   const std::string out = options.sweep_dir + "/report";
   std::error_code error;
-  for (const std::string& d : {out, out + "/figures", out + "/gallery"}) {
+  std::vector<std::string> dirs = {out, out + "/figures", out + "/gallery"};
+  if (options.videos) dirs.push_back(out + "/videos");
+  for (const std::string& d : dirs) {
     fs::create_directories(d, error);
     if (error) return Failure(d + ": " + error.message());
   }
@@ -361,6 +416,13 @@ Result<std::string> WriteReport(const ReportOptions& options) {
       return rendered.failure();
   }
   say("robots: " + std::to_string(robots.size()) + " drawings in " + out + "/gallery");
+  if (options.videos) {
+    Result<std::set<std::string>> videos = RecordVideos(options, plan, checkpoints, report, out);
+    if (!videos) return videos.failure().Within("videos: ");
+    parts.videos = *videos;
+    say("videos: " + std::to_string(parts.videos.size()) + " in " + out +
+        "/videos, thumbnails in " + out + "/gallery");
+  }
 
   for (const FigureScript& chart : charts) {
     Result<std::string> svg = ReadFile(out + "/figures/" + chart.name + ".svg");

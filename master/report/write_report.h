@@ -19,6 +19,10 @@ struct ReportOptions {
   std::string claims_file;         // A ribo.v1.Claims text file to check; empty for none.
   std::uint32_t replay_every = 5;  // Record every n-th step of the replay.
   bool replay = true;
+  // A video of every run's best robot (videos/NAME.mp4) and its GIF thumbnail in the gallery,
+  // rendered by `ribo-worker replay --video` (which needs ffmpeg).
+  bool videos = false;
+  std::function<void(std::size_t done, std::size_t total)> video_progress;  // May be empty.
   std::function<void(const std::string&)> progress;  // One line per stage; may be empty.
 };
 

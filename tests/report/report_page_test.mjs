@@ -24,8 +24,8 @@ assert.ok(master && nodeModules, 'usage: --master PATH --node-modules DIR');
 assert.ok(fs.existsSync(chromiumPath), `${chromiumPath} is missing: apt-get install chromium`);
 const { chromium } = createRequire(path.join(nodeModules, 'x.js'))('playwright-core');
 
-// Distinct colours in a PNG (8-bit RGB or RGBA, not interlaced, as Chromium writes them).
-function DistinctColours(png) {
+// A PNG's pixels as 8-bit RGB (8-bit RGB or RGBA, not interlaced, as Chromium writes them).
+function DecodePng(png) {
   let offset = 8;
   let width = 0;
   let height = 0;
@@ -50,7 +50,7 @@ function DistinctColours(png) {
   const stride = width * channels;
   const previous = Buffer.alloc(stride);
   const row = Buffer.alloc(stride);
-  const colours = new Set();
+  const rgb = Buffer.alloc(width * height * 3);
   for (let y = 0; y < height; ++y) {
     const filter = raw[y * (stride + 1)];
     const line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
@@ -71,12 +71,36 @@ function DistinctColours(png) {
       }
       row[i] = v & 0xff;
     }
-    for (let x = 0; x < width; ++x) {
-      colours.add(row.readUIntBE(x * channels, 3));
-    }
+    for (let x = 0; x < width; ++x) row.copy(rgb, (y * width + x) * 3, x * channels, x * channels + 3);
     row.copy(previous);
   }
+  return { width, height, rgb };
+}
+
+function DistinctColours(png) {
+  const { rgb } = DecodePng(png);
+  const colours = new Set();
+  for (let i = 0; i + 2 < rgb.length; i += 3) colours.add(rgb.readUIntBE(i, 3));
   return colours.size;
+}
+
+// One frame of a video as 8-bit RGB, decoded by ffmpeg: frame `index`, or the last for -1.
+function VideoFrame(file, width, height, index) {
+  const raw = execFileSync('ffmpeg', ['-v', 'error', '-i', file, '-f', 'rawvideo', '-pix_fmt',
+                                      'rgb24', '-'], { maxBuffer: 1 << 30 });
+  const size = width * height * 3;
+  const frames = Math.floor(raw.length / size);
+  assert.ok(frames > 0, `${file}: no ${width}x${height} frames`);
+  const k = index < 0 ? frames - 1 : index;
+  return raw.subarray(k * size, (k + 1) * size);
+}
+
+// The mean difference of two RGB pictures of one size, per channel, 0 to 255.
+function MeanDifference(a, b) {
+  assert.equal(a.length, b.length, 'pictures of different sizes');
+  let sum = 0;
+  for (let i = 0; i < a.length; ++i) sum += Math.abs(a[i] - b[i]);
+  return sum / a.length;
 }
 
 const work = fs.mkdtempSync(path.join(os.tmpdir(), 'ribo-report-'));
@@ -114,7 +138,7 @@ claim { id: "long-below-on" statement: "300 segments is worse"
                { stdio: 'inherit' });
   // A relative sweep directory, as the README writes it: the tools the report runs (gnuplot,
   // the replay) work in other directories and must still find their files.
-  const printed = execFileSync(master, ['report', 'out', '--claims', 'claims.txtpb'],
+  const printed = execFileSync(master, ['report', 'out', '--claims', 'claims.txtpb', '--videos'],
                                { cwd: work, encoding: 'utf8' }).trim();
   const page = path.resolve(work, printed);
   assert.equal(page, path.join(out, 'report', 'index.html'));
@@ -123,7 +147,8 @@ claim { id: "long-below-on" statement: "300 segments is worse"
                       'figures/fig6-best-over-evaluations.svg', 'figures/fig7-collisions.svg',
                       'figures/lengths-chosen.svg', 'figures/fig9-folding.svg', 'claims.csv',
                       'claims-budget.csv', 'figures/claims-budget.svg',
-                      'figures/claims-budget.gp']) {
+                      'figures/claims-budget.gp', 'videos/60x30-run-00.mp4',
+                      'gallery/var-x30-run-02.gif']) {
     assert.ok(fs.existsSync(path.join(out, 'report', file)), `report/${file} is missing`);
   }
 
@@ -189,7 +214,16 @@ claim { id: "long-below-on" statement: "300 segments is worse"
     // Every run's best robot is drawn, and the folding figure too.
     const images = await tab.$$eval('img', (all) => all.map((i) => ({
       src: i.getAttribute('src'), width: i.naturalWidth })));
-    assert.equal(images.filter((i) => i.src.startsWith('gallery/')).length, 9);
+    assert.equal(images.filter((i) => i.src.startsWith('gallery/')).length, 2 * 9);
+    // With --videos, each robot's looping thumbnail, which leads to its video.
+    const thumbnails = await tab.$$eval('.gallery a.video', (all) => all.map((a) => ({
+      href: a.getAttribute('href'), src: a.querySelector('img').getAttribute('src'),
+      width: a.querySelector('img').naturalWidth })));
+    assert.equal(thumbnails.length, 9);
+    for (const t of thumbnails) {
+      assert.ok(t.src.endsWith('.gif') && t.width === 240, `${t.src}: ${t.width} px wide`);
+      assert.ok(fs.existsSync(path.join(out, 'report', t.href)), `${t.href} is missing`);
+    }
     for (const image of images) assert.ok(image.width > 0, `${image.src} did not load`);
     assert.ok(images.some((i) => i.src === 'figures/fig9-folding.svg'));
 
@@ -228,6 +262,37 @@ claim { id: "long-below-on" statement: "300 segments is worse"
     }
     const colours = DistinctColours(shot);
     assert.ok(colours > 50, `the 3D view looks blank (${colours} colours)`);
+
+    // The video draws the 3D view's scene: its first frame, rendered without a browser, is the
+    // view at step 0 at the same size, and closer to it than the video's last frame is.
+    await tab.click('#replay-play');
+    await tab.evaluate(() => {
+      const holder = document.getElementById('replay-view');
+      holder.style.width = '640px';
+      holder.style.height = '360px';
+      window.dispatchEvent(new Event('resize'));
+      const slider = document.getElementById('replay-step');
+      slider.value = '0';
+      slider.dispatchEvent(new Event('input'));
+    });
+    await tab.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+    const canvas = await (await tab.$('#replay-view canvas')).boundingBox();
+    const still = DecodePng(await tab.screenshot({ clip: canvas, timeout: 120000 }));
+    assert.deepEqual([still.width, still.height], [640, 360]);
+    const best = JSON.parse(fs.readFileSync(path.join(out, 'report', 'report.json'), 'utf8'));
+    const video = path.join(out, 'report', 'videos',
+                            `${best.replay_treatment}-run-${String(best.replay_run ?? 0).padStart(2, '0')}.mp4`);
+    const first = MeanDifference(still.rgb, VideoFrame(video, 640, 360, 0));
+    const last = MeanDifference(still.rgb, VideoFrame(video, 640, 360, -1));
+    console.log(`video against the 3D view at step 0: first frame ${first.toFixed(2)}, ` +
+                `last ${last.toFixed(2)} (mean difference per channel)`);
+    if (screenshots) {
+      fs.writeFileSync(path.join(screenshots, 'replay-step0.png'), await tab.screenshot({ clip: canvas }));
+      execFileSync('ffmpeg', ['-v', 'error', '-y', '-i', video, '-frames:v', '1',
+                              path.join(screenshots, 'video-frame0.png')]);
+    }
+    assert.ok(first < 5, `the video's first frame is not the 3D view's (${first.toFixed(2)})`);
+    assert.ok(first < last / 2, `the first frame (${first.toFixed(2)}) is no closer than the last (${last.toFixed(2)})`);
     assert.deepEqual(problems, []);
 
     if (screenshots) {

@@ -12,6 +12,9 @@ ribo_add_test(worker_session_tests LABEL unit
 ribo_add_test(worker_replay_tests LABEL unit
   SOURCES trajectory_recorder_test.cc
   LIBS ribo_worker_replay ribo_worker_job)
+ribo_add_test(worker_video_tests LABEL unit
+  SOURCES video_test.cc
+  LIBS ribo_video ribo_common_cli)
 
 # Reading meshes back and checking them (closed, outward), for the export tests.
 add_library(ribo_mesh_check STATIC mesh_check.cc)

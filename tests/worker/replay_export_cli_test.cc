@@ -2,6 +2,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <map>
+#include <sstream>
+
 #include "common/proto/message_io.h"
 #include "ribo/v1/ribo.pb.h"
 #include "tests/common/test_patterns.h"
@@ -134,6 +138,134 @@ double CheckMesh(const std::string& format, const std::string& bytes, std::size_
   }
   *shells = parsed.size();
   return volume;
+}
+
+// What ffprobe says of a video: "width=..", "height=..", "nb_read_frames=..", "duration=..".
+std::map<std::string, std::string> Probe(const std::string& file) {
+  const auto probe =
+      RunProcess({"/usr/bin/ffprobe", "-v", "error", "-count_frames", "-show_entries",
+                  "stream=width,height,nb_read_frames:format=duration,format_name", "-of",
+                  "default=nw=1", file});
+  EXPECT_EQ(probe.exit_code, 0) << probe.err;
+  std::map<std::string, std::string> fields;
+  std::istringstream lines(probe.out);
+  for (std::string line; std::getline(lines, line);) {
+    const auto equals = line.find('=');
+    if (equals != std::string::npos) fields[line.substr(0, equals)] = line.substr(equals + 1);
+  }
+  return fields;
+}
+
+// Every frame of a video as 8-bit RGB, decoded by ffmpeg.
+std::vector<std::string> Frames(const std::string& file, int width, int height) {
+  const auto decoded = RunProcess(
+      {"/usr/bin/ffmpeg", "-v", "error", "-i", file, "-f", "rawvideo", "-pix_fmt", "rgb24", "-"});
+  EXPECT_EQ(decoded.exit_code, 0) << decoded.err;
+  const std::size_t size = 3 * static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  std::vector<std::string> frames;
+  for (std::size_t at = 0; at + size <= decoded.out.size(); at += size)
+    frames.push_back(decoded.out.substr(at, size));
+  return frames;
+}
+
+// Pixels where two frames differ by more than a video encoder's noise.
+int Changed(const std::string& a, const std::string& b) {
+  int changed = 0;
+  for (std::size_t i = 0; i + 2 < a.size() && i + 2 < b.size(); i += 3) {
+    int most = 0;
+    for (std::size_t c = 0; c < 3; ++c) {
+      most = std::max(most, std::abs(static_cast<unsigned char>(a[i + c]) -
+                                     static_cast<unsigned char>(b[i + c])));
+    }
+    changed += most > 48;
+  }
+  return changed;
+}
+
+TEST(ReplayVideo, AnMp4HasTheSizeFramesAndDurationAsked) {
+  testing::TempDir dir;
+  const std::string video = dir.path() + "/walk.mp4";
+  const auto run =
+      RunProcess({kWorker, "replay", "--folds", kWalker, "--spacing", "10", "--video", video,
+                  "--video-size", "160x120", "--video-fps", "10", "--video-speed", "3"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.out, "");  // The JSON only with --out.
+  const auto probe = Probe(video);
+  EXPECT_EQ(probe.at("width"), "160");
+  EXPECT_EQ(probe.at("height"), "120");
+  EXPECT_EQ(probe.at("nb_read_frames"), "50");  // 1,500 steps of 0.01 s at 3x: 5 s at 10 a second.
+  EXPECT_NEAR(std::stod(probe.at("duration")), 5.0, 1e-6);
+  EXPECT_THAT(probe.at("format_name"), HasSubstr("mp4"));
+  EXPECT_FALSE(std::filesystem::exists(video + ".partial"));
+  EXPECT_FALSE(std::filesystem::exists(video + ".log"));
+}
+
+TEST(ReplayVideo, AGifLoopsWithTheJsonBesideIt) {
+  testing::TempDir dir;
+  const std::string video = dir.path() + "/walk.gif";
+  const std::string json = dir.path() + "/walk.json";
+  const auto run =
+      RunProcess({kWorker, "replay", "--folds", kWalker, "--spacing", "10", "--steps", "300",
+                  "--video", video, "--video-size", "97x64", "--video-fps", "8", "--out", json});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto probe = Probe(video);
+  EXPECT_EQ(probe.at("format_name"), "gif");
+  EXPECT_EQ(probe.at("width"), "97");           // Odd sizes are fine in a GIF.
+  EXPECT_EQ(probe.at("nb_read_frames"), "24");  // 3 s at 8 a second.
+  EXPECT_EQ(Parse<pb::Trajectory>(testing::ReadWholeFile(json)).frames(0).step(), 0u);
+}
+
+TEST(ReplayVideo, FramesChangeWhereTheRobotMovesAndOnlyThere) {
+  testing::TempDir dir;
+  // From a still camera: only the robot's own pixels can change.
+  const auto frames_of = [&dir](const std::string& pattern, const std::string& spacing) {
+    const std::string video = dir.path() + "/walk-" + spacing + ".mp4";
+    const auto run = RunProcess({kWorker, "replay", "--folds", pattern, "--spacing", spacing,
+                                 "--video", video, "--video-size", "160x120", "--video-fps", "4",
+                                 "--video-speed", "3", "--video-camera", "still"});
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    return Frames(video, 160, 120);
+  };
+  const std::vector<std::string> walking = frames_of(kWalker, "10");
+  ASSERT_EQ(walking.size(), 20u);
+  EXPECT_GT(Changed(walking.front(), walking.back()), 50);
+  // A flat ribbon without motors lies still: its frames are the first one's.
+  const std::vector<std::string> lying = frames_of(std::string(60, '.'), "60");
+  ASSERT_EQ(lying.size(), 20u);
+  EXPECT_LT(Changed(lying.front(), lying.back()), 5);
+}
+
+TEST(ReplayVideo, BadSettingsAndAMissingEncoderAreOneLineAndLeaveNoFile) {
+  testing::TempDir dir;
+  const std::string video = dir.path() + "/walk.mp4";
+  const std::vector<std::string> robot = {kWorker, "replay", "--folds", kWalker, "--spacing", "10"};
+  const auto with = [&robot](std::vector<std::string> more, std::vector<std::string> before = {}) {
+    before.insert(before.end(), robot.begin(), robot.end());
+    before.insert(before.end(), more.begin(), more.end());
+    return RunProcess(before);
+  };
+  const auto avi = with({"--video", dir.path() + "/walk.avi"});
+  EXPECT_EQ(avi.exit_code, 2);
+  EXPECT_THAT(avi.err, HasSubstr("walk.avi: expected a file ending in .mp4 or .gif"));
+  const auto odd = with({"--video", video, "--video-size", "161x120"});
+  EXPECT_EQ(odd.exit_code, 2);
+  EXPECT_THAT(odd.err, HasSubstr("--video-size 161x120: an MP4 needs an even width and height"));
+  const auto size = with({"--video", video, "--video-size", "big"});
+  EXPECT_EQ(size.exit_code, 2);
+  EXPECT_THAT(size.err, HasSubstr("expected WIDTHxHEIGHT"));
+  const auto camera = with({"--video", video, "--video-camera", "orbit"});
+  EXPECT_EQ(camera.exit_code, 2);
+  const auto missing = with({"--video", video}, {"/usr/bin/env", "PATH=" + dir.path()});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_THAT(missing.err, HasSubstr("ffmpeg is not installed, and videos need it"));
+  EXPECT_EQ(CountLines(missing.err), 1);
+  const auto failing = with({"--video", video}, {"/usr/bin/env", "RIBO_FFMPEG=/bin/false"});
+  EXPECT_EQ(failing.exit_code, 1);
+  EXPECT_THAT(failing.err, HasSubstr("ffmpeg failed on " + video));
+  for (const auto& run : {avi, odd, size, camera, missing, failing})
+    EXPECT_EQ(run.out, "") << run.err;
+  EXPECT_FALSE(std::filesystem::exists(video));
+  EXPECT_FALSE(std::filesystem::exists(video + ".partial"));
 }
 
 TEST(ExportCli, BothFormatsInBothUnitsAreClosedMeshesOfTheRobot) {

@@ -1,0 +1,40 @@
+#include "worker/video/camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ribo {
+
+Eigen::Vector3d ToView(const Camera& camera, const Eigen::Vector3d& world) {
+  const Eigen::Vector3d forward = (camera.target - camera.eye).normalized();
+  const Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d up = right.cross(forward);
+  const Eigen::Vector3d d = world - camera.eye;
+  return {right.dot(d), up.dot(d), -forward.dot(d)};
+}
+
+Camera ViewerFraming(Eigen::AlignedBox3d bounds) {
+  if (bounds.isEmpty())
+    bounds = Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 1));
+  const Eigen::Vector3d centre = bounds.center();
+  const double size = std::max(bounds.diagonal().norm(), 5.0);
+  Camera camera;
+  camera.target = centre;
+  camera.eye = centre + size * Eigen::Vector3d(0.6, -1.0, 0.6);
+  return camera;
+}
+
+FollowCamera::FollowCamera(const Eigen::AlignedBox3d& first_bounds, double lag_s)
+    : camera_(ViewerFraming(first_bounds)), lag_s_(lag_s) {}
+
+Camera FollowCamera::Next(const Eigen::AlignedBox3d& bounds, double elapsed_s) {
+  if (bounds.isEmpty()) return camera_;
+  const double share = lag_s_ > 0 ? 1.0 - std::exp(-elapsed_s / lag_s_) : 1.0;
+  Eigen::Vector3d move = share * (bounds.center() - camera_.target);
+  move.z() = 0;
+  camera_.target += move;
+  camera_.eye += move;
+  return camera_;
+}
+
+}  // namespace ribo
