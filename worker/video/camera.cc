@@ -5,12 +5,17 @@
 
 namespace ribo {
 
-Eigen::Vector3d ToView(const Camera& camera, const Eigen::Vector3d& world) {
+ViewTransform::ViewTransform(const Camera& camera) : eye_(camera.eye) {
   const Eigen::Vector3d forward = (camera.target - camera.eye).normalized();
   const Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
   const Eigen::Vector3d up = right.cross(forward);
-  const Eigen::Vector3d d = world - camera.eye;
-  return {right.dot(d), up.dot(d), -forward.dot(d)};
+  rotation_.row(0) = right;
+  rotation_.row(1) = up;
+  rotation_.row(2) = -forward;
+}
+
+Eigen::Vector3d ToView(const Camera& camera, const Eigen::Vector3d& world) {
+  return ViewTransform(camera)(world);
 }
 
 Camera ViewerFraming(Eigen::AlignedBox3d bounds) {

@@ -15,7 +15,20 @@ struct Camera {
   double near_m = 0.1;
 };
 
-// A world point (z up) in the camera's frame: x right, y up, looking along -z.
+// World points (z up) in the camera's frame: x right, y up, looking along -z.
+class ViewTransform {
+ public:
+  explicit ViewTransform(const Camera& camera);
+  Eigen::Vector3d operator()(const Eigen::Vector3d& world) const {
+    return rotation_ * (world - eye_);
+  }
+
+ private:
+  Eigen::Matrix3d rotation_;  // Rows: right, up, backward.
+  Eigen::Vector3d eye_;
+};
+
+// One point so; a ViewTransform for many.
 Eigen::Vector3d ToView(const Camera& camera, const Eigen::Vector3d& world);
 
 // The 3D view's first camera for a robot within `bounds`: aimed at their centre from

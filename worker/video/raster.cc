@@ -3,6 +3,7 @@
 #include "worker/video/raster.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -23,18 +24,24 @@ struct Vertex {
   Rgb colour;
 };
 
-// The polygon's part with z <= -near (Sutherland-Hodgman against one plane).
-std::vector<Vertex> ClipNear(const std::vector<Vertex>& polygon, double near) {
-  std::vector<Vertex> out;
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const Vertex& p = polygon[i];
-    const Vertex& q = polygon[(i + 1) % polygon.size()];
+// A triangle's part with z <= -near (Sutherland-Hodgman against one plane): at most four
+// corners, kept on the stack since every triangle of every frame passes here.
+struct Clipped {
+  std::array<Vertex, 4> corners;
+  std::size_t size = 0;
+};
+
+Clipped ClipNear(const std::array<Vertex, 3>& triangle, double near) {
+  Clipped out;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Vertex& p = triangle[i];
+    const Vertex& q = triangle[(i + 1) % 3];
     const bool p_in = p.at.z() <= -near;
     const bool q_in = q.at.z() <= -near;
-    if (p_in) out.push_back(p);
+    if (p_in) out.corners[out.size++] = p;
     if (p_in != q_in) {
       const double t = (-near - p.at.z()) / (q.at.z() - p.at.z());
-      out.push_back({p.at + t * (q.at - p.at), Mix(p.colour, q.colour, t)});
+      out.corners[out.size++] = {p.at + t * (q.at - p.at), Mix(p.colour, q.colour, t)};
     }
   }
   return out;
@@ -63,13 +70,12 @@ void Raster::Triangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const 
 
 void Raster::Triangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                       Rgb colour_a, Rgb colour_b, Rgb colour_c) {
-  const std::vector<Vertex> clipped =
-      ClipNear({{a, colour_a}, {b, colour_b}, {c, colour_c}}, near_m_);
-  if (clipped.size() < 3) return;
-  const Corner first{Project(clipped[0].at), clipped[0].colour};
-  for (std::size_t i = 1; i + 1 < clipped.size(); ++i) {
-    FillProjected(first, {Project(clipped[i].at), clipped[i].colour},
-                  {Project(clipped[i + 1].at), clipped[i + 1].colour});
+  const Clipped clipped = ClipNear({{{a, colour_a}, {b, colour_b}, {c, colour_c}}}, near_m_);
+  if (clipped.size < 3) return;
+  const auto& v = clipped.corners;
+  const Corner first{Project(v[0].at), v[0].colour};
+  for (std::size_t i = 1; i + 1 < clipped.size; ++i) {
+    FillProjected(first, {Project(v[i].at), v[i].colour}, {Project(v[i + 1].at), v[i + 1].colour});
   }
 }
 

@@ -249,7 +249,7 @@ Image ReplayScene::Render(std::size_t frame, const Camera& camera, int width, in
                           int supersample) const {
   Raster raster(width * supersample, height * supersample, camera.vertical_fov_deg, camera.near_m,
                 Display(kBackground));
-  const auto view = [&camera](const Eigen::Vector3d& world) { return ToView(camera, world); };
+  const ViewTransform view(camera);
   for (const Lit& f : ground_faces_)
     raster.Triangle(view(f.a), view(f.b), view(f.c), f.colour_a, f.colour_b, f.colour_c);
   std::vector<Edge> edges;
