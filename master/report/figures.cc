@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -315,13 +316,90 @@ std::string RobotData(const pb::FoldedRobot& robot, std::uint32_t shown, const s
   return segments + "EOD\n" + motors + "EOD\n" + fallbacks + "EOD\n";
 }
 
+// The ground under a robot as polygons ($ground): the heightfield's cells, or the steps' blocks
+// and the plane before them, over the robot's footprint and a metre around it (on stairs, to the
+// end of the second step at least). Shifted in z so
+// that its highest point under the footprint meets the robot's lowest corner.
+std::string GroundData(const pb::FoldedRobot& robot, const Terrain& ground) {
+  constexpr double kMargin = 1.0;
+  Eigen::Vector3d low = Eigen::Vector3d::Constant(INFINITY);
+  Eigen::Vector3d high = Eigen::Vector3d::Constant(-INFINITY);
+  for (const pb::SegmentPlacement& s : robot.segment()) {
+    const Eigen::Vector3d h = FromProto(s.half_extents_m());
+    const Eigen::Vector3d reach = (h.x() * FromProto(s.feed_axis())).cwiseAbs() +
+                                  (h.y() * FromProto(s.width_axis())).cwiseAbs() +
+                                  (h.z() * FromProto(s.normal_axis())).cwiseAbs();
+    low = low.cwiseMin(FromProto(s.center()) - reach);
+    high = high.cwiseMax(FromProto(s.center()) + reach);
+  }
+  if (robot.segment().empty()) return "";
+  const double shift = low.z() - ground.MaxHeightIn(low.x(), high.x(), low.y(), high.y());
+  const double x0 = low.x() - kMargin;
+  double x1 = high.x() + kMargin;
+  // The stairs rise ahead of the robot: show it the first two steps even from afar.
+  if (ground.config().kind == TerrainKind::kSteps && ground.steps().size() >= 2)
+    x1 = std::max(x1, ground.steps()[1].x_end);
+  const double y0 = low.y() - kMargin, y1 = high.y() + kMargin;
+  std::string out = "$ground << EOD\n";
+  const auto corner = [&out, shift](double x, double y, double z) {
+    out += Number(x) + " " + Number(y) + " " + Number(z + shift) + "\n";
+  };
+  const auto flat = [&](double xa, double xb) {
+    if (xb <= xa) return;
+    corner(xa, y0, 0);
+    corner(xb, y0, 0);
+    corner(xb, y1, 0);
+    corner(xa, y1, 0);
+    out += "\n";
+  };
+  const TerrainConfig& config = ground.config();
+  if (config.kind == TerrainKind::kRough && ground.samples_per_side() >= 2) {
+    const std::uint32_t n = ground.samples_per_side();
+    const double cell = config.rough_cell_m;
+    const double half = (n - 1) * cell / 2;
+    const auto index = [&](double v) {
+      return static_cast<std::uint32_t>(std::clamp((v + half) / cell, 0.0, n - 1.0));
+    };
+    const auto at = [&](std::uint32_t i, std::uint32_t j) {
+      corner(-half + i * cell, -half + j * cell, ground.heights()[j * n + i]);
+    };
+    for (std::uint32_t j = index(y0); j < index(y1); ++j) {
+      for (std::uint32_t i = index(x0); i < index(x1); ++i) {
+        at(i, j);
+        at(i + 1, j);
+        at(i + 1, j + 1);
+        at(i, j + 1);
+        out += "\n";
+      }
+    }
+  } else if (config.kind == TerrainKind::kSteps) {
+    double plane_end = x1;
+    for (const StepBox& step : ground.steps()) {
+      const double begin = std::max(step.x_begin, x0);
+      const double end = std::min(step.x_end, x1);
+      plane_end = std::min(plane_end, step.x_begin);
+      if (end <= begin) continue;
+      AddBox(Eigen::Vector3d((begin + end) / 2, (y0 + y1) / 2, step.top / 2 + shift),
+             {Eigen::Vector3d((end - begin) / 2, 0, 0), Eigen::Vector3d(0, (y1 - y0) / 2, 0),
+              Eigen::Vector3d(0, 0, step.top / 2)},
+             &out);
+    }
+    flat(x0, plane_end);
+  }
+  if (out.ends_with("<< EOD\n")) flat(x0, x1);  // Beyond the heightfield: the plane.
+  return out + "EOD\n";
+}
+
 std::string RobotView() {
   return "set view equal xyz\nset view 60,30,1.4\nunset border\nunset tics\nunset key\n"
          "set pm3d depthorder border lc rgb '#404040' lw 0.5\nset xyplane relative 0\n";
 }
 
-std::string RobotPlot(const std::string& tag, bool has_motors, bool has_fallbacks = false) {
-  std::string plot = "splot $segments" + tag + " with polygons fc rgb '#c8ccd4'";
+std::string RobotPlot(const std::string& tag, bool has_motors, bool has_fallbacks = false,
+                      bool has_ground = false) {
+  std::string plot = "splot ";
+  if (has_ground) plot += "$ground with polygons fc rgb '#b9a98f', ";
+  plot += "$segments" + tag + " with polygons fc rgb '#c8ccd4'";
   if (has_motors) plot += ", $motors" + tag + " with polygons fc rgb '#d62728'";
   if (has_fallbacks) plot += ", $fallbacks" + tag + " with polygons fc rgb '#ff9f1c'";
   return plot + "\n";
@@ -446,11 +524,14 @@ std::vector<FigureScript> ChartScripts(const pb::Report& report) {
 
 FigureScript RobotScript(const pb::FoldedRobot& robot, const std::string& name,
                          const std::string& title, std::uint32_t segments_shown, int width,
-                         int height) {
+                         int height, const Terrain* ground) {
   const std::uint32_t shown = std::min(segments_shown, robot.segments());
+  const bool has_ground = ground && ground->config().kind != TerrainKind::kFlat;
   return {name, title,
-          Header(name, width, height) + RobotData(robot, shown, "") + RobotView() +
-              RobotPlot("", !robot.motor().empty(), !FallbackSegments(robot, shown).empty())};
+          Header(name, width, height) + RobotData(robot, shown, "") +
+              (has_ground ? GroundData(robot, *ground) : "") + RobotView() +
+              RobotPlot("", !robot.motor().empty(), !FallbackSegments(robot, shown).empty(),
+                        has_ground)};
 }
 
 FigureScript FoldingScript(const pb::FoldedRobot& robot, const std::string& name, int panels) {

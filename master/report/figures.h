@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "common/sim/terrain.h"
 #include "ribo/v1/report.pb.h"
 
 namespace ribo {
@@ -24,10 +25,12 @@ std::vector<FigureScript> ChartScripts(const ::ribo::v1::Report& report);
 
 // A robot drawn in 3D as folded: grey segments, red motors (the paper's Fig. 8), to NAME.svg.
 // With `segments_shown` less than the robot's length, only the first segments (the folding in
-// progress, Fig. 9).
+// progress, Fig. 9). With `ground` (rough or steps), the ground under the robot and a metre
+// around it (on stairs the first two steps too), in the replay's colour, raised or lowered to touch
+// the robot's lowest point, as the simulation drops it onto the highest point under it.
 FigureScript RobotScript(const ::ribo::v1::FoldedRobot& robot, const std::string& name,
                          const std::string& title, std::uint32_t segments_shown, int width,
-                         int height);
+                         int height, const Terrain* ground = nullptr);
 
 // The folding of one robot segment by segment: `panels` stages side by side, to NAME.svg.
 FigureScript FoldingScript(const ::ribo::v1::FoldedRobot& robot, const std::string& name,

@@ -325,7 +325,8 @@ std::string RenderPage(const pb::Report& report, const PageParts& parts) {
       ComparisonTable(report) + "</section>\n";
   html +=
       "<section id=\"gallery\"><h2>The best robot of every run</h2>\n<p class=\"note\">As "
-      "folded, before the simulation; motors in red." +
+      "folded, before the simulation, on their treatment's ground when it is not the plane; "
+      "motors in red." +
       (parts.videos.empty() ? std::string()
                             : " Below each, its walk at three times the speed; click it for the "
                               "video.") +

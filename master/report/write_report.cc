@@ -7,10 +7,12 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <utility>
 #include <vector>
 
+#include "common/proto/convert.h"
 #include "common/proto/message_io.h"
 #include "common/util/beside_executable.h"
 #include "master/report/claims.h"
@@ -239,6 +241,16 @@ std::vector<std::string> RibbonArguments(const RibbonLayout& layout) {
   return argv;
 }
 
+// The ground a treatment walks on, unless it is the plane.
+std::optional<Terrain> GroundOf(const SweepPlan& plan, const std::string& treatment) {
+  for (const TreatmentPlan& t : plan.treatments) {
+    if (t.name != treatment) continue;
+    const Result<PhysicsConfig> physics = PhysicsFromProto(t.simulation);
+    if (physics && physics->terrain.kind != TerrainKind::kFlat) return Terrain(physics->terrain);
+  }
+  return std::nullopt;
+}
+
 // The command line of `ribo-worker replay` for one run's best robot, with its treatment's
 // ribbon and every simulation setting passed as options; the output options are the caller's.
 // The robot is its fold pattern, or with the co-evolved controller its genome (written to
@@ -393,11 +405,13 @@ Result<std::string> WriteReport(const ReportOptions& options) {
 
   std::vector<FigureScript> robots;
   for (const pb::TreatmentResult& t : report.treatments()) {
+    const std::optional<Terrain> ground = GroundOf(plan, t.name());
     for (const pb::RunResult& run : t.runs()) {
       if (!run.has_best_robot()) continue;
       robots.push_back(RobotScript(run.best_robot(), GalleryName(t.name(), run.run()),
                                    t.name() + " run " + std::to_string(run.run()),
-                                   run.best_robot().segments(), 320, 260));
+                                   run.best_robot().segments(), 320, 260,
+                                   ground ? &*ground : nullptr));
     }
   }
   PageParts parts;

@@ -4,6 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <sstream>
+
 #include "common/cppn/network.h"
 #include "common/proto/convert.h"
 #include "common/ribbon/seed_genome.h"
@@ -16,6 +19,7 @@ namespace {
 
 namespace pb = ::ribo::v1;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 constexpr char kSweep[] = R"(name: "r"
 generations: 2
@@ -180,6 +184,75 @@ TEST_F(ReportDataTest, FigureScriptsCarryTheNumbers) {
   // Six faces of four corners per segment, and a motor block.
   EXPECT_GT(std::count(robot.script.begin(), robot.script.end(), '\n'), 60 * 6 * 5);
   EXPECT_THAT(robot.script, HasSubstr("fc rgb '#d62728'"));
+}
+
+// One segment, 0.5 x 0.4 x 0.1 m, its lowest face at z = `bottom`.
+pb::FoldedRobot OneSegment(double bottom) {
+  pb::FoldedRobot robot;
+  robot.set_segments(1);
+  pb::SegmentPlacement& s = *robot.add_segment();
+  s.mutable_center()->set_z(bottom + 0.05);
+  s.mutable_half_extents_m()->set_x(0.25);
+  s.mutable_half_extents_m()->set_y(0.2);
+  s.mutable_half_extents_m()->set_z(0.05);
+  s.mutable_feed_axis()->set_x(1);
+  s.mutable_width_axis()->set_y(1);
+  s.mutable_normal_axis()->set_z(1);
+  return robot;
+}
+
+// The z of every point of a script's data block NAME.
+std::vector<double> Heights(const std::string& script, const std::string& name) {
+  const std::size_t begin = script.find(name + " << EOD\n");
+  if (begin == std::string::npos) return {};
+  std::istringstream lines(script.substr(begin, script.find("\nEOD\n", begin) - begin));
+  std::vector<double> z;
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line)) {
+    double x = 0, y = 0, h = 0;
+    if (std::istringstream(line) >> x >> y >> h) z.push_back(h);
+  }
+  return z;
+}
+
+TEST(RobotDrawing, ShowsTheGroundItWalksOnTouchingItsLowestPoint) {
+  const pb::FoldedRobot robot = OneSegment(1.0);
+  EXPECT_THAT(RobotScript(robot, "r", "r", 1, 300, 200).script, Not(HasSubstr("$ground")));
+  const Terrain flat{TerrainConfig{}};
+  EXPECT_THAT(RobotScript(robot, "r", "r", 1, 300, 200, &flat).script, Not(HasSubstr("$ground")));
+
+  TerrainConfig stairs;
+  stairs.kind = TerrainKind::kSteps;
+  stairs.step_rise_m = 0.3;
+  stairs.step_tread_m = 2;
+  const Terrain steps(stairs);
+  const std::string drawn = RobotScript(robot, "r", "r", 1, 300, 200, &steps).script;
+  EXPECT_THAT(drawn, HasSubstr("splot $ground with polygons fc rgb '#b9a98f', $segments"));
+  // Before the first riser the plane meets the robot's bottom; the first two steps stand ahead,
+  // from the plane to their tops.
+  std::vector<double> z = Heights(drawn, "$ground");
+  std::sort(z.begin(), z.end());
+  z.erase(
+      std::unique(z.begin(), z.end(), [](double a, double b) { return std::abs(a - b) < 1e-9; }),
+      z.end());
+  ASSERT_EQ(z.size(), 3u);
+  EXPECT_NEAR(z[0], 1.0, 1e-9);
+  EXPECT_NEAR(z[1], 1.3, 1e-9);
+  EXPECT_NEAR(z[2], 1.6, 1e-9);
+
+  TerrainConfig bumps;
+  bumps.kind = TerrainKind::kRough;
+  bumps.rough_amplitude_m = 0.2;
+  const Terrain rough(bumps);
+  const std::vector<double> heights =
+      Heights(RobotScript(robot, "r", "r", 1, 300, 200, &rough).script, "$ground");
+  // Cells of 0.5 m over the footprint and a metre around: 2.5 m x 2.4 m, about 5 x 5 cells.
+  EXPECT_GE(heights.size(), 4u * 20);
+  const auto [low, high] = std::minmax_element(heights.begin(), heights.end());
+  EXPECT_LT(*low, 1.0);  // The ground dips below the robot around it,
+  EXPECT_LE(*high, 1.0 + 0.2);
+  EXPECT_GE(*high, 1.0 - 1e-9);  // and its highest point under the robot is the robot's bottom.
 }
 
 TEST_F(ReportDataTest, ClaimsWithThePapersFiguresGetAChartBesideThisSweeps) {
