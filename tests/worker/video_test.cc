@@ -4,7 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "common/cli/progress_bar.h"
 #include "worker/video/camera.h"
@@ -125,6 +127,27 @@ TEST(Camera, TheViewersFramingStandsOffByTheRobotsSize) {
   const Eigen::AlignedBox3d large(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(20, 0, 0));
   const Camera far = ViewerFraming(large);
   EXPECT_TRUE((far.eye - far.target).isApprox(20 * Eigen::Vector3d(0.6, -1.0, 0.6)));
+}
+
+TEST(Camera, AStillCameraFitsTheWholeWalkInTheFrameAndNoMore) {
+  const Eigen::AlignedBox3d walk(Eigen::Vector3d(-2, -1, 0), Eigen::Vector3d(18, 3, 1));
+  for (const double aspect : {16.0 / 9.0, 4.0 / 3.0, 0.5}) {
+    const Camera camera = FramingToFit(walk, aspect);
+    const double half = std::tan(0.5 * camera.vertical_fov_deg * std::numbers::pi / 180.0);
+    double widest = 0;  // The largest share of the frame a corner reaches, along x or y.
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector3d v =
+          ToView(camera, walk.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
+      ASSERT_LT(v.z(), 0);
+      widest = std::max(
+          {widest, std::abs(v.x()) / (aspect * half * -v.z()), std::abs(v.y()) / (half * -v.z())});
+    }
+    EXPECT_LE(widest, 0.9 + 1e-9) << aspect;
+    EXPECT_GE(widest, 0.9 - 1e-6) << aspect;  // Any nearer and a corner leaves the frame.
+    EXPECT_TRUE((camera.eye - camera.target)
+                    .normalized()
+                    .isApprox(Eigen::Vector3d(0.6, -1.0, 0.6).normalized()));
+  }
 }
 
 TEST(Camera, AFollowingCameraCatchesUpOverTheGroundAndKeepsItsHeight) {

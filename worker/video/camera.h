@@ -35,6 +35,11 @@ Eigen::Vector3d ToView(const Camera& camera, const Eigen::Vector3d& world);
 // centre + (0.6, -1.0, 0.6) * max(diagonal, 5 m). An empty box counts as 2 m x 2 m x 1 m.
 Camera ViewerFraming(Eigen::AlignedBox3d bounds);
 
+// The viewer's direction of view, from as near as lets every corner of `bounds` lie within 90%
+// of a frame of this aspect (width / height), and never nearer than 1 m: one view of a whole
+// walk.
+Camera FramingToFit(const Eigen::AlignedBox3d& bounds, double aspect);
+
 // The camera of a video: the first frame's framing, its target then following the robot's
 // centre over the ground (x, y) with a lag of `lag_s` seconds of simulated time, so that a
 // robot's shaking does not shake the picture. Height and viewing direction stay.

@@ -39,7 +39,7 @@ Status RenderVideo(const pb::Trajectory& trajectory, const VideoSettings& settin
   FollowCamera camera(scene.RobotBounds(schedule.front()), settings.camera_lag_s);
   Eigen::AlignedBox3d walk;
   for (std::size_t frame : schedule) walk.extend(scene.RobotBounds(frame));
-  const Camera still = ViewerFraming(walk);
+  const Camera still = FramingToFit(walk, static_cast<double>(settings.width) / settings.height);
   const double frame_s = settings.speed / settings.fps;
   for (std::size_t k = 0; k < schedule.size(); ++k) {
     const Camera view = settings.camera_follows

@@ -20,7 +20,7 @@ struct VideoSettings {
   double speed = 1;     // Simulated seconds per second of video.
   int supersample = 2;  // Samples per pixel along each axis (antialiasing).
   // The camera follows the robot (lagging by camera_lag_s of simulated time), or stands still
-  // framing the whole walk as the 3D view frames the first pose.
+  // where the whole walk just fits the frame, seen from the 3D view's direction.
   bool camera_follows = true;
   double camera_lag_s = 0.5;
 };
