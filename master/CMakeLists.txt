@@ -88,7 +88,7 @@ configure_file(${PROJECT_SOURCE_DIR}/deploy/claims/ribosomal-robots.txtpb
   ${CMAKE_CURRENT_BINARY_DIR}/claims/ribosomal-robots.txtpb COPYONLY)
 
 add_executable(ribo-master main.cc cli/keygen_command.cc cli/report_command.cc
-  cli/status_command.cc cli/sweep_commands.cc)
+  cli/status_command.cc cli/sweep_commands.cc cli/trials_command.cc)
 target_link_libraries(ribo-master PRIVATE ribo_sweep ribo_report ribo_domains ribo_neat_proto
   ribo_common_cli ribo_warnings)
 add_dependencies(ribo-master report_viewer)
