@@ -27,6 +27,12 @@ namespace {
 namespace pb = ::ribo::v1;
 using Clock = std::chrono::steady_clock;
 
+// A key, or nothing for a genome without one: comparable across thread counts.
+std::optional<std::string> OptionalKey(Result<std::string> key) {
+  if (!key) return std::nullopt;
+  return std::move(*key);
+}
+
 // A genome with the treatment its robot was recorded under.
 struct Decodable {
   Genome genome;
@@ -60,7 +66,8 @@ double Rate(ParallelFor& pool, const std::vector<Decodable>& all, std::size_t ba
     const std::size_t first = next;
     const std::size_t n = std::min(batch, all.size() - first);
     pool.Run(n, [&](std::size_t i) {
-      keys[first + i] = CacheKeyOfGenome(all[first + i].genome, all[first + i].treatment);
+      keys[first + i] =
+          OptionalKey(CacheKeyOfGenome(all[first + i].genome, all[first + i].treatment));
     });
     decoded += n;
     next = first + n == all.size() ? 0 : first + n;
@@ -122,7 +129,7 @@ int Main(int argc, char** argv) {
       pools.size(), std::vector<std::optional<std::string>>(all.size()));
   for (std::size_t p = 0; p < pools.size(); ++p) {  // Every key once, before the clock runs.
     pools[p]->Run(all.size(), [&](std::size_t i) {
-      keys[p][i] = CacheKeyOfGenome(all[i].genome, all[i].treatment);
+      keys[p][i] = OptionalKey(CacheKeyOfGenome(all[i].genome, all[i].treatment));
     });
   }
   std::vector<std::vector<double>> rates(pools.size());

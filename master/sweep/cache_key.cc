@@ -26,10 +26,11 @@ std::string CacheKey(const FoldPattern& pattern, const std::vector<MotorDrive>* 
 
 std::string PatternOfKey(const std::string& key) { return key.substr(0, key.find(kDrivesMark)); }
 
-std::optional<std::string> CacheKeyOfGenome(const Genome& genome, const TreatmentPlan& treatment) {
+Result<std::string> CacheKeyOfGenome(const Genome& genome, const TreatmentPlan& treatment) {
   Result<Network> network = Network::Compile(genome);
-  if (!network || !CheckRibbonNetwork(*network, treatment.layout, treatment.controller))
-    return std::nullopt;
+  if (!network) return network.failure();
+  if (Status fits = CheckRibbonNetwork(*network, treatment.layout, treatment.controller); !fits)
+    return fits.failure();
   const FoldPattern pattern = DesignFolds(network.value(), treatment.layout, treatment.folding);
   if (treatment.controller != Controller::kCppnPhase) return CacheKey(pattern, nullptr);
   const std::vector<MotorDrive> drives =

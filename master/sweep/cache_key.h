@@ -3,13 +3,13 @@
 // drives) exactly as a worker would print it. Pure, so any number of threads may call it.
 #pragma once
 
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/cppn/genome.h"
 #include "common/ribbon/fold_pattern.h"
 #include "common/sim/motor_drive.h"
+#include "common/util/result.h"
 #include "master/sweep/sweep_plan.h"
 
 namespace ribo {
@@ -21,8 +21,8 @@ std::string CacheKey(const FoldPattern& pattern, const std::vector<MotorDrive>* 
 // The fold pattern of a key.
 std::string PatternOfKey(const std::string& key);
 
-// The key of the robot `genome` builds under `treatment`; nothing for a genome that does not
-// compile or lacks the ribbon's inputs and outputs (NEAT never breeds one).
-std::optional<std::string> CacheKeyOfGenome(const Genome& genome, const TreatmentPlan& treatment);
+// The key of the robot `genome` builds under `treatment`; for a genome that does not compile or
+// lacks the ribbon's inputs and outputs (NEAT never breeds one), why not.
+Result<std::string> CacheKeyOfGenome(const Genome& genome, const TreatmentPlan& treatment);
 
 }  // namespace ribo

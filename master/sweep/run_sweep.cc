@@ -255,8 +255,17 @@ Status Drive(SweepCore& core, Dispatcher& dispatcher, LocalWorkers& workers,
              const OpenedSweep& sweep, bool quiet, const std::atomic<bool>& stop) {
   CoreSource source(core);
   ProgressLine progress(!quiet);
+  LogLimiter notes_log{10, 10, std::chrono::seconds(60)};
   while (!core.Done() && !stop && !source.failed()) {
     dispatcher.Poll(std::chrono::milliseconds(100), source);
+    if (core.fault()) return *core.fault();
+    for (const std::string& note : core.TakeNotes()) {
+      std::uint64_t left_out = 0;
+      if (notes_log.Allow("", LogLimiter::Clock::now(), &left_out)) {
+        spdlog::warn("{}{}", note,
+                     left_out ? " (" + std::to_string(left_out) + " lines like it left out)" : "");
+      }
+    }
     for (const CompletedGeneration& done : core.TakeCompleted()) {
       if (Status written = sweep.dir.WriteGeneration(sweep.plan, done.run, *done.checkpoint);
           !written) {

@@ -2,6 +2,7 @@
 #include "master/sweep/sweep_core.h"
 
 #include <cmath>
+#include <utility>
 
 #include "common/proto/convert.h"
 #include "common/ribbon/fold_pattern.h"
@@ -97,7 +98,7 @@ void SweepCore::Refill() {
     if (handed_out) continue;  // Cache hits may have completed generations with new jobs.
     if (next_run_ >= plan_.runs.size() || active_.size() >= options_.max_active_runs) return;
     // The plan was validated, so starting cannot fail; a run that did would never finish.
-    (void)StartRun(next_run_);
+    if (Status started = StartRun(next_run_); !started) Fault(started.failure());
     ++next_run_;
   }
 }
@@ -111,7 +112,7 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
   // The cache keys first, all at once: decoding is pure and most of what a lookup costs.
   // Nothing is recorded before every genome is read.
   const bool drives = treatment.controller == Controller::kCppnPhase;
-  std::vector<std::optional<std::string>> keys(options_.cache ? jobs.size() : 0);
+  std::vector<Result<std::string>> keys(options_.cache ? jobs.size() : 0, Error{""});
   if (options_.cache) {
     decode_->Run(jobs.size(),
                  [&](std::size_t i) { keys[i] = CacheKeyOfGenome(*jobs[i].genome, treatment); });
@@ -126,9 +127,13 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
     if (options_.cache) {
       if (!keys[i]) {
         // NEAT keeps genomes valid, so this is a bug; the robot scores 0 rather than stall the run.
+        notes_.push_back(RunName(plan_, plan_.runs[run]) + " generation " +
+                         std::to_string(job.key.generation) + " individual " +
+                         std::to_string(job.key.individual) +
+                         ": its genome builds no robot, so it scores 0: " + keys[i].error());
         JobOutcome invalid;
         invalid.status = pb::INVALID_INPUT;
-        (void)Record(run, job.key, invalid);
+        if (auto recorded = Record(run, job.key, invalid); !recorded) Fault(recorded.failure());
         continue;
       }
       std::string key = std::move(*keys[i]);
@@ -139,7 +144,8 @@ void SweepCore::Enqueue(std::uint32_t run, const std::vector<Job>& jobs) {
         ++cache_hits_;
         JobOutcome outcome = hit->outcome;
         outcome.fold_pattern = PatternOfKey(key);
-        (void)Record(run, job.key, outcome, hit->unverified_worker);
+        if (auto recorded = Record(run, job.key, outcome, hit->unverified_worker); !recorded)
+          Fault(recorded.failure());
         continue;
       }
       // The pattern alone does not tell a worker the drives: it decodes them from the genome.
@@ -329,6 +335,12 @@ void SweepCore::Finished(std::uint32_t run) {
   const std::uint32_t t = plan_.runs[run].treatment;
   if (--runs_unfinished_[t] == 0) cache_[t].Release();
 }
+
+void SweepCore::Fault(const Error& error) {
+  if (!fault_) fault_ = error;
+}
+
+std::vector<std::string> SweepCore::TakeNotes() { return std::exchange(notes_, {}); }
 
 std::vector<CompletedGeneration> SweepCore::TakeCompleted() {
   std::vector<CompletedGeneration> out;

@@ -106,6 +106,12 @@ class SweepCore {
   std::uint64_t retracted() const { return retracted_; }
 
   std::vector<CompletedGeneration> TakeCompleted();
+  // What the core met that the shell should say: a genome that builds no robot (NEAT never
+  // breeds one; it scores 0), with why.
+  std::vector<std::string> TakeNotes();
+  // A failure of the core's own bookkeeping (a bug): the sweep cannot go on correctly. The first
+  // one; the shell stops the sweep with it.
+  const std::optional<Error>& fault() const { return fault_; }
   bool Done() const { return runs_done_ == plan_.runs.size(); }
   SweepProgress Progress() const;
   // The final best fitness of each finished run (by run index), for the summary.
@@ -117,6 +123,8 @@ class SweepCore {
   Status StartRun(std::uint32_t run);
   // Decodes, answers from the cache or queues the jobs a run hands out.
   void Enqueue(std::uint32_t run, const std::vector<Job>& jobs);
+  // Keeps the first failure of the core's own doing.
+  void Fault(const Error& error);
   // Why `result` cannot be the outcome of the job whose pattern the core decoded (empty when
   // the cache is off), or nothing.
   Status Implausible(const ::ribo::v1::EvaluationResult& result, const std::string& key) const;
@@ -135,6 +143,8 @@ class SweepCore {
   std::uint32_t next_run_ = 0;  // The next run to start, in plan order.
   std::uint32_t runs_done_ = 0;
   std::vector<std::optional<double>> final_best_;
+  std::vector<std::string> notes_;
+  std::optional<Error> fault_;
   std::deque<OutgoingJob> ready_;
   // Jobs handed out and not answered, with the cache key the core decoded (with the cache): the
   // fold pattern, and the drives with the co-evolved controller.

@@ -6,6 +6,8 @@
 #include <atomic>
 #include <vector>
 
+#include "common/ribbon/seed_genome.h"
+#include "master/sweep/cache_key.h"
 #include "master/sweep/parallel_for.h"
 
 namespace ribo {
@@ -68,6 +70,21 @@ TEST(OutcomeCache, ReleaseEmptiesItAndKeepsTheCounts) {
   cache.Insert("d", Outcome(4));
   EXPECT_EQ(cache.size(), 1u);
   EXPECT_EQ(cache.Find("d")->outcome.fitness, 4.0);
+}
+
+TEST(CacheKeyOfGenome, IsTheFoldPatternOrSaysWhyAGenomeBuildsNoRobot) {
+  TreatmentPlan treatment;
+  treatment.layout.segments = 60;
+  treatment.layout.motor_spacing = 30;
+  const Result<std::string> key = CacheKeyOfGenome(RibbonSeedGenome(false, 1.0), treatment);
+  ASSERT_TRUE(key.ok()) << key.error();
+  EXPECT_EQ(key->size(), 60u);  // The fold pattern, without drives.
+  EXPECT_EQ(PatternOfKey(*key), *key);
+  // A genome of the variable-length ribbon lacks nothing but has an output too many here.
+  const Result<std::string> wrong = CacheKeyOfGenome(RibbonSeedGenome(true, 1.0), treatment);
+  ASSERT_FALSE(wrong.ok());
+  EXPECT_NE(wrong.error().find("needs 2 inputs (x, d) and 2 outputs (ud, lr)"), std::string::npos)
+      << wrong.error();
 }
 
 TEST(ParallelFor, EveryIndexOnceForAnyNumberOfThreads) {

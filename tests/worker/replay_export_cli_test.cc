@@ -228,11 +228,12 @@ TEST(ReplayVideo, FramesChangeWhereTheRobotMovesAndOnlyThere) {
   };
   const std::vector<std::string> walking = frames_of(kWalker, "10");
   ASSERT_EQ(walking.size(), 20u);
-  EXPECT_GT(Changed(walking.front(), walking.back()), 50);
-  // A flat ribbon without motors lies still: its frames are the first one's.
+  // From 1.5 s on, once the drop onto the ground is over (frames 0.75 s apart).
+  EXPECT_GT(Changed(walking[2], walking.back()), 50);
+  // A flat ribbon without motors lies still: its frames are the same.
   const std::vector<std::string> lying = frames_of(std::string(60, '.'), "60");
   ASSERT_EQ(lying.size(), 20u);
-  EXPECT_LT(Changed(lying.front(), lying.back()), 5);
+  EXPECT_LT(Changed(lying[2], lying.back()), 5);
 }
 
 TEST(ReplayVideo, BadSettingsAndAMissingEncoderAreOneLineAndLeaveNoFile) {
