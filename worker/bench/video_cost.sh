@@ -24,7 +24,7 @@ trap 'rm -rf "$work"' EXIT
 printf '#!/bin/sh\nfor a; do last=$a; done\ncat >/dev/null\n: >"$last"\n' >"$work/sink"
 chmod +x "$work/sink"
 
-# The README's walker: 60 segments, a motor every 10, 1,500 steps (15 simulated seconds).
+# The tutorial's walker (docs/guide/tutorial.md): 60 segments, a motor every 10, 1,500 steps (15 simulated seconds).
 robot=(--spacing 10 --folds "...U...D.......L.........U.......R...........D.............."
        --terrain "$terrain")
 [[ "$terrain" == ROUGH ]] && robot+=(--rough-amplitude-m 0.05)
