@@ -82,4 +82,12 @@ std::string BodyName(const ::ribo::v1::Envelope& envelope) {
   return field ? field->name() : "nothing";
 }
 
+std::string SweepJobKey::Name() const {
+  return std::to_string(run) + "/" + std::to_string(generation) + "/" + std::to_string(individual);
+}
+
+SweepJobKey KeyOf(const ::ribo::v1::JobKey& key) {
+  return {key.run(), key.generation(), key.individual()};
+}
+
 }  // namespace ribo

@@ -37,6 +37,19 @@ Result<::ribo::v1::Envelope> DecodeEnvelope(std::string_view bytes);
 // paths). Returns the problem, or nothing when the bytes are a valid envelope.
 Status DecodeEnvelopeInto(std::string_view bytes, ::ribo::v1::Envelope* envelope);
 
+// A job of a sweep, as `ribo.v1.JobKey` names it: its run, and in that run its generation and
+// individual. Ordered, for maps of jobs.
+struct SweepJobKey {
+  std::uint32_t run = 0;
+  std::uint32_t generation = 0;
+  std::uint32_t individual = 0;
+
+  auto operator<=>(const SweepJobKey&) const = default;
+  // "run/generation/individual", for logs.
+  std::string Name() const;
+};
+SweepJobKey KeyOf(const ::ribo::v1::JobKey& key);
+
 // A job ready to send, serialised once by whoever made it: the master re-sends it unchanged but
 // for the fields that say to whom and when it is sent (see EncodeJobEnvelope).
 struct OutgoingJob {
@@ -53,6 +66,14 @@ OutgoingJob ToOutgoing(const ::ribo::v1::EvaluationJob& job);
 struct ResultOrigin {
   std::string worker;     // The routing id of the worker that gave it.
   bool verified = false;  // Another worker gave the same answer.
+};
+
+// What became of a result: whether it cannot be true (a fitness that is not finite or beyond
+// what the simulation can produce, a length or fold pattern other than the job's). A faulty
+// result is dropped, and its job goes to another worker.
+struct ResultVerdict {
+  bool faulty = false;
+  std::string reason;  // Why, when faulty.
 };
 
 // The bytes of an Envelope carrying `job` with the sweep id, epoch and attempt set. Protobuf

@@ -57,9 +57,9 @@ class CoreSource : public JobSource {
   std::optional<OutgoingJob> NextJob() override { return core_.NextJob(); }
   ResultVerdict Accept(const pb::EvaluationResult& result, const ResultOrigin& origin) override {
     ++accepted;
-    Result<Acceptance> verdict = core_.Accept(result, origin);
+    Result<ResultVerdict> verdict = core_.Accept(result, origin);
     if (!verdict) return {};
-    return {verdict->faulty, verdict->reason};
+    return *verdict;
   }
   std::uint64_t accepted = 0;
 

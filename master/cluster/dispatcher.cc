@@ -17,18 +17,14 @@ namespace pb = ::ribo::v1;
 namespace {
 std::chrono::duration<double> Seconds(double s) { return std::chrono::duration<double>(s); }
 
-// What a rate-limited line adds when lines before it were left out.
 // What a quarantined worker is told, when quarantined and at every hello after.
 constexpr char kQuarantinedReason[] = "quarantined: other workers contradicted its results";
 
+// What a rate-limited line adds when lines before it were left out.
 std::string LeftOut(std::uint64_t suppressed) {
   return suppressed ? " (" + std::to_string(suppressed) + " lines like it left out)" : "";
 }
 
-std::string KeyName(const std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>& key) {
-  return std::to_string(std::get<0>(key)) + "/" + std::to_string(std::get<1>(key)) + "/" +
-         std::to_string(std::get<2>(key));
-}
 }  // namespace
 
 Dispatcher::Dispatcher(zmq::context_t& context, const std::string& endpoint,
@@ -201,7 +197,7 @@ void Dispatcher::Handle(const std::string& peer, std::string_view bytes, std::st
 
 void Dispatcher::HandleResult(const std::string& peer, const pb::EvaluationResult& result,
                               JobSource& source) {
-  const Key key{result.key().run(), result.key().generation(), result.key().individual()};
+  const Key key = KeyOf(result.key());
   // A worker of an earlier master (or another sweep) may still be answering its jobs.
   if (result.sweep_id() != config_.sweep_id || result.epoch() != config_.epoch) {
     ++counters_.stale;
@@ -216,7 +212,7 @@ void Dispatcher::HandleResult(const std::string& peer, const pb::EvaluationResul
     ++counters_.unsolicited;
     if (MayLog(peer)) {
       spdlog::warn("dropped a result of job {} attempt {} from {}, which does not hold it{}",
-                   KeyName(key), result.attempt(),
+                   key.Name(), result.attempt(),
                    worker == workers_.end() ? "an unknown peer" : worker->second.name,
                    LeftOut(log_suppressed_));
     }
@@ -253,7 +249,7 @@ void Dispatcher::RefuseFaulty(const std::string& peer, const Key& key, InFlight&
     spdlog::warn(
         "dropped an impossible result of job {} from worker {}: {}; the job goes to another "
         "worker{}",
-        KeyName(key), workers_.at(peer).name, Printable(reason, 200), LeftOut(log_suppressed_));
+        key.Name(), workers_.at(peer).name, Printable(reason, 200), LeftOut(log_suppressed_));
   }
   pb::Envelope fault;
   *fault.mutable_fault()->mutable_key() = result.key();
@@ -317,7 +313,7 @@ void Dispatcher::HandleAnswer(const std::string& peer, const Key& key, InFlight&
     if (flight.answers.size() >= 2) {
       ++counters_.disagreements;
       if (MayLog(peer)) {
-        spdlog::warn("workers disagree on job {} ({} answers); asking another{}", KeyName(key),
+        spdlog::warn("workers disagree on job {} ({} answers); asking another{}", key.Name(),
                      flight.answers.size(), LeftOut(log_suppressed_));
       }
     }
@@ -356,7 +352,7 @@ void Dispatcher::Quarantine(const std::string& peer, const Key& key, JobSource& 
   spdlog::error(
       "quarantined worker {} for the rest of the sweep: two other workers contradicted its "
       "answer to job {}; its unverified results still open are evaluated again",
-      name, KeyName(key));
+      name, key.Name());
   // Its answers to jobs still being verified no longer count.
   for (auto& [k, flight] : in_flight_) {
     const auto kept = std::remove_if(flight.answers.begin(), flight.answers.end(),
@@ -508,7 +504,7 @@ void Dispatcher::Expire() {
   for (const std::string& peer : lost) Lose(peer, "fell silent");
   for (auto& [key, flight] : in_flight_) {
     if (flight.deadline < now) {
-      spdlog::debug("job {} passed its deadline; sending it again", KeyName(key));
+      spdlog::debug("job {} passed its deadline; sending it again", key.Name());
       // Its holders lose a credit each until they answer, and it goes to someone else.
       for (const auto& [holder, attempt] : flight.holders) {
         ++counters_.deadlines_missed;

@@ -20,7 +20,6 @@
 #include <set>
 #include <string>
 #include <string_view>
-#include <tuple>
 #include <vector>
 #include <zmq.hpp>
 
@@ -32,12 +31,6 @@
 #include "ribo/v1/protocol.pb.h"
 
 namespace ribo {
-
-// What the job source made of a result.
-struct ResultVerdict {
-  bool faulty = false;  // It cannot be true: dropped, and the job goes to another worker.
-  std::string reason;   // Why, when faulty.
-};
 
 // Where jobs come from and results go: the sweep, or a test's stand-in.
 class JobSource {
@@ -134,8 +127,7 @@ class Dispatcher {
 
  private:
   using Clock = std::chrono::steady_clock;
-  using Key =
-      std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>;  // run, generation, individual
+  using Key = SweepJobKey;
 
   struct Holding {
     std::uint32_t attempt = 0;

@@ -27,13 +27,10 @@ class CoreSource : public JobSource {
  public:
   explicit CoreSource(SweepCore& core) : core_(core) {}
   std::optional<OutgoingJob> NextJob() override { return core_.NextJob(); }
-  ResultVerdict Check(const pb::EvaluationResult& result) override {
-    const Acceptance checked = core_.Check(result);
-    return {checked.faulty, checked.reason};
-  }
+  ResultVerdict Check(const pb::EvaluationResult& result) override { return core_.Check(result); }
   void Quarantined(const std::string& worker) override { core_.Quarantine(worker); }
   ResultVerdict Accept(const pb::EvaluationResult& result, const ResultOrigin& origin) override {
-    Result<Acceptance> accepted = core_.Accept(result, origin);
+    Result<ResultVerdict> accepted = core_.Accept(result, origin);
     if (!accepted) {
       spdlog::error("{}", accepted.error());
       failed_ = true;
@@ -47,7 +44,7 @@ class CoreSource : public JobSource {
                    Printable(result.reason(), 200),
                    left_out ? " (" + std::to_string(left_out) + " lines like it left out)" : "");
     }
-    return {accepted->faulty, accepted->reason};
+    return *accepted;
   }
   bool failed() const { return failed_; }
 

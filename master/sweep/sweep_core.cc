@@ -221,14 +221,14 @@ bool SweepCore::ToVerify(std::uint32_t run, const JobKey& key) const {
   return pick.Uniform() < options_.verify_share;
 }
 
-Acceptance SweepCore::Check(const pb::EvaluationResult& result) const {
+ResultVerdict SweepCore::Check(const pb::EvaluationResult& result) const {
   const std::uint32_t run = result.key().run();
-  const auto pending = pending_.find({run, result.key().generation(), result.key().individual()});
-  if (pending == pending_.end() || !active_.count(run)) return Acceptance{};
+  const auto pending = pending_.find(KeyOf(result.key()));
+  if (pending == pending_.end() || !active_.count(run)) return ResultVerdict{};
   if (Status plausible = Implausible(result, pending->second); !plausible) {
-    return Acceptance{true, plausible.error()};
+    return ResultVerdict{true, plausible.error()};
   }
-  return Acceptance{};
+  return ResultVerdict{};
 }
 
 void SweepCore::Quarantine(const std::string& worker) {
@@ -259,13 +259,13 @@ void SweepCore::Quarantine(const std::string& worker) {
   for (const auto& [run, jobs] : again) Enqueue(run, jobs);
 }
 
-Result<Acceptance> SweepCore::Accept(const pb::EvaluationResult& result,
-                                     const ResultOrigin& origin) {
+Result<ResultVerdict> SweepCore::Accept(const pb::EvaluationResult& result,
+                                        const ResultOrigin& origin) {
   const std::uint32_t run = result.key().run();
-  const auto pending = pending_.find({run, result.key().generation(), result.key().individual()});
-  if (pending == pending_.end() || !active_.count(run)) return Acceptance{};
+  const auto pending = pending_.find(KeyOf(result.key()));
+  if (pending == pending_.end() || !active_.count(run)) return ResultVerdict{};
   if (Status plausible = Implausible(result, pending->second); !plausible)
-    return Acceptance{true, plausible.error()};
+    return ResultVerdict{true, plausible.error()};
   // With the cache, the outcome is the pattern this core decoded.
   const std::string key = options_.cache ? std::move(pending->second) : std::string();
   const std::string pattern = options_.cache ? PatternOfKey(key) : result.fold_pattern();
@@ -283,7 +283,7 @@ Result<Acceptance> SweepCore::Accept(const pb::EvaluationResult& result,
   Result<bool> recorded = Record(run, JobKey{result.key().generation(), result.key().individual()},
                                  outcome, unverified_worker);
   if (!recorded) return recorded.failure();
-  return Acceptance{};
+  return ResultVerdict{};
 }
 
 Result<bool> SweepCore::Record(std::uint32_t run, const JobKey& key, const JobOutcome& outcome,

@@ -12,7 +12,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -67,15 +66,6 @@ struct SweepProgress {
   std::uint64_t generations_total = 0;
 };
 
-// What became of a result the core was given.
-struct Acceptance {
-  // The result cannot be true (a fitness that is not finite or beyond what the simulation can
-  // produce, a length or fold pattern other than the job's): it was dropped, and the job must be
-  // evaluated again, by another worker.
-  bool faulty = false;
-  std::string reason;  // Why, when faulty.
-};
-
 class SweepCore {
  public:
   // `checkpoints` maps run indices to their last saved state; other runs start fresh.
@@ -89,15 +79,15 @@ class SweepCore {
   std::optional<OutgoingJob> NextJob();
 
   // Takes the result of a job this core handed out and has not had answered; other results are
-  // ignored. An impossible result is refused as faulty (see Acceptance) and the job stays
+  // ignored. An impossible result is refused as faulty (see ResultVerdict) and the job stays
   // unanswered. With the cache on, the outcome is cached under the fold pattern this core
   // decoded, whatever pattern the result names. `origin` says which worker gave it and whether
   // another confirmed it, so that a worker quarantined later can be undone. Fails only on a
   // result NEAT refuses (a bug, reported with the job's key).
-  Result<Acceptance> Accept(const ::ribo::v1::EvaluationResult& result,
-                            const ResultOrigin& origin = {});
+  Result<ResultVerdict> Accept(const ::ribo::v1::EvaluationResult& result,
+                               const ResultOrigin& origin = {});
   // Whether Accept would refuse `result` as faulty, taking nothing.
-  Acceptance Check(const ::ribo::v1::EvaluationResult& result) const;
+  ResultVerdict Check(const ::ribo::v1::EvaluationResult& result) const;
   // `worker` gave an answer two others contradicted: its unverified outcomes leave the cache,
   // and those of generations still open (its own, and cache hits on them) are taken back and
   // their jobs handed out again.
@@ -148,7 +138,7 @@ class SweepCore {
   std::deque<OutgoingJob> ready_;
   // Jobs handed out and not answered, with the cache key the core decoded (with the cache): the
   // fold pattern, and the drives with the co-evolved controller.
-  std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>, std::string> pending_;
+  std::map<SweepJobKey, std::string> pending_;
   // Each job is built here, serialised, and cleared (held by pointer: arenas do not move).
   std::unique_ptr<ReusableArena> scratch_ = std::make_unique<ReusableArena>();
   // Per treatment, the ribbon and simulation fields of its jobs, serialised once: they close

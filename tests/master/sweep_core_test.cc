@@ -66,10 +66,10 @@ std::map<std::uint32_t, std::string> RunToEnd(
         // Every job is first answered impossibly: refused, and the job stays open.
         pb::EvaluationResult false_result = truth;
         lie(false_result);
-        Result<Acceptance> refused = core.Accept(false_result);
+        Result<ResultVerdict> refused = core.Accept(false_result);
         EXPECT_TRUE(refused.ok() && refused->faulty) << false_result.ShortDebugString();
       }
-      Result<Acceptance> accepted = core.Accept(truth);
+      Result<ResultVerdict> accepted = core.Accept(truth);
       EXPECT_TRUE(accepted.ok() && !accepted->faulty) << (accepted.ok() ? accepted->reason : "");
       for (CompletedGeneration& done : core.TakeCompleted()) {
         last[done.run] = done.checkpoint->SerializeAsString();
@@ -167,7 +167,7 @@ TEST(SweepCore, TheCacheHoldsThePatternTheMasterDecodedNotTheOneAResultNames) {
   lie.set_fold_pattern(std::string(lie.fold_pattern().size(), '.'));
   if (lie.fold_pattern() == message.fold_pattern())
     lie.set_fold_pattern("...U" + lie.fold_pattern().substr(4));
-  Result<Acceptance> refused = core->Accept(lie);
+  Result<ResultVerdict> refused = core->Accept(lie);
   ASSERT_TRUE(refused.ok());
   EXPECT_TRUE(refused->faulty);
   EXPECT_EQ(refused->reason, "a fold pattern other than the job's");
@@ -246,7 +246,8 @@ TEST(SweepCore, AQuarantinedWorkersOpenOutcomesAreTakenBackAndTheSweepIsTheHones
       result.set_fitness(result.fitness() + 0.25);
       ++lies;
     }
-    Result<Acceptance> accepted = core.Accept(result, ResultOrigin{lie ? "liar" : "honest", false});
+    Result<ResultVerdict> accepted =
+        core.Accept(result, ResultOrigin{lie ? "liar" : "honest", false});
     ASSERT_TRUE(accepted.ok() && !accepted->faulty);
   }
   collect();
@@ -262,7 +263,7 @@ TEST(SweepCore, AQuarantinedWorkersOpenOutcomesAreTakenBackAndTheSweepIsTheHones
   again.insert(again.end(), held.begin(), held.end());
   while (!again.empty()) {
     for (const pb::EvaluationJob& job : again) {
-      Result<Acceptance> accepted = core.Accept(EvaluateJob(job), ResultOrigin{"honest", false});
+      Result<ResultVerdict> accepted = core.Accept(EvaluateJob(job), ResultOrigin{"honest", false});
       ASSERT_TRUE(accepted.ok() && !accepted->faulty);
       collect();
     }
