@@ -149,10 +149,11 @@ int Main(int argc, char** argv) {
   std::string log_level = "info";
   app.add_option("--connect", serve.endpoint, "Serve the master at ENDPOINT (tcp://HOST:PORT)")
       ->type_name("ENDPOINT");
-  app.add_option("--credit", serve.credit, "Jobs held at once: one running, the rest queued")
+  app.add_option("--credit", serve.session.credit,
+                 "Jobs held at once: one running, the rest queued")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
-  app.add_flag("--exit-with-master", serve.exit_on_goodbye,
+  app.add_flag("--exit-with-master", serve.session.exit_on_goodbye,
                "Exit when the master ends its sweep (for workers a master starts itself)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
       ->capture_default_str();

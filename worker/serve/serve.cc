@@ -124,14 +124,9 @@ void SleepUnlessStopped(double seconds, const std::atomic<bool>& stop) {
 
 int Serve(const ServeOptions& options, const std::atomic<bool>& stop) {
   zmq::context_t context(1);
-  EvaluatorThread evaluator(context, std::max<std::uint32_t>(options.credit, 1), options.straggler);
-  SessionConfig config;
-  config.credit = options.credit;
-  config.heartbeat_interval_s = options.heartbeat_interval_s;
-  config.missed_beats = options.missed_beats;
-  config.min_backoff_s = options.min_backoff_s;
-  config.max_backoff_s = options.max_backoff_s;
-  config.exit_on_goodbye = options.exit_on_goodbye;
+  EvaluatorThread evaluator(context, std::max<std::uint32_t>(options.session.credit, 1),
+                            options.straggler);
+  SessionConfig config = options.session;
   config.curve = options.curve.has_value();
   if (options.curve) config.curve_public_key = options.curve->own.public_key;
   config.host = HostName();

@@ -11,17 +11,15 @@
 #include "common/cli/exit_status.h"
 #include "common/net/curve_keys.h"
 #include "worker/serve/evaluator_thread.h"
+#include "worker/serve/session.h"
 
 namespace ribo {
 
 struct ServeOptions {
-  std::string endpoint;             // The master's, e.g. tcp://10.0.0.5:5555.
-  std::uint32_t credit = 2;         // Jobs held at once: one running, the rest queued.
-  double heartbeat_interval_s = 1;  // Until the master's Welcome says otherwise.
-  std::uint32_t missed_beats = 3;   // Silence for this many beats: the master is lost.
-  double min_backoff_s = 0.1;       // Between reconnection attempts, doubling up to the max.
-  double max_backoff_s = 5;
-  bool exit_on_goodbye = false;  // Local workers end with their master's sweep.
+  std::string endpoint;  // The master's, e.g. tcp://10.0.0.5:5555.
+  // The protocol's numbers: credit, heartbeats, backoff, whether a Goodbye ends the worker.
+  // Serve fills in the rest (host, pid, key) itself.
+  SessionConfig session;
   // Set: CURVE, with this worker's key pair, talking only to the master holding `master_key`.
   struct Curve {
     CurveKeyPair own;

@@ -23,13 +23,13 @@
 namespace ribo {
 
 struct SessionConfig {
-  std::uint32_t credit = 2;
+  std::uint32_t credit = 2;         // Jobs held at once: one running, the rest queued.
   double heartbeat_interval_s = 1;  // Until the master's Welcome says otherwise.
-  std::uint32_t missed_beats = 3;
-  double min_backoff_s = 0.1;
+  std::uint32_t missed_beats = 3;   // Silence for this many beats: the master is lost.
+  double min_backoff_s = 0.1;       // Between reconnection attempts, doubling up to the max.
   double max_backoff_s = 5;
-  bool exit_on_goodbye = false;
-  bool curve = false;  // Only for the hints in log lines.
+  bool exit_on_goodbye = false;  // Local workers end with their master's sweep.
+  bool curve = false;            // Only for the hints in log lines.
   std::string curve_public_key;
   std::string host;
   std::uint32_t pid = 0;
