@@ -50,6 +50,7 @@ target_link_libraries(ribo_sweep PUBLIC ribo_sweep_core ribo_envelope ribo_curve
 # and the shell that writes them and runs gnuplot and ribo-worker replay.
 add_library(ribo_report_core STATIC
   report/claims.cc
+  report/claims_file.cc
   report/figures.cc
   report/report_data.cc
   report/report_page.cc

@@ -1,164 +1,18 @@
-// Claims files read with locations, and claims checked against a report.
+// Claims checked against a report.
 #include "master/report/claims.h"
 
-#include <google/protobuf/text_format.h>
-
 #include <algorithm>
-#include <cmath>
 #include <limits>
 #include <map>
 #include <optional>
-#include <set>
-#include <utility>
 
 #include "common/proto/convert.h"
-#include "common/proto/message_io.h"
-#include "master/neat/neat_proto.h"
 #include "master/report/statistics.h"
 
 namespace ribo {
 namespace {
 
 namespace pb = ::ribo::v1;
-using google::protobuf::Descriptor;
-using google::protobuf::FieldDescriptor;
-using google::protobuf::TextFormat;
-
-// One step of a path into the message: a field of the current message, and the element of a
-// repeated field (-1 for a singular one).
-struct Step {
-  const char* field;
-  int index = -1;
-};
-
-// "FILE:LINE:COLUMN: field a.b.c" for the deepest step of `path` that the file wrote.
-class Locator {
- public:
-  Locator(std::string_view source, const TextFormat::ParseInfoTree& tree)
-      : source_(source), tree_(tree) {}
-
-  std::string At(std::initializer_list<Step> path) const {
-    const Descriptor* type = pb::Claims::descriptor();
-    const TextFormat::ParseInfoTree* tree = &tree_;
-    std::string where = std::string(source_);
-    std::string name;
-    for (const Step& step : path) {
-      const FieldDescriptor* field = type ? type->FindFieldByName(step.field) : nullptr;
-      if (!field) break;
-      name += (name.empty() ? "" : ".") + std::string(step.field);
-      if (step.index >= 0) name += "[" + std::to_string(step.index) + "]";
-      if (tree) {
-        const auto location = tree->GetLocation(field, step.index);
-        if (location.line >= 0) {
-          where = std::string(source_) + ":" + std::to_string(location.line + 1) + ":" +
-                  std::to_string(location.column + 1);
-        }
-        tree = field->message_type() ? tree->GetTreeForNested(field, step.index) : nullptr;
-      }
-      type = field->message_type();
-    }
-    return where + ": " + name;
-  }
-
- private:
-  std::string_view source_;
-  const TextFormat::ParseInfoTree& tree_;
-};
-
-// The checks of one claim's treatments, comparisons and shares.
-Status CheckClaim(const pb::Claim& claim, int c, const std::set<std::string>& declared,
-                  const Locator& where) {
-  const std::string label = "claim \"" + claim.id() + "\"";
-  const auto known = [&](const std::string& id, std::initializer_list<Step> path) -> Status {
-    if (declared.count(id)) return Status::Ok();
-    return Error{where.At(path) + ": " + label + " names treatment \"" + id +
-                 "\", which the file does not declare"};
-  };
-  const auto fail = [&](std::initializer_list<Step> path, const std::string& what) -> Status {
-    return Error{where.At(path) + ": " + label + what};
-  };
-  // The treatments and threshold of a share claim, `kind` naming its field.
-  const auto shares = [&](const char* kind, const auto& treatments, double min_share) -> Status {
-    if (treatments.empty()) return fail({{"claim", c}, {kind}}, " names no treatment");
-    for (int i = 0; i < treatments.size(); ++i) {
-      if (auto ok = known(treatments[i], {{"claim", c}, {kind}, {"treatments", i}}); !ok) return ok;
-    }
-    if (!(min_share >= 0.0 && min_share < 1.0))
-      return fail({{"claim", c}, {kind}, {"min_share"}}, ": min_share must be in [0, 1)");
-    return Status::Ok();
-  };
-  if (claim.statement().empty())
-    return Error{where.At({{"claim", c}}) + ": " + label + " has no statement"};
-  if (!(claim.level() > 0.0 && claim.level() < 1.0))
-    return Error{where.At({{"claim", c}, {"level"}}) + ": " + label + ": level " +
-                 std::to_string(claim.level()) + " must be in (0, 1)"};
-  for (int p = 0; p < claim.paper_size(); ++p) {
-    if (auto ok = known(claim.paper(p).treatment(), {{"claim", c}, {"paper", p}, {"treatment"}});
-        !ok)
-      return ok;
-  }
-  switch (claim.kind_case()) {
-    case pb::Claim::kComparisons: {
-      const pb::Comparisons& comparisons = claim.comparisons();
-      const int n = comparisons.comparison_size();
-      if (n == 0)
-        return Error{where.At({{"claim", c}, {"comparisons"}}) + ": " + label +
-                     " compares nothing"};
-      for (int i = 0; i < n; ++i) {
-        const pb::TreatmentComparison& x = comparisons.comparison(i);
-        const auto at = [&](const char* field) {
-          return where.At({{"claim", c}, {"comparisons"}, {"comparison", i}, {field}});
-        };
-        if (auto ok =
-                known(x.first(), {{"claim", c}, {"comparisons"}, {"comparison", i}, {"first"}});
-            !ok)
-          return ok;
-        if (auto ok =
-                known(x.second(), {{"claim", c}, {"comparisons"}, {"comparison", i}, {"second"}});
-            !ok)
-          return ok;
-        if (x.first() == x.second())
-          return Error{at("second") + ": " + label + " compares \"" + x.first() + "\" with itself"};
-        if (x.expect() == pb::EXPECTATION_UNSPECIFIED)
-          return Error{at("expect") + ": " + label +
-                       " needs an expectation (GREATER, NOT_LESS, NO_DIFFERENCE, MEAN_GREATER)"};
-      }
-      if (comparisons.min_holding() > static_cast<std::uint32_t>(n))
-        return Error{where.At({{"claim", c}, {"comparisons"}, {"min_holding"}}) + ": " + label +
-                     ": min_holding " + std::to_string(comparisons.min_holding()) +
-                     " is more than its " + std::to_string(n) + " comparisons"};
-      if (comparisons.min_significant() > static_cast<std::uint32_t>(n))
-        return Error{where.At({{"claim", c}, {"comparisons"}, {"min_significant"}}) + ": " + label +
-                     ": min_significant " + std::to_string(comparisons.min_significant()) +
-                     " is more than its " + std::to_string(n) + " comparisons"};
-      return Status::Ok();
-    }
-    case pb::Claim::kLengthShare: {
-      const pb::LengthShare& share = claim.length_share();
-      if (auto ok = shares("length_share", share.treatments(), share.min_share()); !ok) return ok;
-      if (share.segments() == 0)
-        return fail({{"claim", c}, {"length_share"}, {"segments"}},
-                    ": segments must be at least 1");
-      if (share.paper_count() > share.paper_total())
-        return fail({{"claim", c}, {"length_share"}, {"paper_count"}},
-                    ": paper_count is more than paper_total");
-      return Status::Ok();
-    }
-    case pb::Claim::kFoldCollisionShare: {
-      const pb::FoldCollisionShare& share = claim.fold_collision_share();
-      if (auto ok = shares("fold_collision_share", share.treatments(), share.min_share()); !ok)
-        return ok;
-      if (share.generations() == 0)
-        return fail({{"claim", c}, {"fold_collision_share"}, {"generations"}},
-                    ": generations must be at least 1");
-      return Status::Ok();
-    }
-    case pb::Claim::KIND_NOT_SET:
-      break;
-  }
-  return Error{where.At({{"claim", c}}) + ": " + label +
-               " states no test (comparisons, length_share or fold_collision_share)"};
-}
 
 // ---------------------------------------------------------------------------------------------
 // Checking
@@ -443,56 +297,6 @@ std::string PaperLine(const pb::Claim& claim) {
 }
 
 }  // namespace
-
-Result<ClaimsPlan> ParseClaims(std::string_view text, std::string_view source) {
-  ClaimsPlan plan;
-  plan.source = std::string(source);
-  TextFormat::ParseInfoTree tree;
-  if (Status parsed = ParseTextWithLocations(text, source, &plan.claims, &tree); !parsed)
-    return parsed.failure();
-  const Locator where(source, tree);
-  const pb::Claims& claims = plan.claims;
-  if (claims.claim().empty()) return Error{std::string(source) + ": the file states no claim"};
-
-  std::set<std::string> declared;
-  for (int i = 0; i < claims.treatment_size(); ++i) {
-    const pb::ClaimTreatment& t = claims.treatment(i);
-    if (!IsPlainName(t.id())) {
-      return Error{where.At({{"treatment", i}, {"id"}}) + ": treatment id \"" + t.id() +
-                   "\" must be letters, digits, '-', '_' or '.', not only dots"};
-    }
-    if (!declared.insert(t.id()).second)
-      return Error{where.At({{"treatment", i}, {"id"}}) + ": treatment \"" + t.id() +
-                   "\" is declared more than once"};
-    Result<RibbonLayout> layout = LayoutFromProto(t.ribbon());
-    if (!layout)
-      return Error{where.At({{"treatment", i}, {"ribbon"}}) + ": treatment \"" + t.id() +
-                   "\": " + layout.error()};
-    const auto field = [&](const char* name) { return where.At({{"treatment", i}, {name}}); };
-    Result<FoldingConfig> folding = FoldingFromProto(t.simulation());
-    if (!folding)
-      return Error{field("simulation") + ": treatment \"" + t.id() + "\": " + folding.error()};
-    Result<PhysicsConfig> physics = PhysicsFromProto(t.simulation());
-    if (!physics)
-      return Error{field("simulation") + ": treatment \"" + t.id() + "\": " + physics.error()};
-    Result<NeatConfig> neat = NeatConfigFromProto(t.neat());
-    if (!neat) return Error{field("neat") + ": treatment \"" + t.id() + "\": " + neat.error()};
-    plan.models.push_back({*layout, *folding, *physics, *neat});
-  }
-  std::set<std::string> ids;
-  for (int c = 0; c < claims.claim_size(); ++c) {
-    const pb::Claim& claim = claims.claim(c);
-    if (!IsPlainName(claim.id())) {
-      return Error{where.At({{"claim", c}, {"id"}}) + ": claim id \"" + claim.id() +
-                   "\" must be letters, digits, '-', '_' or '.', not only dots"};
-    }
-    if (!ids.insert(claim.id()).second)
-      return Error{where.At({{"claim", c}, {"id"}}) + ": claim \"" + claim.id() +
-                   "\" appears more than once"};
-    if (auto checked = CheckClaim(claim, c, declared, where); !checked) return checked.failure();
-  }
-  return plan;
-}
 
 // The figure that shows a claim: Fig. 7 for comparisons that all set a treatment with the
 // collision rule against its twin without, Fig. 5 for other comparisons, the lengths chosen

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "master/report/claims.h"
+#include "master/report/claims_file.h"
 #include "master/sweep/sweep_plan.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
