@@ -106,13 +106,14 @@ function MeanDifference(a, b) {
 const work = fs.mkdtempSync(path.join(os.tmpdir(), 'ribo-report-'));
 try {
   // Two ribbons with the collision rule on and off (Fig. 7), a variable-length one (lengths), all
-  // on rough ground, so that the replay carries a terrain for the viewer to draw.
+  // on rough ground, so that the replay carries a terrain for the viewer to draw. Walks of 300
+  // steps keep the videos short.
   const sweep = path.join(work, 'sweep.txtpb');
   fs.writeFileSync(sweep, `name: "report-test"
 base_seed: 5
 generations: 3
 runs_per_treatment: 3
-defaults { neat { population_size: 12 } simulation { terrain: ROUGH rough_amplitude_m: 0.05 } }
+defaults { neat { population_size: 12 } simulation { terrain: ROUGH rough_amplitude_m: 0.05 steps: 300 } }
 treatment { name: "60x30" ribbon { segments: 60 motor_spacing: 30 } }
 treatment { name: "60x30-off" ribbon { segments: 60 motor_spacing: 30 collision_mode: COLLISIONS_OFF } }
 treatment { name: "var-x30" ribbon { variable { min_segments: 60 max_segments: 120 } motor_spacing: 30 } }
@@ -120,10 +121,10 @@ treatment { name: "var-x30" ribbon { variable { min_segments: 60 max_segments: 1
   // Claims of this sweep's own (on its rough ground): one of each kind, and one whose treatment
   // it lacks.
   fs.writeFileSync(path.join(work, 'claims.txtpb'), `name: "report-test-claims"
-treatment { id: "on" ribbon { segments: 60 motor_spacing: 30 } simulation { terrain: ROUGH rough_amplitude_m: 0.05 } }
-treatment { id: "off" ribbon { segments: 60 motor_spacing: 30 collision_mode: COLLISIONS_OFF } simulation { terrain: ROUGH rough_amplitude_m: 0.05 } }
-treatment { id: "var" ribbon { variable { min_segments: 60 max_segments: 120 } motor_spacing: 30 } simulation { terrain: ROUGH rough_amplitude_m: 0.05 } }
-treatment { id: "long" ribbon { segments: 300 motor_spacing: 30 } simulation { terrain: ROUGH rough_amplitude_m: 0.05 } }
+treatment { id: "on" ribbon { segments: 60 motor_spacing: 30 } simulation { terrain: ROUGH rough_amplitude_m: 0.05 steps: 300 } }
+treatment { id: "off" ribbon { segments: 60 motor_spacing: 30 collision_mode: COLLISIONS_OFF } simulation { terrain: ROUGH rough_amplitude_m: 0.05 steps: 300 } }
+treatment { id: "var" ribbon { variable { min_segments: 60 max_segments: 120 } motor_spacing: 30 } simulation { terrain: ROUGH rough_amplitude_m: 0.05 steps: 300 } }
+treatment { id: "long" ribbon { segments: 300 motor_spacing: 30 } simulation { terrain: ROUGH rough_amplitude_m: 0.05 steps: 300 } }
 claim { id: "off-not-worse" statement: "collisions off is not worse"
         comparisons { comparison { first: "off" second: "on" expect: NOT_LESS } } }
 claim { id: "var-picks-60" statement: "variable length builds 60 segments"
@@ -245,7 +246,7 @@ claim { id: "long-below-on" statement: "300 segments is worse"
     assert.equal(rows, 1 + 3, 'one row per pair of treatments');
     const replay = await tab.evaluate(() => window.riboReplay);
     assert.equal(replay.error, null);
-    assert.ok(replay.frames > 100, `replay has ${replay.frames} frames`);
+    assert.equal(replay.frames, 61, `replay has ${replay.frames} frames`);  // 300 steps, every 5th.
     assert.equal(replay.terrain, 'ROUGH');
 
     const view = await tab.$('#replay-view');
@@ -264,7 +265,8 @@ claim { id: "long-below-on" statement: "300 segments is worse"
     assert.ok(colours > 50, `the 3D view looks blank (${colours} colours)`);
 
     // The video draws the 3D view's scene: its first frame, rendered without a browser, is the
-    // view at step 0 at the same size, and closer to it than the video's last frame is.
+    // view at step 0 at the same size (a mean difference under 5 of 255; a wrong light gave 16),
+    // and closer to it than the video's last frame is.
     await tab.click('#replay-play');
     await tab.evaluate(() => {
       const holder = document.getElementById('replay-view');
@@ -292,7 +294,8 @@ claim { id: "long-below-on" statement: "300 segments is worse"
                               path.join(screenshots, 'video-frame0.png')]);
     }
     assert.ok(first < 5, `the video's first frame is not the 3D view's (${first.toFixed(2)})`);
-    assert.ok(first < last / 2, `the first frame (${first.toFixed(2)}) is no closer than the last (${last.toFixed(2)})`);
+    // The walk is 3 s long, so the last pose is not far from the first: closer is enough.
+    assert.ok(first < last, `the first frame (${first.toFixed(2)}) is no closer than the last (${last.toFixed(2)})`);
     assert.deepEqual(problems, []);
 
     if (screenshots) {
