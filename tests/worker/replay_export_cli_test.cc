@@ -200,7 +200,7 @@ TEST(ReplayVideo, AnMp4HasTheSizeFramesAndDurationAsked) {
   EXPECT_FALSE(std::filesystem::exists(video + ".log"));
 }
 
-TEST(ReplayVideo, AGifLoopsWithTheJsonBesideIt) {
+TEST(ReplayVideo, AGifHasTheFramesAskedWithTheJsonBesideIt) {
   testing::TempDir dir;
   const std::string video = dir.path() + "/walk.gif";
   const std::string json = dir.path() + "/walk.json";

@@ -100,8 +100,7 @@ void Raster::FillProjected(const Corner& ca, const Corner& cb, const Corner& cc)
       if (wa < 0 || wb < 0 || wc < 0) continue;
       const double inverse_depth =
           wa * a.inverse_depth + wb * b.inverse_depth + wc * c.inverse_depth;
-      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
-                            static_cast<std::size_t>(x);
+      const std::size_t i = Index(x, y);
       if (inverse_depth <= inverse_depth_[i]) continue;
       inverse_depth_[i] = inverse_depth;
       const auto fa = static_cast<float>(wa);
@@ -166,15 +165,12 @@ void Raster::Line(const Eigen::Vector3d& a, const Eigen::Vector3d& b, Rgb colour
 // line on the ground shows ground farther away, which the line's depth would wrongly pass.
 bool Raster::Visible(int x, int y, double inverse_depth, double on_surface) const {
   if (x < 0 || y < 0 || x >= width_ || y >= height_) return false;
-  const std::size_t i =
-      static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
-  return inverse_depth >= inverse_depth_[i] * (1.0 - on_surface);
+  return inverse_depth >= inverse_depth_[Index(x, y)] * (1.0 - on_surface);
 }
 
 void Raster::Paint(int x, int y, Rgb colour) {
   if (x < 0 || y < 0 || x >= width_ || y >= height_) return;
-  colour_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
-          static_cast<std::size_t>(x)] = colour;
+  colour_[Index(x, y)] = colour;
 }
 
 Image Raster::Downsampled(int factor) const {
@@ -187,9 +183,7 @@ Image Raster::Downsampled(int factor) const {
       Rgb sum;
       for (int dy = 0; dy < factor; ++dy) {
         for (int dx = 0; dx < factor; ++dx) {
-          const Rgb& c =
-              colour_[static_cast<std::size_t>(y * factor + dy) * static_cast<std::size_t>(width_) +
-                      static_cast<std::size_t>(x * factor + dx)];
+          const Rgb& c = colour_[Index(x * factor + dx, y * factor + dy)];
           sum.r += c.r;
           sum.g += c.g;
           sum.b += c.b;

@@ -60,6 +60,11 @@ class Raster {
     Rgb colour;
   };
   void FillProjected(const Corner& a, const Corner& b, const Corner& c);
+  // The buffers' index of pixel (x, y). REQUIRES: it is inside the frame.
+  std::size_t Index(int x, int y) const {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
+           static_cast<std::size_t>(x);
+  }
   bool Visible(int x, int y, double inverse_depth, double on_surface) const;
   void Paint(int x, int y, Rgb colour);
 

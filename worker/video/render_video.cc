@@ -36,15 +36,20 @@ Status RenderVideo(const pb::Trajectory& trajectory, const VideoSettings& settin
   const std::vector<std::size_t> schedule = FrameSchedule(trajectory, settings.fps, settings.speed);
   if (schedule.empty()) return Error{"the replay has no frames"};
   const ReplayScene scene(trajectory);
-  FollowCamera camera(scene.RobotBounds(schedule.front()), settings.camera_lag_s);
-  Eigen::AlignedBox3d walk;
-  for (std::size_t frame : schedule) walk.extend(scene.RobotBounds(frame));
-  const Camera still = FramingToFit(walk, static_cast<double>(settings.width) / settings.height);
+  std::vector<Eigen::AlignedBox3d> bounds;  // Of the robot in each video frame.
+  bounds.reserve(schedule.size());
+  for (std::size_t frame : schedule) bounds.push_back(scene.RobotBounds(frame));
+  FollowCamera camera(bounds.front(), settings.camera_lag_s);
+  Camera still;
+  if (!settings.camera_follows) {
+    Eigen::AlignedBox3d walk;
+    for (const Eigen::AlignedBox3d& b : bounds) walk.extend(b);
+    still = FramingToFit(walk, static_cast<double>(settings.width) / settings.height);
+  }
   const double frame_s = settings.speed / settings.fps;
   for (std::size_t k = 0; k < schedule.size(); ++k) {
-    const Camera view = settings.camera_follows
-                            ? camera.Next(scene.RobotBounds(schedule[k]), k == 0 ? 0.0 : frame_s)
-                            : still;
+    const Camera view =
+        settings.camera_follows ? camera.Next(bounds[k], k == 0 ? 0.0 : frame_s) : still;
     if (auto sent = sink(
             scene.Render(schedule[k], view, settings.width, settings.height, settings.supersample));
         !sent) {
