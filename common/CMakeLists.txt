@@ -10,6 +10,7 @@ add_library(ribo_common STATIC
   ribbon/fold_collision.cc
   ribbon/fold_pattern.cc
   ribbon/geometry.cc
+  ribbon/morphology.cc
   ribbon/ribbon_config.cc
   ribbon/seed_genome.cc
   ribbon/self_avoiding.cc

@@ -5,9 +5,11 @@ add_library(ribo_neat STATIC
   neat/crossover.cc
   neat/in_process.cc
   neat/innovation.cc
+  neat/map_elites.cc
   neat/mutation.cc
   neat/neat.cc
   neat/neat_config.cc
+  neat/novelty.cc
   neat/speciation.cc)
 target_link_libraries(ribo_neat PUBLIC ribo_common PRIVATE ribo_warnings)
 
@@ -24,6 +26,7 @@ target_link_libraries(ribo_domains PUBLIC ribo_neat PRIVATE ribo_warnings)
 
 # Sweeps as pure code: the plan, the runs, the job source with its cache.
 add_library(ribo_sweep_core STATIC
+  sweep/assess_outcome.cc
   sweep/cache_key.cc
   sweep/outcome_cache.cc
   sweep/parallel_for.cc

@@ -21,4 +21,8 @@ struct SegmentPair {
 // when the design is legal. Overlaps within a part or between neighbouring parts are allowed.
 std::optional<SegmentPair> FindFoldCollision(const FoldedRibbon& ribbon, double tolerance);
 
+// How much a design breaks the rule: the share of the part pairs it checks (at least two parts
+// apart) that have overlapping segments. 0 for a legal design, and when there is no such pair.
+double OverlappingPartShare(const FoldedRibbon& ribbon, double tolerance);
+
 }  // namespace ribo

@@ -18,4 +18,8 @@ using FitnessFunction = std::function<Result<double>(const Genome&)>;
 // refused report.
 Result<GenerationStats> EvaluateGeneration(Neat& run, const FitnessFunction& fitness);
 
+// The same with all a search mode sees of a genome (Assessment), not only its fitness.
+using AssessFunction = std::function<Result<Assessment>(const Genome&)>;
+Result<GenerationStats> AssessGeneration(Neat& run, const AssessFunction& assess);
+
 }  // namespace ribo

@@ -8,7 +8,9 @@
 
 #include "common/cppn/network.h"
 #include "master/neat/crossover.h"
+#include "master/neat/map_elites.h"
 #include "master/neat/mutation.h"
+#include "master/neat/novelty.h"
 #include "master/neat/speciation.h"
 
 namespace ribo {
@@ -36,6 +38,19 @@ Status CheckGenome(const Genome& genome) {
   if (!network) return network.failure();
   if (network->num_outputs() == 0) return Error{"the genome has no output node"};
   return Status::Ok();
+}
+
+bool AllFinite(const std::vector<double>& values) {
+  return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+}
+
+// The first of the highest scores.
+std::size_t Best(const std::vector<double>& score) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < score.size(); ++i) {
+    if (score[i] > score[best]) best = i;
+  }
+  return best;
 }
 
 std::uint32_t CountHidden(const Genome& genome) {
@@ -86,6 +101,8 @@ Result<Neat> Neat::Start(const NeatConfig& config, const Genome& seed, std::uint
   RunState state;
   state.rng = Rng(seed_value);
   state.threshold = config.initial_threshold;
+  if (config.search == SearchMode::kNovelty)
+    state.novelty_threshold = config.novelty.initial_threshold_m;
   for (const NodeGene& node : seed.nodes) {
     state.innovations.next_node_id = std::max(state.innovations.next_node_id, node.id + 1);
   }
@@ -104,7 +121,7 @@ Result<Neat> Neat::Start(const NeatConfig& config, const Genome& seed, std::uint
     for (std::uint32_t m = 0; m < config.initial_mutations; ++m)
       MutateAsexual(genome, state.innovations, config, state.rng);
     genome.id = state.next_genome_id++;
-    state.population.push_back({std::move(genome), 0, std::nullopt});
+    state.population.push_back(Individual{.genome = std::move(genome)});
   }
   Speciate(state.population, state.species, state.threshold, config, 0, state.next_species_id);
   return Neat(config, std::move(state));
@@ -184,6 +201,27 @@ Result<Neat> Neat::Restore(const NeatConfig& config, RunState state) {
   for (const auto& [id, count] : members) {
     if (count == 0) return Error{"run state: species " + std::to_string(id) + " has no members"};
   }
+  for (const std::vector<double>& behaviour : state.novelty_archive) {
+    if (behaviour.empty() || behaviour.size() != state.novelty_archive[0].size() ||
+        !AllFinite(behaviour)) {
+      return Error{
+          "run state: the novelty archive's behaviours are not all of one length and "
+          "finite"};
+    }
+  }
+  if (config.search == SearchMode::kNovelty &&
+      !(std::isfinite(state.novelty_threshold) && state.novelty_threshold > 0.0)) {
+    return Error{"run state: the novelty threshold must be finite and > 0"};
+  }
+  for (std::size_t e = 0; e < state.elites.size(); ++e) {
+    const Elite& elite = state.elites[e];
+    const std::string where = "run state: elite of cell " + std::to_string(elite.cell);
+    if (elite.cell >= config.map_elites.cells()) return Error{where + ": no such cell"};
+    if (e > 0 && elite.cell <= state.elites[e - 1].cell) return Error{where + ": out of order"};
+    if (!std::isfinite(elite.fitness) || !std::isfinite(elite.objective))
+      return Error{where + ": fitness or objective is not finite"};
+    if (Status problem = check(elite.genome, where); !problem) return problem.failure();
+  }
   return Neat(config, std::move(state));
 }
 
@@ -197,6 +235,11 @@ std::vector<Job> Neat::PendingJobs() const {
 }
 
 Result<ReportOutcome> Neat::Report(const JobKey& key, double fitness) {
+  return Report(key, Assessment{fitness, fitness, {}, {}});
+}
+
+Result<ReportOutcome> Neat::Report(const JobKey& key, const Assessment& assessment) {
+  const double fitness = assessment.fitness;
   if (key.generation < state_.generation) return ReportOutcome::kStale;
   if (key.generation > state_.generation) {
     return Error{Describe(key) + ": the run is at generation " + std::to_string(state_.generation)};
@@ -208,13 +251,32 @@ Result<ReportOutcome> Neat::Report(const JobKey& key, double fitness) {
   if (!std::isfinite(fitness)) {
     return Error{Describe(key) + ": fitness " + std::to_string(fitness) + " is not finite"};
   }
-  std::optional<double>& recorded = state_.population[key.individual].fitness;
-  if (recorded) {
-    if (*recorded == fitness) return ReportOutcome::kAlreadyRecorded;
+  Individual& individual = state_.population[key.individual];
+  if (individual.fitness) {
+    if (*individual.fitness == fitness) return ReportOutcome::kAlreadyRecorded;
     return Error{Describe(key) + ": fitness " + std::to_string(fitness) + " differs from the " +
-                 std::to_string(*recorded) + " recorded before"};
+                 std::to_string(*individual.fitness) + " recorded before"};
   }
-  recorded = fitness;
+  if (!std::isfinite(assessment.objective) || !AllFinite(assessment.behaviour) ||
+      !std::isfinite(assessment.niche[0]) || !std::isfinite(assessment.niche[1])) {
+    return Error{Describe(key) + ": an objective or descriptor is not finite"};
+  }
+  if (config_.search == SearchMode::kNovelty) {
+    if (assessment.behaviour.empty()) return Error{Describe(key) + ": novelty needs a behaviour"};
+    std::size_t length = state_.novelty_archive.empty() ? 0 : state_.novelty_archive[0].size();
+    for (const Individual& other : state_.population) {
+      if (other.fitness) length = other.behaviour.size();
+    }
+    if (length != 0 && assessment.behaviour.size() != length) {
+      return Error{Describe(key) + ": a behaviour of " +
+                   std::to_string(assessment.behaviour.size()) + " values, the others have " +
+                   std::to_string(length)};
+    }
+  }
+  individual.fitness = fitness;
+  individual.objective = assessment.objective;
+  individual.behaviour = assessment.behaviour;
+  individual.niche = assessment.niche;
   return ReportOutcome::kRecorded;
 }
 
@@ -266,7 +328,13 @@ Result<GenerationStats> Neat::Advance() {
 
   // The next generation, speciated by the threshold moved towards the target count.
   state_.innovations.StartGeneration();
-  std::vector<Individual> next = Reproduce(champion, stats);
+  std::vector<Individual> next;
+  if (config_.search == SearchMode::kMapElites) {
+    next = BreedFromGrid(stats);
+  } else {
+    const std::vector<double> score = SelectionScores(stats);
+    next = Reproduce(score, stats);
+  }
   state_.threshold = AdjustThreshold(state_.threshold, stats.species, config_);
   state_.population = std::move(next);
   ++state_.generation;
@@ -276,8 +344,60 @@ Result<GenerationStats> Neat::Advance() {
   return stats;
 }
 
-std::vector<Individual> Neat::Reproduce(std::size_t champion, GenerationStats& bred) {
+std::vector<double> Neat::SelectionScores(GenerationStats& stats) {
   const std::vector<Individual>& population = state_.population;
+  std::vector<double> objective;
+  objective.reserve(population.size());
+  for (const Individual& individual : population) objective.push_back(individual.objective);
+  if (config_.search != SearchMode::kNovelty) return objective;
+
+  std::vector<Behaviour> behaviours;
+  behaviours.reserve(population.size());
+  for (const Individual& individual : population) behaviours.push_back(individual.behaviour);
+  const std::vector<double> novelty =
+      Novelty(behaviours, state_.novelty_archive, config_.novelty.neighbours);
+  stats.novelty_threshold = state_.novelty_threshold;
+  std::uint32_t added = 0;
+  state_.novelty_threshold = GrowArchive(behaviours, novelty, state_.novelty_threshold,
+                                         config_.novelty, state_.novelty_archive, added);
+  stats.archive_size = static_cast<std::uint32_t>(state_.novelty_archive.size());
+  return NoveltyScores(novelty, objective, config_.novelty.fitness_weight);
+}
+
+std::vector<Individual> Neat::BreedFromGrid(GenerationStats& bred) {
+  const std::vector<Individual>& population = state_.population;
+  for (const Individual& individual : population) {
+    PlaceElite(state_.elites, Elite{CellOf(individual.niche, config_.map_elites), individual.genome,
+                                    *individual.fitness, individual.objective, individual.niche});
+  }
+  bred.archive_size = static_cast<std::uint32_t>(state_.elites.size());
+  bred.coverage = Coverage(state_.elites, config_.map_elites);
+  bred.qd_score = QdScore(state_.elites);
+
+  Rng& rng = state_.rng;
+  std::vector<Individual> next;
+  next.reserve(config_.population_size);
+  for (std::uint32_t i = 0; i < config_.population_size; ++i) {
+    Genome child = state_.elites[rng.Below(state_.elites.size())].genome;
+    MutateAsexual(child, state_.innovations, config_, rng);
+    child.id = state_.next_genome_id++;
+    next.push_back(Individual{.genome = std::move(child)});
+  }
+  bred.mutation_offspring = config_.population_size;
+
+  // Species only describe the population here; each is represented by one of its members.
+  std::map<std::uint32_t, std::vector<std::size_t>> members;
+  for (std::size_t i = 0; i < population.size(); ++i) members[population[i].species].push_back(i);
+  for (Species& species : state_.species) {
+    const std::vector<std::size_t>& list = members[species.id];
+    species.representative = population[list[rng.Below(list.size())]].genome;
+  }
+  return next;
+}
+
+std::vector<Individual> Neat::Reproduce(const std::vector<double>& score, GenerationStats& bred) {
+  const std::vector<Individual>& population = state_.population;
+  const std::size_t champion = Best(score);
   std::vector<Species>& species = state_.species;
   const std::uint32_t generation = state_.generation;
   Rng& rng = state_.rng;
@@ -290,24 +410,23 @@ std::vector<Individual> Neat::Reproduce(std::size_t champion, GenerationStats& b
     members[position.at(population[i].species)].push_back(i);
   }
   for (auto& list : members) {
-    std::stable_sort(list.begin(), list.end(), [&](std::size_t a, std::size_t b) {
-      return *population[a].fitness > *population[b].fitness;
-    });
+    std::stable_sort(list.begin(), list.end(),
+                     [&](std::size_t a, std::size_t b) { return score[a] > score[b]; });
   }
 
-  // Selection weights: fitness raised so that the lowest is not negative. A species of one
+  // Selection weights: scores raised so that the lowest is not negative. A species of one
   // draws its crossover mate from all of them.
   double lowest = 0.0;
-  for (const Individual& individual : population) lowest = std::min(lowest, *individual.fitness);
+  for (const double value : score) lowest = std::min(lowest, value);
   std::vector<double> raised(population.size());
-  for (std::size_t i = 0; i < population.size(); ++i) raised[i] = *population[i].fitness - lowest;
+  for (std::size_t i = 0; i < population.size(); ++i) raised[i] = score[i] - lowest;
 
   // Species progress, and the offspring each one is allotted by shared fitness.
   const std::size_t champion_species = position.at(population[champion].species);
   std::vector<std::vector<double>> member_fitness(species.size());
   std::vector<bool> eligible(species.size(), false);
   for (std::size_t s = 0; s < species.size(); ++s) {
-    for (std::size_t i : members[s]) member_fitness[s].push_back(*population[i].fitness);
+    for (std::size_t i : members[s]) member_fitness[s].push_back(score[i]);
     const double top = member_fitness[s].front();
     if (!species[s].best_fitness || top > *species[s].best_fitness) {
       species[s].best_fitness = top;
@@ -321,13 +440,15 @@ std::vector<Individual> Neat::Reproduce(std::size_t champion, GenerationStats& b
 
   std::vector<Individual> next;
   next.reserve(config_.population_size);
-  const auto breed = [&](const Individual& a, const Individual& b) {
+  const auto breed = [&](std::size_t first, std::size_t second) {
     // The fitter parent; between equals the smaller, then the first drawn.
-    const bool a_fitter = *a.fitness != *b.fitness
-                              ? *a.fitness > *b.fitness
-                              : a.genome.connections.size() <= b.genome.connections.size();
-    return a_fitter ? Crossover(a.genome, b.genome, config_.reenable_probability, rng)
-                    : Crossover(b.genome, a.genome, config_.reenable_probability, rng);
+    const Genome& a = population[first].genome;
+    const Genome& b = population[second].genome;
+    const bool a_fitter = score[first] != score[second]
+                              ? score[first] > score[second]
+                              : a.connections.size() <= b.connections.size();
+    return a_fitter ? Crossover(a, b, config_.reenable_probability, rng)
+                    : Crossover(b, a, config_.reenable_probability, rng);
   };
   for (std::size_t s = 0; s < species.size(); ++s) {
     const std::vector<std::size_t>& list = members[s];
@@ -339,7 +460,7 @@ std::vector<Individual> Neat::Reproduce(std::size_t champion, GenerationStats& b
     if (s == champion_species) elites = std::max(elites, 1U);
     elites = std::min({elites, count, static_cast<std::uint32_t>(list.size())});
     for (std::uint32_t e = 0; e < elites; ++e) {
-      next.push_back({population[list[e]].genome, 0, std::nullopt});
+      next.push_back(Individual{.genome = population[list[e]].genome});
     }
     bred.elites += elites;
 
@@ -349,8 +470,8 @@ std::vector<Individual> Neat::Reproduce(std::size_t champion, GenerationStats& b
         static_cast<std::size_t>(
             std::ceil(config_.survival_share * static_cast<double>(list.size()))),
         std::min<std::size_t>(2, list.size()), list.size());
-    const double cut = *population[list[pool_size - 1]].fitness;
-    while (pool_size < list.size() && *population[list[pool_size]].fitness == cut) ++pool_size;
+    const double cut = score[list[pool_size - 1]];
+    while (pool_size < list.size() && score[list[pool_size]] == cut) ++pool_size;
     std::vector<double> weight(pool_size);
     for (std::size_t p = 0; p < pool_size; ++p) weight[p] = raised[list[p]];
     for (std::uint32_t k = elites; k < count; ++k) {
@@ -358,10 +479,9 @@ std::vector<Individual> Neat::Reproduce(std::size_t champion, GenerationStats& b
       if (rng.Chance(config_.crossover_share)) {
         // Crossover of two different parents, without mutation.
         const std::size_t first = Select(weight, pool_size, rng);
-        const Individual& a = population[list[first]];
-        const Individual& b = pool_size >= 2 ? population[list[Select(weight, first, rng)]]
-                                             : population[Select(raised, list[first], rng)];
-        child = breed(a, b);
+        const std::size_t mate =
+            pool_size >= 2 ? list[Select(weight, first, rng)] : Select(raised, list[first], rng);
+        child = breed(list[first], mate);
         ++bred.crossover_offspring;
       } else {
         child = population[list[Select(weight, pool_size, rng)]].genome;
@@ -369,7 +489,7 @@ std::vector<Individual> Neat::Reproduce(std::size_t champion, GenerationStats& b
         ++bred.mutation_offspring;
       }
       child.id = state_.next_genome_id++;
-      next.push_back({std::move(child), 0, std::nullopt});
+      next.push_back(Individual{.genome = std::move(child)});
     }
   }
 

@@ -57,9 +57,12 @@ class Neat {
   // genome pointers hold until the next Advance.
   std::vector<Job> PendingJobs() const;
 
-  // Records the fitness of a job of the current generation. Fails on a job of a later
-  // generation or an unknown individual, a non-finite fitness, or a fitness other than the one
-  // already recorded for the job.
+  // Records the assessment of a job of the current generation. Fails on a job of a later
+  // generation or an unknown individual, a value that is not finite, a fitness other than the
+  // one already recorded for the job, or (under novelty search) a behaviour that is empty or of
+  // another length than the others'.
+  Result<ReportOutcome> Report(const JobKey& key, const Assessment& assessment);
+  // The same for a fitness alone: it is the objective, with no behaviour.
   Result<ReportOutcome> Report(const JobKey& key, double fitness);
 
   // Forgets the fitness recorded for a job of the current generation, so that the job is
@@ -71,14 +74,23 @@ class Neat {
   bool Complete() const;
 
   // Closes the current generation: records its statistics, then breeds and speciates the next
-  // generation, which becomes current. Fails, changing nothing, unless Complete().
+  // generation, which becomes current: by NEAT from each member's selection score (its
+  // objective, or its novelty), or under MAP-Elites from the grid the generation joined. Fails,
+  // changing nothing, unless Complete().
   Result<GenerationStats> Advance();
 
  private:
   Neat(const NeatConfig& config, RunState state) : config_(config), state_(std::move(state)) {}
 
-  // Breeds the next population from the evaluated current one, counting in `bred` how.
-  std::vector<Individual> Reproduce(std::size_t champion, GenerationStats& bred);
+  // What NEAT's selection maximises for each member: its objective, or under novelty search its
+  // novelty score, updating the archive and recording it in `stats`.
+  std::vector<double> SelectionScores(GenerationStats& stats);
+  // Breeds the next population from the evaluated current one by `score`, counting in `bred`
+  // how.
+  std::vector<Individual> Reproduce(const std::vector<double>& score, GenerationStats& bred);
+  // MAP-Elites: places the generation in the grid, then breeds each member of the next one by
+  // mutating an elite drawn uniformly.
+  std::vector<Individual> BreedFromGrid(GenerationStats& bred);
 
   NeatConfig config_;
   RunState state_;

@@ -2,6 +2,8 @@
 #include "master/neat/neat_config.h"
 
 #include <cmath>
+#include <string>
+#include <utility>
 
 namespace ribo {
 namespace {
@@ -44,6 +46,28 @@ Status ValidateNeatConfig(const NeatConfig& c) {
   if (!IsNonNegative(c.threshold_step)) return Error{"threshold_step must be >= 0"};
   if (c.target_species == 0) return Error{"target_species must be at least 1"};
   if (c.stagnation_generations == 0) return Error{"stagnation_generations must be at least 1"};
+  const NoveltyConfig& n = c.novelty;
+  if (n.neighbours == 0 || n.neighbours > kMaxNoveltyNeighbours) {
+    return Error{"novelty.neighbours must be in [1, " + std::to_string(kMaxNoveltyNeighbours) +
+                 "]"};
+  }
+  if (!IsPositive(n.initial_threshold_m)) return Error{"novelty.initial_threshold_m must be > 0"};
+  if (!(std::isfinite(n.threshold_raise) && n.threshold_raise >= 1.0)) {
+    return Error{"novelty.threshold_raise must be finite and >= 1"};
+  }
+  if (!(IsPositive(n.threshold_fall) && n.threshold_fall <= 1.0)) {
+    return Error{"novelty.threshold_fall must be in (0, 1]"};
+  }
+  if (!IsShare(n.fitness_weight)) return Error{"novelty.fitness_weight must be in [0, 1]"};
+  const MapElitesConfig& g = c.map_elites;
+  for (const auto& [bins, name] :
+       {std::pair{g.height_bins, "height_bins"}, std::pair{g.fold_bins, "fold_bins"}}) {
+    if (bins == 0 || bins > kMaxGridBins) {
+      return Error{std::string("map_elites.") + name + " must be in [1, " +
+                   std::to_string(kMaxGridBins) + "]"};
+    }
+  }
+  if (!IsPositive(g.max_height_ratio)) return Error{"map_elites.max_height_ratio must be > 0"};
   return Status::Ok();
 }
 

@@ -13,6 +13,44 @@ namespace ribo {
 // An input-sanity limit (a sweep file may ask for anything): far above any experiment.
 inline constexpr std::uint32_t kMaxInitialMutations = 1000;
 
+// What selection maximises (docs/model.md "Search beyond the paper").
+enum class SearchMode : std::uint8_t {
+  kObjective,  // The paper: by fitness.
+  kNovelty,    // By novelty of behaviour (Lehman and Stanley 2011).
+  kMapElites,  // Offspring of a grid of elites (Mouret and Clune 2015).
+};
+
+// Novelty: the mean distance of a behaviour to its `neighbours` nearest among the population and
+// the archive. Members more novel than the threshold join the archive; the threshold is
+// multiplied by threshold_raise when more than max_additions joined in a generation, by
+// threshold_fall when none did.
+struct NoveltyConfig {
+  std::uint32_t neighbours = 15;
+  double initial_threshold_m = 1.0;
+  std::uint32_t max_additions = 4;
+  double threshold_raise = 1.2;
+  double threshold_fall = 0.95;
+  // 0: novelty alone; above 0: (1 - w) * novelty rank + w * objective rank, ranks in [0, 1].
+  double fitness_weight = 0.0;
+
+  bool operator==(const NoveltyConfig&) const = default;
+};
+
+// MAP-Elites' grid: niche[0] (height over length) in height_bins up to max_height_ratio, niche[1]
+// (the share of segments that fold) in fold_bins over [0, 1]; values beyond the top in the last.
+struct MapElitesConfig {
+  std::uint32_t height_bins = 10;
+  double max_height_ratio = 1.0;
+  std::uint32_t fold_bins = 10;
+
+  std::uint32_t cells() const { return height_bins * fold_bins; }
+  bool operator==(const MapElitesConfig&) const = default;
+};
+
+// Sanity limits on what a sweep file may ask of the search modes.
+inline constexpr std::uint32_t kMaxNoveltyNeighbours = 1000;
+inline constexpr std::uint32_t kMaxGridBins = 1000;
+
 struct NeatConfig {
   std::uint32_t population_size = 100;
 
@@ -65,6 +103,13 @@ struct NeatConfig {
   // A species whose best fitness has not improved for this many generations gets no
   // offspring, unless it holds the generation's champion.
   std::uint32_t stagnation_generations = 15;
+
+  // Search beyond the paper; the reported fitness is the walk's score under every mode.
+  SearchMode search = SearchMode::kObjective;
+  NoveltyConfig novelty;
+  MapElitesConfig map_elites;
+  // A rejected design's selection score is minus the share of its part pairs that overlap.
+  bool graded_rejection = false;
 
   bool operator==(const NeatConfig&) const = default;
 };

@@ -1,6 +1,7 @@
 // NEAT schema <-> struct conversion, checked where bytes become values.
 #include "master/neat/neat_proto.h"
 
+#include <array>
 #include <string>
 #include <utility>
 
@@ -13,6 +14,16 @@ Result<Genome> GenomeFrom(const pb::Genome& message, const std::string& where) {
   Result<Genome> genome = GenomeFromProto(message);
   if (!genome) return genome.failure().Within(where + ": ");
   return genome;
+}
+
+// Two values, or none (the default, both 0).
+Result<std::array<double, 2>> NicheFrom(const google::protobuf::RepeatedField<double>& values,
+                                        const std::string& where) {
+  if (values.empty()) return std::array<double, 2>{};
+  if (values.size() != 2) {
+    return Error{where + ": niche has " + std::to_string(values.size()) + " values, not 2"};
+  }
+  return std::array<double, 2>{values[0], values[1]};
 }
 
 pb::GenerationStats StatsToProto(const GenerationStats& s) {
@@ -29,6 +40,12 @@ pb::GenerationStats StatsToProto(const GenerationStats& s) {
   m.set_elites(s.elites);
   m.set_crossover_offspring(s.crossover_offspring);
   m.set_mutation_offspring(s.mutation_offspring);
+  // The search modes' figures only where a mode made them, so that a paper run's checkpoint
+  // keeps its bytes.
+  if (s.archive_size != 0) m.set_archive_size(s.archive_size);
+  if (s.novelty_threshold != 0.0) m.set_novelty_threshold(s.novelty_threshold);
+  if (s.coverage != 0.0) m.set_coverage(s.coverage);
+  if (s.qd_score != 0.0) m.set_qd_score(s.qd_score);
   return m;
 }
 
@@ -46,6 +63,10 @@ GenerationStats StatsFromProto(const pb::GenerationStats& m) {
   s.elites = m.elites();
   s.crossover_offspring = m.crossover_offspring();
   s.mutation_offspring = m.mutation_offspring();
+  s.archive_size = m.archive_size();
+  s.novelty_threshold = m.novelty_threshold();
+  s.coverage = m.coverage();
+  s.qd_score = m.qd_score();
   return s;
 }
 
@@ -77,6 +98,30 @@ Result<NeatConfig> NeatConfigFromProto(const pb::NeatConfig& m) {
   config.min_threshold = m.min_threshold();
   config.target_species = m.target_species();
   config.stagnation_generations = m.stagnation_generations();
+  switch (m.search()) {
+    case pb::OBJECTIVE:
+      config.search = SearchMode::kObjective;
+      break;
+    case pb::NOVELTY:
+      config.search = SearchMode::kNovelty;
+      break;
+    case pb::MAP_ELITES:
+      config.search = SearchMode::kMapElites;
+      break;
+    default:
+      return Error{"neat.search must be OBJECTIVE, NOVELTY or MAP_ELITES"};
+  }
+  const pb::NoveltyConfig& novelty = m.novelty();
+  config.novelty.neighbours = novelty.neighbours();
+  config.novelty.initial_threshold_m = novelty.initial_threshold_m();
+  config.novelty.max_additions = novelty.max_additions();
+  config.novelty.threshold_raise = novelty.threshold_raise();
+  config.novelty.threshold_fall = novelty.threshold_fall();
+  config.novelty.fitness_weight = novelty.fitness_weight();
+  config.map_elites.height_bins = m.map_elites().height_bins();
+  config.map_elites.max_height_ratio = m.map_elites().max_height_ratio();
+  config.map_elites.fold_bins = m.map_elites().fold_bins();
+  config.graded_rejection = m.graded_rejection();
   if (Status problem = ValidateNeatConfig(config); !problem)
     return problem.failure().Within("neat.");
   return config;
@@ -108,6 +153,26 @@ pb::NeatConfig NeatConfigToProto(const NeatConfig& c) {
   m.set_min_threshold(c.min_threshold);
   m.set_target_species(c.target_species);
   m.set_stagnation_generations(c.stagnation_generations);
+  // The search fields only where they are not the paper's, so that a paper run's checkpoint
+  // keeps its bytes.
+  if (c.search == SearchMode::kNovelty) m.set_search(pb::NOVELTY);
+  if (c.search == SearchMode::kMapElites) m.set_search(pb::MAP_ELITES);
+  if (!(c.novelty == NoveltyConfig{})) {
+    pb::NoveltyConfig& novelty = *m.mutable_novelty();
+    novelty.set_neighbours(c.novelty.neighbours);
+    novelty.set_initial_threshold_m(c.novelty.initial_threshold_m);
+    novelty.set_max_additions(c.novelty.max_additions);
+    novelty.set_threshold_raise(c.novelty.threshold_raise);
+    novelty.set_threshold_fall(c.novelty.threshold_fall);
+    novelty.set_fitness_weight(c.novelty.fitness_weight);
+  }
+  if (!(c.map_elites == MapElitesConfig{})) {
+    pb::MapElitesConfig& grid = *m.mutable_map_elites();
+    grid.set_height_bins(c.map_elites.height_bins);
+    grid.set_max_height_ratio(c.map_elites.max_height_ratio);
+    grid.set_fold_bins(c.map_elites.fold_bins);
+  }
+  if (c.graded_rejection) m.set_graded_rejection(true);
   return m;
 }
 
@@ -127,7 +192,12 @@ void SaveRun(const Neat& run, pb::RunState* out_state) {
     pb::Individual* out = m.add_population();
     GenomeToProto(individual.genome, out->mutable_genome());
     out->set_species(individual.species);
-    if (individual.fitness) out->set_fitness(*individual.fitness);
+    if (!individual.fitness) continue;
+    out->set_fitness(*individual.fitness);
+    if (individual.objective != *individual.fitness) out->set_objective(individual.objective);
+    for (const double value : individual.behaviour) out->add_behaviour(value);
+    if (individual.niche != std::array<double, 2>{})
+      out->mutable_niche()->Add(individual.niche.begin(), individual.niche.end());
   }
   for (const Species& species : s.species) {
     pb::Species* out = m.add_species();
@@ -161,6 +231,18 @@ void SaveRun(const Neat& run, pb::RunState* out_state) {
     m.set_best_fitness(s.best_fitness);
   }
   for (const GenerationStats& stats : s.history) *m.add_history() = StatsToProto(stats);
+  for (const std::vector<double>& behaviour : s.novelty_archive) {
+    m.add_novelty_archive()->mutable_behaviour()->Add(behaviour.begin(), behaviour.end());
+  }
+  if (s.novelty_threshold != 0.0) m.set_novelty_threshold(s.novelty_threshold);
+  for (const Elite& elite : s.elites) {
+    pb::Elite* out = m.add_elites();
+    out->set_cell(elite.cell);
+    GenomeToProto(elite.genome, out->mutable_genome());
+    out->set_fitness(elite.fitness);
+    out->set_objective(elite.objective);
+    out->mutable_niche()->Add(elite.niche.begin(), elite.niche.end());
+  }
 }
 
 Result<Neat> RestoreRun(const pb::RunState& m) {
@@ -173,8 +255,16 @@ Result<Neat> RestoreRun(const pb::RunState& m) {
     const pb::Individual& in = m.population(i);
     Result<Genome> genome = GenomeFrom(in.genome(), "run state: population " + std::to_string(i));
     if (!genome) return genome.failure();
-    Individual individual{std::move(genome).value(), in.species(), std::nullopt};
-    if (in.has_fitness()) individual.fitness = in.fitness();
+    Individual individual{.genome = std::move(genome).value(), .species = in.species()};
+    if (in.has_fitness()) {
+      individual.fitness = in.fitness();
+      individual.objective = in.has_objective() ? in.objective() : in.fitness();
+      individual.behaviour.assign(in.behaviour().begin(), in.behaviour().end());
+      Result<std::array<double, 2>> niche =
+          NicheFrom(in.niche(), "run state: population " + std::to_string(i));
+      if (!niche) return niche.failure();
+      individual.niche = *niche;
+    }
     s.population.push_back(std::move(individual));
   }
   for (const pb::Species& in : m.species()) {
@@ -213,6 +303,19 @@ Result<Neat> RestoreRun(const pb::RunState& m) {
     s.best_fitness = m.best_fitness();
   }
   for (const pb::GenerationStats& stats : m.history()) s.history.push_back(StatsFromProto(stats));
+  for (const pb::ArchivedBehaviour& in : m.novelty_archive()) {
+    s.novelty_archive.emplace_back(in.behaviour().begin(), in.behaviour().end());
+  }
+  s.novelty_threshold = m.novelty_threshold();
+  for (const pb::Elite& in : m.elites()) {
+    const std::string where = "run state: elite of cell " + std::to_string(in.cell());
+    Result<Genome> genome = GenomeFrom(in.genome(), where);
+    if (!genome) return genome.failure();
+    Result<std::array<double, 2>> niche = NicheFrom(in.niche(), where);
+    if (!niche) return niche.failure();
+    s.elites.push_back(
+        {in.cell(), std::move(genome).value(), in.fitness(), in.objective(), *niche});
+  }
   return Neat::Restore(*config, std::move(s));
 }
 

@@ -2,6 +2,7 @@
 // counters, random generator, history). With the NeatConfig it determines the rest of the run.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -12,12 +13,37 @@
 
 namespace ribo {
 
+// What an evaluation tells the run of an individual (NeatConfig::search).
+struct Assessment {
+  double fitness = 0.0;           // The score the run reports: best, mean, the run's best robot.
+  double objective = 0.0;         // What objective selection maximises: the fitness, or lower.
+  std::vector<double> behaviour;  // Novelty's descriptor: the same length for every member.
+  std::array<double, 2> niche{};  // MAP-Elites' two descriptors.
+
+  bool operator==(const Assessment&) const = default;
+};
+
 struct Individual {
   Genome genome;
-  std::uint32_t species = 0;      // Species id.
-  std::optional<double> fitness;  // Absent until its evaluation is reported.
+  std::uint32_t species = 0;        // Species id.
+  std::optional<double> fitness{};  // Absent until its evaluation is reported.
+  // The rest of its Assessment, meaningful once the fitness is in.
+  double objective = 0.0;
+  std::vector<double> behaviour{};
+  std::array<double, 2> niche{};
 
   bool operator==(const Individual&) const = default;
+};
+
+// A MAP-Elites grid's occupant: the design of best objective found in its cell.
+struct Elite {
+  std::uint32_t cell = 0;
+  Genome genome{};
+  double fitness = 0.0;
+  double objective = 0.0;
+  std::array<double, 2> niche{};
+
+  bool operator==(const Elite&) const = default;
 };
 
 struct Species {
@@ -44,6 +70,12 @@ struct GenerationStats {
   std::uint32_t elites = 0;               // Copied unchanged.
   std::uint32_t crossover_offspring = 0;  // Crossover without mutation.
   std::uint32_t mutation_offspring = 0;   // A copy of one parent, mutated.
+  // Search beyond the paper, after this generation: the archive's size (novelty: behaviours;
+  // MAP-Elites: occupied cells), novelty's threshold, the grid's coverage and QD-score.
+  std::uint32_t archive_size = 0;
+  double novelty_threshold = 0.0;
+  double coverage = 0.0;
+  double qd_score = 0.0;
 
   bool operator==(const GenerationStats&) const = default;
 };
@@ -61,6 +93,10 @@ struct RunState {
   std::optional<Genome> best_genome;  // The fittest genome of the run so far.
   double best_fitness = 0.0;          // Its fitness; meaningful when best_genome is set.
   std::vector<GenerationStats> history;
+  // Novelty search: the archive of behaviours and the novelty it takes to join it.
+  std::vector<std::vector<double>> novelty_archive;
+  double novelty_threshold = 0.0;
+  std::vector<Elite> elites;  // MAP-Elites: the grid's occupants in cell order.
 
   bool operator==(const RunState&) const = default;
 };

@@ -6,13 +6,19 @@
 #include "common/proto/convert.h"
 #include "common/ribbon/seed_genome.h"
 #include "master/neat/neat_proto.h"
+#include "master/sweep/assess_outcome.h"
 
 namespace ribo {
 
 namespace pb = ::ribo::v1;
 
-RunDriver::RunDriver(Neat neat, std::uint32_t generations, std::uint64_t seed)
-    : neat_(std::move(neat)), generations_(generations), seed_(seed) {
+RunDriver::RunDriver(Neat neat, const TreatmentPlan& treatment, std::uint32_t generations,
+                     std::uint64_t seed)
+    : neat_(std::move(neat)),
+      layout_(treatment.layout),
+      folding_(treatment.folding),
+      generations_(generations),
+      seed_(seed) {
   BeginGeneration();
 }
 
@@ -22,7 +28,7 @@ Result<RunDriver> RunDriver::Start(const TreatmentPlan& treatment, std::uint32_t
       RibbonSeedGenome(treatment.layout.variable.has_value(), 0.0, treatment.controller);
   Result<Neat> neat = Neat::Start(treatment.neat, seed_genome, seed);
   if (!neat) return neat.failure();
-  return RunDriver(std::move(neat).value(), generations, seed);
+  return RunDriver(std::move(neat).value(), treatment, generations, seed);
 }
 
 Result<RunDriver> RunDriver::Restore(const TreatmentPlan& treatment, std::uint32_t generations,
@@ -32,7 +38,7 @@ Result<RunDriver> RunDriver::Restore(const TreatmentPlan& treatment, std::uint32
   if (!(neat->config() == treatment.neat)) {
     return Error{"the checkpoint's NEAT settings differ from the sweep file's"};
   }
-  RunDriver driver(std::move(neat).value(), generations, checkpoint.seed());
+  RunDriver driver(std::move(neat).value(), treatment, generations, checkpoint.seed());
   driver.records_.assign(checkpoint.generations().begin(), checkpoint.generations().end());
   // By the generations done, not the checkpoint's flag: a sweep extended to more generations
   // (`resume --generations`) continues its finished runs.
@@ -66,7 +72,8 @@ Result<bool> RunDriver::Report(const JobKey& key, const JobOutcome& outcome) {
       outcomes_[key.individual].has_value()) {
     return false;
   }
-  Result<ReportOutcome> reported = neat_.Report(key, outcome.fitness);
+  Result<ReportOutcome> reported =
+      neat_.Report(key, AssessOutcome(outcome, layout_, folding_, neat_.config()));
   if (!reported) return reported.failure();
   outcomes_[key.individual] = outcome;
   if (!neat_.Complete()) return false;
@@ -111,6 +118,11 @@ Status RunDriver::CompleteGeneration() {
   record.set_best_hidden_nodes(stats->champion_hidden_nodes);
   record.set_best_connections(stats->champion_enabled_connections);
   record.set_best_segments(outcomes_[champion]->segments);
+  if (stats->archive_size != 0) record.set_archive_size(stats->archive_size);
+  if (neat_.config().search == SearchMode::kMapElites) {
+    record.set_coverage(stats->coverage);
+    record.set_qd_score(stats->qd_score);
+  }
   records_.push_back(record);
 
   if (!best_ || outcomes_[champion]->fitness > best_fitness_) {

@@ -3,6 +3,7 @@
 // and checkpoints. Pure: no I/O, no clock.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -21,6 +22,8 @@ struct JobOutcome {
   std::uint32_t segments = 0;
   std::uint32_t motors = 0;
   std::string fold_pattern;
+  // The centre of mass's horizontal displacement over the walk (x, y) for OK; 0 otherwise. m.
+  std::array<double, 2> displacement{};
 
   bool operator==(const JobOutcome&) const = default;
 };
@@ -56,11 +59,14 @@ class RunDriver {
                   ::ribo::v1::RunCheckpoint* out) const;
 
  private:
-  RunDriver(Neat neat, std::uint32_t generations, std::uint64_t seed);
+  RunDriver(Neat neat, const TreatmentPlan& treatment, std::uint32_t generations,
+            std::uint64_t seed);
   void BeginGeneration();
   Status CompleteGeneration();
 
   Neat neat_;
+  RibbonLayout layout_;  // The treatment's, to fold outcomes' patterns for their assessment.
+  FoldingConfig folding_;
   std::uint32_t generations_;
   std::uint64_t seed_;
   bool finished_ = false;

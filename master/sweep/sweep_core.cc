@@ -178,6 +178,12 @@ Status SweepCore::Implausible(const pb::EvaluationResult& result, const std::str
         return Error{"fitness " + std::to_string(result.fitness()) +
                      " is impossible (|F| <= " + std::to_string(bound) + ")"};
       }
+      for (const pb::Vec3* com : {&result.start_center_of_mass(), &result.end_center_of_mass()}) {
+        for (const double coordinate : {com->x(), com->y(), com->z()}) {
+          if (!(std::fabs(coordinate) <= bound))
+            return Error{"a centre of mass beyond the instability limit"};
+        }
+      }
       break;
     }
     case pb::FOLD_COLLISION:
@@ -272,6 +278,10 @@ Result<ResultVerdict> SweepCore::Accept(const pb::EvaluationResult& result,
   pending_.erase(pending);
   JobOutcome outcome{result.status(), result.status() == pb::OK ? result.fitness() : 0.0,
                      result.segments(), result.motors(), pattern};
+  if (result.status() == pb::OK) {
+    outcome.displacement = {result.end_center_of_mass().x() - result.start_center_of_mass().x(),
+                            result.end_center_of_mass().y() - result.start_center_of_mass().y()};
+  }
   const std::uint32_t t = plan_.runs[run].treatment;
   if (std::isfinite(result.compute_time_s())) generation_compute_[run] += result.compute_time_s();
   const std::string unverified_worker = origin.verified ? std::string() : origin.worker;

@@ -170,15 +170,23 @@ Result<SweepOnDisk> ReadSweepDir(const std::string& dir) {
 }
 
 std::string RunCsv(const pb::RunCheckpoint& checkpoint) {
+  // The search modes beyond the paper add their archive's columns; the paper's has none.
+  const pb::Search search = checkpoint.neat().config().search();
   std::string csv =
       "generation,evaluations,best_fitness,mean_fitness,species,fold_collision_share,"
-      "best_hidden_nodes,best_connections,best_segments\n";
+      "best_hidden_nodes,best_connections,best_segments";
+  if (search == pb::NOVELTY) csv += ",archive_size";
+  if (search == pb::MAP_ELITES) csv += ",archive_size,coverage,qd_score";
+  csv += "\n";
   for (const pb::GenerationRecord& r : checkpoint.generations()) {
     csv += std::to_string(r.generation()) + "," + std::to_string(r.evaluations()) + "," +
            Number(r.best_fitness()) + "," + Number(r.mean_fitness()) + "," +
            std::to_string(r.species()) + "," + Number(r.fold_collision_share()) + "," +
            std::to_string(r.best_hidden_nodes()) + "," + std::to_string(r.best_connections()) +
-           "," + std::to_string(r.best_segments()) + "\n";
+           "," + std::to_string(r.best_segments());
+    if (search != pb::OBJECTIVE) csv += "," + std::to_string(r.archive_size());
+    if (search == pb::MAP_ELITES) csv += "," + Number(r.coverage()) + "," + Number(r.qd_score());
+    csv += "\n";
   }
   return csv;
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 
 #include "common/ribbon/box_overlap.h"
 #include "tests/common/test_patterns.h"
@@ -110,6 +111,53 @@ TEST(FoldCollision, ReportsTheFirstOverlapInPrintOrder) {
     }
   }
   EXPECT_TRUE(BoxesOverlap(box(collision->first), box(collision->second), 0.001));
+}
+
+// The share of part pairs two or more apart with an overlapping segment pair, box by box.
+double BruteForceShare(const FoldedRibbon& ribbon) {
+  const std::uint32_t k = ribbon.motor_spacing;
+  const auto box = [&](std::uint32_t s) {
+    return OrientedBox{ribbon.segments[s].center, ribbon.segments[s].axes, ribbon.half_extents};
+  };
+  int pairs = 0;
+  int overlapping = 0;
+  for (std::uint32_t b = 2; b < ribbon.num_parts(); ++b) {
+    for (std::uint32_t a = 0; a + 2 <= b; ++a) {
+      ++pairs;
+      bool any = false;
+      for (std::uint32_t i = a * k; i < (a + 1) * k && !any; ++i) {
+        for (std::uint32_t j = b * k; j < (b + 1) * k && !any; ++j) {
+          any = BoxesOverlap(box(i), box(j), 0.001);
+        }
+      }
+      overlapping += any ? 1 : 0;
+    }
+  }
+  return static_cast<double>(overlapping) / pairs;
+}
+
+TEST(OverlappingPartShare, IsZeroForALegalDesignAndWithFewerThanThreeParts) {
+  EXPECT_EQ(OverlappingPartShare(Fold(std::string(300, '.'), 10), 0.001), 0.0);
+  // Parts 0 and 1 overlap, but neighbours may.
+  EXPECT_EQ(OverlappingPartShare(Fold(testing::CrossingPattern(), 30), 0.001), 0.0);
+}
+
+TEST(OverlappingPartShare, CountsThePartPairsTheRuleChecks) {
+  // Six parts: ten pairs two or more apart, of which the crossing makes some overlap.
+  const FoldedRibbon crossing = Fold(testing::CrossingPattern(), 10);
+  const double share = OverlappingPartShare(crossing, 0.001);
+  EXPECT_GT(share, 0.0);
+  EXPECT_EQ(share, BruteForceShare(crossing));
+  EXPECT_EQ(share * 10, std::round(share * 10));
+
+  // A spiral overlaps itself all along: most of its 55 pairs.
+  std::string text(60, '.');
+  for (int p = 1; p < 60; ++p) {
+    if (p % 5 != 0) text[p] = 'L';
+  }
+  const FoldedRibbon spiral = Fold(text, 5);
+  EXPECT_EQ(OverlappingPartShare(spiral, 0.001), BruteForceShare(spiral));
+  EXPECT_GT(OverlappingPartShare(spiral, 0.001), share);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 # Tests of master/ (NEAT and the sweep dispatcher).
 ribo_add_test(neat_core_test LABEL unit
-  SOURCES crossover_test.cc mutation_test.cc neat_test.cc speciation_test.cc
+  SOURCES crossover_test.cc mutation_test.cc neat_test.cc search_test.cc speciation_test.cc
   LIBS ribo_neat ribo_domains)
 ribo_add_test(neat_proto_test LABEL unit
   SOURCES neat_proto_test.cc
@@ -10,6 +10,7 @@ ribo_add_test(domains_test LABEL unit
   LIBS ribo_domains)
 ribo_add_test(sweep_core_test LABEL unit
   SOURCES sweep_plan_test.cc sweep_core_test.cc outcome_cache_test.cc sweep_progress_test.cc
+          assess_outcome_test.cc
   LIBS ribo_sweep_core ribo_worker_job)
 ribo_add_test(dispatcher_test LABEL integration
   SOURCES dispatcher_test.cc

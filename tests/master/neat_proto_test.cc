@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "master/domains/xor.h"
@@ -101,6 +102,101 @@ TEST(RunStateProto, SavesAGenerationHalfEvaluated) {
     ASSERT_TRUE(EvaluateGeneration(restored.value(), XorFitness).ok());
   }
   EXPECT_EQ(restored->state(), uninterrupted.state());
+}
+
+// XOR's fitness, a behaviour and a niche from the genome: what the search modes need.
+Result<Assessment> XorAssessment(const Genome& genome) {
+  const Result<double> fitness = XorFitness(genome);
+  if (!fitness) return fitness.failure();
+  double weights = 0.0;
+  for (const ConnectionGene& gene : genome.connections) weights += std::fabs(gene.weight);
+  return Assessment{*fitness,
+                    *fitness - weights,
+                    {weights, static_cast<double>(genome.connections.size())},
+                    {std::fmod(weights, 1.0), static_cast<double>(genome.nodes.size()) / 20.0}};
+}
+
+class SearchModeProto : public ::testing::TestWithParam<SearchMode> {};
+
+TEST_P(SearchModeProto, ARestoredRunContinuesExactly) {
+  NeatConfig config;
+  config.population_size = 30;
+  config.search = GetParam();
+  config.graded_rejection = true;
+  config.novelty.initial_threshold_m = 0.3;
+  config.map_elites.fold_bins = 7;
+  Neat uninterrupted = Neat::Start(config, XorSeedGenome(), 24).value();
+  Neat interrupted = Neat::Start(config, XorSeedGenome(), 24).value();
+  for (int g = 0; g < 5; ++g) {
+    ASSERT_TRUE(AssessGeneration(uninterrupted, XorAssessment).ok());
+    ASSERT_TRUE(AssessGeneration(interrupted, XorAssessment).ok());
+  }
+  // Stopped half way through a generation, with the archive or grid saved too.
+  const std::vector<Job> jobs = interrupted.PendingJobs();
+  for (std::size_t i = 0; i < jobs.size(); i += 2) {
+    ASSERT_TRUE(interrupted.Report(jobs[i].key, XorAssessment(*jobs[i].genome).value()).ok());
+  }
+  Result<Neat> restored = SaveAndRestore(interrupted);
+  ASSERT_TRUE(restored.ok()) << restored.error();
+  EXPECT_EQ(restored->state(), interrupted.state());
+  EXPECT_EQ(restored->config(), config);
+  for (int g = 0; g < 5; ++g) {
+    ASSERT_TRUE(AssessGeneration(uninterrupted, XorAssessment).ok());
+    ASSERT_TRUE(AssessGeneration(restored.value(), XorAssessment).ok());
+  }
+  EXPECT_EQ(restored->state(), uninterrupted.state());
+  EXPECT_EQ(SaveRun(*restored).SerializeAsString(), SaveRun(uninterrupted).SerializeAsString());
+  if (GetParam() == SearchMode::kNovelty) {
+    EXPECT_FALSE(restored->state().novelty_archive.empty());
+  }
+  if (GetParam() == SearchMode::kMapElites) {
+    EXPECT_FALSE(restored->state().elites.empty());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryMode, SearchModeProto,
+                         ::testing::Values(SearchMode::kObjective, SearchMode::kNovelty,
+                                           SearchMode::kMapElites));
+
+TEST(RunStateProto, APaperRunSavesNoSearchField) {
+  const Neat run = Neat::Start(NeatConfig{}, XorSeedGenome(), 25).value();
+  const pb::RunState saved = SaveRun(run);
+  EXPECT_FALSE(saved.config().has_search());
+  EXPECT_FALSE(saved.config().has_novelty());
+  EXPECT_FALSE(saved.config().has_map_elites());
+  EXPECT_FALSE(saved.config().has_graded_rejection());
+  EXPECT_FALSE(saved.has_novelty_threshold());
+}
+
+TEST(RunStateProto, RefusesABadArchiveOrGrid) {
+  NeatConfig config;
+  config.population_size = 20;
+  config.search = SearchMode::kMapElites;
+  Neat grid_run = Neat::Start(config, XorSeedGenome(), 26).value();
+  ASSERT_TRUE(AssessGeneration(grid_run, XorAssessment).ok());
+  const pb::RunState grid = SaveRun(grid_run);
+  ASSERT_GE(grid.elites_size(), 2);
+  pb::RunState outside = grid;
+  outside.mutable_elites(0)->set_cell(config.map_elites.cells());
+  EXPECT_FALSE(RestoreRun(outside).ok());
+  pb::RunState unordered = grid;
+  unordered.mutable_elites()->SwapElements(0, 1);
+  EXPECT_FALSE(RestoreRun(unordered).ok());
+  pb::RunState three = grid;
+  three.mutable_elites(0)->add_niche(1.0);
+  EXPECT_FALSE(RestoreRun(three).ok());
+
+  config.search = SearchMode::kNovelty;
+  Neat novelty_run = Neat::Start(config, XorSeedGenome(), 26).value();
+  for (int g = 0; g < 3; ++g) ASSERT_TRUE(AssessGeneration(novelty_run, XorAssessment).ok());
+  const pb::RunState novelty = SaveRun(novelty_run);
+  ASSERT_GE(novelty.novelty_archive_size(), 2);
+  pb::RunState ragged = novelty;
+  ragged.mutable_novelty_archive(1)->add_behaviour(1.0);
+  EXPECT_FALSE(RestoreRun(ragged).ok());
+  pb::RunState no_threshold = novelty;
+  no_threshold.clear_novelty_threshold();
+  EXPECT_FALSE(RestoreRun(no_threshold).ok());
 }
 
 TEST(RunStateProto, RefusesAnInconsistentState) {

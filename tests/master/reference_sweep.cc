@@ -27,6 +27,10 @@ treatment { name: "e" ribbon { segments: 60 motor_spacing: 15 }
             simulation { terrain: ROUGH task: DIRECTED } runs: 1 }
 treatment { name: "f" ribbon { segments: 60 motor_spacing: 15 } simulation { terrain: STEPS }
             runs: 1 }
+treatment { name: "g" ribbon { segments: 60 motor_spacing: 10 }
+            neat { search: NOVELTY graded_rejection: true } runs: 1 }
+treatment { name: "h" ribbon { segments: 60 motor_spacing: 10 } neat { search: MAP_ELITES }
+            runs: 1 }
 )";
 
 std::map<std::string, std::string> ResultFiles(const std::string& dir) {

@@ -62,7 +62,8 @@ TEST(CompatibilityDistance, NormalisesByTheLargerGenomeFromTheGivenSizeWhenAsked
 
 std::vector<Individual> PopulationOf(const std::vector<Genome>& genomes) {
   std::vector<Individual> population;
-  for (const Genome& genome : genomes) population.push_back({genome, 99, std::nullopt});
+  for (const Genome& genome : genomes)
+    population.push_back(Individual{.genome = genome, .species = 99});
   return population;
 }
 

@@ -129,6 +129,48 @@ TEST(SweepCore, ResumingFromCheckpointsGivesTheSameSweep) {
   EXPECT_EQ(resumed, reference);
 }
 
+// The search modes beyond the paper on a ribbon whose designs often collide.
+constexpr char kSearchSweep[] = R"(
+generations: 4
+runs_per_treatment: 1
+defaults { simulation { steps: 60 } neat { population_size: 10 } ribbon { segments: 60
+           motor_spacing: 10 } }
+treatment { name: "novelty" neat { search: NOVELTY graded_rejection: true
+                                   novelty { initial_threshold_m: 0.5 } } }
+treatment { name: "grid" neat { search: MAP_ELITES map_elites { fold_bins: 5 } } }
+treatment { name: "graded" neat { graded_rejection: true } }
+)";
+
+TEST(SweepCore, SearchModesGiveTheSameSweepWhateverTheCacheOrderOrStops) {
+  Result<SweepPlan> plan = ParseSweep(kSearchSweep, "test");
+  ASSERT_TRUE(plan.ok()) << plan.error();
+  const auto reference = RunToEnd(*plan, SweepOptions{}, 0);
+  ASSERT_EQ(reference.size(), 3u);
+  SweepOptions no_cache;
+  no_cache.cache = false;
+  EXPECT_EQ(RunToEnd(*plan, no_cache, 77), reference);
+  std::map<std::uint32_t, pb::RunCheckpoint> saved;
+  (void)RunToEnd(*plan, SweepOptions{}, 8, {}, &saved, 5);
+  auto resumed = RunToEnd(*plan, SweepOptions{}, 9, saved);
+  for (const auto& [run, checkpoint] : saved) {
+    if (checkpoint.finished()) resumed[run] = checkpoint.SerializeAsString();
+  }
+  EXPECT_EQ(resumed, reference);
+
+  pb::RunCheckpoint novelty, grid;
+  ASSERT_TRUE(novelty.ParseFromString(reference.at(0)));
+  ASSERT_TRUE(grid.ParseFromString(reference.at(1)));
+  EXPECT_GT(novelty.neat().novelty_archive_size(), 0);
+  EXPECT_EQ(novelty.neat().novelty_archive(0).behaviour_size(), 8);
+  EXPECT_EQ(novelty.generations(3).archive_size(),
+            static_cast<std::uint32_t>(novelty.neat().novelty_archive_size()));
+  EXPECT_GT(grid.neat().elites_size(), 1);
+  EXPECT_EQ(grid.generations(3).archive_size(),
+            static_cast<std::uint32_t>(grid.neat().elites_size()));
+  EXPECT_DOUBLE_EQ(grid.generations(3).coverage(), grid.neat().elites_size() / 50.0);
+  EXPECT_TRUE(grid.generations(3).has_qd_score());
+}
+
 TEST(SweepCore, ImpossibleResultsAreRefusedAndTheOutcomeIsThatOfHonestWorkers) {
   const SweepPlan plan = Plan();
   const auto reference = RunToEnd(plan, SweepOptions{}, 0);
