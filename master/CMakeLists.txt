@@ -37,6 +37,13 @@ add_library(ribo_sweep_core STATIC
 target_link_libraries(ribo_sweep_core PUBLIC ribo_neat_proto ribo_common_proto ribo_envelope
   PRIVATE ribo_warnings)
 
+# The master's protocol as a pure state machine (bytes and time in, actions out), with the
+# rules of verification and quarantine.
+add_library(ribo_dispatcher_core STATIC
+  cluster/dispatcher_core.cc
+  cluster/verification.cc)
+target_link_libraries(ribo_dispatcher_core PUBLIC ribo_envelope PRIVATE ribo_warnings)
+
 # The shells: the dispatcher socket, local workers, the sweep directory, the main loop.
 add_library(ribo_sweep STATIC
   cluster/dispatcher.cc
@@ -46,7 +53,8 @@ add_library(ribo_sweep STATIC
   sweep/progress_line.cc
   sweep/run_sweep.cc
   sweep/sweep_dir.cc)
-target_link_libraries(ribo_sweep PUBLIC ribo_sweep_core ribo_envelope ribo_curve cppzmq spdlog::spdlog
+target_link_libraries(ribo_sweep PUBLIC ribo_sweep_core ribo_dispatcher_core ribo_envelope ribo_curve
+  cppzmq spdlog::spdlog
   PRIVATE ribo_beside_executable ribo_warnings)
 
 # The report of a sweep: its numbers (pure), figures as gnuplot scripts (pure), the page (pure),

@@ -4,6 +4,8 @@
 - common/ includes nothing of master/ or worker/; its pure core (cppn, ribbon, sim, util)
   includes neither the schema nor a third-party transport.
 - master/ includes nothing of worker/, and worker/ nothing of master/.
+- The protocol's pure state machines (the dispatcher's core and its verification rules, the
+  worker's session) include neither a socket library nor spdlog.
 - Only worker/sim/ includes ODE, and ribo-master is not linked against libode.
 
 Usage: layers_test.py SOURCE_DIR BINARY_DIR
@@ -29,6 +31,10 @@ FORBIDDEN = [
     ("common/ribbon/", ("ribo/v1/", "common/proto/", "common/net/", "zmq", "spdlog/", "google/")),
     ("common/sim/", ("ribo/v1/", "common/proto/", "common/net/", "zmq", "spdlog/", "google/")),
     ("common/util/", ("ribo/v1/", "common/proto/", "common/net/", "zmq", "spdlog/", "google/")),
+    # The protocol's pure state machines; their shells own the sockets and the log.
+    ("master/cluster/dispatcher_core.", ("zmq", "spdlog/", "common/cli/write_log")),
+    ("master/cluster/verification.", ("zmq", "spdlog/", "common/cli/write_log")),
+    ("worker/serve/session.", ("zmq", "spdlog/", "common/cli/write_log")),
 ]
 ODE_ALLOWED = ("worker/sim/",)
 

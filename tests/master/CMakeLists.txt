@@ -12,6 +12,9 @@ ribo_add_test(sweep_core_test LABEL unit
   SOURCES sweep_plan_test.cc sweep_core_test.cc outcome_cache_test.cc sweep_progress_test.cc
           assess_outcome_test.cc
   LIBS ribo_sweep_core ribo_worker_job)
+ribo_add_test(dispatcher_core_test LABEL unit
+  SOURCES dispatcher_core_test.cc verification_test.cc
+  LIBS ribo_dispatcher_core)
 ribo_add_test(dispatcher_test LABEL integration
   SOURCES dispatcher_test.cc
   LIBS ribo_sweep)

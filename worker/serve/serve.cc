@@ -14,6 +14,7 @@
 #include <thread>
 #include <zmq.hpp>
 
+#include "common/cli/write_log.h"
 #include "common/net/envelope.h"
 #include "worker/serve/evaluator_thread.h"
 #include "worker/serve/session.h"
@@ -87,19 +88,7 @@ class Connection {
 // `actions`.
 void Apply(const SessionActions& actions, WorkerSession& session, Connection& connection,
            EvaluatorThread& evaluator) {
-  for (const LogLine& line : actions.log) {
-    switch (line.level) {
-      case LogLevel::kInfo:
-        spdlog::info("{}", line.text);
-        break;
-      case LogLevel::kWarn:
-        spdlog::warn("{}", line.text);
-        break;
-      case LogLevel::kError:
-        spdlog::error("{}", line.text);
-        break;
-    }
-  }
+  WriteLog(actions.log);
   if (actions.clear_queue) {
     if (const std::size_t dropped = evaluator.ClearQueue(); dropped > 0) {
       spdlog::info("dropped {} queued jobs", dropped);

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/util/log_limiter.h"
+#include "common/util/log_line.h"
 #include "ribo/v1/protocol.pb.h"
 #include "ribo/v1/ribo.pb.h"
 
@@ -33,14 +34,6 @@ struct SessionConfig {
   std::string curve_public_key;
   std::string host;
   std::uint32_t pid = 0;
-};
-
-enum class LogLevel : std::uint8_t { kInfo, kWarn, kError };
-
-struct LogLine {
-  LogLevel level;
-  std::string text;
-  bool operator==(const LogLine&) const = default;
 };
 
 // What the shell is to do, in this order: log, clear the queue, send, evaluate, then reconnect
