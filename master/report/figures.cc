@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -246,6 +248,48 @@ FigureScript LengthsChart(const pb::Report& report) {
               "set xlabel 'segments of the best robot'\nset ylabel 'runs'\nset yrange [0:*]\nset "
               "key noenhanced\n" +
               plot + "\n"};
+}
+
+// A per-generation series of each run of a search mode, as the report keeps it.
+using RunSeries = std::function<std::vector<double>(const pb::RunResult&)>;
+
+// Treatments whose runs have the series: its mean over the runs per generation, one line each.
+FigureScript SearchChart(const pb::Report& report, const std::string& name,
+                         const std::string& title, const std::string& ylabel,
+                         const RunSeries& series) {
+  std::string data;
+  std::string plot = "plot ";
+  int index = 0;
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    std::vector<std::vector<double>> runs;
+    std::size_t generations = std::numeric_limits<std::size_t>::max();
+    for (const pb::RunResult& run : t.runs()) {
+      runs.push_back(series(run));
+      generations = std::min(generations, runs.back().size());
+    }
+    if (runs.empty() || generations == 0) continue;
+    const std::string block = "$search" + std::to_string(index);
+    data += block + " << EOD\n";
+    for (std::size_t g = 0; g < generations; ++g) {
+      double sum = 0.0;
+      for (const std::vector<double>& run : runs) sum += run[g];
+      data += std::to_string(g) + " " + Number(sum / static_cast<double>(runs.size())) + "\n";
+    }
+    data += "EOD\n";
+    if (index > 0) plot += ", \\\n     ";
+    plot += block + " using 1:2 with lines lw 2 lc " + std::to_string(index + 1) + " title " +
+            Quoted(Label(t));
+    ++index;
+  }
+  return {name, title + " (mean over runs)",
+          Header(name, 900, 380) + data + "set title " + Quoted(title) +
+              "\nset grid\nset xlabel 'generation'\nset ylabel " + Quoted(ylabel) +
+              "\nset yrange [0:*]\nset key outside right noenhanced\n" + plot + "\n"};
+}
+
+template <typename Values>
+std::vector<double> Doubles(const Values& values) {
+  return {values.begin(), values.end()};
 }
 
 Eigen::Vector3d FromProto(const pb::Vec3& v) { return {v.x(), v.y(), v.z()}; }
@@ -510,6 +554,29 @@ bool HasPaperFigures(const pb::ClaimsReport& claims) {
 
 }  // namespace
 
+std::vector<FigureScript> SearchScripts(const pb::Report& report) {
+  std::vector<FigureScript> scripts;
+  const auto has = [&](const std::string& mode) {
+    return std::any_of(report.treatments().begin(), report.treatments().end(),
+                       [&](const pb::TreatmentResult& t) { return t.search().mode() == mode; });
+  };
+  if (has("novelty") || has("MAP-Elites")) {
+    scripts.push_back(
+        SearchChart(report, "search-archive", "Archive size over generations",
+                    "archive (novelty: behaviours; MAP-Elites: cells)",
+                    [](const pb::RunResult& run) { return Doubles(run.archive_size()); }));
+  }
+  if (has("MAP-Elites")) {
+    scripts.push_back(SearchChart(
+        report, "map-elites-coverage", "MAP-Elites coverage", "share of the grid's cells filled",
+        [](const pb::RunResult& run) { return Doubles(run.coverage()); }));
+    scripts.push_back(SearchChart(
+        report, "map-elites-qd-score", "MAP-Elites QD-score", "sum of the elites' fitness (m)",
+        [](const pb::RunResult& run) { return Doubles(run.qd_score()); }));
+  }
+  return scripts;
+}
+
 std::vector<FigureScript> ChartScripts(const pb::Report& report) {
   std::vector<FigureScript> scripts = {FinalBestChart(report), CurvesChart(report)};
   if (report.has_claims()) scripts.push_back(ClaimsBudgetChart(report.claims()));
@@ -519,6 +586,7 @@ std::vector<FigureScript> ChartScripts(const pb::Report& report) {
   const bool variable = std::any_of(report.treatments().begin(), report.treatments().end(),
                                     [](const auto& t) { return t.variable_length(); });
   if (variable) scripts.push_back(LengthsChart(report));
+  for (FigureScript& script : SearchScripts(report)) scripts.push_back(std::move(script));
   return scripts;
 }
 

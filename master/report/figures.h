@@ -19,9 +19,13 @@ struct FigureScript {
 
 // Fig. 5 (final best fitness per treatment), Fig. 6 (best fitness over evaluations), Fig. 7
 // (collisions on and off, when the sweep has such pairs), lengths chosen by variable-length
-// treatments (when it has them), and the claims' p-values against the budget (when the report
-// has claims).
+// treatments (when it has them), the claims' p-values against the budget (when the report
+// has claims), and SearchScripts.
 std::vector<FigureScript> ChartScripts(const ::ribo::v1::Report& report);
+
+// The search modes' charts, part of ChartScripts: the archive's size over generations (when the
+// report has novelty or MAP-Elites treatments), and MAP-Elites' coverage and QD-score.
+std::vector<FigureScript> SearchScripts(const ::ribo::v1::Report& report);
 
 // A robot drawn in 3D as folded: grey segments, red motors (the paper's Fig. 8), to NAME.svg.
 // With `segments_shown` less than the robot's length, only the first segments (the folding in

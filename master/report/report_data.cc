@@ -4,7 +4,10 @@
 #include <google/protobuf/util/message_differencer.h>
 
 #include <algorithm>
+#include <map>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/cppn/network.h"
@@ -91,8 +94,85 @@ void AddRun(const TreatmentPlan& treatment, const pb::RunCheckpoint& checkpoint,
     out->add_fold_collision_share(g.fold_collision_share());
     if (g.best_fitness() > 0 && !out->has_first_viable_generation())
       out->set_first_viable_generation(g.generation());
+    if (treatment.neat.search != SearchMode::kObjective) out->add_archive_size(g.archive_size());
+    if (treatment.neat.search == SearchMode::kMapElites) {
+      out->add_coverage(g.coverage());
+      out->add_qd_score(g.qd_score());
+    }
   }
   AddBestRobot(treatment, checkpoint, out);
+}
+
+// The design an elite's genome folds to, or nothing when it builds no robot (not expected: NEAT
+// keeps genomes valid).
+std::optional<pb::FoldedRobot> ElitesRobot(const TreatmentPlan& treatment,
+                                           const pb::Genome& message) {
+  Result<Genome> genome = GenomeFromProto(message);
+  if (!genome) return std::nullopt;
+  Result<Network> network = Network::Compile(*genome);
+  if (!network || !CheckRibbonNetwork(*network, treatment.layout, treatment.controller))
+    return std::nullopt;
+  std::vector<Fallback> fallbacks;
+  const FoldPattern pattern =
+      DesignFolds(network.value(), treatment.layout, treatment.folding, &fallbacks);
+  const std::uint32_t k = treatment.layout.motor_spacing;
+  const FoldedRibbon ribbon = FoldRibbon(pattern, k, treatment.folding);
+  const auto collision = treatment.layout.collisions == CollisionMode::kOn
+                             ? FindFoldCollision(ribbon, treatment.folding.overlap_tolerance_m)
+                             : std::nullopt;
+  return FoldedRobotToProto(pattern, ribbon, collision, fallbacks);
+}
+
+// A search mode's figures for a treatment, from its runs' last checkpoints: the final archive
+// sizes, and for MAP-Elites the map of each cell's best elite over the runs.
+void AddSearch(const TreatmentPlan& treatment, const std::vector<const pb::RunCheckpoint*>& runs,
+               pb::TreatmentResult* t) {
+  const NeatConfig& neat = treatment.neat;
+  if (neat.search == SearchMode::kObjective && !neat.graded_rejection) return;
+  pb::SearchResult* search = t->mutable_search();
+  search->set_mode(neat.search == SearchMode::kNovelty     ? "novelty"
+                   : neat.search == SearchMode::kMapElites ? "MAP-Elites"
+                                                           : "objective");
+  search->set_graded_rejection(neat.graded_rejection);
+  if (neat.search == SearchMode::kObjective) return;
+  std::vector<double> archive, coverage, qd;
+  for (const pb::RunCheckpoint* run : runs) {
+    const pb::GenerationRecord& last = run->generations(run->generations_size() - 1);
+    archive.push_back(last.archive_size());
+    coverage.push_back(last.coverage());
+    qd.push_back(last.qd_score());
+  }
+  SummaryToProto(Summarize(archive), search->mutable_final_archive_size());
+  if (neat.search != SearchMode::kMapElites) return;
+  SummaryToProto(Summarize(coverage), search->mutable_final_coverage());
+  SummaryToProto(Summarize(qd), search->mutable_final_qd_score());
+  const MapElitesConfig& grid = neat.map_elites;
+  search->set_height_bins(grid.height_bins);
+  search->set_fold_bins(grid.fold_bins);
+  search->set_max_height_ratio(grid.max_height_ratio);
+  // The best elite of each cell over the runs; the first run's of equals.
+  std::map<std::uint32_t, std::pair<const pb::Elite*, std::uint32_t>> best;
+  for (const pb::RunCheckpoint* run : runs) {
+    for (const pb::Elite& elite : run->neat().elites()) {
+      if (elite.cell() >= grid.cells()) continue;
+      auto [it, fresh] = best.try_emplace(elite.cell(), &elite, run->run());
+      if (!fresh && elite.fitness() > it->second.first->fitness())
+        it->second = {&elite, run->run()};
+    }
+  }
+  for (const auto& [cell, holder] : best) {
+    const auto& [elite, run] = holder;
+    pb::GridCell* out = search->add_grid();
+    out->set_height_bin(cell / grid.fold_bins);
+    out->set_fold_bin(cell % grid.fold_bins);
+    out->set_fitness(elite->fitness());
+    out->set_run(run);
+    if (elite->niche_size() == 2) {
+      out->set_height_ratio(elite->niche(0));
+      out->set_fold_share(elite->niche(1));
+    }
+    if (auto robot = ElitesRobot(treatment, elite->genome())) *out->mutable_robot() = *robot;
+  }
 }
 
 // Mean, spread and range of the best fitness so far across runs, for as many generations as
@@ -183,15 +263,23 @@ pb::Report BuildReport(const SweepPlan& plan,
     t->set_collisions(treatment.layout.collisions == CollisionMode::kOn);
     t->set_runs_planned(treatment.runs);
   }
+  std::vector<std::vector<const pb::RunCheckpoint*>> runs_of(plan.treatments.size());
   for (std::uint32_t index = 0; index < plan.runs.size(); ++index) {
     const auto it = checkpoints.find(index);
     if (it == checkpoints.end() || it->second.generations().empty()) continue;
     const RunId& id = plan.runs[index];
     AddRun(plan.treatments[id.treatment], it->second,
            report.mutable_treatments(static_cast<int>(id.treatment))->add_runs());
+    runs_of[id.treatment].push_back(&it->second);
+  }
+  for (std::size_t i = 0; i < plan.treatments.size(); ++i) {
+    AddSearch(plan.treatments[i], runs_of[i], report.mutable_treatments(static_cast<int>(i)));
   }
   for (pb::TreatmentResult& t : *report.mutable_treatments()) {
     SummaryToProto(Summarize(FinalBest(t)), t.mutable_final_best());
+    t.set_runs_never_viable(static_cast<std::uint32_t>(std::count_if(
+        t.runs().begin(), t.runs().end(),
+        [](const pb::RunResult& run) { return !run.has_first_viable_generation(); })));
     AddCurve(&t);
     if (!t.variable_length()) continue;
     std::map<std::uint32_t, std::uint32_t> lengths;

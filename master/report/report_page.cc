@@ -2,8 +2,11 @@
 #include "master/report/report_page.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "common/util/sample_statistics.h"
@@ -77,6 +80,9 @@ td.not-in-sweep { color: #777; }
 #replay-view canvas { width: 100%; height: 100%; display: block; }
 #replay-controls { margin: 0.5em 0; }
 #replay-controls input[type=range] { width: 60%; vertical-align: middle; }
+table.heat-map td { width: 3em; height: 1.6em; padding: 0; text-align: center; }
+table.heat-map td a { display: block; color: #111; text-decoration: none; }
+table.heat-map th { font-weight: normal; font-size: 0.8em; color: #555; }
 )css";
 
 std::string FinalBestTable(const pb::Report& report) {
@@ -238,7 +244,98 @@ std::string Gallery(const pb::Report& report, const std::set<std::string>& video
   return html;
 }
 
+bool HasSearch(const pb::Report& report) {
+  return std::any_of(report.treatments().begin(), report.treatments().end(),
+                     [](const pb::TreatmentResult& t) { return t.has_search(); });
+}
+
+// Every treatment's runs that never left fitness 0 and when the others did, with the search
+// modes' archive figures, so that each mode is read beside the paper's search.
+std::string SearchTable(const pb::Report& report) {
+  std::string html =
+      "<table><tr><th>treatment</th><th>search</th><th>runs</th><th>never viable</th><th>first "
+      "viable generation (mean)</th><th>final best (mean)</th><th>archive (mean)</th>"
+      "<th>coverage (mean)</th><th>QD-score (mean)</th></tr>\n";
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    double first = 0.0;
+    int viable = 0;
+    for (const pb::RunResult& run : t.runs()) {
+      if (!run.has_first_viable_generation()) continue;
+      first += run.first_viable_generation();
+      ++viable;
+    }
+    const pb::SearchResult& search = t.search();
+    const std::string mode =
+        !t.has_search() ? "paper"
+                        : search.mode() + (search.graded_rejection() ? ", graded rejection" : "");
+    const auto mean = [](bool has, const pb::SampleSummary& s) {
+      return has ? Fixed(s.mean(), 2) : std::string();
+    };
+    html += "<tr><td>" + EscapeHtml(t.name()) + "</td><td>" + EscapeHtml(mode) + "</td><td>" +
+            std::to_string(t.runs_size()) + "</td><td>" + std::to_string(t.runs_never_viable()) +
+            "</td><td>" + (viable ? Fixed(first / viable, 1) : std::string()) + "</td><td>" +
+            Fixed(t.final_best().mean(), 2) + "</td><td>" +
+            mean(search.has_final_archive_size(), search.final_archive_size()) + "</td><td>" +
+            mean(search.has_final_coverage(), search.final_coverage()) + "</td><td>" +
+            mean(search.has_final_qd_score(), search.final_qd_score()) + "</td></tr>\n";
+  }
+  return html + "</table>\n";
+}
+
+// A MAP-Elites treatment's map: rows of height bins (the tallest on top), columns of fold bins;
+// each filled cell shaded by its fitness and linked to a drawing of its robot.
+std::string HeatMap(const pb::TreatmentResult& t) {
+  const pb::SearchResult& search = t.search();
+  std::map<std::pair<std::uint32_t, std::uint32_t>, const pb::GridCell*> cells;
+  double top = 0.0;
+  for (const pb::GridCell& cell : search.grid()) {
+    cells[{cell.height_bin(), cell.fold_bin()}] = &cell;
+    top = std::max(top, cell.fitness());
+  }
+  std::string html = "<h3>" + EscapeHtml(t.name()) + " <span class=\"note\">" +
+                     std::to_string(search.grid_size()) + " of " +
+                     std::to_string(search.height_bins() * search.fold_bins()) +
+                     " cells filled, the best elite of " + std::to_string(t.runs_size()) +
+                     " runs in each</span></h3>\n<table class=\"heat-map\" data-treatment=\"" +
+                     EscapeHtml(t.name()) + "\">\n";
+  const double height_step =
+      search.max_height_ratio() / std::max<std::uint32_t>(search.height_bins(), 1);
+  for (std::uint32_t h = search.height_bins(); h-- > 0;) {
+    html += "<tr><th>" + Fixed(h * height_step, 2) + "</th>";
+    for (std::uint32_t f = 0; f < search.fold_bins(); ++f) {
+      const auto it = cells.find({h, f});
+      if (it == cells.end()) {
+        html += "<td></td>";
+        continue;
+      }
+      const pb::GridCell& cell = *it->second;
+      // Light to dark blue with the fitness; a cell of fitness 0 stays white.
+      const double share = top > 0.0 ? std::clamp(cell.fitness() / top, 0.0, 1.0) : 0.0;
+      const int lightness = static_cast<int>(std::lround(97.0 - 62.0 * share));
+      html += "<td style=\"background:hsl(215,70%," + std::to_string(lightness) +
+              "%)\"><a href=\"gallery/" + GridCellName(t.name(), h, f) + ".svg\" title=\"fitness " +
+              Fixed(cell.fitness(), 2) + ", run " + std::to_string(cell.run()) +
+              ", height/length " + Fixed(cell.height_ratio(), 2) + ", folded " +
+              Fixed(cell.fold_share(), 2) + "\">" + Fixed(cell.fitness(), 1) + "</a></td>";
+    }
+    html += "</tr>\n";
+  }
+  html += "<tr><th></th>";
+  for (std::uint32_t f = 0; f < search.fold_bins(); ++f) {
+    html += "<th>" + Fixed(static_cast<double>(f) / search.fold_bins(), 2) + "</th>";
+  }
+  return html +
+         "</tr>\n</table>\n<p class=\"note\">Rows: the robot's height over its length, from "
+         "the row's value up. Columns: the share of its segments that fold, from the column's "
+         "value up. Each number is the cell's best fitness; click it for the robot.</p>\n";
+}
+
 }  // namespace
+
+std::string GridCellName(const std::string& treatment, std::uint32_t height_bin,
+                         std::uint32_t fold_bin) {
+  return "grid-" + treatment + "-" + std::to_string(height_bin) + "-" + std::to_string(fold_bin);
+}
 
 std::string EscapeHtml(const std::string& text) {
   std::string out;
@@ -294,6 +391,7 @@ std::string RenderPage(const pb::Report& report, const PageParts& parts) {
       std::string(report.collision_contrasts().empty() ? ""
                                                        : "<a href=\"#collisions\">Collisions</a>") +
       (report.has_claims() ? "<a href=\"#claims-section\">Claims</a>" : "") +
+      (HasSearch(report) ? "<a href=\"#search\">Search</a>" : "") +
       "<a href=\"#tests\">t-tests</a><a href=\"#gallery\">Robots</a>" +
       (parts.trajectory_json.empty() ? "" : "<a href=\"#replay\">Replay</a>") + "</nav>\n";
   html += "<section id=\"final\"><h2>Final best fitness</h2>\n" + Chart(parts, "fig5-final-best") +
@@ -317,6 +415,15 @@ std::string RenderPage(const pb::Report& report, const PageParts& parts) {
             ClaimsTable(report.claims()) + Chart(parts, "claims-budget") +
             (parts.chart_svgs.count("claims-paper") ? Chart(parts, "claims-paper") : "") +
             "</section>\n";
+  }
+  if (HasSearch(report)) {
+    html += "<section id=\"search\"><h2>Search beyond the paper</h2>\n" + SearchTable(report) +
+            Chart(parts, "search-archive") + Chart(parts, "map-elites-coverage") +
+            Chart(parts, "map-elites-qd-score");
+    for (const pb::TreatmentResult& t : report.treatments()) {
+      if (t.search().grid_size() > 0) html += HeatMap(t);
+    }
+    html += "</section>\n";
   }
   html +=
       "<section id=\"tests\"><h2>Pairwise comparisons of final best fitness</h2>\n<p "

@@ -22,6 +22,9 @@ struct PageParts {
 
 // Gallery images are expected at gallery/<GalleryName(...)>.svg beside the page.
 std::string GalleryName(const std::string& treatment, std::uint32_t run);
+// The drawing of a MAP-Elites cell's robot: gallery/<GridCellName(...)>.svg.
+std::string GridCellName(const std::string& treatment, std::uint32_t height_bin,
+                         std::uint32_t fold_bin);
 
 std::string RenderPage(const ::ribo::v1::Report& report, const PageParts& parts);
 

@@ -414,6 +414,18 @@ Result<std::string> WriteReport(const ReportOptions& options) {
                                    ground ? &*ground : nullptr));
     }
   }
+  // Each MAP-Elites cell's robot, which its heat map links to.
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    const std::optional<Terrain> ground = GroundOf(plan, t.name());
+    for (const pb::GridCell& cell : t.search().grid()) {
+      if (!cell.has_robot()) continue;
+      robots.push_back(RobotScript(
+          cell.robot(), GridCellName(t.name(), cell.height_bin(), cell.fold_bin()),
+          t.name() + " cell " + std::to_string(cell.height_bin()) + "," +
+              std::to_string(cell.fold_bin()) + " (run " + std::to_string(cell.run()) + ")",
+          cell.robot().segments(), 320, 260, ground ? &*ground : nullptr));
+    }
+  }
   PageParts parts;
   const pb::TreatmentResult* best = FindTreatment(report, report.replay_treatment());
   if (best) {

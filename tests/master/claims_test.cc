@@ -507,5 +507,48 @@ TEST(ParseClaims, TheReadingsSweepsHaveEveryTreatmentTheirClaimsNameUnderItsRead
   EXPECT_FALSE(first_checked.claims(8).treatments(0).has_paper());  // What motors are worth.
 }
 
+TEST(ParseClaims, TheSearchSweepTestsEverySearchClaimUnderItsMode) {
+  std::ifstream claims_file(RIBO_SOURCE_DIR "/deploy/claims/search.txtpb");
+  std::stringstream claims_text;
+  claims_text << claims_file.rdbuf();
+  auto claims = ParseClaims(claims_text.str(), "search.txtpb");
+  ASSERT_TRUE(claims.ok()) << claims.error();
+  auto sweep = ShippedSweepFile("search.txtpb");
+  ASSERT_TRUE(sweep.ok()) << sweep.error();
+  EXPECT_EQ(claims->claims.claim_size(), 9);
+  ASSERT_EQ(sweep->treatments.size(), 12u);
+  EXPECT_EQ(sweep->generations, 100u);
+  const auto count = [&](SearchMode mode, bool graded) {
+    return std::count_if(sweep->treatments.begin(), sweep->treatments.end(),
+                         [&](const TreatmentPlan& t) {
+                           return t.neat.search == mode && t.neat.graded_rejection == graded;
+                         });
+  };
+  EXPECT_EQ(count(SearchMode::kObjective, false), 3);
+  EXPECT_EQ(count(SearchMode::kObjective, true), 3);
+  EXPECT_EQ(count(SearchMode::kNovelty, false), 3);
+  EXPECT_EQ(count(SearchMode::kMapElites, false), 3);
+  const pb::ClaimsReport checked = CheckClaims(*claims, *sweep, TwoRunsOfEach(*sweep, 300));
+  for (const pb::ClaimResult& c : checked.claims()) {
+    EXPECT_TRUE(c.missing().empty()) << c.id() << ": " << c.missing(0);
+  }
+  // The objective treatments are the reproduction's: the same names, seeds and settings.
+  auto repro = ShippedSweepFile("repro.txtpb");
+  ASSERT_TRUE(repro.ok()) << repro.error();
+  for (std::uint32_t t = 0; t < sweep->treatments.size(); ++t) {
+    const TreatmentPlan& treatment = sweep->treatments[t];
+    if (treatment.neat.search != SearchMode::kObjective || treatment.neat.graded_rejection)
+      continue;
+    const auto same =
+        std::find_if(repro->treatments.begin(), repro->treatments.end(),
+                     [&](const TreatmentPlan& r) { return r.name == treatment.name; });
+    ASSERT_NE(same, repro->treatments.end()) << treatment.name;
+    EXPECT_EQ(same->layout, treatment.layout);
+    EXPECT_EQ(same->neat, treatment.neat);
+    const auto in_repro = static_cast<std::uint32_t>(same - repro->treatments.begin());
+    EXPECT_EQ(RunSeed(*sweep, {t, 3}), RunSeed(*repro, {in_repro, 3})) << treatment.name;
+  }
+}
+
 }  // namespace
 }  // namespace ribo

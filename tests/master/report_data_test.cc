@@ -335,5 +335,100 @@ TEST(ReportPage, EscapesAndLinksTheParts) {
   EXPECT_THAT(html, HasSubstr(R"({"a":"<\/script>"})"));
 }
 
+constexpr char kSearchSweep[] = R"(name: "s"
+generations: 2
+runs_per_treatment: 2
+defaults { ribbon { segments: 60 motor_spacing: 30 } }
+treatment { name: "paper" }
+treatment { name: "grid" neat { search: MAP_ELITES map_elites { height_bins: 2 fold_bins: 3 } } }
+treatment { name: "novel" neat { search: NOVELTY graded_rejection: true } }
+)";
+
+// A run of a search mode: its records with the archive's figures, and for MAP-Elites its grid.
+pb::RunCheckpoint SearchCheckpoint(std::uint32_t run, std::vector<double> best,
+                                   const std::vector<std::pair<std::uint32_t, double>>& elites) {
+  pb::RunCheckpoint c = Checkpoint(run, best, 60);
+  for (int g = 0; g < c.generations_size(); ++g) {
+    c.mutable_generations(g)->set_archive_size(static_cast<std::uint32_t>(elites.size() + g));
+    c.mutable_generations(g)->set_coverage(0.1 * (g + 1));
+    c.mutable_generations(g)->set_qd_score(2.0 * (g + 1));
+  }
+  const Genome seed = RibbonSeedGenome(false, 0.5);
+  for (const auto& [cell, fitness] : elites) {
+    pb::Elite* elite = c.mutable_neat()->add_elites();
+    elite->set_cell(cell);
+    elite->set_fitness(fitness);
+    elite->set_objective(fitness);
+    elite->add_niche(0.25 * cell);
+    elite->add_niche(0.5);
+    GenomeToProto(seed, elite->mutable_genome());
+  }
+  return c;
+}
+
+TEST(ReportSearch, MapsTheBestEliteOfEachCellAndChartsTheArchives) {
+  auto plan = ParseSweep(kSearchSweep, "s.txtpb");
+  ASSERT_TRUE(plan.ok()) << plan.error();
+  std::map<std::uint32_t, pb::RunCheckpoint> checkpoints;
+  checkpoints[0] = Checkpoint(0, {0, 0}, 60);  // The paper's search, never viable.
+  checkpoints[1] = Checkpoint(1, {0, 2}, 60);
+  checkpoints[2] = SearchCheckpoint(0, {1, 3}, {{0, 1.0}, {4, 3.0}});
+  checkpoints[3] = SearchCheckpoint(1, {0, 2}, {{0, 2.0}, {5, 0.5}});
+  checkpoints[4] = SearchCheckpoint(0, {0, 1}, {});
+  checkpoints[5] = SearchCheckpoint(1, {0, 0}, {});
+  const pb::Report report = BuildReport(*plan, checkpoints);
+
+  const pb::TreatmentResult& paper = report.treatments(0);
+  EXPECT_FALSE(paper.has_search());
+  EXPECT_EQ(paper.runs_never_viable(), 1u);
+  EXPECT_TRUE(paper.runs(0).archive_size().empty());
+
+  const pb::SearchResult& grid = report.treatments(1).search();
+  EXPECT_EQ(grid.mode(), "MAP-Elites");
+  EXPECT_EQ(grid.height_bins(), 2u);
+  EXPECT_EQ(grid.fold_bins(), 3u);
+  ASSERT_EQ(grid.grid_size(), 3);  // Cells 0, 4 and 5; cell 0 from run 1, the better.
+  EXPECT_EQ(grid.grid(0).fitness(), 2.0);
+  EXPECT_EQ(grid.grid(0).run(), 1u);
+  EXPECT_EQ(grid.grid(1).height_bin(), 1u);
+  EXPECT_EQ(grid.grid(1).fold_bin(), 1u);
+  EXPECT_EQ(grid.grid(1).height_ratio(), 1.0);
+  EXPECT_TRUE(grid.grid(1).has_robot());
+  EXPECT_EQ(grid.grid(1).robot().segments(), 60u);
+  EXPECT_DOUBLE_EQ(grid.final_coverage().mean(), 0.2);
+  EXPECT_DOUBLE_EQ(grid.final_qd_score().mean(), 4.0);
+  EXPECT_DOUBLE_EQ(grid.final_archive_size().mean(), 3.0);
+  EXPECT_THAT(report.treatments(1).runs(0).coverage(), ::testing::ElementsAre(0.1, 0.2));
+
+  const pb::SearchResult& novel = report.treatments(2).search();
+  EXPECT_EQ(novel.mode(), "novelty");
+  EXPECT_TRUE(novel.graded_rejection());
+  EXPECT_EQ(novel.grid_size(), 0);
+  EXPECT_FALSE(novel.has_final_coverage());
+  EXPECT_THAT(report.treatments(2).runs(1).archive_size(), ::testing::ElementsAre(0, 1));
+  EXPECT_EQ(report.treatments(2).runs_never_viable(), 1u);
+
+  std::vector<std::string> names;
+  for (const FigureScript& script : ChartScripts(report)) names.push_back(script.name);
+  EXPECT_THAT(names, ::testing::IsSupersetOf(
+                         {"search-archive", "map-elites-coverage", "map-elites-qd-score"}));
+  const std::vector<FigureScript> search = SearchScripts(report);
+  ASSERT_EQ(search.size(), 3u);
+  EXPECT_THAT(search[0].script, HasSubstr("novel"));       // Novelty and MAP-Elites lines.
+  EXPECT_THAT(search[1].script, Not(HasSubstr("novel")));  // Coverage: MAP-Elites only.
+  EXPECT_THAT(search[1].script, HasSubstr("1 0.2"));       // Generation 1's mean coverage.
+
+  PageParts parts;
+  const std::string html = RenderPage(report, parts);
+  EXPECT_THAT(html, HasSubstr("<section id=\"search\">"));
+  EXPECT_THAT(html, HasSubstr("<table class=\"heat-map\" data-treatment=\"grid\">"));
+  EXPECT_THAT(html, HasSubstr("href=\"gallery/" + GridCellName("grid", 1, 2) + ".svg\""));
+  EXPECT_THAT(html, HasSubstr("3 of 6 cells filled"));
+  // The paper's search alone has no such section.
+  pb::Report paper_only;
+  *paper_only.add_treatments() = paper;
+  EXPECT_THAT(RenderPage(paper_only, parts), Not(HasSubstr("id=\"search\"")));
+}
+
 }  // namespace
 }  // namespace ribo
