@@ -8,67 +8,39 @@
 
 #include "common/proto/convert.h"
 #include "common/proto/message_io.h"
+#include "common/proto/text_locator.h"
 #include "master/neat/neat_proto.h"
 
 namespace ribo {
 namespace {
 
 namespace pb = ::ribo::v1;
-using google::protobuf::Descriptor;
-using google::protobuf::FieldDescriptor;
 using google::protobuf::TextFormat;
-
-// One step of a path into the message: a field of the current message, and the element of a
-// repeated field (-1 for a singular one).
-struct Step {
-  const char* field;
-  int index = -1;
-};
 
 // "FILE:LINE:COLUMN: field a.b.c" for the deepest step of `path` that the file wrote.
 class Locator {
  public:
   Locator(std::string_view source, const TextFormat::ParseInfoTree& tree)
-      : source_(source), tree_(tree) {}
+      : text_(source, pb::Claims::descriptor(), tree) {}
 
-  std::string At(std::initializer_list<Step> path) const {
-    const Descriptor* type = pb::Claims::descriptor();
-    const TextFormat::ParseInfoTree* tree = &tree_;
-    std::string where = std::string(source_);
-    std::string name;
-    for (const Step& step : path) {
-      const FieldDescriptor* field = type ? type->FindFieldByName(step.field) : nullptr;
-      if (!field) break;
-      name += (name.empty() ? "" : ".") + std::string(step.field);
-      if (step.index >= 0) name += "[" + std::to_string(step.index) + "]";
-      if (tree) {
-        const auto location = tree->GetLocation(field, step.index);
-        if (location.line >= 0) {
-          where = std::string(source_) + ":" + std::to_string(location.line + 1) + ":" +
-                  std::to_string(location.column + 1);
-        }
-        tree = field->message_type() ? tree->GetTreeForNested(field, step.index) : nullptr;
-      }
-      type = field->message_type();
-    }
-    return where + ": " + name;
+  std::string At(FieldPath path) const {
+    return text_.Nearest(path) + ": " + TextLocator::Name(path);
   }
 
  private:
-  std::string_view source_;
-  const TextFormat::ParseInfoTree& tree_;
+  TextLocator text_;
 };
 
 // The checks of one claim's treatments, comparisons and shares.
 Status CheckClaim(const pb::Claim& claim, int c, const std::set<std::string>& declared,
                   const Locator& where) {
   const std::string label = "claim \"" + claim.id() + "\"";
-  const auto known = [&](const std::string& id, std::initializer_list<Step> path) -> Status {
+  const auto known = [&](const std::string& id, FieldPath path) -> Status {
     if (declared.count(id)) return Status::Ok();
     return Error{where.At(path) + ": " + label + " names treatment \"" + id +
                  "\", which the file does not declare"};
   };
-  const auto fail = [&](std::initializer_list<Step> path, const std::string& what) -> Status {
+  const auto fail = [&](FieldPath path, const std::string& what) -> Status {
     return Error{where.At(path) + ": " + label + what};
   };
   // The treatments and threshold of a share claim, `kind` naming its field.

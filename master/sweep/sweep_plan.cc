@@ -9,6 +9,7 @@
 
 #include "common/proto/convert.h"
 #include "common/proto/message_io.h"
+#include "common/proto/text_locator.h"
 #include "common/util/rng.h"
 #include "master/neat/neat_proto.h"
 
@@ -27,42 +28,27 @@ std::uint64_t Fnv1a(std::string_view text) {
   return hash;
 }
 
-// Finds where a field was written: in treatment `index` if it set it, else in the defaults.
+// Finds where a field was written: in treatment `index` if it set it, else in the defaults, else
+// the treatment itself; a top-level field (index -1) where the file set it.
 class Locator {
  public:
   Locator(std::string_view source, const TextFormat::ParseInfoTree& tree)
-      : source_(source), tree_(tree) {}
+      : source_(source), text_(source, pb::Sweep::descriptor(), tree) {}
 
-  std::string At(int treatment, const std::string& field) const {
-    const auto* sweep = pb::Sweep::descriptor();
-    const auto* treatment_field = sweep->FindFieldByName("treatment");
-    const auto* inner = pb::Treatment::descriptor()->FindFieldByName(field);
-    if (treatment >= 0 && inner) {
-      if (const auto* nested = tree_.GetTreeForNested(treatment_field, treatment)) {
-        const auto location = nested->GetLocation(inner, -1);
-        if (location.line >= 0) return Format(location.line, location.column);
+  std::string At(int treatment, const char* field) const {
+    if (treatment >= 0 && pb::Treatment::descriptor()->FindFieldByName(field)) {
+      for (const auto& at :
+           {text_.Exactly({{"treatment", treatment}, {field}}),
+            text_.Exactly({{"defaults"}, {field}}), text_.Exactly({{"treatment", treatment}})}) {
+        if (at) return *at;
       }
-      if (const auto* defaults = tree_.GetTreeForNested(sweep->FindFieldByName("defaults"), -1)) {
-        const auto location = defaults->GetLocation(inner, -1);
-        if (location.line >= 0) return Format(location.line, location.column);
-      }
-      const auto location = tree_.GetLocation(treatment_field, treatment);
-      if (location.line >= 0) return Format(location.line, location.column);
     }
-    const auto* top = sweep->FindFieldByName(field);
-    if (top) {
-      const auto location = tree_.GetLocation(top, top->is_repeated() ? 0 : -1);
-      if (location.line >= 0) return Format(location.line, location.column);
-    }
-    return std::string(source_);
+    return text_.Exactly({{field}}).value_or(std::string(source_));
   }
 
  private:
-  std::string Format(int line, int column) const {
-    return std::string(source_) + ":" + std::to_string(line + 1) + ":" + std::to_string(column + 1);
-  }
   std::string_view source_;
-  const TextFormat::ParseInfoTree& tree_;
+  TextLocator text_;
 };
 
 }  // namespace
