@@ -32,6 +32,7 @@ target_link_libraries(ribo_beside_executable PUBLIC ribo_common PRIVATE ribo_war
 # Schema messages <-> structs, and reading messages from text.
 add_library(ribo_common_proto STATIC
   proto/convert.cc
+  proto/genome_wire.cc
   proto/message_io.cc
   proto/text_locator.cc)
 target_link_libraries(ribo_common_proto PUBLIC ribo_common ribo_proto PRIVATE ribo_warnings)

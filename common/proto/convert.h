@@ -23,10 +23,9 @@ Result<Genome> GenomeFromProto(const pb::Genome& message);
 pb::Genome GenomeToProto(const Genome& genome);
 // The same into `out` (cleared first), which may live on an arena.
 void GenomeToProto(const Genome& genome, pb::Genome* out);
-// Appends the genome as field `field_number` of an enclosing message, in the wire format: the
-// bytes serialising GenomeToProto(genome) there would give, without building the message. The
-// master encodes every job's genome this way.
-void AppendGenomeField(int field_number, const Genome& genome, std::string* out);
+// The schema's values of a node's activation and kind.
+pb::Activation ActivationToProto(Activation activation);
+pb::NodeKind KindToProto(NodeKind kind);
 
 // Unset fields take their schema defaults; the result is validated (ValidateLayout).
 Result<RibbonLayout> LayoutFromProto(const pb::RibbonSpec& message);

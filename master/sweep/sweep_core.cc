@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "common/proto/convert.h"
+#include "common/proto/genome_wire.h"
 #include "common/ribbon/fold_pattern.h"
 #include "common/util/rng.h"
 #include "master/sweep/cache_key.h"

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "common/proto/genome_wire.h"
 #include "common/proto/message_io.h"
 #include "common/ribbon/seed_genome.h"
 #include "common/util/rng.h"
