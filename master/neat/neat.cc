@@ -90,6 +90,35 @@ std::size_t Select(const std::vector<double>& weight, std::size_t excluded, Rng&
   return excluded < n && pick >= excluded ? pick + 1 : pick;
 }
 
+// The members of each species, in the order of `species`: best score first, ties by index.
+std::vector<std::vector<std::size_t>> MembersBySpecies(const std::vector<Individual>& population,
+                                                       const std::vector<Species>& species,
+                                                       const std::vector<double>& score) {
+  std::map<std::uint32_t, std::size_t> position;  // Species id -> index in `species`.
+  for (std::size_t s = 0; s < species.size(); ++s) position[species[s].id] = s;
+  std::vector<std::vector<std::size_t>> members(species.size());
+  for (std::size_t i = 0; i < population.size(); ++i) {
+    members[position.at(population[i].species)].push_back(i);
+  }
+  for (auto& list : members) {
+    std::stable_sort(list.begin(), list.end(),
+                     [&](std::size_t a, std::size_t b) { return score[a] > score[b]; });
+  }
+  return members;
+}
+
+// How many of a species' best members may be parents: the best share, at least two (so that
+// crossover stays within the species), and every member tied with the last of them.
+std::size_t ParentPoolSize(const std::vector<std::size_t>& list, const std::vector<double>& score,
+                           double survival_share) {
+  std::size_t pool_size = std::clamp<std::size_t>(
+      static_cast<std::size_t>(std::ceil(survival_share * static_cast<double>(list.size()))),
+      std::min<std::size_t>(2, list.size()), list.size());
+  const double cut = score[list[pool_size - 1]];
+  while (pool_size < list.size() && score[list[pool_size]] == cut) ++pool_size;
+  return pool_size;
+}
+
 }  // namespace
 
 Result<Neat> Neat::Start(const NeatConfig& config, const Genome& seed, std::uint64_t seed_value) {
@@ -397,22 +426,11 @@ std::vector<Individual> Neat::BreedFromGrid(GenerationStats& bred) {
 
 std::vector<Individual> Neat::Reproduce(const std::vector<double>& score, GenerationStats& bred) {
   const std::vector<Individual>& population = state_.population;
-  const std::size_t champion = Best(score);
   std::vector<Species>& species = state_.species;
-  const std::uint32_t generation = state_.generation;
-  Rng& rng = state_.rng;
-
-  // Members of each species, fittest first (ties by index).
-  std::map<std::uint32_t, std::size_t> position;  // Species id -> index in `species`.
-  for (std::size_t s = 0; s < species.size(); ++s) position[species[s].id] = s;
-  std::vector<std::vector<std::size_t>> members(species.size());
-  for (std::size_t i = 0; i < population.size(); ++i) {
-    members[position.at(population[i].species)].push_back(i);
-  }
-  for (auto& list : members) {
-    std::stable_sort(list.begin(), list.end(),
-                     [&](std::size_t a, std::size_t b) { return score[a] > score[b]; });
-  }
+  const std::vector<std::vector<std::size_t>> members =
+      MembersBySpecies(population, species, score);
+  std::size_t champion_species = 0;
+  while (species[champion_species].id != population[Best(score)].species) ++champion_species;
 
   // Selection weights: scores raised so that the lowest is not negative. A species of one
   // draws its crossover mate from all of them.
@@ -421,13 +439,35 @@ std::vector<Individual> Neat::Reproduce(const std::vector<double>& score, Genera
   std::vector<double> raised(population.size());
   for (std::size_t i = 0; i < population.size(); ++i) raised[i] = score[i] - lowest;
 
-  // Species progress, and the offspring each one is allotted by shared fitness.
-  const std::size_t champion_species = position.at(population[champion].species);
-  std::vector<std::vector<double>> member_fitness(species.size());
+  const std::vector<std::uint32_t> offspring = AllotBySpecies(members, score, champion_species);
+  std::vector<Individual> next;
+  next.reserve(config_.population_size);
+  for (std::size_t s = 0; s < species.size(); ++s) {
+    BreedSpecies(members[s], offspring[s], s == champion_species, score, raised, next, bred);
+  }
+
+  // Species that breed go on, represented by a random member of this generation.
+  std::size_t kept = 0;
+  for (std::size_t s = 0; s < species.size(); ++s) {
+    if (offspring[s] == 0) continue;
+    species[s].representative = population[members[s][state_.rng.Below(members[s].size())]].genome;
+    if (kept != s) species[kept] = std::move(species[s]);
+    ++kept;
+  }
+  species.resize(kept);
+  return next;
+}
+
+std::vector<std::uint32_t> Neat::AllotBySpecies(
+    const std::vector<std::vector<std::size_t>>& members, const std::vector<double>& score,
+    std::size_t champion_species) {
+  std::vector<Species>& species = state_.species;
+  const std::uint32_t generation = state_.generation;
+  std::vector<std::vector<double>> member_score(species.size());
   std::vector<bool> eligible(species.size(), false);
   for (std::size_t s = 0; s < species.size(); ++s) {
-    for (std::size_t i : members[s]) member_fitness[s].push_back(score[i]);
-    const double top = member_fitness[s].front();
+    for (std::size_t i : members[s]) member_score[s].push_back(score[i]);
+    const double top = member_score[s].front();
     if (!species[s].best_fitness || top > *species[s].best_fitness) {
       species[s].best_fitness = top;
       species[s].last_improvement_generation = generation;
@@ -435,74 +475,55 @@ std::vector<Individual> Neat::Reproduce(const std::vector<double>& score, Genera
     eligible[s] = s == champion_species || generation - species[s].last_improvement_generation <
                                                config_.stagnation_generations;
   }
-  const std::vector<std::uint32_t> offspring = AllotOffspring(
-      SharedFitness(member_fitness), eligible, config_.population_size, champion_species);
+  return AllotOffspring(SharedFitness(member_score), eligible, config_.population_size,
+                        champion_species);
+}
 
-  std::vector<Individual> next;
-  next.reserve(config_.population_size);
-  const auto breed = [&](std::size_t first, std::size_t second) {
-    // The fitter parent; between equals the smaller, then the first drawn.
-    const Genome& a = population[first].genome;
-    const Genome& b = population[second].genome;
-    const bool a_fitter = score[first] != score[second]
-                              ? score[first] > score[second]
-                              : a.connections.size() <= b.connections.size();
-    return a_fitter ? Crossover(a, b, config_.reenable_probability, rng)
-                    : Crossover(b, a, config_.reenable_probability, rng);
-  };
-  for (std::size_t s = 0; s < species.size(); ++s) {
-    const std::vector<std::size_t>& list = members[s];
-    const std::uint32_t count = offspring[s];
-    if (count == 0) continue;
+void Neat::BreedSpecies(const std::vector<std::size_t>& list, std::uint32_t count,
+                        bool holds_champion, const std::vector<double>& score,
+                        const std::vector<double>& raised, std::vector<Individual>& next,
+                        GenerationStats& bred) {
+  if (count == 0) return;
+  const std::vector<Individual>& population = state_.population;
+  Rng& rng = state_.rng;
 
-    // Elites: the best members unchanged (the champion is first in its species).
-    auto elites = static_cast<std::uint32_t>(std::lround(config_.elitism * count));
-    if (s == champion_species) elites = std::max(elites, 1U);
-    elites = std::min({elites, count, static_cast<std::uint32_t>(list.size())});
-    for (std::uint32_t e = 0; e < elites; ++e) {
-      next.push_back(Individual{.genome = population[list[e]].genome});
-    }
-    bred.elites += elites;
-
-    // Parents: the best share of the species, at least two (so that crossover stays within the
-    // species), and every member tied with the last of them, chosen by raised fitness.
-    std::size_t pool_size = std::clamp<std::size_t>(
-        static_cast<std::size_t>(
-            std::ceil(config_.survival_share * static_cast<double>(list.size()))),
-        std::min<std::size_t>(2, list.size()), list.size());
-    const double cut = score[list[pool_size - 1]];
-    while (pool_size < list.size() && score[list[pool_size]] == cut) ++pool_size;
-    std::vector<double> weight(pool_size);
-    for (std::size_t p = 0; p < pool_size; ++p) weight[p] = raised[list[p]];
-    for (std::uint32_t k = elites; k < count; ++k) {
-      Genome child;
-      if (rng.Chance(config_.crossover_share)) {
-        // Crossover of two different parents, without mutation.
-        const std::size_t first = Select(weight, pool_size, rng);
-        const std::size_t mate =
-            pool_size >= 2 ? list[Select(weight, first, rng)] : Select(raised, list[first], rng);
-        child = breed(list[first], mate);
-        ++bred.crossover_offspring;
-      } else {
-        child = population[list[Select(weight, pool_size, rng)]].genome;
-        MutateAsexual(child, state_.innovations, config_, rng);
-        ++bred.mutation_offspring;
-      }
-      child.id = state_.next_genome_id++;
-      next.push_back(Individual{.genome = std::move(child)});
-    }
+  // Elites: the best members unchanged (the champion is first in its species).
+  auto elites = static_cast<std::uint32_t>(std::lround(config_.elitism * count));
+  if (holds_champion) elites = std::max(elites, 1U);
+  elites = std::min({elites, count, static_cast<std::uint32_t>(list.size())});
+  for (std::uint32_t e = 0; e < elites; ++e) {
+    next.push_back(Individual{.genome = population[list[e]].genome});
   }
+  bred.elites += elites;
 
-  // Species that breed go on, represented by a random member of this generation.
-  std::size_t kept = 0;
-  for (std::size_t s = 0; s < species.size(); ++s) {
-    if (offspring[s] == 0) continue;
-    species[s].representative = population[members[s][rng.Below(members[s].size())]].genome;
-    if (kept != s) species[kept] = std::move(species[s]);
-    ++kept;
+  const std::size_t pool_size = ParentPoolSize(list, score, config_.survival_share);
+  std::vector<double> weight(pool_size);
+  for (std::size_t p = 0; p < pool_size; ++p) weight[p] = raised[list[p]];
+  for (std::uint32_t k = elites; k < count; ++k) {
+    Genome child;
+    if (rng.Chance(config_.crossover_share)) {
+      // Crossover of two different parents, without mutation; the fitter first, between
+      // equals the smaller, then the first drawn.
+      const std::size_t pick = Select(weight, pool_size, rng);
+      const std::size_t first = list[pick];
+      const std::size_t mate =
+          pool_size >= 2 ? list[Select(weight, pick, rng)] : Select(raised, first, rng);
+      const Genome& a = population[first].genome;
+      const Genome& b = population[mate].genome;
+      const bool a_fitter = score[first] != score[mate]
+                                ? score[first] > score[mate]
+                                : a.connections.size() <= b.connections.size();
+      child = a_fitter ? Crossover(a, b, config_.reenable_probability, rng)
+                       : Crossover(b, a, config_.reenable_probability, rng);
+      ++bred.crossover_offspring;
+    } else {
+      child = population[list[Select(weight, pool_size, rng)]].genome;
+      MutateAsexual(child, state_.innovations, config_, rng);
+      ++bred.mutation_offspring;
+    }
+    child.id = state_.next_genome_id++;
+    next.push_back(Individual{.genome = std::move(child)});
   }
-  species.resize(kept);
-  return next;
 }
 
 }  // namespace ribo

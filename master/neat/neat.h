@@ -88,6 +88,16 @@ class Neat {
   // Breeds the next population from the evaluated current one by `score`, counting in `bred`
   // how.
   std::vector<Individual> Reproduce(const std::vector<double>& score, GenerationStats& bred);
+  // Records each species' progress by its members' scores (`members` best first), and allots
+  // the offspring by shared score among those not stagnant (the champion's always).
+  std::vector<std::uint32_t> AllotBySpecies(const std::vector<std::vector<std::size_t>>& members,
+                                            const std::vector<double>& score,
+                                            std::size_t champion_species);
+  // Appends a species' `count` offspring to `next`: its elites, then crossovers and mutated
+  // copies of parents drawn by `raised` score from its best members (`list`, best first).
+  void BreedSpecies(const std::vector<std::size_t>& list, std::uint32_t count, bool holds_champion,
+                    const std::vector<double>& score, const std::vector<double>& raised,
+                    std::vector<Individual>& next, GenerationStats& bred);
   // MAP-Elites: places the generation in the grid, then breeds each member of the next one by
   // mutating an elite drawn uniformly.
   std::vector<Individual> BreedFromGrid(GenerationStats& bred);
