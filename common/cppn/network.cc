@@ -44,47 +44,56 @@ const ConnectionGene* FindCycleGene(const std::vector<const ConnectionGene*>& en
   return found;
 }
 
-}  // namespace
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
-Result<Network> Network::Compile(const Genome& genome) {
-  // Nodes by id; a node's position in this order indexes every per-node array below. Compiling
-  // happens once per robot in the master, so it avoids node-based containers.
-  const std::size_t n = genome.nodes.size();
-  std::vector<const NodeGene*> nodes(n);
-  for (std::size_t i = 0; i < n; ++i) nodes[i] = &genome.nodes[i];
+// The genome's nodes by id; a node's position in this order indexes every per-node array of
+// Compile. Compiling happens once per robot in the master, so it avoids node-based containers.
+Result<std::vector<const NodeGene*>> NodesById(const Genome& genome) {
+  std::vector<const NodeGene*> nodes(genome.nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) nodes[i] = &genome.nodes[i];
   std::sort(nodes.begin(), nodes.end(),
             [](const NodeGene* a, const NodeGene* b) { return a->id < b->id; });
-  for (std::size_t i = 1; i < n; ++i) {
+  for (std::size_t i = 1; i < nodes.size(); ++i) {
     if (nodes[i]->id == nodes[i - 1]->id) {
       return Error{"node gene " + std::to_string(nodes[i]->id) + " appears more than once"};
     }
   }
-  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  return nodes;
+}
+
+Status CheckInnovationsUnique(const Genome& genome) {
+  std::vector<std::uint64_t> innovations;
+  innovations.reserve(genome.connections.size());
+  for (const ConnectionGene& gene : genome.connections) innovations.push_back(gene.innovation);
+  std::sort(innovations.begin(), innovations.end());
+  if (std::adjacent_find(innovations.begin(), innovations.end()) == innovations.end())
+    return Status::Ok();
+  std::set<std::uint64_t> seen;  // Name the first repeat in genome order.
+  for (const ConnectionGene& gene : genome.connections) {
+    if (!seen.insert(gene.innovation).second) {
+      return Error{DescribeConnection(gene) + ": innovation number appears more than once"};
+    }
+  }
+  return Status::Ok();
+}
+
+// An enabled connection between node positions.
+struct Edge {
+  const ConnectionGene* gene;
+  std::uint32_t from;
+  std::uint32_t to;
+};
+
+// The enabled connections in innovation order, each checked: both ends exist, it ends at a
+// computed node, its weight is finite (disabled ones too).
+Result<std::vector<Edge>> EnabledEdges(const Genome& genome,
+                                       const std::vector<const NodeGene*>& nodes) {
   const auto position = [&](std::uint32_t id) -> std::uint32_t {
     const auto it =
         std::lower_bound(nodes.begin(), nodes.end(), id,
                          [](const NodeGene* node, std::uint32_t v) { return node->id < v; });
     return it != nodes.end() && (*it)->id == id ? static_cast<std::uint32_t>(it - nodes.begin())
                                                 : kNone;
-  };
-
-  std::vector<std::uint64_t> innovations;
-  innovations.reserve(genome.connections.size());
-  for (const ConnectionGene& gene : genome.connections) innovations.push_back(gene.innovation);
-  std::sort(innovations.begin(), innovations.end());
-  if (std::adjacent_find(innovations.begin(), innovations.end()) != innovations.end()) {
-    std::set<std::uint64_t> seen;  // Name the first repeat in genome order.
-    for (const ConnectionGene& gene : genome.connections) {
-      if (!seen.insert(gene.innovation).second) {
-        return Error{DescribeConnection(gene) + ": innovation number appears more than once"};
-      }
-    }
-  }
-
-  struct Edge {
-    const ConnectionGene* gene;
-    std::uint32_t from;  // Positions.
-    std::uint32_t to;
   };
   std::vector<Edge> enabled;
   for (const ConnectionGene& gene : genome.connections) {
@@ -109,7 +118,68 @@ Result<Network> Network::Compile(const Genome& genome) {
   std::stable_sort(enabled.begin(), enabled.end(), [](const Edge& a, const Edge& b) {
     return a.gene->innovation < b.gene->innovation;
   });
+  return enabled;
+}
 
+// Links per node as compressed rows: row i of `list` (from start[i] to start[i + 1]) holds the
+// edges whose end_of is node i, in innovation order.
+struct Rows {
+  std::vector<std::uint32_t> start;
+  std::vector<std::uint32_t> list;
+};
+
+template <typename EndOf>
+Rows RowsBy(const std::vector<Edge>& enabled, std::size_t n, EndOf end_of) {
+  Rows rows{std::vector<std::uint32_t>(n + 1, 0), std::vector<std::uint32_t>(enabled.size())};
+  for (const Edge& e : enabled) ++rows.start[end_of(e) + 1];
+  for (std::size_t i = 0; i < n; ++i) rows.start[i + 1] += rows.start[i];
+  std::vector<std::uint32_t> fill(rows.start.begin(), rows.start.end() - 1);
+  for (std::uint32_t e = 0; e < enabled.size(); ++e) rows.list[fill[end_of(enabled[e])]++] = e;
+  return rows;
+}
+
+// The computed nodes (hidden and output) in topological order by Kahn's algorithm, always
+// taking the ready node of lowest id; those on a cycle are left out.
+std::vector<std::uint32_t> ComputeOrder(const std::vector<const NodeGene*>& nodes,
+                                        const std::vector<Edge>& enabled, const Rows& out) {
+  const std::size_t n = nodes.size();
+  const auto computed = [&](std::uint32_t i) {
+    return nodes[i]->kind == NodeKind::kHidden || nodes[i]->kind == NodeKind::kOutput;
+  };
+  std::vector<int> pending(n, 0);  // Incoming links from computed nodes not yet ordered.
+  for (const Edge& e : enabled) {
+    if (computed(e.from)) ++pending[e.to];
+  }
+  std::priority_queue<std::uint32_t, std::vector<std::uint32_t>, std::greater<>> ready;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (computed(i) && pending[i] == 0) ready.push(i);
+  }
+  std::vector<std::uint32_t> order;
+  while (!ready.empty()) {
+    const std::uint32_t i = ready.top();
+    ready.pop();
+    order.push_back(i);
+    for (std::uint32_t k = out.start[i]; k < out.start[i + 1]; ++k) {
+      const std::uint32_t to = enabled[out.list[k]].to;
+      if (--pending[to] == 0) ready.push(to);
+    }
+  }
+  return order;
+}
+
+}  // namespace
+
+Result<Network> Network::Compile(const Genome& genome) {
+  const Result<std::vector<const NodeGene*>> sorted = NodesById(genome);
+  if (!sorted) return sorted.failure();
+  const std::vector<const NodeGene*>& nodes = *sorted;
+  const std::size_t n = nodes.size();
+  if (Status unique = CheckInnovationsUnique(genome); !unique) return unique.failure();
+  const Result<std::vector<Edge>> edges = EnabledEdges(genome, nodes);
+  if (!edges) return edges.failure();
+  const std::vector<Edge>& enabled = *edges;
+
+  // Value slots: the inputs, then the biases, then the computed nodes in order.
   Network net;
   std::vector<std::uint32_t> slot_of(n, kNone);
   std::uint32_t slots = 0;
@@ -121,45 +191,18 @@ Result<Network> Network::Compile(const Genome& genome) {
   }
   net.num_bias_ = slots - net.num_inputs_;
 
-  // Incoming and outgoing links per node, each list in innovation order (compressed rows).
-  const auto rows = [&](auto end_of) {
-    std::vector<std::uint32_t> start(n + 1, 0);
-    for (const Edge& e : enabled) ++start[end_of(e) + 1];
-    for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    std::vector<std::uint32_t> list(enabled.size());
-    for (std::uint32_t e = 0; e < enabled.size(); ++e) list[fill[end_of(enabled[e])]++] = e;
-    return std::pair{std::move(start), std::move(list)};
-  };
-  const auto [in_start, in_list] = rows([](const Edge& e) { return e.to; });
-  const auto [out_start, out_list] = rows([](const Edge& e) { return e.from; });
-
-  // Kahn's algorithm over the computed nodes, always taking the ready node of lowest id.
-  std::vector<int> pending(n, 0);  // Incoming links from computed nodes not yet ordered.
-  for (const Edge& e : enabled) {
-    if (slot_of[e.from] == kNone) ++pending[e.to];
-  }
-  std::priority_queue<std::uint32_t, std::vector<std::uint32_t>, std::greater<>> ready;
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const NodeKind kind = nodes[i]->kind;
-    if ((kind == NodeKind::kHidden || kind == NodeKind::kOutput) && pending[i] == 0) ready.push(i);
-  }
-  while (!ready.empty()) {
-    const std::uint32_t i = ready.top();
-    ready.pop();
+  const Rows in = RowsBy(enabled, n, [](const Edge& e) { return e.to; });
+  const Rows out = RowsBy(enabled, n, [](const Edge& e) { return e.from; });
+  for (const std::uint32_t i : ComputeOrder(nodes, enabled, out)) {
     slot_of[i] = slots++;
     Unit unit{slot_of[i], nodes[i]->activation, nodes[i]->kind == NodeKind::kOutput,
               static_cast<std::uint32_t>(net.links_.size()), 0};
-    for (std::uint32_t k = in_start[i]; k < in_start[i + 1]; ++k) {
-      const Edge& e = enabled[in_list[k]];
+    for (std::uint32_t k = in.start[i]; k < in.start[i + 1]; ++k) {
+      const Edge& e = enabled[in.list[k]];
       net.links_.push_back(Link{slot_of[e.from], e.gene->weight});
     }
     unit.end_link = static_cast<std::uint32_t>(net.links_.size());
     net.units_.push_back(unit);
-    for (std::uint32_t k = out_start[i]; k < out_start[i + 1]; ++k) {
-      const std::uint32_t to = enabled[out_list[k]].to;
-      if (--pending[to] == 0) ready.push(to);
-    }
   }
   if (slots != n) {
     std::set<std::uint32_t> stuck;
