@@ -113,6 +113,9 @@ if(RIBO_BUILD_BENCHMARKS)
   add_executable(ribo-neat-bench bench/neat_bench.cc)
   target_link_libraries(ribo-neat-bench PRIVATE ribo_domains CLI11::CLI11 ribo_warnings)
   # Without tcmalloc: it measures glibc's heap.
+  add_executable(ribo-bench-search bench/search_bench.cc)
+  target_link_libraries(ribo-bench-search PRIVATE ribo_sweep_core CLI11::CLI11 ribo_warnings)
+
   add_executable(ribo-bench-cache bench/cache_bench.cc)
   target_link_libraries(ribo-bench-cache PRIVATE ribo_sweep_core ribo_warnings)
   # With tcmalloc, as the master decodes.
