@@ -18,8 +18,31 @@ pb::EvaluationStatus StatusToProto(EvaluationStatus status) {
       return pb::UNSTABLE;
     case EvaluationStatus::kInvalidInput:
       return pb::INVALID_INPUT;
+    case EvaluationStatus::kAbandoned:  // Never sent: EvaluateJobUnlessStopped returns nothing.
+      break;
   }
   return pb::EVALUATION_STATUS_UNSPECIFIED;
+}
+
+// An evaluation of a job, and the wall time it took.
+struct TimedEvaluation {
+  Evaluation evaluation;
+  double seconds = 0.0;
+};
+
+TimedEvaluation EvaluateTimed(const pb::EvaluationJob& job, PhaseObserver* phases,
+                              StepObserver* steps) {
+  const auto begin = std::chrono::steady_clock::now();
+  Result<EvaluationRequest> request = RequestFromJob(job);
+  TimedEvaluation timed;
+  if (request) {
+    timed.evaluation = Evaluate(*request, phases, steps);
+  } else {
+    timed.evaluation.status = EvaluationStatus::kInvalidInput;
+    timed.evaluation.reason = request.error();
+  }
+  timed.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  return timed;
 }
 
 }  // namespace
@@ -91,19 +114,16 @@ pb::EvaluationResult ResultToProto(const Evaluation& e, const pb::EvaluationJob&
   return result;
 }
 
-pb::EvaluationResult EvaluateJob(const pb::EvaluationJob& job, PhaseObserver* phases,
-                                 StepObserver* steps) {
-  const auto begin = std::chrono::steady_clock::now();
-  Result<EvaluationRequest> request = RequestFromJob(job);
-  Evaluation evaluation;
-  if (request) {
-    evaluation = Evaluate(*request, phases, steps);
-  } else {
-    evaluation.status = EvaluationStatus::kInvalidInput;
-    evaluation.reason = request.error();
-  }
-  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - begin;
-  return ResultToProto(evaluation, job, elapsed.count());
+pb::EvaluationResult EvaluateJob(const pb::EvaluationJob& job, StepObserver* steps) {
+  const TimedEvaluation timed = EvaluateTimed(job, nullptr, steps);
+  return ResultToProto(timed.evaluation, job, timed.seconds);
+}
+
+std::optional<pb::EvaluationResult> EvaluateJobUnlessStopped(const pb::EvaluationJob& job,
+                                                             PhaseObserver& phases) {
+  const TimedEvaluation timed = EvaluateTimed(job, &phases, nullptr);
+  if (timed.evaluation.status == EvaluationStatus::kAbandoned) return std::nullopt;
+  return ResultToProto(timed.evaluation, job, timed.seconds);
 }
 
 }  // namespace ribo

@@ -3,6 +3,8 @@
 // message that names the job.
 #pragma once
 
+#include <optional>
+
 #include "common/ribbon/geometry.h"
 #include "common/util/result.h"
 #include "ribo/v1/ribo.pb.h"
@@ -28,11 +30,14 @@ Result<FoldedJob> FoldJob(const pb::EvaluationJob& job);
 pb::EvaluationResult ResultToProto(const Evaluation& evaluation, const pb::EvaluationJob& job,
                                    double compute_time_s);
 
-// Evaluates a job; invalid jobs give INVALID_INPUT results, never exceptions (but those an
-// observer throws). Measures its own wall time into compute_time_s, the one field that differs
-// between identical runs. `phases` and `steps`, if given, watch the simulation in the order
-// Evaluate takes them, without changing the result.
-pb::EvaluationResult EvaluateJob(const pb::EvaluationJob& job, PhaseObserver* phases = nullptr,
-                                 StepObserver* steps = nullptr);
+// Evaluates a job; invalid jobs give INVALID_INPUT results, never exceptions. Measures its own
+// wall time into compute_time_s, the one field that differs between identical runs. `steps`, if
+// given, watches the simulation without changing the result.
+pb::EvaluationResult EvaluateJob(const pb::EvaluationJob& job, StepObserver* steps = nullptr);
+
+// The same, for a simulation that `phases` may stop (the worker's, when it is told to stop):
+// nothing when it did; else the result EvaluateJob gives, but for compute_time_s.
+std::optional<pb::EvaluationResult> EvaluateJobUnlessStopped(const pb::EvaluationJob& job,
+                                                             PhaseObserver& phases);
 
 }  // namespace ribo

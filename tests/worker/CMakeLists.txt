@@ -9,6 +9,9 @@ ribo_add_test(worker_job_tests LABEL unit
 ribo_add_test(worker_session_tests LABEL unit
   SOURCES session_test.cc
   LIBS ribo_worker_session)
+ribo_add_test(worker_serve_tests LABEL integration
+  SOURCES evaluator_thread_test.cc
+  LIBS ribo_worker_serve)
 ribo_add_test(worker_replay_tests LABEL unit
   SOURCES trajectory_recorder_test.cc
   LIBS ribo_worker_replay ribo_worker_job)

@@ -50,6 +50,38 @@ TEST(EvaluateJob, IdenticalJobsGiveIdenticalResultsButForTheTime) {
   EXPECT_EQ(a.SerializeAsString(), b.SerializeAsString());
 }
 
+// Tells the simulation to stop once `stop` is set.
+class Stopper : public PhaseObserver {
+ public:
+  PhaseVerdict Enter(SimulationPhase /*phase*/) override {
+    return stop ? PhaseVerdict::kStop : PhaseVerdict::kGoOn;
+  }
+  bool stop = false;
+};
+
+TEST(EvaluateJob, AJobThatRunsToTheEndGivesTheSameResultWhenItCouldHaveBeenStopped) {
+  const pb::EvaluationJob job = PatternJob(std::string(60, '.'), 10);
+  Stopper going_on;
+  std::optional<pb::EvaluationResult> watched = EvaluateJobUnlessStopped(job, going_on);
+  ASSERT_TRUE(watched.has_value());
+  pb::EvaluationResult plain = EvaluateJob(job);
+  watched->clear_compute_time_s();
+  plain.clear_compute_time_s();
+  EXPECT_EQ(watched->SerializeAsString(), plain.SerializeAsString());
+}
+
+TEST(EvaluateJob, AStoppedJobGivesNoResult) {
+  Stopper stopper;
+  stopper.stop = true;
+  EXPECT_FALSE(EvaluateJobUnlessStopped(PatternJob(std::string(60, '.'), 10), stopper));
+  // Invalid input is not simulated: its result comes back, stopped or not.
+  pb::EvaluationJob invalid = PatternJob(std::string(60, '.'), 10);
+  invalid.clear_fold_pattern();
+  const std::optional<pb::EvaluationResult> refused = EvaluateJobUnlessStopped(invalid, stopper);
+  ASSERT_TRUE(refused.has_value());
+  EXPECT_EQ(refused->status(), pb::INVALID_INPUT);
+}
+
 TEST(EvaluateJob, GenomeJobsAreDecoded) {
   pb::EvaluationJob job = PatternJob(std::string(30, '.'), 10);
   *job.mutable_genome() = GenomeToProto(RibbonSeedGenome(false, 0.0));

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "common/ribbon/seed_genome.h"
 #include "tests/common/test_patterns.h"
@@ -161,6 +162,50 @@ TEST_P(Simulate, SameRequestSameResultBitForBit) {
   // Another robot in between: ODE's process-wide random state must not leak between runs.
   (void)Evaluate(Request(testing::CrossingPattern(), 20));
   ExpectSameEvaluation(first, Evaluate(a));
+}
+
+// Says stop at the `stop_at`-th phase it is told of (0: the build), and records every phase.
+class StopAfter : public PhaseObserver {
+ public:
+  explicit StopAfter(std::size_t stop_at) : stop_at_(stop_at) {}
+  PhaseVerdict Enter(SimulationPhase phase) override {
+    phases.push_back(phase);
+    return phases.size() > stop_at_ ? PhaseVerdict::kStop : PhaseVerdict::kGoOn;
+  }
+  std::vector<SimulationPhase> phases;
+
+ private:
+  std::size_t stop_at_;
+};
+
+TEST_P(Simulate, AnObserverThatGoesOnChangesNothing) {
+  const EvaluationRequest request = Request(testing::CrossingPattern(), 10, CollisionMode::kOff);
+  StopAfter never(std::numeric_limits<std::size_t>::max());
+  const Evaluation watched = Evaluate(request, &never);
+  ASSERT_EQ(watched.status, EvaluationStatus::kOk) << watched.reason;
+  ExpectSameEvaluation(Evaluate(request), watched);
+  // Build, then collide and step for each step, then done.
+  EXPECT_EQ(never.phases.size(), 2 + 2 * std::size_t{request.physics.steps});
+  EXPECT_EQ(never.phases.back(), SimulationPhase::kDone);
+}
+
+TEST_P(Simulate, AnObserverThatSaysStopAbandonsTheSimulation) {
+  const EvaluationRequest request = Request(testing::CrossingPattern(), 10, CollisionMode::kOff);
+  const Evaluation before = Evaluate(request);
+  // At the build, at a collision of step 3, at the stepping of step 3.
+  for (const std::size_t stop_at : {std::size_t{0}, std::size_t{7}, std::size_t{8}}) {
+    StopAfter stop(stop_at);
+    const Evaluation e = Evaluate(request, &stop);
+    EXPECT_EQ(e.status, EvaluationStatus::kAbandoned) << stop_at;
+    EXPECT_EQ(e.fitness, 0.0) << stop_at;
+    EXPECT_EQ(e.steps_simulated, stop_at == 0 ? 0u : 3u) << stop_at;
+    EXPECT_THAT(e.reason, HasSubstr("abandoned after step")) << stop_at;
+    // The phase it was stopped at is not entered; done is said all the same.
+    ASSERT_EQ(stop.phases.size(), stop_at + 2) << stop_at;
+    EXPECT_EQ(stop.phases.back(), SimulationPhase::kDone) << stop_at;
+  }
+  // Nothing of the stopped runs is left behind: the same robot gives the same result.
+  ExpectSameEvaluation(before, Evaluate(request));
 }
 
 TEST(Evaluate, GenomeIsDecodedForTheLayout) {

@@ -32,7 +32,7 @@ pb::EvaluationJob Job(const std::string& pattern, std::uint32_t spacing, std::ui
 
 pb::Trajectory Replay(const pb::EvaluationJob& job, std::uint32_t every) {
   TrajectoryRecorder recorder(every);
-  const pb::EvaluationResult result = EvaluateJob(job, nullptr, &recorder);
+  const pb::EvaluationResult result = EvaluateJob(job, &recorder);
   return std::move(recorder).Finish(result, job.simulation().time_step_s());
 }
 

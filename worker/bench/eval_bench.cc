@@ -35,13 +35,14 @@ using Clock = std::chrono::steady_clock;
 // Accumulates the time spent in each simulation phase.
 class PhaseTimer : public PhaseObserver {
  public:
-  void Enter(SimulationPhase phase) override {
+  PhaseVerdict Enter(SimulationPhase phase) override {
     const Clock::time_point now = Clock::now();
     if (has_current_)
       seconds_[static_cast<int>(current_)] += std::chrono::duration<double>(now - since_).count();
     current_ = phase;
     since_ = now;
     has_current_ = phase != SimulationPhase::kDone;
+    return PhaseVerdict::kGoOn;
   }
   double seconds(SimulationPhase phase) const { return seconds_[static_cast<int>(phase)]; }
 

@@ -21,7 +21,7 @@ int Fail(const Error& error) { return ReportError("ribo-worker replay", error); 
 Result<pb::Trajectory> Record(const pb::EvaluationJob& job, std::uint32_t every_steps,
                               const std::string& label) {
   TrajectoryRecorder recorder(every_steps);
-  const pb::EvaluationResult result = EvaluateJob(job, nullptr, &recorder);
+  const pb::EvaluationResult result = EvaluateJob(job, &recorder);
   if (result.status() == pb::INVALID_INPUT) return Error{label + ": " + result.reason()};
   pb::Trajectory trajectory = std::move(recorder).Finish(result, job.simulation().time_step_s());
   // The job was valid, so its physics are.

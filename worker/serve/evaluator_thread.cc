@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <optional>
 
 #include "common/net/envelope.h"
 #include "worker/evaluate_job.h"
@@ -14,15 +15,12 @@ std::string UniqueInprocAddress() {
   return "inproc://ribo-evaluator-" + std::to_string(counter++);
 }
 
-// Thrown out of a running simulation when the worker stops.
-struct Abandoned {};
-
-// Between the simulation's phases, ends the evaluation if the worker is stopping.
+// Between the simulation's phases, stops the evaluation if the worker is stopping.
 class StopWatch : public PhaseObserver {
  public:
   explicit StopWatch(const std::atomic<bool>& stopping) : stopping_(stopping) {}
-  void Enter(SimulationPhase /*phase*/) override {
-    if (stopping_.load(std::memory_order_relaxed)) throw Abandoned{};
+  PhaseVerdict Enter(SimulationPhase /*phase*/) override {
+    return stopping_.load(std::memory_order_relaxed) ? PhaseVerdict::kStop : PhaseVerdict::kGoOn;
   }
 
  private:
@@ -82,14 +80,13 @@ void EvaluatorThread::Loop(const std::string& address) {
       job = std::move(queue_.front());
       queue_.pop_front();
     }
-    ::ribo::v1::Envelope envelope;
     StopWatch watch(stopping_);
     const auto started = std::chrono::steady_clock::now();
-    try {
-      *envelope.mutable_result() = EvaluateJob(job, &watch);
-    } catch (const Abandoned&) {
-      return;  // The worker is stopping; the master sends the job to another.
-    }
+    std::optional<::ribo::v1::EvaluationResult> result = EvaluateJobUnlessStopped(job, watch);
+    // A worker that is stopping sends nothing more; the master sends the job to another.
+    if (!result || stopping_) return;
+    ::ribo::v1::Envelope envelope;
+    *envelope.mutable_result() = std::move(*result);
     if (straggler_.stall || straggler_.slowdown > 1.0) {
       const auto extra = (std::chrono::steady_clock::now() - started) * (straggler_.slowdown - 1.0);
       std::unique_lock lock(mutex_);

@@ -106,14 +106,22 @@ Evaluation Evaluate(const EvaluationRequest& request, PhaseObserver* observer,
 
   const SimulationOutcome sim = Simulate(ribbon, request.layout.collisions, request.physics,
                                          resolved->drives, observer, steps);
-  result.status =
-      sim.status == SimulationStatus::kOk ? EvaluationStatus::kOk : EvaluationStatus::kUnstable;
-  if (sim.status == SimulationStatus::kUnstable) {
-    // ODE fails inside the step after the last one simulated (or while the robot is built).
-    result.reason =
-        sim.ode_error.empty()
-            ? "unstable at step " + std::to_string(sim.steps_simulated)
-            : "unstable after step " + std::to_string(sim.steps_simulated) + ": " + sim.ode_error;
+  switch (sim.status) {
+    case SimulationStatus::kOk:
+      result.status = EvaluationStatus::kOk;
+      break;
+    case SimulationStatus::kUnstable:
+      result.status = EvaluationStatus::kUnstable;
+      // ODE fails inside the step after the last one simulated (or while the robot is built).
+      result.reason =
+          sim.ode_error.empty()
+              ? "unstable at step " + std::to_string(sim.steps_simulated)
+              : "unstable after step " + std::to_string(sim.steps_simulated) + ": " + sim.ode_error;
+      break;
+    case SimulationStatus::kAbandoned:
+      result.status = EvaluationStatus::kAbandoned;
+      result.reason = "abandoned after step " + std::to_string(sim.steps_simulated);
+      break;
   }
   result.fitness = sim.fitness;
   result.start_com = sim.start_com;

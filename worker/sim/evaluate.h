@@ -30,6 +30,7 @@ enum class EvaluationStatus : std::uint8_t {
   kFoldCollision,  // Fitness 0; `collision` holds the first offending pair.
   kUnstable,       // Fitness 0.
   kInvalidInput,   // Fitness 0; `reason` says what was wrong.
+  kAbandoned,      // The PhaseObserver stopped the simulation: no result to report.
 };
 
 struct Evaluation {
@@ -48,9 +49,10 @@ struct Evaluation {
 };
 
 // Expected failures are statuses, never exceptions. Deterministic: the same request gives the
-// same Evaluation bit for bit. One evaluation at a time per process (see simulate.h). `steps`,
-// if given, watches the simulation; for a robot the fold check rejects it sees the start pose
-// only (step 0), and for invalid input nothing.
+// same Evaluation bit for bit. One evaluation at a time per process (see simulate.h).
+// `observer`, if given, may stop the simulation (kAbandoned); one that lets it run to the end
+// changes nothing. `steps`, if given, watches the simulation; for a robot the fold check
+// rejects it sees the start pose only (step 0), and for invalid input nothing.
 Evaluation Evaluate(const EvaluationRequest& request, PhaseObserver* observer = nullptr,
                     StepObserver* steps = nullptr);
 

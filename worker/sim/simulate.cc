@@ -305,15 +305,17 @@ void Actuate(const std::vector<dJointID>& hinges, std::span<const MotorDrive> dr
   }
 }
 
+// Whether `observer` (if any) lets the simulation enter `phase`.
+bool MayEnter(PhaseObserver* observer, SimulationPhase phase) {
+  return observer == nullptr || observer->Enter(phase) == PhaseVerdict::kGoOn;
+}
+
 // Steps the built scene `steps` times (0: observe the start only), filling `outcome` as it
-// goes so that what was reached is known when ODE throws.
+// goes so that what was reached is known when ODE throws or the observer stops it.
 void StepScene(OdeScene& scene, const FoldedRibbon& ribbon, const OdeRobot& robot,
                const OdeTerrain& terrain, CollisionMode collisions, const PhysicsConfig& physics,
                std::span<const MotorDrive> drives, std::uint32_t steps, PhaseObserver* observer,
                StepObserver* step_observer, SimulationOutcome& outcome) {
-  const auto enter = [observer](SimulationPhase phase) {
-    if (observer) observer->Enter(phase);
-  };
   const bool reference = physics.engine == SimulationEngine::kReference;
   const bool parts_collide = collisions == CollisionMode::kOn;
   ContactMaker contacts(scene.world(), scene.contacts(), physics);
@@ -328,13 +330,19 @@ void StepScene(OdeScene& scene, const FoldedRibbon& ribbon, const OdeRobot& robo
   }
   for (std::uint32_t step = 0; step < steps; ++step) {
     Actuate(robot.hinges, drives, physics, step);
-    enter(SimulationPhase::kCollide);
+    if (!MayEnter(observer, SimulationPhase::kCollide)) {
+      outcome.status = SimulationStatus::kAbandoned;
+      break;
+    }
     if (reference) {
       dSpaceCollide(scene.space(), &space_ctx, &NearCallback);
     } else {
       broad.Collide(contacts);
     }
-    enter(SimulationPhase::kStep);
+    if (!MayEnter(observer, SimulationPhase::kStep)) {
+      outcome.status = SimulationStatus::kAbandoned;
+      break;
+    }
     dWorldQuickStep(scene.world(), physics.time_step_s);
     dJointGroupEmpty(scene.contacts());
     outcome.steps_simulated = step + 1;
@@ -355,15 +363,18 @@ void StepScene(OdeScene& scene, const FoldedRibbon& ribbon, const OdeRobot& robo
 void Run(const FoldedRibbon& ribbon, CollisionMode collisions, const PhysicsConfig& physics,
          std::span<const MotorDrive> drives, std::uint32_t steps, PhaseObserver* observer,
          StepObserver* step_observer, SimulationOutcome& outcome) {
-  if (observer) observer->Enter(SimulationPhase::kBuild);
-  OdeScene scene(/*with_space=*/physics.engine == SimulationEngine::kReference);
-  const Terrain terrain(physics.terrain);
-  const OdeTerrain ode_terrain(scene, terrain);
-  OdeRobot robot;
-  BuildScene(scene, ribbon, physics, terrain, robot);
-  StepScene(scene, ribbon, robot, ode_terrain, collisions, physics, drives, steps, observer,
-            step_observer, outcome);
-  if (observer) observer->Enter(SimulationPhase::kDone);
+  if (MayEnter(observer, SimulationPhase::kBuild)) {
+    OdeScene scene(/*with_space=*/physics.engine == SimulationEngine::kReference);
+    const Terrain terrain(physics.terrain);
+    const OdeTerrain ode_terrain(scene, terrain);
+    OdeRobot robot;
+    BuildScene(scene, ribbon, physics, terrain, robot);
+    StepScene(scene, ribbon, robot, ode_terrain, collisions, physics, drives, steps, observer,
+              step_observer, outcome);
+  } else {
+    outcome.status = SimulationStatus::kAbandoned;
+  }
+  if (observer) (void)observer->Enter(SimulationPhase::kDone);
 }
 
 // Run, with ODE's own failures as an unstable outcome (fitness 0) instead of an abort.
@@ -378,7 +389,7 @@ SimulationOutcome RunGuarded(const FoldedRibbon& ribbon, CollisionMode collision
     outcome.status = SimulationStatus::kUnstable;
     outcome.fitness = 0.0;
     outcome.ode_error = e.what();
-    if (observer) observer->Enter(SimulationPhase::kDone);
+    if (observer) (void)observer->Enter(SimulationPhase::kDone);
   }
   return outcome;
 }

@@ -20,12 +20,13 @@ namespace ribo {
 
 enum class SimulationStatus : std::uint8_t {
   kOk,
-  kUnstable,  // A body position became NaN or left the instability limit, or ODE failed.
+  kUnstable,   // A body position became NaN or left the instability limit, or ODE failed.
+  kAbandoned,  // The PhaseObserver said stop: no fitness (0).
 };
 
 struct SimulationOutcome {
   SimulationStatus status = SimulationStatus::kOk;
-  double fitness = 0.0;  // The task's score (eq. (1) by default) when kOk; 0 when unstable.
+  double fitness = 0.0;                // The task's score (eq. (1) by default) when kOk; else 0.
   Eigen::Vector3d start_com{0, 0, 0};  // Mass-weighted centre of mass at step 0. m.
   Eigen::Vector3d end_com{0, 0, 0};    // After the last step simulated. m.
   std::uint32_t steps_simulated = 0;
@@ -36,15 +37,18 @@ struct SimulationOutcome {
   std::uint64_t part_contacts = 0;
 };
 
-// Where the simulation spends its time, for benchmarks: the simulation calls Enter as it moves
-// from one phase to the next (twice a step), and the observer may read a clock. Never needed
-// for results. An observer may also end an evaluation early by throwing from Enter (the worker
-// does when told to stop): Enter is called between ODE calls, and the scene frees itself.
+// Where the simulation spends its time, for benchmarks, and whether it goes on: the simulation
+// calls Enter as it moves from one phase to the next (twice a step), and the observer may read
+// a clock. Never needed for results. An observer ends an evaluation early by answering kStop
+// (the worker does when told to stop): the phase is not entered, the outcome is kAbandoned, and
+// Enter(kDone) follows, whose answer is ignored. An observer that always goes on changes
+// nothing in the outcome.
 enum class SimulationPhase : std::uint8_t { kBuild, kCollide, kStep, kDone };
+enum class PhaseVerdict : std::uint8_t { kGoOn, kStop };
 class PhaseObserver {
  public:
   virtual ~PhaseObserver() = default;
-  virtual void Enter(SimulationPhase phase) = 0;
+  [[nodiscard]] virtual PhaseVerdict Enter(SimulationPhase phase) = 0;
 };
 
 // A hinge as built, for observers: the bodies it joins and where, in each body's own frame.
