@@ -210,6 +210,7 @@ Result<Network> Network::Compile(const Genome& genome) {
       if (slot_of[i] == kNone) stuck.insert(nodes[i]->id);
     }
     std::vector<const ConnectionGene*> genes;
+    genes.reserve(enabled.size());
     for (const Edge& e : enabled) genes.push_back(e.gene);
     const ConnectionGene* gene = FindCycleGene(genes, stuck);
     return Error{(gene ? DescribeConnection(*gene) : std::string("a connection gene")) +

@@ -44,6 +44,7 @@ struct SweepJobKey {
   std::uint32_t generation = 0;
   std::uint32_t individual = 0;
 
+  // NOLINTNEXTLINE(modernize-use-nullptr): clang-tidy 14 misreads the defaulted comparison.
   auto operator<=>(const SweepJobKey&) const = default;
   // "run/generation/individual", for logs.
   std::string Name() const;

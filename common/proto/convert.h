@@ -21,8 +21,8 @@ namespace pb = ::ribo::v1;
 // Fails on a node kind left unspecified, or on a hidden or output node without an activation.
 Result<Genome> GenomeFromProto(const pb::Genome& message);
 pb::Genome GenomeToProto(const Genome& genome);
-// The same into `out` (cleared first), which may live on an arena.
-void GenomeToProto(const Genome& genome, pb::Genome* out);
+// The same into `message` (cleared first), which may live on an arena.
+void GenomeToProto(const Genome& genome, pb::Genome* message);
 // The schema's values of a node's activation and kind.
 pb::Activation ActivationToProto(Activation activation);
 pb::NodeKind KindToProto(NodeKind kind);

@@ -99,9 +99,9 @@ Status ReadBinaryMessageFile(const std::string& path, std::string_view what,
 
 Status ReadRecordedRobots(const std::string& path, ::ribo::v1::RecordedRobots* robots) {
   ::ribo::v1::RecordedRobots read;
-  const Status parsed = path.ends_with(".pb")
-                            ? ReadBinaryMessageFile(path, "a binary ribo.v1.RecordedRobots", &read)
-                            : ReadMessageFile(path, &read);
+  Status parsed = path.ends_with(".pb")
+                      ? ReadBinaryMessageFile(path, "a binary ribo.v1.RecordedRobots", &read)
+                      : ReadMessageFile(path, &read);
   if (!parsed) return parsed;
   for (auto& robot : *read.mutable_robots()) *robots->add_robots() = std::move(robot);
   if (!read.source().empty()) {

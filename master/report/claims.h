@@ -17,7 +17,7 @@ namespace ribo {
 // Every claim checked against the sweep: its treatments matched (by name, else by ribbon), and
 // at each generation g every run's best fitness so far up to g. Claims whose treatments the
 // sweep lacks come out NOT_IN_SWEEP, naming them.
-::ribo::v1::ClaimsReport CheckClaims(const ClaimsPlan& claims, const SweepPlan& plan,
+::ribo::v1::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
                                      const ::ribo::v1::Report& report);
 
 // "holds", "contradicted", "not significant", "not in this sweep".

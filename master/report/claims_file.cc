@@ -36,7 +36,7 @@ Status CheckClaim(const pb::Claim& claim, int c, const std::set<std::string>& de
                   const Locator& where) {
   const std::string label = "claim \"" + claim.id() + "\"";
   const auto known = [&](const std::string& id, FieldPath path) -> Status {
-    if (declared.count(id)) return Status::Ok();
+    if (declared.contains(id)) return Status::Ok();
     return Error{where.At(path) + ": " + label + " names treatment \"" + id +
                  "\", which the file does not declare"};
   };

@@ -383,7 +383,8 @@ std::string GroundData(const pb::FoldedRobot& robot, const Terrain& ground) {
   // The stairs rise ahead of the robot: show it the first two steps even from afar.
   if (ground.config().kind == TerrainKind::kSteps && ground.steps().size() >= 2)
     x1 = std::max(x1, ground.steps()[1].x_end);
-  const double y0 = low.y() - kMargin, y1 = high.y() + kMargin;
+  const double y0 = low.y() - kMargin;
+  const double y1 = high.y() + kMargin;
   std::string out = "$ground << EOD\n";
   const auto corner = [&out, shift](double x, double y, double z) {
     out += Number(x) + " " + Number(y) + " " + Number(z + shift) + "\n";

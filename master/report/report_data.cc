@@ -135,7 +135,9 @@ void AddSearch(const TreatmentPlan& treatment, const std::vector<const pb::RunCh
                                                            : "objective");
   search->set_graded_rejection(neat.graded_rejection);
   if (neat.search == SearchMode::kObjective) return;
-  std::vector<double> archive, coverage, qd;
+  std::vector<double> archive;
+  std::vector<double> coverage;
+  std::vector<double> qd;
   for (const pb::RunCheckpoint* run : runs) {
     const pb::GenerationRecord& last = run->generations(run->generations_size() - 1);
     archive.push_back(last.archive_size());

@@ -192,7 +192,7 @@ std::string ClaimsTable(const pb::ClaimsReport& claims) {
     }
     const std::string figure = claim.figure().empty()
                                    ? ""
-                                   : " <a class=\"figure-link\" href=\"#figure-" +
+                                   : R"( <a class="figure-link" href="#figure-)" +
                                          EscapeHtml(claim.figure()) + "\">" +
                                          EscapeHtml(FigureName(claim.figure())) + "</a>";
     html += "<tr data-claim=\"" + EscapeHtml(claim.id()) + "\"><td><b>" + EscapeHtml(claim.id()) +
@@ -210,7 +210,7 @@ std::string Chart(const PageParts& parts, const std::string& name) {
   const auto svg = parts.chart_svgs.find(name);
   if (svg == parts.chart_svgs.end()) return "";
   const auto title = parts.chart_titles.find(name);
-  return "<figure class=\"chart\" id=\"figure-" + name + "\" data-figure=\"" + name + "\">" +
+  return R"(<figure class="chart" id="figure-)" + name + "\" data-figure=\"" + name + "\">" +
          InlineSvg(svg->second) + "<figcaption>" +
          EscapeHtml(title == parts.chart_titles.end() ? name : title->second) +
          " (<a href=\"figures/" + name + ".svg\">SVG</a>, <a href=\"figures/" + name +
@@ -227,10 +227,10 @@ std::string Gallery(const pb::Report& report, const std::set<std::string>& video
       if (!run.has_best_robot()) continue;
       const std::string name = GalleryName(t.name(), run.run());
       const std::string video =
-          videos.count(name) == 0 ? ""
-                                  : "<a class=\"video\" href=\"videos/" + name +
-                                        ".mp4\"><img alt=\"run " + std::to_string(run.run()) +
-                                        " walking (video)\" src=\"gallery/" + name + ".gif\"></a>";
+          !videos.contains(name) ? ""
+                                 : R"(<a class="video" href="videos/)" + name +
+                                       ".mp4\"><img alt=\"run " + std::to_string(run.run()) +
+                                       " walking (video)\" src=\"gallery/" + name + ".gif\"></a>";
       html += "<figure><img alt=\"best robot of run " + std::to_string(run.run()) +
               "\" src=\"gallery/" + name + ".svg\">" + video + "<figcaption>run " +
               std::to_string(run.run()) + ": fitness " + Fixed(run.final_best_fitness(), 2) + ", " +
@@ -387,12 +387,12 @@ std::string RenderPage(const pb::Report& report, const PageParts& parts) {
                                : std::string()) +
           ".</p></header>\n";
   html +=
-      "<nav><a href=\"#final\">Final fitness</a><a href=\"#curves\">Over evaluations</a>" +
+      R"(<nav><a href="#final">Final fitness</a><a href="#curves">Over evaluations</a>)" +
       std::string(report.collision_contrasts().empty() ? ""
                                                        : "<a href=\"#collisions\">Collisions</a>") +
       (report.has_claims() ? "<a href=\"#claims-section\">Claims</a>" : "") +
       (HasSearch(report) ? "<a href=\"#search\">Search</a>" : "") +
-      "<a href=\"#tests\">t-tests</a><a href=\"#gallery\">Robots</a>" +
+      R"(<a href="#tests">t-tests</a><a href="#gallery">Robots</a>)" +
       (parts.trajectory_json.empty() ? "" : "<a href=\"#replay\">Replay</a>") + "</nav>\n";
   html += "<section id=\"final\"><h2>Final best fitness</h2>\n" + Chart(parts, "fig5-final-best") +
           FinalBestTable(report) + "</section>\n";
@@ -402,7 +402,7 @@ std::string RenderPage(const pb::Report& report, const PageParts& parts) {
     html += "<section id=\"collisions\"><h2>Collision rule on and off</h2>\n" +
             Chart(parts, "fig7-collisions") + "</section>\n";
   }
-  if (parts.chart_svgs.count("lengths-chosen")) {
+  if (parts.chart_svgs.contains("lengths-chosen")) {
     html += "<section id=\"lengths\"><h2>Lengths chosen</h2>\n" + Chart(parts, "lengths-chosen") +
             "</section>\n";
   }
@@ -413,7 +413,7 @@ std::string RenderPage(const pb::Report& report, const PageParts& parts) {
             "its runs reached. Verdicts: holds; contradicted (the opposite is significant); not "
             "significant (neither is); not in this sweep (names the treatments it lacks).</p>\n" +
             ClaimsTable(report.claims()) + Chart(parts, "claims-budget") +
-            (parts.chart_svgs.count("claims-paper") ? Chart(parts, "claims-paper") : "") +
+            (parts.chart_svgs.contains("claims-paper") ? Chart(parts, "claims-paper") : "") +
             "</section>\n";
   }
   if (HasSearch(report)) {

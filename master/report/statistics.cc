@@ -103,15 +103,15 @@ double BinomialUpperTail(std::uint32_t k, std::uint32_t n, double p) {
 
 std::optional<TTest> OneSampleTTest(const std::vector<double>& sample, double mu) {
   if (sample.size() < 2) return std::nullopt;
-  const double n = static_cast<double>(sample.size());
+  const auto n = static_cast<double>(sample.size());
   const double mean = Mean(sample);
   return MakeTest(mean - mu, std::sqrt(Variance(sample, mean) / n), n - 1);
 }
 
 std::optional<TTest> StudentTTest(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.size() < 2 || b.size() < 2) return std::nullopt;
-  const double na = static_cast<double>(a.size());
-  const double nb = static_cast<double>(b.size());
+  const auto na = static_cast<double>(a.size());
+  const auto nb = static_cast<double>(b.size());
   const double ma = Mean(a);
   const double mb = Mean(b);
   const double pooled = ((na - 1) * Variance(a, ma) + (nb - 1) * Variance(b, mb)) / (na + nb - 2);
@@ -120,8 +120,8 @@ std::optional<TTest> StudentTTest(const std::vector<double>& a, const std::vecto
 
 std::optional<TTest> WelchTTest(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.size() < 2 || b.size() < 2) return std::nullopt;
-  const double na = static_cast<double>(a.size());
-  const double nb = static_cast<double>(b.size());
+  const auto na = static_cast<double>(a.size());
+  const auto nb = static_cast<double>(b.size());
   const double ma = Mean(a);
   const double mb = Mean(b);
   const double va = Variance(a, ma) / na;

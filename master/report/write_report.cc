@@ -44,6 +44,7 @@ Status RunTool(std::vector<std::string> argv, const std::string& cwd,
       dup2(fileno(stdout), fileno(stderr));
     }
     std::vector<char*> args;
+    args.reserve(argv.size());
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
     execvp(args[0], args.data());
@@ -107,11 +108,11 @@ std::pair<std::string, std::string> ClaimTables(const pb::ClaimsReport& claims) 
     for (const std::string& m : claim.missing()) missing += (missing.empty() ? "" : "; ") + m;
     if (last.comparisons().empty()) {
       std::vector<std::string> row = head;
-      row.push_back(checked ? "share" : "");
+      row.emplace_back(checked ? "share" : "");
       row.resize(row.size() + 11);  // first .. welch_p.
       if (checked) {
-        for (std::string field : {std::to_string(last.count()), std::to_string(last.total()),
-                                  Csv(last.share()), Csv(last.p())})
+        for (const std::string& field : {std::to_string(last.count()), std::to_string(last.total()),
+                                         Csv(last.share()), Csv(last.p())})
           row.push_back(field);
       } else {
         row.resize(row.size() + 4);
@@ -122,22 +123,22 @@ std::pair<std::string, std::string> ClaimTables(const pb::ClaimsReport& claims) 
     }
     for (const pb::ClaimComparisonResult& c : last.comparisons()) {
       std::vector<std::string> row = head;
-      for (std::string field : {Quoted(DescribeComparison(c)), c.first(), c.second()})
+      for (const std::string& field : {Quoted(DescribeComparison(c)), c.first(), c.second()})
         row.push_back(field);
       for (const std::string& id : {c.first(), c.second()}) {
-        for (std::string field : summary(id)) row.push_back(field);
+        for (const std::string& field : summary(id)) row.push_back(field);
       }
-      for (std::string field :
+      for (const std::string& field :
            {Csv(c.difference_of_means()), OptionalCsv(c.has_student_p(), c.student_p()),
             OptionalCsv(c.has_welch_p(), c.welch_p())})
         row.push_back(field);
       row.resize(row.size() + 4);  // count .. p.
       row.push_back(VerdictName(c.verdict()));
-      row.push_back("");
+      row.emplace_back("");
       final_rows += CsvLine(row);
     }
     for (const pb::ClaimCheck& check : claim.budget()) {
-      const std::string id = claim.id();
+      const std::string& id = claim.id();
       const std::string generation = std::to_string(check.generation());
       const std::string verdict = VerdictName(check.verdict());
       if (check.comparisons().empty())
@@ -276,7 +277,7 @@ Result<std::vector<std::string>> ReplayArguments(
     for (std::size_t i = 0; i < plan.runs.size(); ++i) {
       const bool same = plan.treatments[plan.runs[i].treatment].name == treatment->name &&
                         plan.runs[i].run == run->run();
-      if (same && checkpoints.count(static_cast<std::uint32_t>(i)))
+      if (same && checkpoints.contains(static_cast<std::uint32_t>(i)))
         checkpoint = &checkpoints.at(static_cast<std::uint32_t>(i));
     }
     if (!checkpoint || !checkpoint->has_best_genome()) return Error{"no genome to replay"};
@@ -290,8 +291,8 @@ Result<std::vector<std::string>> ReplayArguments(
     argv.insert(argv.end(), {"--folds", run->best_robot().fold_pattern()});
   }
   argv.insert(argv.end(), {"--spacing", std::to_string(treatment->layout.motor_spacing)});
-  if (treatment->layout.collisions == CollisionMode::kOff) argv.push_back("--no-collisions");
-  const auto* reflection = treatment->simulation.GetReflection();
+  if (treatment->layout.collisions == CollisionMode::kOff) argv.emplace_back("--no-collisions");
+  const auto* reflection = pb::SimulationSpec::GetReflection();
   std::vector<const google::protobuf::FieldDescriptor*> fields;
   reflection->ListFields(treatment->simulation, &fields);
   for (const auto* field : fields) {

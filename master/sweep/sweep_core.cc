@@ -231,7 +231,7 @@ bool SweepCore::ToVerify(std::uint32_t run, const JobKey& key) const {
 ResultVerdict SweepCore::Check(const pb::EvaluationResult& result) const {
   const std::uint32_t run = result.key().run();
   const auto pending = pending_.find(KeyOf(result.key()));
-  if (pending == pending_.end() || !active_.count(run)) return ResultVerdict{};
+  if (pending == pending_.end() || !active_.contains(run)) return ResultVerdict{};
   if (Status plausible = Implausible(result, pending->second); !plausible) {
     return ResultVerdict{true, plausible.error()};
   }
@@ -270,7 +270,7 @@ Result<ResultVerdict> SweepCore::Accept(const pb::EvaluationResult& result,
                                         const ResultOrigin& origin) {
   const std::uint32_t run = result.key().run();
   const auto pending = pending_.find(KeyOf(result.key()));
-  if (pending == pending_.end() || !active_.count(run)) return ResultVerdict{};
+  if (pending == pending_.end() || !active_.contains(run)) return ResultVerdict{};
   if (Status plausible = Implausible(result, pending->second); !plausible)
     return ResultVerdict{true, plausible.error()};
   // With the cache, the outcome is the pattern this core decoded.

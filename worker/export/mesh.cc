@@ -54,8 +54,8 @@ TriangleMesh BoxesToMesh(const std::vector<PartBox>& boxes, double scale) {
     for (std::uint32_t corner = 0; corner < kVerticesPerBox; ++corner) {
       const Eigen::Vector3d sign((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1,
                                  (corner & 4) ? 1 : -1);
-      mesh.vertices.push_back(scale *
-                              (box.center + box.axes * sign.cwiseProduct(box.half_extents)));
+      mesh.vertices.emplace_back(scale *
+                                 (box.center + box.axes * sign.cwiseProduct(box.half_extents)));
     }
     // A left-handed frame mirrors the box: the winding flips with it.
     const bool mirrored = box.axes.determinant() < 0;
@@ -87,7 +87,7 @@ void AddGridSolid(const std::vector<double>& top, std::uint32_t nx, std::uint32_
   for (const bool upper : {true, false}) {
     for (std::uint32_t j = 0; j < ny; ++j) {
       for (std::uint32_t i = 0; i < nx; ++i) {
-        mesh->vertices.push_back(
+        mesh->vertices.emplace_back(
             scale * Eigen::Vector3d(x0 + i * dx, y0 + j * dy, upper ? top[j * nx + i] : bottom));
       }
     }
@@ -97,11 +97,16 @@ void AddGridSolid(const std::vector<double>& top, std::uint32_t nx, std::uint32_
   };
   for (std::uint32_t j = 0; j + 1 < ny; ++j) {
     for (std::uint32_t i = 0; i + 1 < nx; ++i) {
-      const std::uint32_t a = at(i, j, true), b = at(i + 1, j, true), c = at(i + 1, j + 1, true),
-                          d = at(i, j + 1, true);
+      const std::uint32_t a = at(i, j, true);
+      const std::uint32_t b = at(i + 1, j, true);
+      const std::uint32_t c = at(i + 1, j + 1, true);
+      const std::uint32_t d = at(i, j + 1, true);
       mesh->triangles.push_back({a, b, c});  // Seen from above.
       mesh->triangles.push_back({a, c, d});
-      const std::uint32_t e = a + layer, f = b + layer, g = c + layer, h = d + layer;
+      const std::uint32_t e = a + layer;
+      const std::uint32_t f = b + layer;
+      const std::uint32_t g = c + layer;
+      const std::uint32_t h = d + layer;
       mesh->triangles.push_back({e, g, f});  // Seen from below.
       mesh->triangles.push_back({e, h, g});
     }
@@ -109,12 +114,12 @@ void AddGridSolid(const std::vector<double>& top, std::uint32_t nx, std::uint32_
   // Walls: along the boundary counter-clockwise seen from above, each edge p -> q with the solid
   // on its left, so the outward side is on its right.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> ring;
-  for (std::uint32_t i = 0; i + 1 < nx; ++i) ring.push_back({at(i, 0, true), at(i + 1, 0, true)});
+  for (std::uint32_t i = 0; i + 1 < nx; ++i) ring.emplace_back(at(i, 0, true), at(i + 1, 0, true));
   for (std::uint32_t j = 0; j + 1 < ny; ++j)
-    ring.push_back({at(nx - 1, j, true), at(nx - 1, j + 1, true)});
+    ring.emplace_back(at(nx - 1, j, true), at(nx - 1, j + 1, true));
   for (std::uint32_t i = nx - 1; i > 0; --i)
-    ring.push_back({at(i, ny - 1, true), at(i - 1, ny - 1, true)});
-  for (std::uint32_t j = ny - 1; j > 0; --j) ring.push_back({at(0, j, true), at(0, j - 1, true)});
+    ring.emplace_back(at(i, ny - 1, true), at(i - 1, ny - 1, true));
+  for (std::uint32_t j = ny - 1; j > 0; --j) ring.emplace_back(at(0, j, true), at(0, j - 1, true));
   for (const auto& [p, q] : ring) {
     mesh->triangles.push_back({p, p + layer, q + layer});
     mesh->triangles.push_back({p, q + layer, q});
@@ -136,7 +141,8 @@ void AddTerrainToMesh(const Terrain& terrain, double x0, double x1, double y0, d
     AddGridSolid(terrain.heights(), n, n, -half, -half, cell, cell, -base_m, scale, mesh);
   }
   if (c.kind == TerrainKind::kSteps) {
-    const double ylo = y0 - margin_m, yhi = y1 + margin_m;
+    const double ylo = y0 - margin_m;
+    const double yhi = y1 + margin_m;
     for (const StepBox& step : terrain.steps()) {
       if (step.x_end < x0 - margin_m) continue;  // Behind the robot.
       const double begin = std::max(step.x_begin, x0 - margin_m);
