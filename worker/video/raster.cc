@@ -11,6 +11,8 @@ namespace ribo {
 namespace {
 
 std::uint8_t ToByte(float v) {
+  // Never negative here, so adding a half and truncating rounds.
+  // NOLINTNEXTLINE(bugprone-incorrect-roundings)
   return static_cast<std::uint8_t>(std::clamp(v, 0.0F, 1.0F) * 255.0F + 0.5F);
 }
 
@@ -177,7 +179,7 @@ Image Raster::Downsampled(int factor) const {
   Image image{width_ / factor, height_ / factor, {}};
   image.rgb.resize(3 * static_cast<std::size_t>(image.width) *
                    static_cast<std::size_t>(image.height));
-  const float samples = static_cast<float>(factor * factor);
+  const auto samples = static_cast<float>(factor * factor);
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
       Rgb sum;

@@ -148,8 +148,10 @@ ReplayScene::ReplayScene(const pb::Trajectory& trajectory) {
     };
     for (int j = 0; j < kRings; ++j) {
       for (int i = 0; i < kSegments; ++i) {
-        const Eigen::Vector3d a = point(i, j), b = point(i, j + 1), c = point(i + 1, j + 1),
-                              d = point(i + 1, j);
+        const Eigen::Vector3d a = point(i, j);
+        const Eigen::Vector3d b = point(i, j + 1);
+        const Eigen::Vector3d c = point(i + 1, j + 1);
+        const Eigen::Vector3d d = point(i + 1, j);
         if (j > 0) body.faces.push_back({a, b, d, motor});
         if (j + 1 < kRings) body.faces.push_back({b, c, d, motor});
       }
@@ -259,7 +261,9 @@ Image ReplayScene::Render(std::size_t frame, const Camera& camera, int width, in
       return Eigen::Vector3d(pose.orientation * local + pose.position);
     };
     for (const Face& f : bodies_[b].faces) {
-      const Eigen::Vector3d a = world(f.a), bb = world(f.b), c = world(f.c);
+      const Eigen::Vector3d a = world(f.a);
+      const Eigen::Vector3d bb = world(f.b);
+      const Eigen::Vector3d c = world(f.c);
       raster.Triangle(view(a), view(bb), view(c), Shade(f.albedo, Normal(a, bb, c)));
     }
     for (const Edge& e : bodies_[b].edges) edges.push_back({world(e.a), world(e.b), e.colour});

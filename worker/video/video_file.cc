@@ -86,6 +86,7 @@ class Encoder {
         close(log_fd);
       }
       std::vector<char*> args;
+      args.reserve(argv.size());
       for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
       args.push_back(nullptr);
       execvp(args[0], args.data());
@@ -97,7 +98,7 @@ class Encoder {
   }
 
   // False when ffmpeg stopped reading (it failed; its log says why).
-  bool Write(const Image& image) {
+  bool Write(const Image& image) const {
     const auto* data = image.rgb.data();
     std::size_t left = image.rgb.size();
     while (left > 0) {
@@ -204,7 +205,7 @@ Status WriteVideoFile(const ::ribo::v1::Trajectory& trajectory, const std::strin
     return started;
   }
   bool fed = true;
-  const Status rendered = RenderVideo(
+  Status rendered = RenderVideo(
       trajectory, settings,
       [&](const Image& frame) -> Status {
         fed = encoder.Write(frame);
