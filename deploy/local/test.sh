@@ -15,6 +15,11 @@ if [[ "${CI:-}" == "true" ]]; then
   fi
 fi
 
+if [[ "${CI:-}" == "true" ]]; then
+  # So are clang-tidy's checks (.clang-tidy): on the sources changed since every one passed.
+  bash "$ribo_root/deploy/local/tidy.sh" --since "$(cat "$ribo_root/.ci/tidy-clean")"
+fi
+
 ctest --test-dir "$ribo_build" --output-on-failure --parallel "$(nproc)" "$@"
 
 # The whole suite (no ctest arguments) also runs each fuzz target for a few thousand inputs, in
