@@ -1,38 +1,53 @@
-# Tests of master/ (NEAT and the sweep dispatcher).
+# Tests of master/, one folder per folder of master/. A single file names all the targets, so
+# their names, labels and places in the build tree (build/tests/master/<target>) stay put.
+
+# neat/: the genome operators, the population and the search modes.
 ribo_add_test(neat_core_test LABEL unit
-  SOURCES crossover_test.cc mutation_test.cc neat_test.cc search_test.cc speciation_test.cc
+  SOURCES neat/crossover_test.cc neat/mutation_test.cc neat/neat_test.cc neat/search_test.cc
+          neat/speciation_test.cc
   LIBS ribo_neat ribo_domains)
 ribo_add_test(neat_proto_test LABEL unit
-  SOURCES neat_proto_test.cc
+  SOURCES neat/neat_proto_test.cc
   LIBS ribo_neat_proto ribo_domains ribo_schema_walk)
+
+# domains/: the problems NEAT is run on.
 ribo_add_test(domains_test LABEL unit
-  SOURCES domains_test.cc
+  SOURCES domains/domains_test.cc
   LIBS ribo_domains)
+
+# sweep/: the plan, the pure core, the outcome cache, progress and the assessment of outcomes.
 ribo_add_test(sweep_core_test LABEL unit
-  SOURCES sweep_plan_test.cc sweep_core_test.cc outcome_cache_test.cc sweep_progress_test.cc
-          assess_outcome_test.cc
+  SOURCES sweep/sweep_plan_test.cc sweep/sweep_core_test.cc sweep/outcome_cache_test.cc
+          sweep/sweep_progress_test.cc sweep/assess_outcome_test.cc
   LIBS ribo_sweep_core ribo_worker_job)
+
+# cluster/: the dispatcher (pure core, verification, socket shell) and the endpoint policy.
 ribo_add_test(dispatcher_core_test LABEL unit
-  SOURCES dispatcher_core_test.cc verification_test.cc
+  SOURCES cluster/dispatcher_core_test.cc cluster/verification_test.cc
   LIBS ribo_dispatcher_core)
 ribo_add_test(dispatcher_test LABEL integration
-  SOURCES dispatcher_test.cc
+  SOURCES cluster/dispatcher_test.cc
   LIBS ribo_sweep)
 ribo_add_test(cluster_policy_test LABEL unit
-  SOURCES cluster_policy_test.cc
+  SOURCES cluster/cluster_policy_test.cc
   LIBS ribo_sweep)
+
+# report/: the statistics, the report's data and the claims.
+ribo_add_test(report_test LABEL unit
+  SOURCES report/statistics_test.cc report/report_data_test.cc report/claims_test.cc
+  LIBS ribo_report_core)
+
+# process/: real ribo-master and ribo-worker processes on loopback, driven through the
+# reference sweep; they test the binaries as a whole rather than one folder of master/.
 ribo_add_test(sweep_process_test LABEL multiprocess TIMEOUT 300
-  SOURCES sweep_process_test.cc reference_sweep.cc
+  SOURCES process/sweep_process_test.cc process/reference_sweep.cc
   LIBS ribo_sweep ribo_worker_job ribo_test_support)
 add_dependencies(sweep_process_test ribo-master ribo-worker)
-ribo_add_test(report_test LABEL unit
-  SOURCES statistics_test.cc report_data_test.cc claims_test.cc
-  LIBS ribo_report_core)
 ribo_add_test(cluster_security_test LABEL multiprocess TIMEOUT 300
-  SOURCES cluster_security_test.cc reference_sweep.cc
+  SOURCES process/cluster_security_test.cc process/reference_sweep.cc
   LIBS ribo_sweep ribo_worker_job ribo_test_support)
 add_dependencies(cluster_security_test ribo-master ribo-worker)
 ribo_add_test(hostile_worker_test LABEL multiprocess TIMEOUT 300
-  SOURCES hostile_worker_test.cc reference_sweep.cc
+  SOURCES process/hostile_worker_test.cc process/reference_sweep.cc
   LIBS ribo_sweep ribo_worker_job ribo_test_support)
 add_dependencies(hostile_worker_test ribo-master ribo-worker)

@@ -13,7 +13,7 @@
 #include "common/ribbon/seed_genome.h"
 #include "master/domains/xor.h"
 #include "master/neat/in_process.h"
-#include "tests/master/test_genomes.h"
+#include "tests/master/neat/test_genomes.h"
 
 namespace ribo {
 namespace {

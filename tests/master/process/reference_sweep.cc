@@ -1,5 +1,5 @@
 // The reference sweep, evaluated in-process through the same core and directory code.
-#include "tests/master/reference_sweep.h"
+#include "tests/master/process/reference_sweep.h"
 
 #include <filesystem>
 

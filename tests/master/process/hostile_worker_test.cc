@@ -16,7 +16,7 @@
 #include <zmq.hpp>
 
 #include "common/net/envelope.h"
-#include "tests/master/reference_sweep.h"
+#include "tests/master/process/reference_sweep.h"
 #include "tests/support/subprocess.h"
 #include "worker/evaluate_job.h"
 

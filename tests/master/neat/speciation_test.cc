@@ -5,7 +5,7 @@
 
 #include <numeric>
 
-#include "tests/master/test_genomes.h"
+#include "tests/master/neat/test_genomes.h"
 
 namespace ribo {
 namespace {

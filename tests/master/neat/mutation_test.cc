@@ -8,7 +8,7 @@
 
 #include "common/cppn/network.h"
 #include "master/neat/innovation.h"
-#include "tests/master/test_genomes.h"
+#include "tests/master/neat/test_genomes.h"
 
 namespace ribo {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/master/test_genomes.h"
+#include "tests/master/neat/test_genomes.h"
 
 namespace ribo {
 namespace {

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <zmq.hpp>
 
-#include "tests/master/reference_sweep.h"
+#include "tests/master/process/reference_sweep.h"
 #include "tests/support/subprocess.h"
 
 namespace ribo {

@@ -11,7 +11,7 @@
 #include <zmq.hpp>
 
 #include "common/net/envelope.h"
-#include "tests/master/reference_sweep.h"
+#include "tests/master/process/reference_sweep.h"
 #include "tests/support/subprocess.h"
 
 namespace ribo {

@@ -13,7 +13,7 @@
 #include <memory>
 
 #include "common/net/envelope.h"
-#include "tests/master/counting_source.h"
+#include "tests/master/cluster/counting_source.h"
 
 namespace ribo {
 namespace {

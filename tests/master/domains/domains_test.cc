@@ -7,7 +7,7 @@
 #include "master/domains/xor.h"
 #include "master/neat/in_process.h"
 #include "master/neat/neat.h"
-#include "tests/master/test_genomes.h"
+#include "tests/master/neat/test_genomes.h"
 
 namespace ribo {
 namespace {
