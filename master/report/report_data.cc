@@ -57,6 +57,17 @@ std::vector<Fallback> BestFallbacks(const TreatmentPlan& treatment,
   return fallbacks;
 }
 
+// A robot as the treatment's printer folds `pattern`, with the fold check's verdict.
+pb::FoldedRobot FoldedRobotOf(const TreatmentPlan& treatment, const FoldPattern& pattern,
+                              const std::vector<Fallback>& fallbacks) {
+  const FoldedRibbon ribbon =
+      FoldRibbon(pattern, treatment.layout.motor_spacing, treatment.folding);
+  const auto collision = treatment.layout.collisions == CollisionMode::kOn
+                             ? FindFoldCollision(ribbon, treatment.folding.overlap_tolerance_m)
+                             : std::nullopt;
+  return FoldedRobotToProto(pattern, ribbon, collision, fallbacks);
+}
+
 // The run's best robot folded again from its pattern, for the gallery.
 void AddBestRobot(const TreatmentPlan& treatment, const pb::RunCheckpoint& checkpoint,
                   pb::RunResult* out) {
@@ -64,13 +75,8 @@ void AddBestRobot(const TreatmentPlan& treatment, const pb::RunCheckpoint& check
   const Result<FoldPattern> pattern =
       ParseFoldPattern(checkpoint.best_fold_pattern(), treatment.layout.motor_spacing);
   if (!pattern) return;  // Not expected: the master wrote it from a decoded genome.
-  const FoldedRibbon ribbon =
-      FoldRibbon(*pattern, treatment.layout.motor_spacing, treatment.folding);
-  const auto collision = treatment.layout.collisions == CollisionMode::kOn
-                             ? FindFoldCollision(ribbon, treatment.folding.overlap_tolerance_m)
-                             : std::nullopt;
   *out->mutable_best_robot() =
-      FoldedRobotToProto(*pattern, ribbon, collision, BestFallbacks(treatment, checkpoint));
+      FoldedRobotOf(treatment, *pattern, BestFallbacks(treatment, checkpoint));
 }
 
 void AddRun(const TreatmentPlan& treatment, const pb::RunCheckpoint& checkpoint,
@@ -115,12 +121,7 @@ std::optional<pb::FoldedRobot> ElitesRobot(const TreatmentPlan& treatment,
   std::vector<Fallback> fallbacks;
   const FoldPattern pattern =
       DesignFolds(network.value(), treatment.layout, treatment.folding, &fallbacks);
-  const std::uint32_t k = treatment.layout.motor_spacing;
-  const FoldedRibbon ribbon = FoldRibbon(pattern, k, treatment.folding);
-  const auto collision = treatment.layout.collisions == CollisionMode::kOn
-                             ? FindFoldCollision(ribbon, treatment.folding.overlap_tolerance_m)
-                             : std::nullopt;
-  return FoldedRobotToProto(pattern, ribbon, collision, fallbacks);
+  return FoldedRobotOf(treatment, pattern, fallbacks);
 }
 
 // A search mode's figures for a treatment, from its runs' last checkpoints: the final archive
