@@ -55,10 +55,16 @@ endif()
 
 if(RIBO_BUILD_TESTS)
   enable_testing()
+  # Here, not in tests/: bench/ has a test too.
+  find_package(GTest CONFIG REQUIRED)
   add_subdirectory(tests)
 endif()
 if(RIBO_FUZZ)
   add_subdirectory(tests/fuzz)
+endif()
+# After tests/: the benchmarks' own test uses its ribo_add_test.
+if(RIBO_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
 endif()
 
 # Installing: the programs to bin/; what ribo-master reads (report-viewer.js, the claims file) and

@@ -108,25 +108,3 @@ target_compile_definitions(ribo-master PRIVATE RIBO_VERSION="${PROJECT_VERSION}"
 if(TARGET PkgConfig::TCMALLOC)
   target_link_libraries(ribo-master PRIVATE PkgConfig::TCMALLOC)
 endif()
-
-if(RIBO_BUILD_BENCHMARKS)
-  add_executable(ribo-neat-bench bench/neat_bench.cc)
-  target_link_libraries(ribo-neat-bench PRIVATE ribo_domains CLI11::CLI11 ribo_warnings)
-  # Without tcmalloc: it measures glibc's heap.
-  add_executable(ribo-bench-search bench/search_bench.cc)
-  target_link_libraries(ribo-bench-search PRIVATE ribo_sweep_core CLI11::CLI11 ribo_warnings)
-
-  add_executable(ribo-bench-cache bench/cache_bench.cc)
-  target_link_libraries(ribo-bench-cache PRIVATE ribo_sweep_core ribo_warnings)
-  # With tcmalloc, as the master decodes.
-  add_executable(ribo-bench-decode bench/decode_bench.cc)
-  target_link_libraries(ribo-bench-decode PRIVATE ribo_sweep_core CLI11::CLI11 ribo_warnings)
-  if(TARGET PkgConfig::TCMALLOC)
-    target_link_libraries(ribo-bench-decode PRIVATE PkgConfig::TCMALLOC)
-  endif()
-  add_executable(ribo-bench-dispatch bench/dispatch_bench.cc)
-  target_link_libraries(ribo-bench-dispatch PRIVATE ribo_sweep CLI11::CLI11 ribo_warnings)
-  if(TARGET PkgConfig::TCMALLOC)
-    target_link_libraries(ribo-bench-dispatch PRIVATE PkgConfig::TCMALLOC)
-  endif()
-endif()

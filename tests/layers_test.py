@@ -7,6 +7,7 @@
 - The protocol's pure state machines (the dispatcher's core and its verification rules, the
   worker's session) include neither a socket library nor spdlog.
 - Only worker/sim/ includes ODE, and ribo-master is not linked against libode.
+- Nothing outside bench/ includes the benchmarks' code.
 
 Usage: layers_test.py SOURCE_DIR BINARY_DIR
 """
@@ -24,9 +25,10 @@ INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^">]+)[">]', re.MULTILINE)
 
 # Directory prefix of the including file -> include prefixes it must not use.
 FORBIDDEN = [
-    ("common/", ("master/", "worker/")),
-    ("master/", ("worker/",)),
-    ("worker/", ("master/",)),
+    ("common/", ("master/", "worker/", "bench/")),
+    ("master/", ("worker/", "bench/")),
+    ("worker/", ("master/", "bench/")),
+    ("tests/", ("bench/",)),
     ("common/cppn/", ("ribo/v1/", "common/proto/", "common/net/", "zmq", "spdlog/", "google/")),
     ("common/ribbon/", ("ribo/v1/", "common/proto/", "common/net/", "zmq", "spdlog/", "google/")),
     ("common/sim/", ("ribo/v1/", "common/proto/", "common/net/", "zmq", "spdlog/", "google/")),
@@ -42,7 +44,7 @@ ODE_ALLOWED = ("worker/sim/",)
 def violations(root):
     """Every include that breaks a layer rule, as 'file: #include x (why)'."""
     found = []
-    for top in ("common", "master", "worker"):
+    for top in ("common", "master", "worker", "tests"):
         for directory, _, files in os.walk(os.path.join(root, top)):
             for name in sorted(files):
                 if not name.endswith((".h", ".cc")):
@@ -71,19 +73,23 @@ class Layers(unittest.TestCase):
         self.assertEqual(violations(SOURCE), [])
 
     def test_the_checker_sees_a_crossing(self):
-        # A planted master -> worker include and an ODE include outside worker/sim/ are found,
-        # so an empty list above means something.
+        # A planted master -> worker include, an ODE include outside worker/sim/ and a test's
+        # include of a benchmark are found, so an empty list above means something.
         with tempfile.TemporaryDirectory() as root:
             os.makedirs(os.path.join(root, "master", "sweep"))
             os.makedirs(os.path.join(root, "common", "ribbon"))
             with open(os.path.join(root, "master", "sweep", "plan.cc"), "w") as f:
-                f.write('#include "common/proto/convert.h"\n#include "worker/evaluate_job.h"\n')
+                f.write('#include "common/proto/convert.h"\n#include "worker/job/evaluate_job.h"\n')
             with open(os.path.join(root, "common", "ribbon", "x.h"), "w") as f:
                 f.write("#include <ode/ode.h>\n  #  include \"ribo/v1/ribo.pb.h\"\n")
+            os.makedirs(os.path.join(root, "tests", "worker"))
+            with open(os.path.join(root, "tests", "worker", "x_test.cc"), "w") as f:
+                f.write('#include "bench/pattern_set.h"\n')
             self.assertEqual(violations(root), [
                 "common/ribbon/x.h: #include ode/ode.h (only worker/sim/ uses ODE)",
                 "common/ribbon/x.h: #include ribo/v1/ribo.pb.h (common/ribbon/ may not)",
-                "master/sweep/plan.cc: #include worker/evaluate_job.h (master/ may not)",
+                "master/sweep/plan.cc: #include worker/job/evaluate_job.h (master/ may not)",
+                "tests/worker/x_test.cc: #include bench/pattern_set.h (tests/ may not)",
             ])
 
     def test_master_is_not_linked_against_ode(self):

@@ -11,7 +11,7 @@ add_library(ribo_sim STATIC
 target_link_libraries(ribo_sim PUBLIC ribo_common PkgConfig::ODE PRIVATE ribo_warnings)
 
 # Job messages to evaluations and back.
-add_library(ribo_worker_job STATIC evaluate_job.cc)
+add_library(ribo_worker_job STATIC job/evaluate_job.cc)
 target_link_libraries(ribo_worker_job PUBLIC ribo_sim ribo_common_proto PRIVATE ribo_warnings)
 
 # The worker's protocol as a pure state machine (bytes and time in, actions out).
@@ -40,13 +40,3 @@ add_executable(ribo-worker main.cc cli/robot_options.cc cli/replay_command.cc cl
 target_link_libraries(ribo-worker PRIVATE ribo_worker_serve ribo_worker_replay ribo_video ribo_export
   ribo_common_cli ribo_warnings)
 target_compile_definitions(ribo-worker PRIVATE RIBO_VERSION="${PROJECT_VERSION}")
-
-if(RIBO_BUILD_BENCHMARKS)
-  add_library(ribo_bench_patterns STATIC bench/pattern_set.cc bench/recorded_robots.cc)
-  target_link_libraries(ribo_bench_patterns PUBLIC ribo_sim ribo_common_proto CLI11::CLI11
-    PRIVATE ribo_worker_job ribo_warnings)
-  add_executable(ribo-bench-eval bench/eval_bench.cc)
-  target_link_libraries(ribo-bench-eval PRIVATE ribo_bench_patterns ribo_warnings)
-  add_executable(ribo-bench-agreement bench/agreement_bench.cc)
-  target_link_libraries(ribo-bench-agreement PRIVATE ribo_bench_patterns ribo_warnings)
-endif()

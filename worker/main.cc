@@ -18,9 +18,9 @@
 #include "worker/cli/replay_command.h"
 #include "worker/cli/robot_options.h"
 #include "worker/cli/write_output.h"
-#include "worker/evaluate_job.h"
 #include "worker/export/mesh.h"
 #include "worker/export/print_sequence.h"
+#include "worker/job/evaluate_job.h"
 #include "worker/serve/serve.h"
 
 namespace {

@@ -18,7 +18,7 @@ if [[ ! -f "$ribo_build/compile_commands.json" ]]; then
   echo "tidy: $ribo_build/compile_commands.json is missing; build first (deploy/local/setup.sh)" >&2
   exit 2
 fi
-sources() { git ls-files 'common/*.cc' 'master/*.cc' 'worker/*.cc' | grep -v '/bench/' || true; }
+sources() { git ls-files 'common/*.cc' 'master/*.cc' 'worker/*.cc'; }
 if [[ "${1:-}" == "--since" ]]; then
   [[ $# -eq 2 ]] || { echo "tidy: --since takes one revision" >&2; exit 2; }
   if ! git cat-file -e "$2^{commit}" 2>/dev/null; then

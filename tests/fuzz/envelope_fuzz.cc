@@ -6,7 +6,7 @@
 #include <string_view>
 
 #include "common/net/envelope.h"
-#include "worker/evaluate_job.h"
+#include "worker/job/evaluate_job.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);

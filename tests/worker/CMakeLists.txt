@@ -44,10 +44,3 @@ ribo_add_test(hostile_master_tests LABEL multiprocess
   SOURCES hostile_master_test.cc
   LIBS ribo_test_support ribo_envelope cppzmq)
 add_dependencies(hostile_master_tests ribo-worker)
-
-if(RIBO_BUILD_BENCHMARKS)
-  # The robots shipped for ribo-bench-eval --robots.
-  ribo_add_test(recorded_robots_test LABEL unit
-    SOURCES recorded_robots_test.cc
-    LIBS ribo_bench_patterns ribo_worker_job)
-endif()

@@ -1,5 +1,5 @@
 // The job seam: job messages in, result messages that name the job out.
-#include "worker/evaluate_job.h"
+#include "worker/job/evaluate_job.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

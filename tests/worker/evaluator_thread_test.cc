@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "common/net/envelope.h"
-#include "worker/evaluate_job.h"
+#include "worker/job/evaluate_job.h"
 
 namespace ribo {
 namespace {

@@ -8,7 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "tests/common/test_patterns.h"
-#include "worker/evaluate_job.h"
+#include "worker/job/evaluate_job.h"
 
 namespace ribo {
 namespace {

@@ -7,7 +7,7 @@
 #include "common/proto/convert.h"
 #include "common/proto/message_io.h"
 #include "worker/cli/write_output.h"
-#include "worker/evaluate_job.h"
+#include "worker/job/evaluate_job.h"
 #include "worker/replay/trajectory_recorder.h"
 #include "worker/video/video_file.h"
 

@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "common/net/envelope.h"
-#include "worker/evaluate_job.h"
+#include "worker/job/evaluate_job.h"
 
 namespace ribo {
 namespace {

@@ -18,7 +18,7 @@
 #include "common/net/envelope.h"
 #include "tests/master/process/reference_sweep.h"
 #include "tests/support/subprocess.h"
-#include "worker/evaluate_job.h"
+#include "worker/job/evaluate_job.h"
 
 namespace ribo {
 namespace {

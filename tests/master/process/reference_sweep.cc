@@ -6,7 +6,7 @@
 #include "master/sweep/sweep_core.h"
 #include "master/sweep/sweep_dir.h"
 #include "tests/support/subprocess.h"
-#include "worker/evaluate_job.h"
+#include "worker/job/evaluate_job.h"
 
 namespace ribo::testing {
 

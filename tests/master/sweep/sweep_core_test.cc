@@ -10,7 +10,7 @@
 #include <limits>
 
 #include "common/util/rng.h"
-#include "worker/evaluate_job.h"
+#include "worker/job/evaluate_job.h"
 
 namespace ribo {
 namespace {

@@ -1,7 +1,7 @@
 // ribo-bench-decode: genomes a second the master turns into cache keys, on the pool a sweep
 // decodes with (ParallelFor and CacheKeyOfGenome, as SweepCore::Enqueue calls them: one
 // generation's batch at a time), for each number of threads beside the caller. The genomes are
-// robots evolution produced (RecordedRobots files, worker/bench/robots/). Windows of the thread
+// robots evolution produced (RecordedRobots files, bench/robots/). Windows of the thread
 // counts alternate, so that a machine's other load falls on all of them alike; the scaling is
 // the median of each round's ratio. Also checks that every count gives the same keys. Prints
 // figures; asserts nothing.
@@ -82,7 +82,7 @@ int Main(int argc, char** argv) {
   std::size_t batch = 100;
   int rounds = 7;
   double seconds = 1.0;
-  app.add_option("--robots", files, "RecordedRobots files (worker/bench/robots/*.pb)")
+  app.add_option("--robots", files, "RecordedRobots files (bench/robots/*.pb)")
       ->type_name("FILE")
       ->required();
   app.add_option("--threads", thread_counts, "Threads beside the caller, one pool each")

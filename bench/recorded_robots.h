@@ -1,6 +1,6 @@
 // Robots evolution produced, for the evaluation benchmarks: read from a sweep directory's
 // checkpoints (the population each run holds: the one bred after its last generation). The
-// files the repository ships (worker/bench/robots/) are read by ReadRecordedRobots
+// files the repository ships (bench/robots/) are read by ReadRecordedRobots
 // (common/proto/message_io.h).
 #pragma once
 

@@ -1,5 +1,5 @@
 // Reading a sweep directory's populations as benchmark robots.
-#include "worker/bench/recorded_robots.h"
+#include "bench/recorded_robots.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -8,7 +8,7 @@
 #include "common/proto/message_io.h"
 #include "common/util/rng.h"
 #include "ribo/v1/sweep.pb.h"
-#include "worker/evaluate_job.h"
+#include "worker/job/evaluate_job.h"
 
 namespace ribo {
 

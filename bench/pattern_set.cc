@@ -1,4 +1,4 @@
-#include "worker/bench/pattern_set.h"
+#include "bench/pattern_set.h"
 
 #include <cstdio>
 

@@ -12,12 +12,12 @@
 #include <string>
 #include <vector>
 
+#include "bench/pattern_set.h"
+#include "bench/recorded_robots.h"
 #include "common/cli/guarded_main.h"
 #include "common/proto/message_io.h"
 #include "common/util/rng.h"
 #include "common/util/sample_statistics.h"
-#include "worker/bench/pattern_set.h"
-#include "worker/bench/recorded_robots.h"
 #include "worker/sim/evaluate.h"
 
 namespace ribo {
@@ -171,7 +171,7 @@ int Main(int argc, char** argv) {
   std::vector<std::string> robots_files;
   app.add_option("--robots", robots_files,
                  "Robots evolution produced, recorded in files (ribo.v1.RecordedRobots; "
-                 "worker/bench/robots/ has some), each under its own physics, instead of random "
+                 "bench/robots/ has some), each under its own physics, instead of random "
                  "patterns")
       ->type_name("FILE");
   CLI11_PARSE(app, argc, argv);

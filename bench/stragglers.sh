@@ -5,9 +5,9 @@
 # 2, or what is given) and 0 (no backups). Prints each wall time, its ratio to the honest run
 # with the same setting, the jobs sent twice (backups, and resends after a deadline), and
 # whether every run wrote the honest run's files.
-#   master/bench/stragglers.sh [SWEEP] [A] [DEADLINE_S]   (quick.txtpb, 2, 120)
+#   bench/stragglers.sh [SWEEP] [A] [DEADLINE_S]   (quick.txtpb, 2, 120)
 set -euo pipefail
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${RIBO_BUILD_DIR:-$root/build}
 master=$build/master/ribo-master
 worker=$build/worker/ribo-worker

@@ -1,13 +1,13 @@
 // The robots the repository ships for the evaluation benchmark stay readable and evaluable as
 // the schema evolves: each file holds its ribbon's robots of one generation, every job converts.
-#include "worker/bench/recorded_robots.h"
+#include "bench/recorded_robots.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <regex>
 
-#include "worker/evaluate_job.h"
+#include "worker/job/evaluate_job.h"
 
 namespace ribo {
 namespace {
@@ -15,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(RecordedRobots, TheShippedFilesHoldTheirRibbonsRobotsOfOneGeneration) {
-  const fs::path dir = fs::path(RIBO_SOURCE_DIR) / "worker/bench/robots";
+  const fs::path dir = fs::path(RIBO_SOURCE_DIR) / "bench/robots";
   std::size_t files = 0;
   for (const auto& entry : fs::directory_iterator(dir)) {
     std::smatch name;
@@ -44,7 +44,7 @@ TEST(RecordedRobots, TheShippedFilesHoldTheirRibbonsRobotsOfOneGeneration) {
 
 TEST(RecordedRobots, ASampleIsDrawnByTheSeedPerTreatmentAndKeepsTheOrder) {
   ::ribo::v1::RecordedRobots robots;
-  const fs::path dir = fs::path(RIBO_SOURCE_DIR) / "worker/bench/robots";
+  const fs::path dir = fs::path(RIBO_SOURCE_DIR) / "bench/robots";
   for (const char* file : {"60x30-g50.pb", "60x10-g50.pb"}) {
     const Status read = ReadRecordedRobots((dir / file).string(), &robots);
     ASSERT_TRUE(read.ok()) << read.error();

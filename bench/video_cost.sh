@@ -3,9 +3,9 @@
 # video, for the report's two kinds (the 640x360 MP4 at real time, the 240x180 GIF thumbnail at
 # three times the speed from a still camera), split into the raster's share (ffmpeg replaced by
 # a sink that discards the frames) and the rest, and the size of each file. Medians of N runs.
-#   worker/bench/video_cost.sh [--runs N] [--terrain FLAT|ROUGH]
+#   bench/video_cost.sh [--runs N] [--terrain FLAT|ROUGH]
 set -euo pipefail
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 worker=${RIBO_BUILD_DIR:-$root/build}/worker/ribo-worker
 runs=5
 terrain=FLAT

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The speed-up of N local workers over 1 on a sweep: runs it with 1 and with N workers, checks
 # that both wrote the same files, and prints the wall times and their ratio.
-#   master/bench/speedup.sh [SWEEP] [N]     (defaults: deploy/sweeps/quick.txtpb, 2)
+#   bench/speedup.sh [SWEEP] [N]     (defaults: deploy/sweeps/quick.txtpb, 2)
 set -euo pipefail
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 master=${RIBO_BUILD_DIR:-$root/build}/master/ribo-master
 sweep=${1:-$root/deploy/sweeps/quick.txtpb}
 n=${2:-2}

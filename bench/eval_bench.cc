@@ -3,7 +3,7 @@
 // goes (fold check, building the ODE scene, collision detection, stepping), plus the cost of
 // rejected designs decoded from random CPPNs. Prints figures; it asserts nothing, so a busy
 // machine cannot make it fail. Under callgrind with --instructions it also marks every measured
-// evaluation so that worker/bench/instructions.sh can count its instructions alone.
+// evaluation so that bench/instructions.sh can count its instructions alone.
 #include <valgrind/callgrind.h>
 
 #include <CLI/CLI.hpp>
@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "bench/pattern_set.h"
+#include "bench/recorded_robots.h"
 #include "common/cli/guarded_main.h"
 #include "common/proto/message_io.h"
 #include "common/ribbon/fold_collision.h"
@@ -23,8 +25,6 @@
 #include "common/ribbon/seed_genome.h"
 #include "common/util/rng.h"
 #include "common/util/sample_statistics.h"
-#include "worker/bench/pattern_set.h"
-#include "worker/bench/recorded_robots.h"
 #include "worker/sim/evaluate.h"
 
 namespace ribo {
@@ -350,7 +350,7 @@ int Main(int argc, char** argv) {
       ->type_name("SWEEP_DIR");
   app.add_option("--robots", robots_files,
                  "Robots recorded in files (ribo.v1.RecordedRobots, binary .pb or text; "
-                 "worker/bench/robots/ has some)")
+                 "bench/robots/ has some)")
       ->type_name("FILE")
       ->excludes("--from");
   app.add_option("--treatment", record_options.treatments, "With --from: only these treatments");
@@ -366,12 +366,12 @@ int Main(int argc, char** argv) {
                "Recorded robots: a line for each robot simulated, in the order of callgrind's "
                "dumps with --instructions");
   app.add_flag("--instructions", instructions,
-               "Mark each evaluation for callgrind (run by worker/bench/instructions.sh)");
+               "Mark each evaluation for callgrind (run by bench/instructions.sh)");
   CLI11_PARSE(app, argc, argv);
   if (instructions && !RUNNING_ON_VALGRIND) {
     std::fprintf(stderr,
                  "ribo-bench-eval: --instructions needs valgrind --tool=callgrind; "
-                 "worker/bench/instructions.sh runs it so\n");
+                 "bench/instructions.sh runs it so\n");
     return 2;
   }
   const Result<std::vector<BenchLayout>> layouts = ParseLayouts(options.set.layouts);

@@ -73,7 +73,7 @@ Figures Measure(std::uint32_t population, std::uint32_t generations, std::uint64
 }
 
 int Main(int argc, char** argv) {
-  CLI::App app{"ribo-neat-bench: the NEAT master's cost per generation, evaluation excluded"};
+  CLI::App app{"ribo-bench-neat: the NEAT master's cost per generation, evaluation excluded"};
   std::vector<std::uint32_t> populations = {100, 1000};
   std::uint32_t generations = 200;
   std::uint64_t seed = 1;
@@ -83,7 +83,7 @@ int Main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   if (generations == 0) {
-    std::fprintf(stderr, "ribo-neat-bench: --generations must be at least 1\n");
+    std::fprintf(stderr, "ribo-bench-neat: --generations must be at least 1\n");
     return 2;
   }
   std::printf("%-10s %-11s %14s %14s %16s %8s %24s %8s %10s\n", "population", "generations",
@@ -101,4 +101,4 @@ int Main(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return ribo::GuardedMain("ribo-neat-bench", &Main, argc, argv); }
+int main(int argc, char** argv) { return ribo::GuardedMain("ribo-bench-neat", &Main, argc, argv); }

@@ -1,5 +1,5 @@
 // Job message -> evaluation -> result message.
-#include "worker/evaluate_job.h"
+#include "worker/job/evaluate_job.h"
 
 #include <chrono>
 

@@ -3,13 +3,13 @@
 # milliseconds of the same evaluations run natively. For every configuration it runs
 # ribo-bench-eval twice on the same seeded random patterns: once under callgrind, which counts
 # each marked evaluation on its own, and once natively for the time.
-#   worker/bench/instructions.sh [--engine fast|reference] [--patterns N] [--config SxK ...]
+#   bench/instructions.sh [--engine fast|reference] [--patterns N] [--config SxK ...]
 #                                [--quickstep-iterations N]
 # Defaults: fast, 15 patterns, the four configurations of the targets (60x30 150x30 300x30
 # 300x10). Rejected designs (random CPPNs that the fold check discards) are counted too.
 set -euo pipefail
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-bench=${RIBO_BUILD_DIR:-$root/build}/worker/ribo-bench-eval
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+bench=${RIBO_BUILD_DIR:-$root/build}/bench/ribo-bench-eval
 engine=fast
 patterns=15
 configs=()

@@ -5,11 +5,11 @@
 # the simulated ones: all instructions, ODE's QuickStep and collision (dCollide) inclusive, and
 # QuickStep's instructions per constraint row per step, the figure that makes the cost of a
 # robot its rows (docs/performance.md, "Where an evolved robot's instructions go").
-#   worker/bench/evolved_instructions.sh FILE.pb [ribo-bench-eval options for recorded robots]
+#   bench/evolved_instructions.sh FILE.pb [ribo-bench-eval options for recorded robots]
 # e.g. --quickstep-iterations 10, --max-contacts-per-pair 1, --sample 8 --seed 3.
 set -euo pipefail
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-bench=${RIBO_BUILD_DIR:-$root/build}/worker/ribo-bench-eval
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+bench=${RIBO_BUILD_DIR:-$root/build}/bench/ribo-bench-eval
 [[ $# -ge 1 ]] || { echo "usage: evolved_instructions.sh FILE.pb [ribo-bench-eval options]" >&2; exit 2; }
 command -v valgrind >/dev/null || { echo "evolved_instructions.sh: valgrind is not installed" >&2; exit 2; }
 [[ -x "$bench" ]] || { echo "evolved_instructions.sh: $bench is missing; build first" >&2; exit 2; }
