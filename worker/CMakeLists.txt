@@ -4,7 +4,9 @@
 add_library(ribo_sim STATIC
   sim/body_plan.cc
   sim/broad_phase.cc
+  sim/contacts.cc
   sim/evaluate.cc
+  sim/ode_robot.cc
   sim/ode_scene.cc
   sim/ode_terrain.cc
   sim/simulate.cc)
