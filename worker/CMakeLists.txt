@@ -38,7 +38,8 @@ target_link_libraries(ribo_video PUBLIC ribo_common ribo_proto Eigen3::Eigen PRI
 add_library(ribo_export STATIC export/mesh.cc export/print_sequence.cc)
 target_link_libraries(ribo_export PUBLIC ribo_sim PRIVATE ribo_warnings)
 
-add_executable(ribo-worker main.cc cli/robot_options.cc cli/replay_command.cc cli/write_output.cc)
+add_executable(ribo-worker main.cc cli/export_command.cc cli/lines_command.cc cli/replay_command.cc
+  cli/robot_options.cc cli/serve_command.cc cli/write_output.cc)
 target_link_libraries(ribo-worker PRIVATE ribo_worker_serve ribo_worker_replay ribo_video ribo_export
   ribo_common_cli ribo_warnings)
 target_compile_definitions(ribo-worker PRIVATE RIBO_VERSION="${PROJECT_VERSION}")

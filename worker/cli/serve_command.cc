@@ -1,0 +1,64 @@
+#include "worker/cli/serve_command.h"
+
+#include <spdlog/spdlog.h>
+
+#include "common/cli/exit_status.h"
+
+namespace ribo {
+namespace {
+
+int Fail(const Error& error) { return ReportError("ribo-worker", error); }
+
+}  // namespace
+
+ServeCommand::ServeCommand(CLI::App& app) {
+  app.add_option("--connect", serve_.endpoint, "Serve the master at ENDPOINT (tcp://HOST:PORT)")
+      ->type_name("ENDPOINT");
+  app.add_option("--credit", serve_.session.credit,
+                 "Jobs held at once: one running, the rest queued")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  app.add_flag("--exit-with-master", serve_.session.exit_on_goodbye,
+               "Exit when the master ends its sweep (for workers a master starts itself)");
+  app.add_option("--log-level", log_level_, "trace, debug, info, warn, error")
+      ->capture_default_str();
+  app.add_option("--test-slowdown", serve_.straggler.slowdown,
+                 "Testing only: send each result after F times its evaluation's time")
+      ->type_name("F")
+      ->check(CLI::Range(1.0, 1000.0))
+      ->group("Testing");
+  app.add_flag("--test-stall", serve_.straggler.stall,
+               "Testing only: take jobs and never answer them (heartbeats go on)")
+      ->group("Testing");
+  app.add_option("--curve-secret", curve_secret_,
+                 "This worker's CURVE secret key (ribo-master keygen); needs --master-key")
+      ->type_name("FILE");
+  app.add_option("--master-key", master_key_,
+                 "The master's CURVE public key (its .pub file): talk only to that master")
+      ->type_name("FILE");
+}
+
+int ServeCommand::Run(const std::atomic<bool>& stop) const {
+  if (serve_.endpoint.empty()) {
+    return Fail(
+        Error{"give --connect ENDPOINT, or a command (eval, fold, replay, export); see "
+              "--help"});
+  }
+  if (curve_secret_.empty() != master_key_.empty()) {
+    return Fail(Error{"--curve-secret and --master-key go together"});
+  }
+  ServeOptions serve = serve_;
+  if (!curve_secret_.empty()) {
+    if (!CurveAvailable()) return Fail(Error{"this libzmq was built without CURVE"});
+    Result<CurveKeyPair> own = ReadSecretKeyFile(curve_secret_);
+    if (!own) return Fail(own.failure().Within("--curve-secret "));
+    Result<std::string> master = ReadPublicKeyFile(master_key_);
+    if (!master) return Fail(master.failure().Within("--master-key "));
+    serve.curve = ServeOptions::Curve{std::move(own).value(), std::move(master).value()};
+  }
+  spdlog::set_level(spdlog::level::from_str(log_level_));
+  spdlog::set_pattern("%Y-%m-%d %H:%M:%S.%e [worker %P] %l: %v");
+  return Serve(serve, stop);
+}
+
+}  // namespace ribo
