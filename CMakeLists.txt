@@ -55,8 +55,10 @@ endif()
 
 if(RIBO_BUILD_TESTS)
   enable_testing()
-  # Here, not in tests/: bench/ has a test too.
+  # Here, not in tests/: bench/ has a test too, and GoogleTest's test discovery needs its
+  # module included in (or above) every directory that discovers tests.
   find_package(GTest CONFIG REQUIRED)
+  include(GoogleTest)
   add_subdirectory(tests)
 endif()
 if(RIBO_FUZZ)

@@ -1,6 +1,5 @@
 # tests/: GoogleTest suites mirroring the sources. ctest labels: unit (no sockets or processes),
 # integration (one process, inproc sockets), multiprocess (real binaries on loopback).
-include(GoogleTest)
 
 # ribo_add_test(NAME LABEL label SOURCES ... LIBS ... [TIMEOUT seconds])
 function(ribo_add_test name)
