@@ -44,6 +44,14 @@ std::string DataString(const std::string& s) {
   return out + "\"";
 }
 
+// The style of the index-th line: gnuplot's colours repeat after 8, so each further 8 lines are
+// dashed differently and a sweep of 12 treatments has 12 distinguishable lines.
+std::string LineStyle(int index) {
+  constexpr int kColours = 8;
+  const std::string colour = "lc " + std::to_string(index % kColours + 1);
+  return index < kColours ? colour : colour + " dt " + std::to_string(index / kColours + 1);
+}
+
 // Every script starts from gnuplot's defaults: the report renders them all in one gnuplot
 // process, where one script's labels, tics and key would otherwise carry into the next.
 std::string Header(const std::string& name, int width, int height) {
@@ -174,7 +182,7 @@ FigureScript CurvesChart(const pb::Report& report) {
               Number(t.curve().sd(g)) + "\n";
     }
     data += "EOD\n";
-    const std::string color = "lc " + std::to_string(index + 1);
+    const std::string color = LineStyle(index);
     if (index > 0) plot += ", \\\n     ";
     plot += block + " using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.15 " +
             color + " notitle, \\\n     " + block + " using 1:2 with lines lw 2 " + color +
@@ -254,9 +262,10 @@ FigureScript LengthsChart(const pb::Report& report) {
 using RunSeries = std::function<std::vector<double>(const pb::RunResult&)>;
 
 // Treatments whose runs have the series: its mean over the runs per generation, one line each.
+// `yrange` is gnuplot's: "[0:*]" for counts and shares, "[*:*]" for a sum that can be negative.
 FigureScript SearchChart(const pb::Report& report, const std::string& name,
                          const std::string& title, const std::string& ylabel,
-                         const RunSeries& series) {
+                         const std::string& yrange, const RunSeries& series) {
   std::string data;
   std::string plot = "plot ";
   int index = 0;
@@ -277,14 +286,13 @@ FigureScript SearchChart(const pb::Report& report, const std::string& name,
     }
     data += "EOD\n";
     if (index > 0) plot += ", \\\n     ";
-    plot += block + " using 1:2 with lines lw 2 lc " + std::to_string(index + 1) + " title " +
-            Quoted(Label(t));
+    plot += block + " using 1:2 with lines lw 2 " + LineStyle(index) + " title " + Quoted(Label(t));
     ++index;
   }
   return {name, title + " (mean over runs)",
           Header(name, 900, 380) + data + "set title " + Quoted(title) +
               "\nset grid\nset xlabel 'generation'\nset ylabel " + Quoted(ylabel) +
-              "\nset yrange [0:*]\nset key outside right noenhanced\n" + plot + "\n"};
+              "\nset yrange " + yrange + "\nset key outside right noenhanced\n" + plot + "\n"};
 }
 
 template <typename Values>
@@ -486,7 +494,8 @@ FigureScript ClaimsBudgetChart(const pb::ClaimsReport& claims) {
         "set title " + Quoted(claim.id() + ": " + VerdictName(claim.final().verdict())) +
         "\nplot " + Number(claim.level()) + " with lines dt 2 lw 2 lc rgb '#c44e52' notitle";
     for (std::size_t i = 0; i < lines.size(); ++i) {
-      panel += ", " + lines[i].first + " using 1:2 with lines lw 1.5 lc " + std::to_string(i + 1) +
+      panel += ", " + lines[i].first + " using 1:2 with lines lw 1.5 " +
+               LineStyle(static_cast<int>(i)) +
                (lines.size() <= 4 ? " title " + Quoted(lines[i].second) : " notitle");
     }
     panels.push_back(panel + "\n");
@@ -564,16 +573,17 @@ std::vector<FigureScript> SearchScripts(const pb::Report& report) {
   if (has("novelty") || has("MAP-Elites")) {
     scripts.push_back(
         SearchChart(report, "search-archive", "Archive size over generations",
-                    "archive (novelty: behaviours; MAP-Elites: cells)",
+                    "archive (novelty: behaviours; MAP-Elites: cells)", "[0:*]",
                     [](const pb::RunResult& run) { return Doubles(run.archive_size()); }));
   }
   if (has("MAP-Elites")) {
     scripts.push_back(SearchChart(
         report, "map-elites-coverage", "MAP-Elites coverage", "share of the grid's cells filled",
-        [](const pb::RunResult& run) { return Doubles(run.coverage()); }));
+        "[0:*]", [](const pb::RunResult& run) { return Doubles(run.coverage()); }));
     scripts.push_back(SearchChart(
         report, "map-elites-qd-score", "MAP-Elites QD-score", "sum of the elites' fitness (m)",
-        [](const pb::RunResult& run) { return Doubles(run.qd_score()); }));
+        // A valid design that walks backwards scores below 0, and so may the sum.
+        "[*:*]", [](const pb::RunResult& run) { return Doubles(run.qd_score()); }));
   }
   return scripts;
 }

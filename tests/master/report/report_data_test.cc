@@ -186,6 +186,22 @@ TEST_F(ReportDataTest, FigureScriptsCarryTheNumbers) {
   EXPECT_THAT(robot.script, HasSubstr("fc rgb '#d62728'"));
 }
 
+TEST(ReportFigures, LinesBeyondGnuplotsEightColoursAreDashed) {
+  pb::Report report;
+  for (int i = 0; i < 10; ++i) {
+    pb::TreatmentResult& t = *report.add_treatments();
+    t.set_name("t" + std::to_string(i));
+    t.mutable_curve()->add_evaluations(100);
+    t.mutable_curve()->add_mean(1.0);
+    t.mutable_curve()->add_sd(0.0);
+  }
+  const std::string curves = ChartScripts(report)[1].script;
+  EXPECT_THAT(curves,
+              HasSubstr("lw 2 lc 8 title 't7 (0 motors)'"));  // The eighth: gnuplot's last colour.
+  EXPECT_THAT(curves, HasSubstr("lw 2 lc 1 dt 2 title 't8 (0 motors)'"));
+  EXPECT_THAT(curves, HasSubstr("lw 2 lc 2 dt 2 title 't9 (0 motors)'"));
+}
+
 // One segment, 0.5 x 0.4 x 0.1 m, its lowest face at z = `bottom`.
 pb::FoldedRobot OneSegment(double bottom) {
   pb::FoldedRobot robot;
@@ -417,6 +433,9 @@ TEST(ReportSearch, MapsTheBestEliteOfEachCellAndChartsTheArchives) {
   EXPECT_THAT(search[0].script, HasSubstr("novel"));       // Novelty and MAP-Elites lines.
   EXPECT_THAT(search[1].script, Not(HasSubstr("novel")));  // Coverage: MAP-Elites only.
   EXPECT_THAT(search[1].script, HasSubstr("1 0.2"));       // Generation 1's mean coverage.
+  // Counts start the axis at 0; the QD-score, a sum of fitness, may lie below it and is not cut.
+  EXPECT_THAT(search[1].script, HasSubstr("set yrange [0:*]"));
+  EXPECT_THAT(search[2].script, HasSubstr("set yrange [*:*]"));
 
   PageParts parts;
   const std::string html = RenderPage(report, parts);
