@@ -306,6 +306,7 @@ Result<ReportOutcome> Neat::Report(const JobKey& key, const Assessment& assessme
   individual.objective = assessment.objective;
   individual.behaviour = assessment.behaviour;
   individual.niche = assessment.niche;
+  individual.barred_from_grid = assessment.barred_from_grid;
   return ReportOutcome::kRecorded;
 }
 
@@ -396,6 +397,7 @@ std::vector<double> Neat::SelectionScores(GenerationStats& stats) {
 std::vector<Individual> Neat::BreedFromGrid(GenerationStats& bred) {
   const std::vector<Individual>& population = state_.population;
   for (const Individual& individual : population) {
+    if (individual.barred_from_grid) continue;
     PlaceElite(state_.elites, Elite{CellOf(individual.niche, config_.map_elites), individual.genome,
                                     *individual.fitness, individual.objective, individual.niche});
   }
@@ -407,7 +409,9 @@ std::vector<Individual> Neat::BreedFromGrid(GenerationStats& bred) {
   std::vector<Individual> next;
   next.reserve(config_.population_size);
   for (std::uint32_t i = 0; i < config_.population_size; ++i) {
-    Genome child = state_.elites[rng.Below(state_.elites.size())].genome;
+    // A grid that admits only walkers is empty until one walks: breed from the generation.
+    Genome child = state_.elites.empty() ? population[rng.Below(population.size())].genome
+                                         : state_.elites[rng.Below(state_.elites.size())].genome;
     MutateAsexual(child, state_.innovations, config_, rng);
     child.id = state_.next_genome_id++;
     next.push_back(Individual{.genome = std::move(child)});

@@ -42,6 +42,9 @@ struct MapElitesConfig {
   std::uint32_t height_bins = 10;
   double max_height_ratio = 1.0;
   std::uint32_t fold_bins = 10;
+  // False: only designs that walked hold cells; until one does, the parents are the generation
+  // just evaluated (docs/model.md "Search beyond the paper").
+  bool admit_rejected = true;
 
   std::uint32_t cells() const { return height_bins * fold_bins; }
   bool operator==(const MapElitesConfig&) const = default;

@@ -121,6 +121,7 @@ Result<NeatConfig> NeatConfigFromProto(const pb::NeatConfig& m) {
   config.map_elites.height_bins = m.map_elites().height_bins();
   config.map_elites.max_height_ratio = m.map_elites().max_height_ratio();
   config.map_elites.fold_bins = m.map_elites().fold_bins();
+  config.map_elites.admit_rejected = m.map_elites().admit_rejected();
   config.graded_rejection = m.graded_rejection();
   if (Status problem = ValidateNeatConfig(config); !problem)
     return problem.failure().Within("neat.");
@@ -171,6 +172,7 @@ pb::NeatConfig NeatConfigToProto(const NeatConfig& c) {
     grid.set_height_bins(c.map_elites.height_bins);
     grid.set_max_height_ratio(c.map_elites.max_height_ratio);
     grid.set_fold_bins(c.map_elites.fold_bins);
+    grid.set_admit_rejected(c.map_elites.admit_rejected);
   }
   if (c.graded_rejection) m.set_graded_rejection(true);
   return m;
@@ -198,6 +200,7 @@ void SaveRun(const Neat& run, pb::RunState* out_state) {
     for (const double value : individual.behaviour) out->add_behaviour(value);
     if (individual.niche != std::array<double, 2>{})
       out->mutable_niche()->Add(individual.niche.begin(), individual.niche.end());
+    if (individual.barred_from_grid) out->set_barred_from_grid(true);
   }
   for (const Species& species : s.species) {
     pb::Species* out = m.add_species();
@@ -264,6 +267,7 @@ Result<Neat> RestoreRun(const pb::RunState& m) {
           NicheFrom(in.niche(), "run state: population " + std::to_string(i));
       if (!niche) return niche.failure();
       individual.niche = *niche;
+      individual.barred_from_grid = in.barred_from_grid();
     }
     s.population.push_back(std::move(individual));
   }

@@ -19,6 +19,7 @@ struct Assessment {
   double objective = 0.0;         // What objective selection maximises: the fitness, or lower.
   std::vector<double> behaviour;  // Novelty's descriptor: the same length for every member.
   std::array<double, 2> niche{};  // MAP-Elites' two descriptors.
+  bool barred_from_grid = false;  // MAP-Elites may not file it (map_elites.admit_rejected off).
 
   bool operator==(const Assessment&) const = default;
 };
@@ -31,6 +32,7 @@ struct Individual {
   double objective = 0.0;
   std::vector<double> behaviour{};
   std::array<double, 2> niche{};
+  bool barred_from_grid = false;
 
   bool operator==(const Individual&) const = default;
 };

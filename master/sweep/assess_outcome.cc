@@ -13,6 +13,8 @@ namespace pb = ::ribo::v1;
 Assessment AssessOutcome(const JobOutcome& outcome, const RibbonLayout& layout,
                          const FoldingConfig& folding, const NeatConfig& neat) {
   Assessment assessment{outcome.fitness, outcome.fitness, {}, {}};
+  assessment.barred_from_grid = neat.search == SearchMode::kMapElites &&
+                                !neat.map_elites.admit_rejected && outcome.status != pb::OK;
   const bool graded = neat.graded_rejection && outcome.status == pb::FOLD_COLLISION;
   if (neat.search == SearchMode::kObjective && !graded) return assessment;
 

@@ -154,6 +154,26 @@ TEST_P(SearchModeProto, ARestoredRunContinuesExactly) {
   }
 }
 
+TEST(RunStateProto, KeepsWhoIsBarredFromTheGrid) {
+  NeatConfig config;
+  config.population_size = 10;
+  config.search = SearchMode::kMapElites;
+  config.map_elites.admit_rejected = false;
+  Neat run = Neat::Start(config, XorSeedGenome(), 25).value();
+  const std::vector<Job> jobs = run.PendingJobs();
+  for (std::size_t i = 0; i < jobs.size(); i += 2) {
+    Assessment a = XorAssessment(*jobs[i].genome).value();
+    a.barred_from_grid = i % 4 == 0;
+    ASSERT_TRUE(run.Report(jobs[i].key, a).ok());
+  }
+  EXPECT_TRUE(run.state().population[0].barred_from_grid);
+  EXPECT_FALSE(run.state().population[2].barred_from_grid);
+  Result<Neat> restored = SaveAndRestore(run);
+  ASSERT_TRUE(restored.ok()) << restored.error();
+  EXPECT_EQ(restored->state(), run.state());
+  EXPECT_FALSE(restored->config().map_elites.admit_rejected);
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryMode, SearchModeProto,
                          ::testing::Values(SearchMode::kObjective, SearchMode::kNovelty,
                                            SearchMode::kMapElites));

@@ -184,6 +184,43 @@ TEST(MapElitesSearch, BreedsEveryChildFromTheGrid) {
   EXPECT_GT(cells.size(), 1U);
 }
 
+TEST(MapElitesSearch, AGridOfWalkersOnlyBreedsFromTheGenerationUntilOneWalks) {
+  NeatConfig config;
+  config.population_size = 30;
+  config.search = SearchMode::kMapElites;
+  config.map_elites.admit_rejected = false;
+  // Two generations in which nothing walks, as on the plateau: the grid stays empty, and the
+  // children are still bred, from the members just evaluated.
+  const auto rejected = [](const Genome& genome) -> Result<Assessment> {
+    Assessment a = XorAssessment(genome).value();
+    a.fitness = a.objective = 0.0;
+    a.barred_from_grid = true;
+    return a;
+  };
+  Neat run = StartXor(config, 11);
+  for (int g = 0; g < 2; ++g) {
+    const Result<GenerationStats> stats = AssessGeneration(run, rejected);
+    ASSERT_TRUE(stats.ok()) << stats.error();
+    EXPECT_EQ(stats->archive_size, 0U);
+    EXPECT_EQ(stats->mutation_offspring, 30U);
+    EXPECT_EQ(run.state().population.size(), 30U);
+  }
+  // Then every other member walks: only those hold cells.
+  std::set<std::uint64_t> walkers;
+  for (const Job& job : run.PendingJobs()) {
+    Assessment a = XorAssessment(*job.genome).value();
+    if (job.key.individual % 2 == 1) {
+      a = rejected(*job.genome).value();
+    } else {
+      walkers.insert(job.genome->id);
+    }
+    ASSERT_TRUE(run.Report(job.key, a).ok());
+  }
+  ASSERT_TRUE(run.Advance().ok());
+  ASSERT_FALSE(run.state().elites.empty());
+  for (const Elite& elite : run.state().elites) EXPECT_TRUE(walkers.contains(elite.genome.id));
+}
+
 TEST(ObjectiveSearch, SelectsByTheObjectiveAndReportsTheFitness) {
   // Every fitness 0, as on the plateau; the objective alone tells the members apart.
   const auto graded = [](const Genome& genome) -> Result<Assessment> {

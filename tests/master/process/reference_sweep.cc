@@ -31,6 +31,8 @@ treatment { name: "g" ribbon { segments: 60 motor_spacing: 10 }
             neat { search: NOVELTY graded_rejection: true } runs: 1 }
 treatment { name: "h" ribbon { segments: 60 motor_spacing: 10 } neat { search: MAP_ELITES }
             runs: 1 }
+treatment { name: "i" ribbon { segments: 60 motor_spacing: 10 }
+            neat { search: MAP_ELITES map_elites { admit_rejected: false } } runs: 1 }
 )";
 
 std::map<std::string, std::string> ResultFiles(const std::string& dir) {

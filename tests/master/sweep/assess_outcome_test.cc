@@ -82,6 +82,24 @@ TEST(AssessOutcome, MapElitesSeesHeightAndFolding) {
   EXPECT_GT(a.niche[0], 0.5);
   EXPECT_DOUBLE_EQ(a.niche[1], 3.0 / 60.0);
   EXPECT_TRUE(a.behaviour.empty());
+  EXPECT_FALSE(a.barred_from_grid);
+}
+
+TEST(AssessOutcome, AGridOfWalkersBarsEveryOutcomeButOk) {
+  NeatConfig walkers = Search(SearchMode::kMapElites);
+  walkers.map_elites.admit_rejected = false;
+  const JobOutcome rejected{pb::FOLD_COLLISION, 0.0, 60, 5, testing::CrossingPattern()};
+  const JobOutcome unstable{pb::UNSTABLE, 0.0, 60, 5, std::string(60, '.')};
+  EXPECT_TRUE(AssessOutcome(rejected, Layout(), FoldingConfig{}, walkers).barred_from_grid);
+  EXPECT_TRUE(AssessOutcome(unstable, Layout(), FoldingConfig{}, walkers).barred_from_grid);
+  EXPECT_FALSE(AssessOutcome(Walked(std::string(60, '.')), Layout(), FoldingConfig{}, walkers)
+                   .barred_from_grid);
+  // The grid that admits every design (the default), and the other searches, bar nothing.
+  EXPECT_FALSE(AssessOutcome(rejected, Layout(), FoldingConfig{}, Search(SearchMode::kMapElites))
+                   .barred_from_grid);
+  NeatConfig novelty = Search(SearchMode::kNovelty);
+  novelty.map_elites.admit_rejected = false;
+  EXPECT_FALSE(AssessOutcome(rejected, Layout(), FoldingConfig{}, novelty).barred_from_grid);
 }
 
 }  // namespace
