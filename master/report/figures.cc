@@ -182,10 +182,10 @@ FigureScript CurvesChart(const pb::Report& report) {
               Number(t.curve().sd(g)) + "\n";
     }
     data += "EOD\n";
-    const std::string color = LineStyle(index);
+    const std::string style = LineStyle(index);
     if (index > 0) plot += ", \\\n     ";
     plot += block + " using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.15 " +
-            color + " notitle, \\\n     " + block + " using 1:2 with lines lw 2 " + color +
+            style + " notitle, \\\n     " + block + " using 1:2 with lines lw 2 " + style +
             " title " + Quoted(Label(t));
     ++index;
   }

@@ -5,6 +5,9 @@
 add_test(NAME sweep_cost_tool
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cost_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(sweep_cost_tool PROPERTIES LABELS multiprocess TIMEOUT 60)
+add_test(NAME search_summary_tool
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/search_summary_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(search_summary_tool PROPERTIES LABELS multiprocess TIMEOUT 60)
 # The manifests against the Kubernetes API's schema (npm packages into the build tree).
 add_test(NAME k8s_schema
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/k8s_schema_test.sh ${PROJECT_BINARY_DIR})

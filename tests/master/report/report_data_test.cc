@@ -196,8 +196,8 @@ TEST(ReportFigures, LinesBeyondGnuplotsEightColoursAreDashed) {
     t.mutable_curve()->add_sd(0.0);
   }
   const std::string curves = ChartScripts(report)[1].script;
-  EXPECT_THAT(curves,
-              HasSubstr("lw 2 lc 8 title 't7 (0 motors)'"));  // The eighth: gnuplot's last colour.
+  // The eighth line has gnuplot's last colour; the ninth and tenth its first two, dashed.
+  EXPECT_THAT(curves, HasSubstr("lw 2 lc 8 title 't7 (0 motors)'"));
   EXPECT_THAT(curves, HasSubstr("lw 2 lc 1 dt 2 title 't8 (0 motors)'"));
   EXPECT_THAT(curves, HasSubstr("lw 2 lc 2 dt 2 title 't9 (0 motors)'"));
 }
