@@ -16,8 +16,9 @@
 # bootstrapped from the package archive where no registry has them, and the host's CA bundle
 # given to the build as a secret. Images stay (podman's layer cache makes the next run fast);
 # containers, pods, the network and the volumes are removed on exit.
-# Installs podman, runc, debootstrap and podman's network stack when missing (root); skipped
-# (exit 77) where podman cannot run a container.   Usage: container_test.sh BUILD_DIR
+# Installs podman, its runtimes, catatonit, debootstrap and podman's network stack when missing
+# (root), then checks each program is there; skipped (exit 77) where podman cannot run a
+# container.   Usage: container_test.sh BUILD_DIR
 set -euo pipefail
 build=$(realpath "${1:?usage: container_test.sh BUILD_DIR}")
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -28,10 +29,25 @@ fail() { say "FAILED: $*" >&2; exit 1; }
 skip() { say "skipped: $*"; exit 77; }
 
 [[ $(id -u) -eq 0 ]] || skip "needs root (rootful podman, debootstrap)"
-# netavark and aardvark-dns by name: without recommends, apt would pick CNI for podman's network
-# stack, where container names do not resolve on a network of one's own.
+# Every program the test runs, with the package that brings it: the whole truth of what it
+# needs, since apt installs no recommends here. netavark and aardvark-dns by name: without
+# recommends, apt would pick CNI for podman's network stack, where container names do not
+# resolve on a network of one's own. catatonit is the pause binary of the pods that
+# `podman kube play` makes (a recommend of podman's, so a machine may lack it).
+needed=(
+  "podman podman"
+  "conmon conmon"
+  "runc runc"
+  "catatonit catatonit"
+  "debootstrap debootstrap"
+  "/usr/lib/podman/netavark netavark"
+  "/usr/lib/podman/aardvark-dns aardvark-dns"
+  "iptables iptables"
+  "newuidmap uidmap"
+)
 missing=()
-for pkg in podman runc debootstrap netavark aardvark-dns iptables uidmap; do
+for entry in "${needed[@]}"; do
+  pkg=${entry#* }
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
 done
 if [[ ${#missing[@]} -gt 0 ]]; then
@@ -39,6 +55,17 @@ if [[ ${#missing[@]} -gt 0 ]]; then
   { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
       --no-install-recommends "${missing[@]}"; } >/dev/null 2>&1 || skip "cannot install ${missing[*]}"
 fi
+# A package installed is not a program found: podman looks up conmon, runc and catatonit on
+# PATH (or in its helper directories), so check each as podman will, before anything starts.
+for entry in "${needed[@]}"; do
+  bin=${entry%% *}
+  if [[ "$bin" == /* ]]; then
+    [[ -x "$bin" ]] || fail "$bin is missing though package ${entry#* } is installed"
+  else
+    command -v "$bin" >/dev/null || [[ -x /usr/libexec/podman/$bin ]] ||
+      fail "$bin is not on PATH though package ${entry#* } is installed"
+  fi
+done
 
 T=$(mktemp -d /tmp/ribo-container-test-XXXXXX)
 chmod 755 "$T"
