@@ -4,6 +4,7 @@
 add_library(ribo_sim STATIC
   sim/body_plan.cc
   sim/broad_phase.cc
+  sim/contact_rule.cc
   sim/contacts.cc
   sim/evaluate.cc
   sim/ode_robot.cc

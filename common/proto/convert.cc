@@ -288,6 +288,28 @@ Result<PhysicsConfig> PhysicsFromProto(const pb::SimulationSpec& m) {
     default:
       return Error{"simulation.engine must be FAST or REFERENCE"};
   }
+  switch (m.part_contacts()) {
+    case pb::ALL_PARTS:
+      c.part_contacts = PartContacts::kAllParts;
+      break;
+    case pb::OVERLAPS_IGNORED:
+      c.part_contacts = PartContacts::kOverlapsIgnored;
+      break;
+    case pb::OVERLAPS_UNPUSHED:
+      c.part_contacts = PartContacts::kOverlapsUnpushed;
+      break;
+    case pb::NEIGHBOURS_IGNORED:
+      c.part_contacts = PartContacts::kNeighboursIgnored;
+      break;
+    case pb::GROUND_ONLY:
+      c.part_contacts = PartContacts::kGroundOnly;
+      break;
+    default:
+      return Error{
+          "simulation.part_contacts must be ALL_PARTS, OVERLAPS_IGNORED, OVERLAPS_UNPUSHED, "
+          "NEIGHBOURS_IGNORED or GROUND_ONLY"};
+  }
+  c.solver_seeds = m.solver_seeds();
   Result<Controller> controller = ControllerFromProto(m.controller());
   if (!controller) return controller.failure().Within("simulation.controller: ");
   c.controller = *controller;
@@ -335,6 +357,22 @@ Result<PhysicsConfig> PhysicsFromProto(const pb::SimulationSpec& m) {
   return c;
 }
 
+pb::PartContacts PartContactsToProto(PartContacts contacts) {
+  switch (contacts) {
+    case PartContacts::kAllParts:
+      return pb::ALL_PARTS;
+    case PartContacts::kOverlapsIgnored:
+      return pb::OVERLAPS_IGNORED;
+    case PartContacts::kOverlapsUnpushed:
+      return pb::OVERLAPS_UNPUSHED;
+    case PartContacts::kNeighboursIgnored:
+      return pb::NEIGHBOURS_IGNORED;
+    case PartContacts::kGroundOnly:
+      return pb::GROUND_ONLY;
+  }
+  return pb::ALL_PARTS;
+}
+
 void PhysicsToProto(const PhysicsConfig& c, pb::SimulationSpec* m) {
   m->set_density_kg_per_m3(c.density_kg_per_m3);
   m->set_amplitude_rad(c.amplitude_rad);
@@ -359,6 +397,9 @@ void PhysicsToProto(const PhysicsConfig& c, pb::SimulationSpec* m) {
   m->set_controller(c.controller == Controller::kCppnPhase ? pb::CPPN_PHASE : pb::ANTIPHASE);
   // Set only when not the default, so that the messages of existing sweeps keep their bytes.
   if (c.drive == Drive::kVelocitySine) m->set_drive(pb::VELOCITY_SINE);
+  if (c.part_contacts != PartContacts::kAllParts)
+    m->set_part_contacts(PartContactsToProto(c.part_contacts));
+  if (c.solver_seeds != 1) m->set_solver_seeds(c.solver_seeds);
   m->set_terrain(c.terrain.kind == TerrainKind::kRough   ? pb::ROUGH
                  : c.terrain.kind == TerrainKind::kSteps ? pb::STEPS
                                                          : pb::FLAT);

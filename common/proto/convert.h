@@ -39,6 +39,7 @@ void FoldingToProto(const FoldingConfig& folding, pb::SimulationSpec* message);
 // schema defaults.
 Result<PhysicsConfig> PhysicsFromProto(const pb::SimulationSpec& message);
 void PhysicsToProto(const PhysicsConfig& config, pb::SimulationSpec* message);
+pb::PartContacts PartContactsToProto(PartContacts contacts);
 Result<Controller> ControllerFromProto(pb::Controller controller);
 
 // The terrain's shape, for viewers of a replay.

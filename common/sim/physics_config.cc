@@ -38,6 +38,13 @@ Status ValidatePhysics(const PhysicsConfig& c) {
   if (c.max_contacts_per_pair == 0 || c.max_contacts_per_pair > 64) {
     return Error{"max_contacts_per_pair must be in [1, 64]"};
   }
+  if (c.solver_seeds == 0 || c.solver_seeds > kMaxSolverSeeds) {
+    return Error{"solver_seeds must be in [1, " + std::to_string(kMaxSolverSeeds) + "]"};
+  }
+  // Each seed is a whole simulation: bound the job's total steps, not only one run's.
+  if (std::uint64_t{c.steps} * c.solver_seeds > kMaxSteps) {
+    return Error{"steps times solver_seeds must be at most " + std::to_string(kMaxSteps)};
+  }
   return ValidateTerrain(c.terrain);
 }
 

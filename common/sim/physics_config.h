@@ -29,6 +29,7 @@ enum class SimulationEngine : std::uint8_t {
 // hours (a job comes from the network). 1,000,000 steps is 10,000 s of simulated time at 0.01 s.
 inline constexpr std::uint32_t kMaxSteps = 1000000;
 inline constexpr std::uint32_t kMaxQuickstepIterations = 1000;
+inline constexpr std::uint32_t kMaxSolverSeeds = 64;
 
 // How a hinge motor follows its sine (docs/model.md "Actuation").
 enum class Drive : std::uint8_t {
@@ -37,6 +38,16 @@ enum class Drive : std::uint8_t {
   // The sine is the motor's velocity, A sin in rad/s (times the drive's limit scale), under the
   // same maximum torque and joint stops; target_limit_deg and servo_gain_per_s are unused.
   kVelocitySine,
+};
+
+// Which contacts parts make with each other with collisions on (docs/model.md "Collisions").
+// "Overlapping" pairs interpenetrate by more than the fold check's tolerance in the folded pose.
+enum class PartContacts : std::uint8_t {
+  kAllParts,           // Every pair but the segments that meet at a hinge (the paper's reading).
+  kOverlapsIgnored,    // As kAllParts; overlapping pairs make no contacts.
+  kOverlapsUnpushed,   // As kAllParts; overlapping pairs' contacts have no error correction.
+  kNeighboursIgnored,  // As kAllParts; parts one motor apart never collide.
+  kGroundOnly,         // No contacts between parts.
 };
 
 struct PhysicsConfig {
@@ -67,6 +78,9 @@ struct PhysicsConfig {
   std::uint32_t max_contacts_per_pair = 4;  // Contact points dCollide may return per geom pair.
   std::uint32_t ode_seed = 0;               // dRandSetSeed before every evaluation.
   SimulationEngine engine = SimulationEngine::kFast;
+  PartContacts part_contacts = PartContacts::kAllParts;
+  // Robust fitness: the mean over seeds ode_seed, ode_seed + 1, ... (this many times the cost).
+  std::uint32_t solver_seeds = 1;
   TerrainConfig terrain;        // The paper's flat plane by default.
   Task task = Task::kDistance;  // Eq. (1) by default.
 

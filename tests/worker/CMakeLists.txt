@@ -1,6 +1,6 @@
 # Tests of worker/.
 ribo_add_test(worker_sim_tests LABEL unit
-  SOURCES simulate_test.cc body_plan_test.cc broad_phase_test.cc controller_test.cc
+  SOURCES simulate_test.cc body_plan_test.cc broad_phase_test.cc contact_rule_test.cc controller_test.cc
           terrain_test.cc
   LIBS ribo_sim)
 ribo_add_test(worker_job_tests LABEL unit

@@ -26,13 +26,19 @@ std::vector<PartBox> Chain(std::uint32_t parts, std::uint32_t per_part) {
   return boxes;
 }
 
+// The rule of `boxes` under the paper's reading, with collisions on or off.
+ContactRule RuleOf(const std::vector<PartBox>& boxes, bool collide) {
+  return ContactRule(boxes, collide ? CollisionMode::kOn : CollisionMode::kOff,
+                     PartContacts::kAllParts, FoldingConfig{}.overlap_tolerance_m);
+}
+
 Aabb At(double x, double z = 1.0, double half = 0.5) {
   return {x - half, x + half, -half, half, z - half, z + half};
 }
 
 TEST(BroadPhase, GroundedBoxesReachDownToTheGround) {
   const std::vector<PartBox> boxes = Chain(1, 3);
-  const BroadPhase broad(boxes, true);
+  const BroadPhase broad(boxes, RuleOf(boxes, true));
   const std::vector<Aabb> bounds = {At(0, 0.5), At(1, 0.6), At(2, 0.4)};
   std::vector<std::uint32_t> grounded;
   broad.FindGrounded(bounds, 0.0, &grounded);
@@ -41,7 +47,7 @@ TEST(BroadPhase, GroundedBoxesReachDownToTheGround) {
 
 TEST(BroadPhase, OverlappingBoxesOfDifferentPartsPairUp) {
   const std::vector<PartBox> boxes = Chain(3, 2);  // Segments 0-1, 2-3, 4-5.
-  BroadPhase broad(boxes, true);
+  BroadPhase broad(boxes, RuleOf(boxes, true));
   // Everything overlaps everything: only the rule decides.
   const std::vector<Aabb> bounds(6, At(0));
   Pairs pairs;
@@ -55,14 +61,14 @@ TEST(BroadPhase, OverlappingBoxesOfDifferentPartsPairUp) {
   std::sort(sorted_expected.begin(), sorted_expected.end());
   EXPECT_EQ(sorted_pairs, sorted_expected);
 
-  BroadPhase off(boxes, false);
+  BroadPhase off(boxes, RuleOf(boxes, false));
   off.FindPairs(bounds, &pairs);
   EXPECT_TRUE(pairs.empty());
 }
 
 TEST(BroadPhase, SeparateBoundsGiveNoPairs) {
   const std::vector<PartBox> boxes = Chain(3, 2);
-  BroadPhase broad(boxes, true);
+  BroadPhase broad(boxes, RuleOf(boxes, true));
   std::vector<Aabb> bounds;
   for (int i = 0; i < 6; ++i) bounds.push_back(At(2.0 * i));
   Pairs pairs;
@@ -74,7 +80,7 @@ TEST(BroadPhase, AgreesWithTestingEveryPair) {
   // Random bounds: culling by part bounds never loses a pair, and the order is the rule's.
   Rng rng(7);
   const std::vector<PartBox> boxes = Chain(8, 4);
-  BroadPhase broad(boxes, true);
+  BroadPhase broad(boxes, RuleOf(boxes, true));
   for (int trial = 0; trial < 50; ++trial) {
     std::vector<Aabb> bounds;
     for (std::size_t i = 0; i < boxes.size(); ++i) {

@@ -112,6 +112,99 @@ TEST_P(Simulate, NeighbouringPartsCollideOnlyWithCollisionsOn) {
   EXPECT_GT((on.end_com - off.end_com).norm(), 0.01);
 }
 
+// An evolved 60 x30 design (a champion's pattern of the reproduction): both parts are coils in
+// one another's space, so in the folded pose the two parts interpenetrate (neighbours: the fold
+// check allows it).
+constexpr char kInterpenetratingCoils[] =
+    ".DDDDDDDDDDDDDDDDDDDDDDDDDDDDD.DDDDDDDDDDDDDDDDDDDDDDDDDLLLL";
+
+double Travel(const Evaluation& e) {
+  return std::hypot(e.end_com.x() - e.start_com.x(), e.end_com.y() - e.start_com.y());
+}
+
+TEST_P(Simulate, PartsThatStartInsideEachOtherArePushedApartOnlyUnderFullContacts) {
+  // Motors held at the folded angles: a robot whose parts start inside each other travels
+  // metres under full contacts, the error correction pushing the pair apart step after step
+  // (docs/model.md "Collisions"). Without contacts for those pairs, or with contacts that do
+  // not push, it stays where it fell.
+  EvaluationRequest held = Request(kInterpenetratingCoils, 30);
+  held.physics.amplitude_rad = 0.0;
+  const Evaluation full = Evaluate(held);
+  ASSERT_EQ(full.status, EvaluationStatus::kOk) << full.reason;
+  EXPECT_GT(Travel(full), 2.0);
+  for (const PartContacts reading :
+       {PartContacts::kOverlapsIgnored, PartContacts::kOverlapsUnpushed,
+        PartContacts::kNeighboursIgnored, PartContacts::kGroundOnly}) {
+    held.physics.part_contacts = reading;
+    const Evaluation e = Evaluate(held);
+    ASSERT_EQ(e.status, EvaluationStatus::kOk) << e.reason;
+    EXPECT_LT(Travel(e), 0.05) << static_cast<int>(reading);
+  }
+}
+
+TEST_P(Simulate, ContactsThatDoNotPushStillHoldTheOverlappingParts) {
+  // With its motor driven, the coils' parts lock under unpushed contacts (friction holds the
+  // pair, as the paper's "may disable individual motors"); with no contacts they swing freely.
+  EvaluationRequest driven = Request(kInterpenetratingCoils, 30);
+  driven.physics.part_contacts = PartContacts::kOverlapsUnpushed;
+  const Evaluation locked = Evaluate(driven);
+  driven.physics.part_contacts = PartContacts::kOverlapsIgnored;
+  const Evaluation free = Evaluate(driven);
+  ASSERT_EQ(locked.status, EvaluationStatus::kOk);
+  ASSERT_EQ(free.status, EvaluationStatus::kOk);
+  EXPECT_LT(Travel(locked), 0.05);
+  EXPECT_GT(std::abs(locked.end_com.z() - free.end_com.z()) + Travel(free), 0.1);
+}
+
+TEST_P(Simulate, ARobotWithoutOverlapsIsTheSameUnderEveryOverlapReading) {
+  // Parts that touch during the walk but not in the folded pose: part 1 turns back 1.2 m above
+  // part 0 and falls onto it. The overlap readings change nothing, bit for bit.
+  const std::string pattern =
+      testing::PatternWith(60, {{31, 'U'}, {32, 'U'}, {33, 'U'}, {34, 'U'}});
+  const EvaluationRequest request = Request(pattern, 30);
+  const Evaluation full = Evaluate(request);
+  ASSERT_EQ(full.status, EvaluationStatus::kOk) << full.reason;
+  ASSERT_GT(full.part_contacts, 0u);  // Its parts do touch.
+  for (const PartContacts reading :
+       {PartContacts::kOverlapsIgnored, PartContacts::kOverlapsUnpushed}) {
+    EvaluationRequest other = request;
+    other.physics.part_contacts = reading;
+    ExpectSameEvaluation(full, Evaluate(other));
+  }
+}
+
+TEST_P(Simulate, PartsThatNeverTouchAreTheSameUnderEveryReading) {
+  const EvaluationRequest request = Request(std::string(60, '.'), 10);
+  const Evaluation full = Evaluate(request);
+  ASSERT_EQ(full.status, EvaluationStatus::kOk) << full.reason;
+  ASSERT_EQ(full.part_contacts, 0u);
+  for (const PartContacts reading :
+       {PartContacts::kOverlapsIgnored, PartContacts::kOverlapsUnpushed,
+        PartContacts::kNeighboursIgnored, PartContacts::kGroundOnly}) {
+    EvaluationRequest other = request;
+    other.physics.part_contacts = reading;
+    ExpectSameEvaluation(full, Evaluate(other));
+  }
+}
+
+TEST_P(Simulate, RobustFitnessIsTheMeanOverSolverSeeds) {
+  EvaluationRequest request = Request(kInterpenetratingCoils, 30);
+  request.physics.part_contacts = PartContacts::kOverlapsIgnored;
+  double sum = 0.0;
+  for (std::uint32_t seed = 3; seed < 6; ++seed) {
+    request.physics.ode_seed = seed;
+    sum += Evaluate(request).fitness;
+  }
+  request.physics.ode_seed = 3;
+  const Evaluation first = Evaluate(request);
+  request.physics.solver_seeds = 3;
+  const Evaluation robust = Evaluate(request);
+  ASSERT_EQ(robust.status, EvaluationStatus::kOk) << robust.reason;
+  EXPECT_DOUBLE_EQ(robust.fitness, sum / 3);
+  // The path is the first seed's.
+  EXPECT_EQ(robust.end_com, first.end_com);
+}
+
 TEST_P(Simulate, RunawayPositionIsUnstableWithFitnessZero) {
   EvaluationRequest request = Request(std::string(60, '.'), 30);
   request.physics.instability_limit_m = 1.0;  // The ribbon is 30 m long: beyond it at once.

@@ -17,20 +17,21 @@ bool Overlaps(const Aabb& a, const Aabb& b) {
          b[4] <= a[5];
 }
 
-BroadPhase::BroadPhase(const std::vector<PartBox>& boxes, bool parts_collide) {
+BroadPhase::BroadPhase(const std::vector<PartBox>& boxes, const ContactRule& rule) {
   for (std::uint32_t i = 0; i < boxes.size(); ++i) {
     if (i == 0 || boxes[i].part != boxes[i - 1].part) part_begin_.push_back(i);
   }
   part_begin_.push_back(static_cast<std::uint32_t>(boxes.size()));
   const std::size_t parts = part_begin_.size() - 1;
   part_bounds_.resize(parts);
-  if (!parts_collide) return;
+  if (!rule.parts_collide()) return;
   for (std::size_t p = 0; p < parts; ++p) {
     for (std::size_t q = p + 1; q < parts; ++q) {
       rule_begin_.push_back(rule_pairs_.size());
       for (std::uint32_t i = part_begin_[p]; i < part_begin_[p + 1]; ++i) {
         for (std::uint32_t j = part_begin_[q]; j < part_begin_[q + 1]; ++j) {
-          if (BoxesMayTouch(boxes[i], boxes[j])) rule_pairs_.emplace_back(i, j);
+          if (rule.Between(boxes[i], boxes[j]) != PairContact::kNone)
+            rule_pairs_.emplace_back(i, j);
         }
       }
     }

@@ -1,8 +1,8 @@
 // BroadPhase: which box pairs, and which boxes and the ground, are worth asking ODE's narrow
 // phase about at one step. Bounding boxes of whole parts first, then of the boxes of parts whose
-// bounds meet, within the collision rule (which depends on the boxes alone, so its pairs are
-// listed once, when the robot is built). Pure: bounds in, pairs out; no ODE, no allocation
-// once the output vectors have grown to their working size.
+// bounds meet, within the contact rule (which depends on the boxes in the folded pose alone, so its
+// pairs are listed once, when the robot is built). Pure: bounds in, pairs out; no ODE, no
+// allocation once the output vectors have grown to their working size.
 #pragma once
 
 #include <array>
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "worker/sim/body_plan.h"
+#include "worker/sim/contact_rule.h"
 
 namespace ribo {
 
@@ -20,14 +21,15 @@ using Aabb = std::array<double, 6>;
 
 class BroadPhase {
  public:
-  // `boxes` as PlanBoxes returns them. With parts_collide false only the ground is considered.
-  BroadPhase(const std::vector<PartBox>& boxes, bool parts_collide);
+  // `boxes` as PlanBoxes returns them, and the rule made from them: pairs it gives no contacts
+  // are never listed.
+  BroadPhase(const std::vector<PartBox>& boxes, const ContactRule& rule);
 
   // Boxes whose bounds reach down to ground_z (plus a margin that covers rounding), in order.
   void FindGrounded(std::span<const Aabb> bounds, double ground_z,
                     std::vector<std::uint32_t>* out) const;
 
-  // Pairs (i < j) of boxes that may touch under the collision rule and whose bounds overlap,
+  // Pairs (i < j) of boxes that may touch under the contact rule and whose bounds overlap,
   // in a fixed order.
   void FindPairs(std::span<const Aabb> bounds,
                  std::vector<std::pair<std::uint32_t, std::uint32_t>>* out);

@@ -1,5 +1,5 @@
 // The contacts of one step: which geoms touch, found by the reference engine's hash space or by
-// the fast engine's broad phase, become ODE contact joints under the collision rule (docs/model.md
+// the fast engine's broad phase, become ODE contact joints under the contact rule (docs/model.md
 // "Collisions", "Engines").
 #pragma once
 
@@ -12,6 +12,7 @@
 #include "common/sim/physics_config.h"
 #include "worker/sim/body_plan.h"
 #include "worker/sim/broad_phase.h"
+#include "worker/sim/contact_rule.h"
 #include "worker/sim/ode_terrain.h"
 
 namespace ribo {
@@ -22,7 +23,8 @@ class ContactMaker {
  public:
   ContactMaker(dWorldID world, dJointGroupID group, const PhysicsConfig& physics);
 
-  void Touch(dGeomID a, dGeomID b);
+  // `kind` is kFull or kUnpushed; contacts with the scenery are always full.
+  void Touch(dGeomID a, dGeomID b, PairContact kind = PairContact::kFull);
 
   // Contact joints made so far, with scenery and between parts.
   std::uint64_t scenery() const { return scenery_; }
@@ -40,28 +42,30 @@ class ContactMaker {
 // The reference engine's contact search: every pair ODE's hash space proposes, within the rule.
 class SpaceContacts {
  public:
-  SpaceContacts(dSpaceID space, bool parts_collide)
-      : space_(space), parts_collide_(parts_collide) {}
+  // `rule` must outlive this.
+  SpaceContacts(dSpaceID space, const ContactRule& rule) : space_(space), rule_(rule) {}
 
   void Collide(ContactMaker& contacts);
 
  private:
   dSpaceID space_;
-  bool parts_collide_;
+  const ContactRule& rule_;
 };
 
 // The fast engine's contact search: the bounds of every geom, then the broad phase's candidates
 // with the ground, the terrain and each other.
 class BroadPhaseContacts {
  public:
-  // `boxes` and `geoms` by box; they must outlive this.
+  // `boxes` and `geoms` by box, and the rule made from the boxes; they must outlive this.
   BroadPhaseContacts(const std::vector<PartBox>& boxes, const std::vector<dGeomID>& geoms,
-                     dGeomID ground, const OdeTerrain& terrain, bool parts_collide);
+                     dGeomID ground, const OdeTerrain& terrain, const ContactRule& rule);
 
   void Collide(ContactMaker& contacts);
 
  private:
   BroadPhase broad_;
+  const std::vector<PartBox>& boxes_;
+  const ContactRule& rule_;
   const std::vector<dGeomID>& geoms_;
   dGeomID ground_;
   const OdeTerrain& terrain_;

@@ -16,6 +16,35 @@ Evaluation Invalid(std::string reason) {
   return e;
 }
 
+// The robot under physics.solver_seeds solver seeds from physics.ode_seed on (docs/model.md
+// "Simulation", robust fitness): the fitness is their mean; the first seed gives the path and
+// the steps; unstable or abandoned under any seed is that outcome, fitness 0. The observers see
+// the first seed's simulation only.
+SimulationOutcome SimulateOverSeeds(const FoldedRibbon& ribbon, const PartContactModel& contacts,
+                                    const PhysicsConfig& physics,
+                                    std::span<const MotorDrive> drives, PhaseObserver* observer,
+                                    StepObserver* steps) {
+  SimulationOutcome first = Simulate(ribbon, contacts, physics, drives, observer, steps);
+  if (physics.solver_seeds == 1 || first.status != SimulationStatus::kOk) return first;
+  double sum = first.fitness;
+  PhysicsConfig reseeded = physics;
+  for (std::uint32_t s = 1; s < physics.solver_seeds; ++s) {
+    reseeded.ode_seed = physics.ode_seed + s;
+    const SimulationOutcome other = Simulate(ribbon, contacts, reseeded, drives, observer);
+    first.scenery_contacts += other.scenery_contacts;
+    first.part_contacts += other.part_contacts;
+    if (other.status != SimulationStatus::kOk) {
+      first.status = other.status;
+      first.ode_error = other.ode_error;
+      first.fitness = 0.0;
+      return first;
+    }
+    sum += other.fitness;
+  }
+  first.fitness = sum / physics.solver_seeds;
+  return first;
+}
+
 }  // namespace
 
 Status CheckPatternFits(const FoldPattern& pattern, const RibbonLayout& layout) {
@@ -93,19 +122,20 @@ Evaluation Evaluate(const EvaluationRequest& request, PhaseObserver* observer,
   const FoldedRibbon ribbon = FoldRibbon(pattern, k, request.folding);
   result.pattern = std::move(pattern);
 
+  const PartContactModel contacts{request.layout.collisions, request.folding.overlap_tolerance_m};
   if (request.layout.collisions == CollisionMode::kOn) {
     result.collision = FindFoldCollision(ribbon, request.folding.overlap_tolerance_m);
     if (result.collision) {
       result.status = EvaluationStatus::kFoldCollision;
       result.reason = "segments " + std::to_string(result.collision->first) + " and " +
                       std::to_string(result.collision->second) + " overlap";
-      if (steps) ShowStartPose(ribbon, request.layout.collisions, request.physics, *steps);
+      if (steps) ShowStartPose(ribbon, contacts, request.physics, *steps);
       return result;
     }
   }
 
-  const SimulationOutcome sim = Simulate(ribbon, request.layout.collisions, request.physics,
-                                         resolved->drives, observer, steps);
+  const SimulationOutcome sim =
+      SimulateOverSeeds(ribbon, contacts, request.physics, resolved->drives, observer, steps);
   switch (sim.status) {
     case SimulationStatus::kOk:
       result.status = EvaluationStatus::kOk;

@@ -18,6 +18,7 @@ namespace {
 struct SimulationModel {
   const FoldedRibbon& ribbon;
   CollisionMode collisions;
+  double overlap_tolerance_m;  // Which pairs overlap in the folded pose (contact_rule.h).
   const PhysicsConfig& physics;
   std::span<const MotorDrive> drives;
   std::uint32_t steps;  // 0: build and observe the start only.
@@ -82,11 +83,12 @@ void StepScene(const SimulationModel& model, SimulationData& data, const Watcher
   const PhysicsConfig& physics = model.physics;
   const OdeRobot& robot = data.robot();
   const bool reference = physics.engine == SimulationEngine::kReference;
-  const bool parts_collide = model.collisions == CollisionMode::kOn;
   OdeScene& scene = data.scene();
+  const ContactRule rule(robot.boxes, model.collisions, physics.part_contacts,
+                         model.overlap_tolerance_m);
   ContactMaker contacts(scene.world(), scene.contacts(), physics);
-  SpaceContacts space(scene.space(), parts_collide);
-  BroadPhaseContacts broad(robot.boxes, robot.geoms, scene.ground(), data.terrain(), parts_collide);
+  SpaceContacts space(scene.space(), rule);
+  BroadPhaseContacts broad(robot.boxes, robot.geoms, scene.ground(), data.terrain(), rule);
   outcome.start_com = CenterOfMass(robot);
   std::vector<BodyPose> poses;
   if (watchers.steps) {
@@ -164,15 +166,19 @@ double WalkingFitness(const Eigen::Vector3d& start, const Eigen::Vector3d& end) 
   return TaskFitness(Task::kDistance, start, end);
 }
 
-SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,
+SimulationOutcome Simulate(const FoldedRibbon& ribbon, const PartContactModel& contacts,
                            const PhysicsConfig& physics, std::span<const MotorDrive> drives,
                            PhaseObserver* observer, StepObserver* steps) {
-  return RunGuarded({ribbon, collisions, physics, drives, physics.steps}, {observer, steps});
+  return RunGuarded(
+      {ribbon, contacts.collisions, contacts.overlap_tolerance_m, physics, drives, physics.steps},
+      {observer, steps});
 }
 
-void ShowStartPose(const FoldedRibbon& ribbon, CollisionMode collisions,
+void ShowStartPose(const FoldedRibbon& ribbon, const PartContactModel& contacts,
                    const PhysicsConfig& physics, StepObserver& steps) {
-  (void)RunGuarded({ribbon, collisions, physics, /*drives=*/{}, /*steps=*/0}, {nullptr, &steps});
+  (void)RunGuarded({ribbon, contacts.collisions, contacts.overlap_tolerance_m, physics,
+                    /*drives=*/{}, /*steps=*/0},
+                   {nullptr, &steps});
 }
 
 }  // namespace ribo

@@ -35,19 +35,26 @@ struct SimulationOutcome {
   std::uint64_t part_contacts = 0;
 };
 
+// What decides which parts touch, beside physics.part_contacts: the ribbon's collision mode, and
+// the fold check's tolerance, which says which pairs start inside each other.
+struct PartContactModel {
+  CollisionMode collisions = CollisionMode::kOn;
+  double overlap_tolerance_m = FoldingConfig{}.overlap_tolerance_m;
+};
+
 // Builds one rigid body per part, hinge motors at the part boundaries, places the robot with its
 // lowest point drop_height above the ground, and steps it. With CollisionMode::kOn segments of
-// different parts collide (except the two that meet at a hinge); with kOff only the ground does.
-// Hinge j follows drives[j] (motor_drive.h).
+// different parts collide as physics.part_contacts says (by default all but the two that meet
+// at a hinge); with kOff only the ground does. Hinge j follows drives[j] (motor_drive.h).
 // REQUIRES: ValidatePhysics(physics) passes; one drive per motor of the ribbon.
-SimulationOutcome Simulate(const FoldedRibbon& ribbon, CollisionMode collisions,
+SimulationOutcome Simulate(const FoldedRibbon& ribbon, const PartContactModel& contacts,
                            const PhysicsConfig& physics, std::span<const MotorDrive> drives,
                            PhaseObserver* observer = nullptr, StepObserver* steps = nullptr);
 
 // Builds the robot as Simulate does and shows it to `steps` at step 0 without stepping: the
 // start pose of a robot that is not simulated (one the fold check rejects).
 // REQUIRES: ValidatePhysics(physics) passes.
-void ShowStartPose(const FoldedRibbon& ribbon, CollisionMode collisions,
+void ShowStartPose(const FoldedRibbon& ribbon, const PartContactModel& contacts,
                    const PhysicsConfig& physics, StepObserver& steps);
 
 // How far the simulation raises the folded robot before the first step (along z): its lowest
