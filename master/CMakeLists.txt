@@ -30,6 +30,7 @@ add_library(ribo_sweep_core STATIC
   sweep/cache_key.cc
   sweep/outcome_cache.cc
   sweep/parallel_for.cc
+  sweep/rescore_plan.cc
   sweep/run_driver.cc
   sweep/sweep_core.cc
   sweep/sweep_plan.cc
@@ -51,7 +52,9 @@ add_library(ribo_sweep STATIC
   cluster/local_workers.cc
   cluster/zap_handler.cc
   sweep/progress_line.cc
+  sweep/run_rescore.cc
   sweep/run_sweep.cc
+  sweep/worker_service.cc
   sweep/sweep_dir.cc)
 target_link_libraries(ribo_sweep PUBLIC ribo_sweep_core ribo_dispatcher_core ribo_envelope ribo_curve
   cppzmq spdlog::spdlog

@@ -54,6 +54,20 @@ class FoldScan {
     return std::nullopt;
   }
 
+  // How many segments of part `part` overlap segment `later`.
+  std::uint32_t OverlapsInPart(std::uint32_t part, std::uint32_t later) const {
+    if (!part_bounds_[part].Overlaps(segment_bounds_[later])) return 0;
+    const OrientedBox later_box = BoxOf(later);
+    std::uint32_t count = 0;
+    for (std::uint32_t earlier = part * k_; earlier < (part + 1) * k_; ++earlier) {
+      const Eigen::Vector3d gap = ribbon_.segments[earlier].center - later_box.center;
+      if (gap.squaredNorm() >= reach2_) continue;
+      if (!segment_bounds_[earlier].Overlaps(segment_bounds_[later])) continue;
+      if (BoxesOverlap(BoxOf(earlier), later_box, tolerance_)) ++count;
+    }
+    return count;
+  }
+
   bool PartsOverlap(std::uint32_t part, std::uint32_t later_part) const {
     if (!part_bounds_[part].Overlaps(part_bounds_[later_part])) return false;
     for (std::uint32_t later = later_part * k_; later < (later_part + 1) * k_; ++later) {
@@ -104,6 +118,17 @@ double OverlappingPartShare(const FoldedRibbon& ribbon, double tolerance) {
     }
   }
   return static_cast<double>(overlapping) / static_cast<double>(pairs);
+}
+
+std::uint32_t OverlappingSegmentPairs(const FoldedRibbon& ribbon, double tolerance) {
+  const std::uint32_t k = ribbon.motor_spacing;
+  const FoldScan scan(ribbon, tolerance);
+  std::uint32_t count = 0;
+  for (std::uint32_t later = k; later < ribbon.segments.size(); ++later) {
+    for (std::uint32_t part = 0; part < later / k; ++part)
+      count += scan.OverlapsInPart(part, later);
+  }
+  return count;
 }
 
 }  // namespace ribo

@@ -25,4 +25,9 @@ std::optional<SegmentPair> FindFoldCollision(const FoldedRibbon& ribbon, double 
 // apart) that have overlapping segments. 0 for a legal design, and when there is no such pair.
 double OverlappingPartShare(const FoldedRibbon& ribbon, double tolerance);
 
+// How many pairs of segments of different parts overlap in the folded pose, neighbouring parts
+// included: the pairs that start inside each other in the simulation (docs/model.md
+// "Collisions", part_contacts).
+std::uint32_t OverlappingSegmentPairs(const FoldedRibbon& ribbon, double tolerance);
+
 }  // namespace ribo

@@ -40,6 +40,22 @@ SweepCommands::SweepCommands(CLI::App& app) {
   AddShared(*run_);
   resume_ = app.add_subcommand("resume", "Continue a stopped sweep from its checkpoints");
   AddShared(*resume_);
+  rescore_ = app.add_subcommand(
+      "rescore",
+      "Physics checks: every run's best robot evaluated again as evolved, with its motors held "
+      "and under other solver seeds, through workers; writes DIR/rescore/NAME.csv");
+  rescore_->add_option("dir", options_.dir, "The sweep's output directory (it may be running)")
+      ->required();
+  AddWorkerOptions(*rescore_);
+  rescore_->add_option("--name", rescore_options_.name, "The output's name: DIR/rescore/NAME.csv")
+      ->capture_default_str();
+  rescore_
+      ->add_option("--seeds", rescore_options_.rescore.seeds,
+                   "Other solver seeds: ode_seed + 1 ... ode_seed + N")
+      ->capture_default_str()
+      ->check(CLI::Range(0U, kMaxRescoreSeeds));
+  rescore_settings_ = std::make_unique<MessageOptions>(*rescore_, ::ribo::v1::SimulationSpec(),
+                                                       "Model settings (replace the treatment's)");
   resume_
       ->add_option("--generations", options_.extend_generations,
                    "First raise the sweep's generations to N (in DIR/sweep.txtpb): finished runs "
@@ -54,6 +70,32 @@ void SweepCommands::AddShared(CLI::App& command) {
   } else {
     command.add_option("dir", options_.dir, "The sweep's output directory")->required();
   }
+  AddWorkerOptions(command);
+  command.add_option("--max-active-runs", options_.max_active_runs, "Runs in progress at once")
+      ->capture_default_str()
+      ->check(CLI::Range(1U, 100000U));
+  command.add_flag("--no-cache", no_cache_, "Evaluate repeated fold patterns again");
+  command
+      .add_option("--cache-entries", options_.cache_entries,
+                  "Fold patterns the cache keeps per treatment; beyond, the least recently used "
+                  "goes (the output is the same, more robots are simulated)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 32));
+  command
+      .add_option("--decode-threads", options_.decode_threads,
+                  "Threads that decode genomes for the cache (default: the cores left beside the "
+                  "master and its local workers; the output is the same for any number)")
+      ->check(CLI::Range(0, 256));
+  command
+      .add_option(
+          "--verify-share", options_.verify_share,
+          "Share of jobs a second worker evaluates too, chosen by the runs' seeds; when the "
+          "two disagree a third decides and the odd one is quarantined (needs 3 workers)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+}
+
+void SweepCommands::AddWorkerOptions(CLI::App& command) {
   command
       .add_option("--bind", options_.bind,
                   "Listen on ENDPOINT for workers started elsewhere (ribo-worker --connect)")
@@ -81,28 +123,6 @@ void SweepCommands::AddShared(CLI::App& command) {
                   "the first answer counts (0: no backups)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  command.add_option("--max-active-runs", options_.max_active_runs, "Runs in progress at once")
-      ->capture_default_str()
-      ->check(CLI::Range(1U, 100000U));
-  command.add_flag("--no-cache", no_cache_, "Evaluate repeated fold patterns again");
-  command
-      .add_option("--cache-entries", options_.cache_entries,
-                  "Fold patterns the cache keeps per treatment; beyond, the least recently used "
-                  "goes (the output is the same, more robots are simulated)")
-      ->capture_default_str()
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 32));
-  command
-      .add_option("--decode-threads", options_.decode_threads,
-                  "Threads that decode genomes for the cache (default: the cores left beside the "
-                  "master and its local workers; the output is the same for any number)")
-      ->check(CLI::Range(0, 256));
-  command
-      .add_option(
-          "--verify-share", options_.verify_share,
-          "Share of jobs a second worker evaluates too, chosen by the runs' seeds; when the "
-          "two disagree a third decides and the odd one is quarantined (needs 3 workers)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
   command
       .add_option("--curve-secret", options_.curve_secret_file,
                   "The master's CURVE secret key (ribo-master keygen): encrypt, and admit only "
@@ -116,6 +136,25 @@ void SweepCommands::AddShared(CLI::App& command) {
   command.add_flag("--insecure-bind", options_.insecure_bind,
                    "Allow --bind on a non-loopback address without keys (anyone who reaches it "
                    "can join)");
+}
+
+int SweepCommands::Rescore() {
+  rescore_options_.workers = options_;
+  if (Status applied = rescore_settings_->Apply(&rescore_options_.rescore.settings); !applied) {
+    return ReportError("ribo-master", applied.failure());
+  }
+  if (rescore_options_.rescore.settings.ByteSizeLong() > 0 &&
+      rescore_->get_option("--name")->count() == 0) {
+    return ReportError("ribo-master",
+                       Error{"rescore under model settings needs a --name of its own (the "
+                             "default, model, is the sweep's own model)"});
+  }
+  const Result<std::optional<std::string>> written = RunRescore(rescore_options_, stop_requested);
+  if (!written) {
+    spdlog::error("{}", written.error());
+    return ExitStatusOf(written.failure());
+  }
+  return written->has_value() ? kExitDone : kExitStopped;
 }
 
 int SweepCommands::Run() {
@@ -140,6 +179,7 @@ int SweepCommands::Run() {
   std::signal(SIGTERM, RequestStop);
   std::signal(SIGINT, RequestStop);
   std::signal(SIGPIPE, SIG_IGN);
+  if (rescore_->parsed()) return Rescore();
   options_.cache = !no_cache_;
   if (run_->parsed()) options_.sweep_file = sweep_file_;
   const Result<SweepEnd> end = RunSweep(options_, stop_requested);

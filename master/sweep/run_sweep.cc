@@ -8,14 +8,12 @@
 #include <thread>
 #include <zmq.hpp>
 
-#include "common/net/curve_keys.h"
 #include "master/cluster/dispatcher.h"
-#include "master/cluster/endpoint_policy.h"
-#include "master/cluster/local_workers.h"
 #include "master/sweep/progress_line.h"
 #include "master/sweep/sweep_core.h"
 #include "master/sweep/sweep_dir.h"
 #include "master/sweep/sweep_plan.h"
+#include "master/sweep/worker_service.h"
 
 namespace ribo {
 namespace {
@@ -62,54 +60,6 @@ void LogGeneration(const SweepPlan& plan, const CompletedGeneration& done) {
       RunName(plan, plan.runs[done.run]), r.generation(), r.best_fitness(), r.mean_fitness(),
       r.species(), 100 * r.fold_collision_share(), r.best_hidden_nodes(), r.best_connections(),
       r.best_segments(), done.cache_hits, done.cache_lookups, done.compute_seconds);
-}
-
-// The master's keys and the allow-list, read from the files given; unset without keys.
-Result<std::optional<DispatcherConfig::Curve>> LoadCurve(const SweepRunOptions& options) {
-  if (options.curve_secret_file.empty() && options.authorized_keys.empty()) {
-    return std::optional<DispatcherConfig::Curve>();
-  }
-  if (options.curve_secret_file.empty() || options.authorized_keys.empty()) {
-    return Error{"--curve-secret and --authorized-keys go together"};
-  }
-  if (!CurveAvailable()) return Error{"this libzmq was built without CURVE"};
-  Result<CurveKeyPair> server = ReadSecretKeyFile(options.curve_secret_file);
-  if (!server) return server.failure().Within("--curve-secret ");
-  Result<AllowList> authorized = ReadAuthorizedKeys(options.authorized_keys);
-  if (!authorized) return authorized.failure().Within("--authorized-keys ");
-  return std::optional<DispatcherConfig::Curve>(
-      DispatcherConfig::Curve{std::move(server).value(), std::move(authorized).value()});
-}
-
-// The keys and the endpoint asked for, checked (resolved, allowed, bindable) before anything is
-// written.
-struct Listening {
-  std::optional<DispatcherConfig::Curve> curve;
-  std::string asked_bind;  // Resolved; empty when none was asked for.
-};
-
-Result<Listening> CheckListening(const SweepRunOptions& options) {
-  Result<std::optional<DispatcherConfig::Curve>> curve = LoadCurve(options);
-  if (!curve) return curve.failure();
-  Listening listening{std::move(curve).value(), {}};
-  if (options.bind.empty()) return listening;
-  Result<std::string> resolved = ResolveBindEndpoint(options.bind);
-  if (!resolved) return resolved.failure().Within("cannot listen on ");
-  listening.asked_bind = *resolved;
-  if (std::string refusal =
-          BindRefusal(listening.asked_bind, listening.curve.has_value(), options.insecure_bind);
-      !refusal.empty()) {
-    return Error{std::move(refusal)};
-  }
-  try {
-    zmq::context_t probe_context(1);
-    zmq::socket_t probe(probe_context, zmq::socket_type::router);
-    probe.set(zmq::sockopt::linger, 0);
-    probe.bind(listening.asked_bind);
-  } catch (const zmq::error_t& e) {
-    return Error{"cannot listen on " + options.bind + ": " + e.what()};
-  }
-  return listening;
 }
 
 // The sweep directory (created for `run`, opened for `resume`), locked, with its plan and the
@@ -183,61 +133,12 @@ Result<OpenedSweep> OpenSweep(const SweepRunOptions& options) {
                      std::move(checkpoints).value()};
 }
 
-// The endpoint asked for; on resume, the one used before, so that workers started elsewhere
-// find this master again; otherwise any free port on loopback.
-Result<std::string> ChooseEndpoint(const SweepRunOptions& options, const Listening& listening,
-                                   const SweepDir& dir) {
-  std::string bind = listening.asked_bind;
-  if (bind.empty() && !options.sweep_file) {
-    if (Result<std::string> previous = dir.ReadEndpoint(); previous) bind = *previous;
-  }
-  if (bind.empty()) bind = "tcp://127.0.0.1:*";
-  if (const std::string refusal =
-          BindRefusal(bind, listening.curve.has_value(), options.insecure_bind);
-      !refusal.empty()) {
-    return Error{refusal + " (the endpoint of the previous master; --bind picks another)"};
-  }
-  if (!listening.curve.has_value() && !IsLoopbackEndpoint(bind)) {
-    spdlog::warn(
-        "listening on {} without keys (--insecure-bind): any machine that reaches it can join "
-        "the sweep and send it results",
-        bind);
-  }
-  return bind;
-}
-
-// Local workers asked for; by default one per core without --bind and none with it.
-int LocalWorkerCount(const SweepRunOptions& options) {
-  if (options.local_workers >= 0) return options.local_workers;
-  if (!options.bind.empty()) return 0;
-  return static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-}
-
 // Decoding threads asked for; by default the cores the master's loop and its local workers
 // leave free.
 std::size_t DecodeThreads(const SweepRunOptions& options) {
   if (options.decode_threads >= 0) return static_cast<std::size_t>(options.decode_threads);
   const int cores = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   return static_cast<std::size_t>(std::max(0, cores - 1 - LocalWorkerCount(options)));
-}
-
-// Local workers under CURVE get a key pair made for this master alone, added to its allow-list
-// and written under state/ (secret mode 0600); the arguments that give them their keys.
-Result<std::vector<std::string>> LocalWorkerKeys(const SweepDir& dir,
-                                                 DispatcherConfig::Curve& curve) {
-  Result<CurveKeyPair> pair = GenerateCurveKeyPair();
-  if (!pair) return Failure(pair.error());
-  const std::string prefix = dir.path() + "/state/local-worker";
-  if (Status written = WriteKeyPair(prefix, *pair, /*overwrite=*/true); !written) {
-    return written.failure();
-  }
-  const std::string master_key = dir.path() + "/state/master.pub";
-  if (Status written = WriteFileAtomically(master_key, curve.server.public_key + " master\n");
-      !written) {
-    return written.failure();
-  }
-  curve.authorized.Add(AuthorizedKey{pair->public_key, "local workers", prefix + ".pub"});
-  return std::vector<std::string>{"--curve-secret", prefix + ".key", "--master-key", master_key};
 }
 
 // What the progress line says of jobs to verify that wait for more workers; empty when none do.
@@ -248,8 +149,9 @@ std::string WaitNote(const VerificationWait& wait) {
 }
 
 // Results in, jobs out, generations written, until the sweep is done, stopped, or fails.
-Status Drive(SweepCore& core, Dispatcher& dispatcher, LocalWorkers& workers,
-             const OpenedSweep& sweep, bool quiet, const std::atomic<bool>& stop) {
+Status Drive(SweepCore& core, WorkerService& service, const OpenedSweep& sweep, bool quiet,
+             const std::atomic<bool>& stop) {
+  Dispatcher& dispatcher = service.dispatcher();
   CoreSource source(core);
   ProgressLine progress(!quiet);
   LogLimiter notes_log{10, 10, std::chrono::seconds(60)};
@@ -270,7 +172,7 @@ Status Drive(SweepCore& core, Dispatcher& dispatcher, LocalWorkers& workers,
       }
       LogGeneration(sweep.plan, done);
     }
-    workers.Reap();
+    service.Reap();
     progress.Update(core.Progress(), dispatcher.workers(),
                     WaitNote(dispatcher.verification_wait()));
   }
@@ -289,14 +191,6 @@ Status Drive(SweepCore& core, Dispatcher& dispatcher, LocalWorkers& workers,
   // The core's own error was logged as it happened (CoreSource).
   if (source.failed()) return Failure("the sweep could not record a result; see above");
   return Status::Ok();
-}
-
-// Goodbyes to the workers, a moment for them to leave, and local workers time to exit.
-void SayGoodbye(Dispatcher& dispatcher, SweepCore& core, LocalWorkers& workers) {
-  CoreSource source(core);
-  dispatcher.SayGoodbye();
-  for (int i = 0; i < 5; ++i) dispatcher.Poll(std::chrono::milliseconds(20), source);
-  workers.Wait(2.0);
 }
 
 }  // namespace
@@ -330,49 +224,31 @@ Result<SweepEnd> RunSweep(const SweepRunOptions& options, const std::atomic<bool
   const std::size_t resumed = sweep->checkpoints.size();
   sweep->checkpoints.clear();  // The core holds what it needs.
 
-  Result<std::string> bind = ChooseEndpoint(options, *listening, sweep->dir);
+  std::string previous_endpoint;
+  if (!options.sweep_file) {
+    if (Result<std::string> previous = sweep->dir.ReadEndpoint(); previous) {
+      previous_endpoint = *previous;
+    }
+  }
+  Result<std::string> bind = ChooseEndpoint(options, *listening, previous_endpoint);
   if (!bind) return bind.failure();
-  const int local = LocalWorkerCount(options);
-  std::vector<std::string> local_worker_args;
-  if (listening->curve.has_value() && local > 0) {
-    Result<std::vector<std::string>> args = LocalWorkerKeys(sweep->dir, *listening->curve);
-    if (!args) return args.failure();
-    local_worker_args = std::move(args).value();
-  }
-  zmq::context_t context(1);
-  DispatcherConfig config;
-  config.sweep_id = sweep->plan.sweep_id;
-  config.epoch = sweep->epoch;
-  config.heartbeat_interval_s = options.heartbeat_interval_s;
-  config.job_deadline_s = options.job_deadline_s;
-  config.backup_after = options.backup_after;
-  if (listening->curve.has_value()) {
-    spdlog::info("CURVE on: master public key {}, {} authorized worker keys",
-                 listening->curve->server.public_key, listening->curve->authorized.size());
-  }
-  config.curve = std::move(listening->curve);
-  std::optional<Dispatcher> dispatcher;
-  try {
-    dispatcher.emplace(context, *bind, config);
-  } catch (const zmq::error_t& e) {
-    return Error{"cannot listen on " + *bind + ": " + e.what()};
-  }
-  if (Status written = sweep->dir.WriteEndpoint(dispatcher->endpoint()); !written) {
+  Result<std::unique_ptr<WorkerService>> service =
+      WorkerService::Listen(options, std::move(listening).value(), *bind, sweep->plan.sweep_id,
+                            sweep->epoch, sweep->dir.path() + "/state");
+  if (!service) return service.failure();
+  if (Status written = sweep->dir.WriteEndpoint((*service)->endpoint()); !written) {
     return written.failure();
   }
   const SweepPlan& plan = sweep->plan;
   spdlog::info("sweep {} ({} runs of {} generations, {} treatments) epoch {}: listening on {}{}",
                plan.name.empty() ? plan.sweep_id : plan.name, plan.runs.size(), plan.generations,
-               plan.treatments.size(), sweep->epoch, dispatcher->endpoint(),
+               plan.treatments.size(), sweep->epoch, (*service)->endpoint(),
                resumed ? ", resuming " + std::to_string(resumed) + " runs" : std::string());
+  if (Status started = (*service)->StartLocalWorkers(sweep->dir.path() + "/state/logs"); !started) {
+    return started.failure();
+  }
 
-  Result<LocalWorkers> workers = LocalWorkers::Start(
-      local, options.worker_binary.empty() ? DefaultWorkerBinary() : options.worker_binary,
-      dispatcher->endpoint(), sweep->dir.path() + "/state/logs", local_worker_args);
-  if (!workers) return workers.failure();
-  if (local > 0) spdlog::info("started {} local workers", local);
-
-  if (Status driven = Drive(*core, *dispatcher, *workers, *sweep, options.quiet, stop); !driven) {
+  if (Status driven = Drive(*core, **service, *sweep, options.quiet, stop); !driven) {
     return driven.failure();
   }
   if (!core->Done()) {
@@ -382,7 +258,8 @@ Result<SweepEnd> RunSweep(const SweepRunOptions& options, const std::atomic<bool
   if (Status written = sweep->dir.WriteSummary(plan, core->final_best()); !written) {
     return written.failure();
   }
-  SayGoodbye(*dispatcher, *core, *workers);
+  CoreSource source(*core);
+  (*service)->SayGoodbye(source);
   spdlog::info("sweep done: {}/summary.csv", sweep->dir.path());
   return SweepEnd::kDone;
 }

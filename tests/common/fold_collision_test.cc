@@ -160,5 +160,38 @@ TEST(OverlappingPartShare, CountsThePartPairsTheRuleChecks) {
   EXPECT_GT(OverlappingPartShare(spiral, 0.001), share);
 }
 
+// Every pair of segments of different parts, tested one by one.
+std::uint32_t BruteForcePairs(const FoldedRibbon& ribbon) {
+  const auto box = [&](std::uint32_t s) {
+    return OrientedBox{ribbon.segments[s].center, ribbon.segments[s].axes, ribbon.half_extents};
+  };
+  std::uint32_t count = 0;
+  for (std::uint32_t a = 0; a < ribbon.segments.size(); ++a) {
+    for (std::uint32_t b = a + 1; b < ribbon.segments.size(); ++b) {
+      if (ribbon.segments[a].part != ribbon.segments[b].part &&
+          BoxesOverlap(box(a), box(b), 0.001)) {
+        ++count;
+      }
+    }
+  }
+  return count;
+}
+
+TEST(OverlappingSegmentPairs, CountsPairsOfDifferentPartsNeighboursIncluded) {
+  EXPECT_EQ(OverlappingSegmentPairs(Fold(std::string(300, '.'), 10), 0.001), 0u);
+  // The crossing's overlap lies within one part at spacing 60, between neighbours at 20.
+  EXPECT_EQ(OverlappingSegmentPairs(Fold(testing::CrossingPattern(), 60), 0.001), 0u);
+  const FoldedRibbon neighbours = Fold(testing::CrossingPattern(), 20);
+  EXPECT_GT(OverlappingSegmentPairs(neighbours, 0.001), 0u);
+  EXPECT_EQ(OverlappingSegmentPairs(neighbours, 0.001), BruteForcePairs(neighbours));
+  std::string text(60, '.');
+  for (int p = 1; p < 60; ++p) {
+    if (p % 5 != 0) text[p] = 'L';
+  }
+  const FoldedRibbon spiral = Fold(text, 5);
+  EXPECT_EQ(OverlappingSegmentPairs(spiral, 0.001), BruteForcePairs(spiral));
+  EXPECT_GT(OverlappingSegmentPairs(spiral, 0.001), 20u);
+}
+
 }  // namespace
 }  // namespace ribo

@@ -43,6 +43,10 @@ ribo_add_test(sweep_process_test LABEL multiprocess TIMEOUT 300
   SOURCES process/sweep_process_test.cc process/reference_sweep.cc
   LIBS ribo_sweep ribo_worker_job ribo_test_support)
 add_dependencies(sweep_process_test ribo-master ribo-worker)
+ribo_add_test(rescore_process_test LABEL multiprocess TIMEOUT 300
+  SOURCES process/rescore_process_test.cc process/reference_sweep.cc
+  LIBS ribo_sweep ribo_worker_job ribo_test_support)
+add_dependencies(rescore_process_test ribo-master ribo-worker)
 ribo_add_test(cluster_security_test LABEL multiprocess TIMEOUT 300
   SOURCES process/cluster_security_test.cc process/reference_sweep.cc
   LIBS ribo_sweep ribo_worker_job ribo_test_support)
