@@ -92,7 +92,9 @@ TEST_F(RescoreProcessTest, EveryRunsBestIsCheckedAndAsEvolvedScoresWhatTheSweepR
   EXPECT_EQ(checks, (std::map<std::string, int>{
                         {"as-evolved", 11}, {"motors-held", 11}, {"seed-1", 11}, {"seed-2", 11}}));
   for (const Row& row : rows) {
-    if (row.at("check") == "seed-2") EXPECT_EQ(row.at("ode_seed"), "2");
+    if (row.at("check") == "seed-2") {
+      EXPECT_EQ(row.at("ode_seed"), "2");
+    }
   }
 }
 
