@@ -95,6 +95,34 @@ std::vector<double> BestAt(const pb::TreatmentResult& t, int g) {
   return best;
 }
 
+// The rescore `name`'s number of each run's best robot the claim asks for.
+std::vector<double> RescoredSample(const pb::TreatmentResult& t, const pb::Rescored& rescored) {
+  std::vector<double> sample;
+  for (const pb::RunResult& run : t.runs()) {
+    for (const pb::RescoredRun& r : run.rescored()) {
+      if (r.name() != rescored.name()) continue;
+      switch (rescored.measure()) {
+        case pb::AS_EVOLVED:
+          sample.push_back(r.as_evolved());
+          break;
+        case pb::MOTORS_HELD_TRAVEL:
+          sample.push_back(r.motors_held_travel());
+          break;
+        default:
+          sample.push_back(r.mean_over_seeds());
+          break;
+      }
+    }
+  }
+  return sample;
+}
+
+// What a claim compares of a treatment at generation g: the best fitness so far, or for a
+// claim on re-scored robots their rescore's number (of the last generation read).
+std::vector<double> SampleOf(const pb::Claim& claim, const pb::TreatmentResult& t, int g) {
+  return claim.has_rescored() ? RescoredSample(t, claim.rescored()) : BestAt(t, g);
+}
+
 // -1, 0 or +1: whether a is significantly below, not, or significantly above b; nothing when a
 // sample has fewer than two runs. Two samples without spread and with different means differ
 // for certain.
@@ -143,8 +171,8 @@ pb::ClaimCheck CheckComparisons(const pb::Claim& claim, const Matches& matches, 
   int holding = 0;
   int significant = 0;
   for (const pb::TreatmentComparison& x : claim.comparisons().comparison()) {
-    const std::vector<double> a = BestAt(*matches.at(x.first()), g);
-    const std::vector<double> b = BestAt(*matches.at(x.second()), g);
+    const std::vector<double> a = SampleOf(claim, *matches.at(x.first()), g);
+    const std::vector<double> b = SampleOf(claim, *matches.at(x.second()), g);
     std::optional<double> student_p;
     std::optional<double> welch_p;
     const std::optional<int> sign =
@@ -351,6 +379,11 @@ pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
         r->add_missing(m.missing);
         continue;
       }
+      if (claim.has_rescored() && RescoredSample(*m.result, claim.rescored()).empty()) {
+        r->add_missing(id + " (no rescore " + claim.rescored().name() +
+                       ": ribo-master rescore --name " + claim.rescored().name() + ")");
+        continue;
+      }
       matches[id] = m.result;
       last = std::min(last, LastCommonGeneration(*m.result));
     }
@@ -363,7 +396,7 @@ pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
       t->set_id(id);
       t->set_treatment(matches[id]->name());
       t->set_generation(static_cast<std::uint32_t>(last));
-      const SampleSummary s = Summarize(BestAt(*matches[id], last));
+      const SampleSummary s = Summarize(SampleOf(claim, *matches[id], last));
       t->mutable_final_best()->set_n(static_cast<std::uint32_t>(s.n));
       t->mutable_final_best()->set_mean(s.mean);
       t->mutable_final_best()->set_sd(s.sd);
@@ -377,8 +410,11 @@ pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
       }
     }
     r->set_figure(ClaimFigure(claim, matches, report));
-    for (int g = 0; g <= last; ++g) *r->add_budget() = CheckAt(claim, matches, g);
-    *r->mutable_final() = r->budget(last);
+    // Re-scored robots are the runs' best as read, so such a claim has one check, at the end.
+    for (int g = claim.has_rescored() ? last : 0; g <= last; ++g) {
+      *r->add_budget() = CheckAt(claim, matches, g);
+    }
+    *r->mutable_final() = *r->budget().rbegin();
   }
   return out;
 }

@@ -63,6 +63,16 @@ Status CheckClaim(const pb::Claim& claim, int c, const std::set<std::string>& de
         !ok)
       return ok;
   }
+  if (claim.has_rescored()) {
+    if (claim.kind_case() != pb::Claim::kComparisons) {
+      return fail({{"claim", c}, {"rescored"}},
+                  ": rescored applies to comparisons of fitness only");
+    }
+    if (!IsPlainName(claim.rescored().name())) {
+      return fail({{"claim", c}, {"rescored"}, {"name"}},
+                  ": rescored.name must be a rescore's name (letters, digits, '-', '_', '.')");
+    }
+  }
   switch (claim.kind_case()) {
     case pb::Claim::kComparisons: {
       const pb::Comparisons& comparisons = claim.comparisons();

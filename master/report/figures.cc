@@ -588,6 +588,41 @@ std::vector<FigureScript> SearchScripts(const pb::Report& report) {
   return scripts;
 }
 
+// One rescore's figure: per treatment, the fitness as evolved, its mean over the solver seeds
+// and the travel with the motors held (means over runs, bars: one standard deviation).
+FigureScript PhysicsCheckChart(const pb::PhysicsCheck& check) {
+  std::string data = "$physics << EOD\n";
+  std::string tics;
+  int x = 0;
+  for (const pb::PhysicsCheckTreatment& t : check.treatments()) {
+    data += std::to_string(x) + " " + Number(t.as_evolved().mean()) + " " +
+            Number(t.as_evolved().sd()) + " " + Number(t.mean_over_seeds().mean()) + " " +
+            Number(t.mean_over_seeds().sd()) + " " + Number(t.motors_held_travel().mean()) + " " +
+            Number(t.motors_held_travel().sd()) + "\n";
+    tics += std::string(x ? ", " : "") + Quoted(t.treatment()) + " " + std::to_string(x);
+    ++x;
+  }
+  data += "EOD\n";
+  const std::string name = "physics-" + check.name();
+  return {name,
+          "Rescore " + check.name() +
+              ": each run's best robot as evolved, over solver seeds, and with its motors held "
+              "(mean and standard deviation over runs)",
+          Header(name, ChartWidth(static_cast<std::size_t>(3 * x), 12), 420) + data + "set title " +
+              Quoted("Physics checks: " + check.name()) +
+              "\nset style fill solid 0.7 border -1\nset boxwidth 0.25\nset grid ytics\n"
+              "set ylabel 'fitness or travel (m)'\nset yrange [0:*]\nset offsets 0.5, 0.5, "
+              "graph 0.1, 0\nset key tmargin center horizontal noenhanced\n"
+              "set xtics nomirror noenhanced (" +
+              tics +
+              ")\nplot $physics using ($1-0.27):2 with boxes lc 1 title 'as evolved', \\\n"
+              "     $physics using ($1-0.27):2:3 with yerrorbars lc black pt 0 notitle, \\\n"
+              "     $physics using 1:4 with boxes lc 2 title 'mean over solver seeds', \\\n"
+              "     $physics using 1:4:5 with yerrorbars lc black pt 0 notitle, \\\n"
+              "     $physics using ($1+0.27):6 with boxes lc 7 title 'travel, motors held', \\\n"
+              "     $physics using ($1+0.27):6:7 with yerrorbars lc black pt 0 notitle\n"};
+}
+
 std::vector<FigureScript> ChartScripts(const pb::Report& report) {
   std::vector<FigureScript> scripts = {FinalBestChart(report), CurvesChart(report)};
   if (report.has_claims()) scripts.push_back(ClaimsBudgetChart(report.claims()));
@@ -598,6 +633,9 @@ std::vector<FigureScript> ChartScripts(const pb::Report& report) {
                                     [](const auto& t) { return t.variable_length(); });
   if (variable) scripts.push_back(LengthsChart(report));
   for (FigureScript& script : SearchScripts(report)) scripts.push_back(std::move(script));
+  for (const pb::PhysicsCheck& check : report.physics_checks()) {
+    if (!check.treatments().empty()) scripts.push_back(PhysicsCheckChart(check));
+  }
   return scripts;
 }
 

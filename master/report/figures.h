@@ -20,7 +20,7 @@ struct FigureScript {
 // Fig. 5 (final best fitness per treatment), Fig. 6 (best fitness over evaluations), Fig. 7
 // (collisions on and off, when the sweep has such pairs), lengths chosen by variable-length
 // treatments (when it has them), the claims' p-values against the budget (when the report
-// has claims), and SearchScripts.
+// has claims), SearchScripts, and one chart a rescore (physics-NAME) when the report has them.
 std::vector<FigureScript> ChartScripts(const ::ribo::v1::Report& report);
 
 // The search modes' charts, part of ChartScripts: the archive's size over generations (when the

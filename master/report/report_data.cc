@@ -23,14 +23,6 @@ namespace {
 
 namespace pb = ::ribo::v1;
 
-void SummaryToProto(const SampleSummary& s, pb::SampleSummary* out) {
-  out->set_n(static_cast<std::uint32_t>(s.n));
-  out->set_mean(s.mean);
-  out->set_sd(s.sd);
-  out->set_min(s.min);
-  out->set_max(s.max);
-}
-
 std::string DescribeRibbon(const RibbonLayout& layout) {
   const std::string length = layout.variable ? std::to_string(layout.variable->min_segments) + "-" +
                                                    std::to_string(layout.variable->max_segments)
@@ -240,6 +232,14 @@ bool SameRibbonButCollisions(const TreatmentPlan& a, const TreatmentPlan& b) {
 }
 
 }  // namespace
+
+void SummaryToProto(const SampleSummary& s, pb::SampleSummary* out) {
+  out->set_n(static_cast<std::uint32_t>(s.n));
+  out->set_mean(s.mean);
+  out->set_sd(s.sd);
+  out->set_min(s.min);
+  out->set_max(s.max);
+}
 
 const pb::TreatmentResult* FindTreatment(const pb::Report& report, const std::string& name) {
   for (const pb::TreatmentResult& t : report.treatments()) {

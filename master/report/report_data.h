@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 
+#include "master/report/statistics.h"
 #include "master/sweep/sweep_plan.h"
 #include "ribo/v1/report.pb.h"
 #include "ribo/v1/sweep.pb.h"
@@ -15,6 +16,9 @@ namespace ribo {
 // `checkpoints` by run index (SweepPlan::runs); runs without one are left out of the figures.
 ::ribo::v1::Report BuildReport(
     const SweepPlan& plan, const std::map<std::uint32_t, ::ribo::v1::RunCheckpoint>& checkpoints);
+
+// A summary as the report writes it.
+void SummaryToProto(const SampleSummary& summary, ::ribo::v1::SampleSummary* out);
 
 // The treatment of that name, or null.
 const ::ribo::v1::TreatmentResult* FindTreatment(const ::ribo::v1::Report& report,

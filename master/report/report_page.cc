@@ -115,6 +115,33 @@ std::string FinalBestTable(const pb::Report& report) {
   return html + "</table>\n";
 }
 
+// One rescore's table: per treatment, the runs' best robots as evolved, over solver seeds and
+// with their motors held.
+std::string PhysicsCheckTable(const pb::PhysicsCheck& check) {
+  const auto mean_sd = [](const pb::SampleSummary& s) {
+    return "<td>" + Fixed(s.mean(), 2) + " (" + Fixed(s.sd(), 2) + ")</td>";
+  };
+  std::string html = "<h3>" + EscapeHtml(check.name()) + "</h3>\n<p class=\"note\">" +
+                     (check.settings().empty() ? std::string("The sweep's own model.")
+                                               : "Settings merged in: <code>" +
+                                                     EscapeHtml(check.settings()) + "</code>.") +
+                     " " + std::to_string(check.seeds()) +
+                     " other solver seeds. Mean (sd) over runs.</p>\n"
+                     "<table class=\"physics\"><tr><th>treatment</th><th>runs</th><th>fitness as "
+                     "evolved</th><th>mean over solver seeds</th><th>spread over seeds (sd)</th>"
+                     "<th>travel with motors held (m)</th><th>most, motors held</th><th>runs over "
+                     "1 m held</th><th>segment pairs inside each other</th></tr>\n";
+  for (const pb::PhysicsCheckTreatment& t : check.treatments()) {
+    html += "<tr><td>" + EscapeHtml(t.treatment()) + "</td><td>" + std::to_string(t.runs()) +
+            "</td>" + mean_sd(t.as_evolved()) + mean_sd(t.mean_over_seeds()) +
+            mean_sd(t.sd_over_seeds()) + mean_sd(t.motors_held_travel()) + "<td>" +
+            Fixed(t.motors_held_travel().max(), 2) + "</td><td>" +
+            std::to_string(t.runs_held_over_1m()) + "</td>" + mean_sd(t.start_overlaps()) +
+            "</tr>\n";
+  }
+  return html + "</table>\n";
+}
+
 std::string ComparisonTable(const pb::Report& report) {
   std::string html =
       "<table id=\"comparisons\"><tr><th>first</th><th>second</th><th>difference of means</th>"
@@ -392,6 +419,7 @@ std::string RenderPage(const pb::Report& report, const PageParts& parts) {
                                                        : "<a href=\"#collisions\">Collisions</a>") +
       (report.has_claims() ? "<a href=\"#claims-section\">Claims</a>" : "") +
       (HasSearch(report) ? "<a href=\"#search\">Search</a>" : "") +
+      (report.physics_checks().empty() ? "" : "<a href=\"#physics\">Physics checks</a>") +
       R"(<a href="#tests">t-tests</a><a href="#gallery">Robots</a>)" +
       (parts.trajectory_json.empty() ? "" : "<a href=\"#replay\">Replay</a>") + "</nav>\n";
   html += "<section id=\"final\"><h2>Final best fitness</h2>\n" + Chart(parts, "fig5-final-best") +
@@ -415,6 +443,18 @@ std::string RenderPage(const pb::Report& report, const PageParts& parts) {
             ClaimsTable(report.claims()) + Chart(parts, "claims-budget") +
             (parts.chart_svgs.contains("claims-paper") ? Chart(parts, "claims-paper") : "") +
             "</section>\n";
+  }
+  if (!report.physics_checks().empty()) {
+    html +=
+        "<section id=\"physics\"><h2>Physics checks</h2>\n<p class=\"note\">Every run's best "
+        "robot evaluated again by <code>ribo-master rescore</code>: as evolved, with its motors "
+        "held (a robot should not travel then), and under other solver seeds (QuickStep's "
+        "constraint order). Segment pairs inside each other: of different parts, in the folded "
+        "pose (docs/model.md, \"Collisions\").</p>\n";
+    for (const pb::PhysicsCheck& check : report.physics_checks()) {
+      html += PhysicsCheckTable(check) + Chart(parts, "physics-" + check.name());
+    }
+    html += "</section>\n";
   }
   if (HasSearch(report)) {
     html += "<section id=\"search\"><h2>Search beyond the paper</h2>\n" + SearchTable(report) +

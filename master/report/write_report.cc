@@ -5,10 +5,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -17,6 +19,7 @@
 #include "common/util/beside_executable.h"
 #include "master/report/claims.h"
 #include "master/report/figures.h"
+#include "master/report/physics_checks.h"
 #include "master/report/report_data.h"
 #include "master/report/report_page.h"
 #include "master/sweep/sweep_dir.h"
@@ -371,6 +374,40 @@ std::string DefaultViewerScript() {
       .value_or("report-viewer.js beside ribo-master");
 }
 
+namespace {
+
+// Every rescore of the sweep (DIR/rescore/NAME.csv with NAME.txtpb beside it), in name order.
+Status AddPhysicsChecks(const std::string& sweep_dir, pb::Report* report) {
+  const std::string dir = sweep_dir + "/rescore";
+  std::error_code error;
+  if (!fs::is_directory(dir, error)) return Status::Ok();
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir, error)) {
+    if (entry.path().extension() == ".csv") names.push_back(entry.path().stem().string());
+  }
+  if (error) return Failure(dir + ": " + error.message());
+  std::sort(names.begin(), names.end());
+  for (const std::string& name : names) {
+    const std::string csv_path = dir + "/" + name + ".csv";
+    Result<std::string> csv = ReadFile(csv_path);
+    if (!csv) return csv.failure();
+    std::string settings;
+    if (Result<std::string> text = ReadFile(dir + "/" + name + ".txtpb"); text) {
+      // The settings without the file's comment lines.
+      std::istringstream lines(*text);
+      for (std::string line; std::getline(lines, line);) {
+        if (!line.empty() && line[0] != '#') settings += line + "\n";
+      }
+    }
+    if (Status added = AddPhysicsCheck(name, *csv, csv_path, settings, report); !added) {
+      return added;
+    }
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
 Result<std::string> WriteReport(const ReportOptions& options) {
   const auto say = [&options](const std::string& line) {
     if (options.progress) options.progress(line);
@@ -380,6 +417,7 @@ Result<std::string> WriteReport(const ReportOptions& options) {
   const SweepPlan& plan = sweep->plan;
   const auto& checkpoints = sweep->checkpoints;
   pb::Report report = BuildReport(plan, checkpoints);
+  if (Status added = AddPhysicsChecks(options.sweep_dir, &report); !added) return added.failure();
   if (!options.claims_file.empty()) {
     Result<std::string> claims_text = ReadFile(options.claims_file);
     if (!claims_text) return claims_text.failure().Within("--claims: ");

@@ -35,6 +35,7 @@ ribo_add_test(cluster_policy_test LABEL unit
 # report/: the statistics, the report's data and the claims.
 ribo_add_test(report_test LABEL unit
   SOURCES report/statistics_test.cc report/report_data_test.cc report/claims_test.cc
+    report/physics_checks_test.cc
   LIBS ribo_report_core)
 
 # process/: real ribo-master and ribo-worker processes on loopback, driven through the
