@@ -552,3 +552,53 @@ TEST(ParseClaims, TheSearchSweepTestsEverySearchClaimUnderItsMode) {
 
 }  // namespace
 }  // namespace ribo
+
+namespace ribo {
+namespace {
+
+TEST(ParseClaims, ThePhysicsClaimsNameOnlyTreatmentsOfThePhysicsSweeps) {
+  std::ifstream claims_file(RIBO_SOURCE_DIR "/deploy/claims/physics.txtpb");
+  std::stringstream claims_text;
+  claims_text << claims_file.rdbuf();
+  auto claims = ParseClaims(claims_text.str(), "physics.txtpb");
+  ASSERT_TRUE(claims.ok()) << claims.error();
+  auto today = ShippedSweepFile("physics-today.txtpb");
+  auto factorial = ShippedSweepFile("physics-factorial.txtpb");
+  ASSERT_TRUE(today.ok()) << today.error();
+  ASSERT_TRUE(factorial.ok()) << factorial.error();
+  // Today's cell is paper-runs' runs 0-19: the same names, base seed and settings.
+  auto paper_runs = ShippedSweepFile("paper-runs.txtpb");
+  ASSERT_TRUE(paper_runs.ok()) << paper_runs.error();
+  EXPECT_EQ(today->base_seed, paper_runs->base_seed);
+  for (const TreatmentPlan& t : today->treatments) {
+    const auto same = std::find_if(paper_runs->treatments.begin(), paper_runs->treatments.end(),
+                                   [&](const TreatmentPlan& p) { return p.name == t.name; });
+    ASSERT_NE(same, paper_runs->treatments.end()) << t.name;
+    EXPECT_EQ(same->ribbon.SerializeAsString(), t.ribbon.SerializeAsString()) << t.name;
+    EXPECT_EQ(same->simulation.SerializeAsString(), t.simulation.SerializeAsString()) << t.name;
+    EXPECT_LE(t.runs, same->runs);
+  }
+  // Every treatment the claims declare is in one of the two sweeps, under its settings.
+  SweepPlan both = *today;
+  for (const TreatmentPlan& t : factorial->treatments) both.treatments.push_back(t);
+  const pb::ClaimsReport checked = CheckClaims(*claims, both, TwoRunsOfEach(both, 60));
+  int testable_today = 0;
+  for (const pb::ClaimResult& c : checked.claims()) {
+    for (const std::string& missing : c.missing()) {
+      // Only rescores, which no report of two fake runs has.
+      EXPECT_THAT(missing, HasSubstr("no rescore")) << c.id();
+    }
+  }
+  const pb::ClaimsReport today_only = CheckClaims(*claims, *today, TwoRunsOfEach(*today, 60));
+  for (const pb::ClaimResult& c : today_only.claims()) {
+    bool needs_factorial = false;
+    for (const std::string& missing : c.missing()) {
+      needs_factorial |= missing.find("no rescore") == std::string::npos;
+    }
+    testable_today += needs_factorial ? 0 : 1;
+  }
+  EXPECT_EQ(testable_today, 2);  // The checks: held-travel-today and seeds-today.
+}
+
+}  // namespace
+}  // namespace ribo
