@@ -75,6 +75,7 @@ void Swarm(const std::string& endpoint, int workers, std::uint32_t credit,
   std::vector<zmq::pollitem_t> items;
   pb::Envelope hello;
   hello.mutable_hello()->set_credit(credit);
+  hello.mutable_hello()->set_model_version(kModelVersion);
   hello.mutable_hello()->set_host("swarm");
   const std::string hello_bytes = EncodeEnvelope(hello);
   for (int i = 0; i < workers; ++i) {

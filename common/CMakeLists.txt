@@ -34,6 +34,7 @@ add_library(ribo_common_proto STATIC
   proto/convert.cc
   proto/genome_wire.cc
   proto/message_io.cc
+  proto/unknown_fields.cc
   proto/text_locator.cc)
 target_link_libraries(ribo_common_proto PUBLIC ribo_common ribo_proto PRIVATE ribo_warnings)
 

@@ -1,5 +1,5 @@
-// The version line the programs print for --version: the release and the wire protocol, which
-// must match between a master and its workers.
+// The version line the programs print for --version: the release, the wire protocol and the
+// model, both of which must match between a master and its workers.
 #pragma once
 
 #include <string>
@@ -15,7 +15,7 @@ namespace ribo {
 
 inline std::string VersionLine(std::string_view program) {
   return std::string(program) + " " + RIBO_VERSION + " (protocol " +
-         std::to_string(kProtocolVersion) + ")";
+         std::to_string(kProtocolVersion) + ", model " + std::to_string(kModelVersion) + ")";
 }
 
 }  // namespace ribo

@@ -14,6 +14,8 @@
 namespace ribo {
 
 inline constexpr std::uint32_t kProtocolVersion = ::ribo::v1::PROTOCOL_VERSION_CURRENT;
+// The model this build computes (ribo.v1.ModelVersion): a master and its workers must agree.
+inline constexpr std::uint32_t kModelVersion = ::ribo::v1::MODEL_VERSION_CURRENT;
 
 // The largest message either side accepts (ZMQ_MAXMSGSIZE on every socket, and checked again
 // before parsing). A job of the largest ribbon with a large genome is a few tens of KB.

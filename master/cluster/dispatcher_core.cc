@@ -92,6 +92,21 @@ DispatcherActions DispatcherCore::Receive(std::string_view peer_id, std::string_
     Refuse(peer, kQuarantinedReason, now, actions);
     return actions;
   }
+  if (envelope.has_hello() && envelope.hello().model_version() != kModelVersion) {
+    // It would evaluate the jobs under another model, and its results would pass for this one's.
+    ++counters_.refused;
+    const std::uint32_t theirs = envelope.hello().model_version();
+    const std::string reason =
+        "model version " +
+        (theirs == 0 ? std::string("0 (a build before model versions)") : std::to_string(theirs)) +
+        " is not this master's " + std::to_string(kModelVersion);
+    LogAbout(peer, LogLevel::kWarn, now, actions, [&] {
+      return "refused a worker on " + Printable(envelope.hello().host()) + " pid " +
+             std::to_string(envelope.hello().pid()) + ": " + reason;
+    });
+    Refuse(peer, reason, now, actions);
+    return actions;
+  }
   if (envelope.has_hello()) {
     if (workers_.contains(peer)) Lose(peer, "said hello again", now, actions);
     Worker& worker = workers_[peer];

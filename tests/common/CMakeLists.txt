@@ -6,7 +6,7 @@ ribo_add_test(common_unit_tests LABEL unit
           hinge_drive_test.cc result_test.cc morphology_test.cc
   LIBS ribo_common)
 ribo_add_test(common_proto_tests LABEL unit
-  SOURCES convert_test.cc text_locator_test.cc
+  SOURCES convert_test.cc text_locator_test.cc model_version_test.cc
   LIBS ribo_common_proto ribo_schema_walk)
 ribo_add_test(common_envelope_test LABEL unit
   SOURCES envelope_test.cc

@@ -109,6 +109,34 @@ TEST(EvaluateJob, BadJobsAreInvalidInputWithReason) {
   EXPECT_THAT(EvaluateJob(job).reason(), HasSubstr("collision_mode"));
 }
 
+TEST(EvaluateJob, AJobWithAFieldThisBuildDoesNotKnowIsInvalidInputNamingIt) {
+  // As a master of a newer model would send it: its simulation has a field 999 this worker
+  // would otherwise ignore, evaluating the job under its own model.
+  pb::EvaluationJob job = PatternJob(std::string(60, '.'), 30);
+  pb::EvaluationResult known = EvaluateJob(job);
+  ASSERT_EQ(known.status(), pb::OK) << known.reason();
+  std::string bytes = job.SerializeAsString();
+  pb::SimulationSpec newer = job.simulation();
+  newer.GetReflection()->MutableUnknownFields(&newer)->AddVarint(999, 1);
+  pb::EvaluationJob with_simulation;
+  *with_simulation.mutable_simulation() = newer;
+  bytes += with_simulation.SerializeAsString();  // Merged on parse, as the master's bytes are.
+  pb::EvaluationJob parsed;
+  ASSERT_TRUE(parsed.ParseFromString(bytes));
+  const pb::EvaluationResult result = EvaluateJob(parsed);
+  EXPECT_EQ(result.status(), pb::INVALID_INPUT);
+  EXPECT_THAT(result.reason(), HasSubstr("field 999 of ribo.v1.SimulationSpec"));
+  EXPECT_THAT(result.reason(), HasSubstr("another model"));
+
+  // Deeper: a connection gene of the genome.
+  pb::EvaluationJob genome_job = PatternJob(std::string(60, '.'), 30);
+  pb::ConnectionGene* gene = genome_job.mutable_genome()->add_connections();
+  gene->GetReflection()->MutableUnknownFields(gene)->AddFixed32(77, 5);
+  pb::EvaluationJob reparsed;
+  ASSERT_TRUE(reparsed.ParseFromString(genome_job.SerializeAsString()));
+  EXPECT_THAT(EvaluateJob(reparsed).reason(), HasSubstr("field 77 of ribo.v1.ConnectionGene"));
+}
+
 TEST(EvaluateJob, OutputSigmoidSlopeComesFromTheJob) {
   pb::EvaluationJob job = PatternJob(std::string(30, '.'), 10);
   Genome genome = RibbonSeedGenome(false, 0.0);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <regex>
 
+#include "ribo/v1/ribo.pb.h"
 #include "tests/common/test_patterns.h"
 #include "tests/support/subprocess.h"
 
@@ -214,7 +215,7 @@ TEST(WorkerCli, FoldPrintsGeometryAndTheFirstOffendingPair) {
             60);
 }
 
-TEST(WorkerCli, VersionNamesTheReleaseAndTheProtocolOfBothPrograms) {
+TEST(WorkerCli, VersionNamesTheReleaseTheProtocolAndTheModelOfBothPrograms) {
   for (const std::string& program :
        {std::string("worker/ribo-worker"), std::string("master/ribo-master")}) {
     const std::string path = testing::BinaryPath(program);
@@ -222,7 +223,8 @@ TEST(WorkerCli, VersionNamesTheReleaseAndTheProtocolOfBothPrograms) {
     const auto run = RunProcess({path, "--version"});
     EXPECT_EQ(run.exit_code, 0) << program << ": " << run.err;
     const std::string name = program.substr(program.find('/') + 1);
-    EXPECT_EQ(run.out, name + " " RIBO_PROJECT_VERSION " (protocol 1)\n");
+    EXPECT_EQ(run.out, name + " " RIBO_PROJECT_VERSION " (protocol 1, model " +
+                           std::to_string(::ribo::v1::MODEL_VERSION_CURRENT) + ")\n");
   }
 }
 

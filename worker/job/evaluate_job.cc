@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "common/proto/convert.h"
+#include "common/proto/unknown_fields.h"
 
 namespace ribo {
 namespace {
@@ -48,6 +49,12 @@ TimedEvaluation EvaluateTimed(const pb::EvaluationJob& job, PhaseObserver* phase
 }  // namespace
 
 Result<EvaluationRequest> RequestFromJob(const pb::EvaluationJob& job) {
+  // A field this build does not know means a job of another model (docs/reliability.md).
+  if (const std::optional<std::string> unknown = FirstUnknownField(job)) {
+    return Error{"the job carries " + *unknown + ", which this worker (model version " +
+                 std::to_string(pb::MODEL_VERSION_CURRENT) +
+                 ") does not know: a job of another model"};
+  }
   EvaluationRequest request;
   Result<RibbonLayout> layout = LayoutFromProto(job.ribbon());
   if (!layout) return layout.failure();

@@ -43,6 +43,7 @@ SessionActions WorkerSession::Connect(Clock::time_point now) {
   hello.mutable_hello()->set_credit(config_.credit);
   hello.mutable_hello()->set_host(config_.host);
   hello.mutable_hello()->set_pid(config_.pid);
+  hello.mutable_hello()->set_model_version(kModelVersion);
   Send(std::move(hello), now, actions);
   return actions;
 }

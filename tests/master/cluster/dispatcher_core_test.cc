@@ -36,6 +36,7 @@ DispatcherCoreConfig Config() {
 std::string Hello(std::uint32_t credit, const std::string& host = "test") {
   pb::Envelope hello;
   hello.mutable_hello()->set_credit(credit);
+  hello.mutable_hello()->set_model_version(kModelVersion);
   hello.mutable_hello()->set_host(host);
   hello.mutable_hello()->set_pid(7);
   return EncodeEnvelope(hello);
@@ -337,6 +338,7 @@ TEST_F(DispatcherCoreTest, AWorkerOfAnotherProtocolVersionIsRefused) {
   pb::Envelope hello;
   hello.set_protocol_version(kProtocolVersion + 1);
   hello.mutable_hello()->set_credit(1);
+  hello.mutable_hello()->set_model_version(kModelVersion);
   hello.mutable_hello()->set_host(std::string(1000, 'h'));
   From("a", hello.SerializeAsString());
   const std::vector<pb::Envelope> mail = Mail("a");
@@ -350,6 +352,34 @@ TEST_F(DispatcherCoreTest, AWorkerOfAnotherProtocolVersionIsRefused) {
   EXPECT_EQ(log_[0].level, LogLevel::kWarn);
   EXPECT_THAT(log_[0].text, HasSubstr("refused a worker on " + std::string(64, 'h') + "..."));
   EXPECT_THAT(log_[0].text, ::testing::Not(HasSubstr(std::string(65, 'h'))));
+}
+
+TEST_F(DispatcherCoreTest, AWorkerOfAnotherModelIsRefusedWithOneLineNamingBoth) {
+  // A worker built before a field of the job existed would evaluate under its old model.
+  for (const std::uint32_t theirs : {kModelVersion + 1, 0U}) {
+    pb::Envelope hello;
+    hello.mutable_hello()->set_credit(1);
+    hello.mutable_hello()->set_host("old-build");
+    hello.mutable_hello()->set_pid(9);
+    if (theirs != 0) hello.mutable_hello()->set_model_version(theirs);
+    From("w" + std::to_string(theirs), EncodeEnvelope(hello));
+    const std::vector<pb::Envelope> mail = Mail("w" + std::to_string(theirs));
+    ASSERT_THAT(mail, SizeIs(1));
+    ASSERT_TRUE(mail[0].has_refusal());
+    EXPECT_THAT(mail[0].refusal().reason(), HasSubstr("model version " + std::to_string(theirs)));
+    EXPECT_THAT(mail[0].refusal().reason(),
+                HasSubstr("is not this master's " + std::to_string(kModelVersion)));
+    if (theirs == 0) {
+      EXPECT_THAT(mail[0].refusal().reason(), HasSubstr("a build before model versions"));
+    }
+  }
+  EXPECT_EQ(core_->workers(), 0u);
+  EXPECT_EQ(counters().refused, 2u);
+  ASSERT_THAT(log_, SizeIs(2));
+  EXPECT_THAT(log_[0].text, HasSubstr("refused a worker on old-build pid 9: model version " +
+                                      std::to_string(kModelVersion + 1) + " is not this master's " +
+                                      std::to_string(kModelVersion)));
+  EXPECT_THAT(source_.accepted, IsEmpty());
 }
 
 TEST_F(DispatcherCoreTest, GarbageIsCountedAndDroppedAndWorkGoesOn) {

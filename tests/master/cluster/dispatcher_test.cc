@@ -37,6 +37,7 @@ class ScriptedWorker {
   void Hello(std::uint32_t credit) {
     pb::Envelope hello;
     hello.mutable_hello()->set_credit(credit);
+    hello.mutable_hello()->set_model_version(kModelVersion);
     hello.mutable_hello()->set_host("test");
     Send(hello);
   }
@@ -151,6 +152,7 @@ TEST_F(DispatcherTest, AWorkerOfAnotherProtocolVersionIsRefused) {
   pb::Envelope hello;
   hello.set_protocol_version(kProtocolVersion + 1);
   hello.mutable_hello()->set_credit(1);
+  hello.mutable_hello()->set_model_version(kModelVersion);
   worker.SendRaw(hello.SerializeAsString());
   auto answer = worker.Receive(dispatcher, source);
   ASSERT_TRUE(answer);

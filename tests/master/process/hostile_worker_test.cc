@@ -65,6 +65,7 @@ class Attackers {
   static void Hello(zmq::socket_t& socket, std::uint32_t credit, const std::string& host) {
     pb::Envelope hello;
     hello.mutable_hello()->set_credit(credit);
+    hello.mutable_hello()->set_model_version(kModelVersion);
     hello.mutable_hello()->set_host(host);
     Send(socket, hello);
   }
@@ -189,6 +190,7 @@ class PlausibleLiar {
     socket_.connect(endpoint);
     pb::Envelope hello;
     hello.mutable_hello()->set_credit(2);
+    hello.mutable_hello()->set_model_version(kModelVersion);
     hello.mutable_hello()->set_host("plausible-liar");
     Send(hello);
     thread_ = std::thread([this] { Loop(); });
