@@ -479,7 +479,8 @@ void DispatcherCore::Lose(const std::string& peer, const char* why, Clock::time_
 
 void DispatcherCore::CheckVerificationWait(DispatcherActions& actions) {
   VerificationWait wait;
-  for (const auto& [key, flight] : in_flight_) {
+  for (const auto& entry : in_flight_) {
+    const auto& flight = entry.second;  // Named, not bound: a lambda below captures it.
     if (!flight.verify || !flight.holders.empty()) continue;
     const bool someone_may = std::any_of(workers_.begin(), workers_.end(), [&](const auto& w) {
       return !flight.votes.AnsweredBy(w.first);

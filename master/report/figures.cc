@@ -608,7 +608,7 @@ FigureScript PhysicsCheckChart(const pb::PhysicsCheck& check) {
           "Rescore " + check.name() +
               ": each run's best robot as evolved, over solver seeds, and with its motors held "
               "(mean and standard deviation over runs)",
-          Header(name, ChartWidth(static_cast<std::size_t>(3 * x), 12), 420) + data + "set title " +
+          Header(name, ChartWidth(3 * static_cast<std::size_t>(x), 12), 420) + data + "set title " +
               Quoted("Physics checks: " + check.name()) +
               "\nset style fill solid 0.7 border -1\nset boxwidth 0.25\nset grid ytics\n"
               "set ylabel 'fitness or travel (m)'\nset yrange [0:*]\nset offsets 0.5, 0.5, "

@@ -131,3 +131,160 @@ std::optional<TTest> WelchTTest(const std::vector<double>& a, const std::vector<
 }
 
 }  // namespace ribo
+
+namespace ribo {
+namespace {
+
+// Ranks of a's and b's values pooled (1-based, midranks for ties), a's first; and the sum over
+// groups of tied values of t^3 - t, for the normal approximation's tie correction.
+struct PooledRanks {
+  std::vector<double> ranks;
+  double tie_term = 0.0;
+  bool ties = false;
+};
+
+PooledRanks RankPooled(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<std::pair<double, std::size_t>> values;
+  values.reserve(a.size() + b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) values.emplace_back(a[i], i);
+  for (std::size_t i = 0; i < b.size(); ++i) values.emplace_back(b[i], a.size() + i);
+  std::sort(values.begin(), values.end());
+  PooledRanks out;
+  out.ranks.resize(values.size());
+  for (std::size_t i = 0; i < values.size();) {
+    std::size_t j = i;
+    while (j + 1 < values.size() && values[j + 1].first == values[i].first) ++j;
+    const double midrank = (static_cast<double>(i) + static_cast<double>(j)) / 2.0 + 1.0;
+    for (std::size_t k = i; k <= j; ++k) out.ranks[values[k].second] = midrank;
+    const auto t = static_cast<double>(j - i + 1);
+    if (t > 1) {
+      out.ties = true;
+      out.tie_term += t * t * t - t;
+    }
+    i = j + 1;
+  }
+  return out;
+}
+
+// P(U >= u) for the U statistic of samples of m and n values without ties: the count of
+// arrangements with each U, by the recursion f(u; m, n) = f(u - n; m - 1, n) + f(u; m, n - 1).
+double ExactUpperTail(double u, std::size_t m, std::size_t n) {
+  // counts[j][v]: arrangements of j values of the first sample among the first i of the second
+  // with U = v, built up over i.
+  const std::size_t top = m * n;
+  std::vector<std::vector<double>> counts(m + 1, std::vector<double>(top + 1, 0.0));
+  for (std::size_t j = 0; j <= m; ++j) counts[j][0] = 1.0;  // i = 0: U is 0.
+  for (std::size_t i = 1; i <= n; ++i) {
+    // f(v; j, i) = f(v - i; j - 1, i) + f(v; j, i - 1); j rising uses row j - 1 at this i.
+    for (std::size_t j = 1; j <= m; ++j) {
+      std::vector<double> next(top + 1, 0.0);
+      for (std::size_t v = 0; v <= top; ++v) {
+        next[v] = counts[j][v] + (v >= i ? counts[j - 1][v - i] : 0.0);
+      }
+      counts[j] = std::move(next);
+    }
+  }
+  const std::vector<double>& f = counts[m];
+  double total = 0.0;
+  double upper = 0.0;
+  for (std::size_t v = 0; v <= top; ++v) {
+    total += f[v];
+    if (static_cast<double>(v) >= u) upper += f[v];
+  }
+  return upper / total;
+}
+
+}  // namespace
+
+double UpperTQuantile(double upper, double df) {
+  // UpperTPValue falls as t rises: bracket, then bisect to the last bit.
+  double lo = -1.0;
+  double hi = 1.0;
+  while (UpperTPValue(hi, df) > upper) hi *= 2.0;
+  while (UpperTPValue(lo, df) < upper) lo *= 2.0;
+  for (int i = 0; i < 200 && hi - lo > 1e-15 * std::max(1.0, std::fabs(hi)); ++i) {
+    const double mid = (lo + hi) / 2.0;
+    (UpperTPValue(mid, df) > upper ? lo : hi) = mid;
+  }
+  return (lo + hi) / 2.0;
+}
+
+std::optional<MeanDifference> WelchInterval(const std::vector<double>& a,
+                                            const std::vector<double>& b, double confidence) {
+  if (a.size() < 2 || b.size() < 2) return std::nullopt;
+  const auto na = static_cast<double>(a.size());
+  const auto nb = static_cast<double>(b.size());
+  const double ma = Mean(a);
+  const double mb = Mean(b);
+  const double va = Variance(a, ma) / na;
+  const double vb = Variance(b, mb) / nb;
+  if (!(va + vb > 0.0)) return std::nullopt;
+  MeanDifference d;
+  d.difference = ma - mb;
+  d.standard_error = std::sqrt(va + vb);
+  d.df = (va + vb) * (va + vb) / (va * va / (na - 1) + vb * vb / (nb - 1));
+  const double t = UpperTQuantile((1.0 - confidence) / 2.0, d.df);
+  d.low = d.difference - t * d.standard_error;
+  d.high = d.difference + t * d.standard_error;
+  return d;
+}
+
+std::optional<Equivalence> WelchEquivalence(const std::vector<double>& a,
+                                            const std::vector<double>& b, double margin) {
+  const std::optional<MeanDifference> d = WelchInterval(a, b);
+  if (!d || !(margin > 0.0)) return std::nullopt;
+  Equivalence e;
+  e.p_lower = UpperTPValue((d->difference + margin) / d->standard_error, d->df);
+  e.p_upper = UpperTPValue((margin - d->difference) / d->standard_error, d->df);
+  e.p = std::max(e.p_lower, e.p_upper);
+  return e;
+}
+
+std::optional<RankTest> MannWhitneyU(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.empty() || b.empty()) return std::nullopt;
+  const PooledRanks pooled = RankPooled(a, b);
+  const auto n1 = static_cast<double>(a.size());
+  const auto n2 = static_cast<double>(b.size());
+  double rank_sum = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) rank_sum += pooled.ranks[i];
+  RankTest test;
+  test.u = rank_sum - n1 * (n1 + 1.0) / 2.0;
+  const double larger = std::max(test.u, n1 * n2 - test.u);
+  test.exact = (a.size() <= 8 || b.size() <= 8) && !pooled.ties;
+  if (test.exact) {
+    test.p = std::min(1.0, 2.0 * ExactUpperTail(larger, a.size(), b.size()));
+    return test;
+  }
+  const double n = n1 + n2;
+  const double s = std::sqrt(n1 * n2 / 12.0 * ((n + 1.0) - pooled.tie_term / (n * (n - 1.0))));
+  const double z = (larger - n1 * n2 / 2.0 - 0.5) / s;  // Continuity-corrected.
+  // Every value tied: no spread to rank, and SciPy's p of 1.
+  test.p = s > 0.0 ? std::min(1.0, std::erfc(z / std::sqrt(2.0))) : 1.0;
+  return test;
+}
+
+std::optional<double> VarghaDelaneyA12(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.empty() || b.empty()) return std::nullopt;
+  double wins = 0.0;
+  for (const double x : a) {
+    for (const double y : b) wins += x > y ? 1.0 : (x == y ? 0.5 : 0.0);
+  }
+  return wins / (static_cast<double>(a.size()) * static_cast<double>(b.size()));
+}
+
+std::vector<double> HolmAdjusted(const std::vector<double>& p) {
+  std::vector<std::size_t> order(p.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t i, std::size_t j) { return p[i] < p[j]; });
+  std::vector<double> adjusted(p.size());
+  double running = 0.0;
+  const auto m = static_cast<double>(p.size());
+  for (std::size_t rank = 0; rank < order.size(); ++rank) {
+    running = std::max(running, std::min(1.0, (m - static_cast<double>(rank)) * p[order[rank]]));
+    adjusted[order[rank]] = running;
+  }
+  return adjusted;
+}
+
+}  // namespace ribo

@@ -36,7 +36,7 @@ class RescoreSource : public JobSource {
   }
   ResultVerdict Accept(const pb::EvaluationResult& result,
                        const ResultOrigin& /*origin*/) override {
-    const ResultVerdict verdict = Check(result);
+    ResultVerdict verdict = Check(result);
     if (verdict.faulty) return verdict;
     const std::uint32_t index = result.key().run();
     if (answered_[index]) return {};

@@ -33,6 +33,13 @@ ribo_add_test(cluster_policy_test LABEL unit
   LIBS ribo_sweep)
 
 # report/: the statistics, the report's data and the claims.
+# The statistics against SciPy (Debian's python3-scipy) on fixed samples.
+add_executable(statistics_reference report/statistics_reference.cc)
+target_link_libraries(statistics_reference PRIVATE ribo_report_core ribo_warnings)
+add_test(NAME statistics_against_scipy
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/statistics_reference_test.py
+          $<TARGET_FILE:statistics_reference>)
+set_tests_properties(statistics_against_scipy PROPERTIES LABELS unit TIMEOUT 60)
 ribo_add_test(report_test LABEL unit
   SOURCES report/statistics_test.cc report/report_data_test.cc report/claims_test.cc
     report/physics_checks_test.cc
