@@ -208,6 +208,16 @@ void AddComparison(const pb::TreatmentResult& a, const pb::TreatmentResult& b, p
   c->set_first(a.name());
   c->set_second(b.name());
   c->set_difference_of_means(Summarize(x).mean - Summarize(y).mean);
+  if (const auto u = MannWhitneyU(x, y)) {
+    c->set_mann_whitney_u(u->u);
+    c->set_mann_whitney_p(u->p);
+    c->set_mann_whitney_exact(u->exact);
+  }
+  if (const auto a12 = VarghaDelaneyA12(x, y)) c->set_a12(*a12);
+  if (const auto interval = WelchInterval(x, y)) {
+    c->set_ci_low(interval->low);
+    c->set_ci_high(interval->high);
+  }
   const auto student = StudentTTest(x, y);
   const auto welch = WelchTTest(x, y);
   c->set_testable(student.has_value() && welch.has_value());

@@ -145,20 +145,25 @@ std::string PhysicsCheckTable(const pb::PhysicsCheck& check) {
 std::string ComparisonTable(const pb::Report& report) {
   std::string html =
       "<table id=\"comparisons\"><tr><th>first</th><th>second</th><th>difference of means</th>"
-      "<th>Student t</th><th>df</th><th>p</th><th>Welch t</th><th>df</th><th>p</th></tr>\n";
+      "<th>95% CI (Welch)</th><th>Student t</th><th>df</th><th>p</th><th>Welch t</th><th>df</th>"
+      "<th>p</th><th>Mann-Whitney p</th><th>A12</th></tr>\n";
+  const auto p_cell = [](double p) {
+    return std::string(p < 0.05 ? "<td class=\"significant\">" : "<td>") + PValue(p) + "</td>";
+  };
   for (const pb::Comparison& c : report.comparisons()) {
     html += "<tr><td>" + EscapeHtml(c.first()) + "</td><td>" + EscapeHtml(c.second()) +
-            "</td><td>" + Fixed(c.difference_of_means(), 3) + "</td>";
+            "</td><td>" + Fixed(c.difference_of_means(), 3) + "</td><td>" +
+            (c.has_ci_low() ? Fixed(c.ci_low(), 2) + " to " + Fixed(c.ci_high(), 2) : "-") +
+            "</td>";
     if (!c.testable()) {
-      html += "<td colspan=\"6\">too few runs or no spread to test</td></tr>\n";
-      continue;
+      html += "<td colspan=\"6\">too few runs or no spread to test</td>";
+    } else {
+      html += "<td>" + Fixed(c.student_t(), 3) + "</td><td>" + Fixed(c.student_df(), 0) + "</td>" +
+              p_cell(c.student_p()) + "<td>" + Fixed(c.welch_t(), 3) + "</td><td>" +
+              Fixed(c.welch_df(), 1) + "</td>" + p_cell(c.welch_p());
     }
-    const auto p_cell = [](double p) {
-      return std::string(p < 0.05 ? "<td class=\"significant\">" : "<td>") + PValue(p) + "</td>";
-    };
-    html += "<td>" + Fixed(c.student_t(), 3) + "</td><td>" + Fixed(c.student_df(), 0) + "</td>" +
-            p_cell(c.student_p()) + "<td>" + Fixed(c.welch_t(), 3) + "</td><td>" +
-            Fixed(c.welch_df(), 1) + "</td>" + p_cell(c.welch_p()) + "</tr>\n";
+    html += (c.has_mann_whitney_p() ? p_cell(c.mann_whitney_p()) : std::string("<td>-</td>")) +
+            "<td>" + (c.has_a12() ? Fixed(c.a12(), 2) : std::string("-")) + "</td></tr>\n";
   }
   return html + "</table>\n";
 }
@@ -468,7 +473,10 @@ std::string RenderPage(const pb::Report& report, const PageParts& parts) {
   html +=
       "<section id=\"tests\"><h2>Pairwise comparisons of final best fitness</h2>\n<p "
       "class=\"note\">Two-sample t-tests, two-sided; Student's pools the variances, Welch's "
-      "does not. Shaded: p &lt; 0.05.</p>\n" +
+      "does not. The interval is Welch's, of the difference of means. Mann-Whitney U is the rank "
+      "test (exact without ties at 8 runs or fewer, else normal with the tie correction); A12 is "
+      "the chance that a run of the first beats one of the second (0.5: none). Shaded: p &lt; "
+      "0.05, uncorrected for the many comparisons.</p>\n" +
       ComparisonTable(report) + "</section>\n";
   html +=
       "<section id=\"gallery\"><h2>The best robot of every run</h2>\n<p class=\"note\">As "

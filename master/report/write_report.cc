@@ -189,7 +189,8 @@ Status WriteTables(const pb::Report& report, const std::string& out) {
     }
   }
   std::string comparisons =
-      "first,second,difference_of_means,student_t,student_df,student_p,welch_t,welch_df,welch_p\n";
+      "first,second,difference_of_means,student_t,student_df,student_p,welch_t,welch_df,welch_p,"
+      "ci_low,ci_high,mann_whitney_u,mann_whitney_p,a12\n";
   for (const pb::Comparison& c : report.comparisons()) {
     comparisons += c.first() + "," + c.second() + "," + Csv(c.difference_of_means());
     if (c.testable()) {
@@ -200,6 +201,11 @@ Status WriteTables(const pb::Report& report, const std::string& out) {
     } else {
       comparisons += ",,,,,,";
     }
+    comparisons += "," + OptionalCsv(c.has_ci_low(), c.ci_low()) + "," +
+                   OptionalCsv(c.has_ci_high(), c.ci_high()) + "," +
+                   OptionalCsv(c.has_mann_whitney_u(), c.mann_whitney_u()) + "," +
+                   OptionalCsv(c.has_mann_whitney_p(), c.mann_whitney_p()) + "," +
+                   OptionalCsv(c.has_a12(), c.a12());
     comparisons += "\n";
   }
   std::vector<std::pair<std::string, std::string>> files = {

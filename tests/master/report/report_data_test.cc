@@ -104,6 +104,14 @@ TEST_F(ReportDataTest, PairwiseTestsContrastsAndTheReplayedRobot) {
   EXPECT_TRUE(c.testable());
   EXPECT_LT(c.student_t(), 0.0);
   EXPECT_GT(c.welch_p(), 0.0);
+  // Beside the t-tests: the interval around the difference, the rank test and A12.
+  ASSERT_TRUE(c.has_ci_low() && c.has_ci_high());
+  EXPECT_LT(c.ci_low(), -4.0);
+  EXPECT_GT(c.ci_high(), -4.0);
+  ASSERT_TRUE(c.has_mann_whitney_p() && c.has_a12());
+  EXPECT_GT(c.mann_whitney_p(), 0.0);
+  EXPECT_LE(c.mann_whitney_p(), 1.0);
+  EXPECT_LT(c.a12(), 0.5);  // "on" below "off".
   // "on" and "var" have the same mean: t = 0, p = 1.
   EXPECT_EQ(report.comparisons(1).second(), "var");
   EXPECT_DOUBLE_EQ(report.comparisons(1).student_t(), 0.0);
