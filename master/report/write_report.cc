@@ -382,7 +382,8 @@ std::string DefaultViewerScript() {
 
 namespace {
 
-// Every rescore of the sweep (DIR/rescore/NAME.csv with NAME.txtpb beside it), in name order.
+// Every rescore of the sweep (DIR/rescore/NAME.csv with NAME.txtpb beside it): "model" first,
+// then in name order.
 Status AddPhysicsChecks(const std::string& sweep_dir, pb::Report* report) {
   const std::string dir = sweep_dir + "/rescore";
   std::error_code error;
@@ -392,7 +393,10 @@ Status AddPhysicsChecks(const std::string& sweep_dir, pb::Report* report) {
     if (entry.path().extension() == ".csv") names.push_back(entry.path().stem().string());
   }
   if (error) return Failure(dir + ": " + error.message());
-  std::sort(names.begin(), names.end());
+  // The sweep's own model first, then the others by name.
+  std::sort(names.begin(), names.end(), [](const std::string& x, const std::string& y) {
+    return std::make_pair(x != "model", x) < std::make_pair(y != "model", y);
+  });
   for (const std::string& name : names) {
     const std::string csv_path = dir + "/" + name + ".csv";
     Result<std::string> csv = ReadFile(csv_path);
