@@ -31,6 +31,7 @@ add_library(ribo_sweep_core STATIC
   sweep/outcome_cache.cc
   sweep/parallel_for.cc
   sweep/rescore_plan.cc
+  sweep/result_check.cc
   sweep/run_driver.cc
   sweep/sweep_core.cc
   sweep/sweep_plan.cc

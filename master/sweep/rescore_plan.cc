@@ -8,6 +8,7 @@
 #include "common/ribbon/fold_collision.h"
 #include "common/ribbon/geometry.h"
 #include "master/sweep/cache_key.h"
+#include "master/sweep/result_check.h"
 
 namespace ribo {
 namespace {
@@ -94,6 +95,8 @@ Result<std::vector<RescoreJob>> PlanRescore(
       job.generations = static_cast<std::uint32_t>(checkpoint.generations_size());
       job.finished = checkpoint.finished();
       job.pattern = best->pattern;
+      job.layout = treatment.layout;
+      job.instability_limit_m = spec.instability_limit_m();
       job.start_overlaps = best->start_overlaps;
       job.job.mutable_key()->set_run(static_cast<std::uint32_t>(jobs.size()));
       job.job.mutable_key()->set_generation(0);
@@ -117,10 +120,9 @@ Result<std::vector<RescoreJob>> PlanRescore(
 }
 
 std::string RescoreFault(const RescoreJob& job, const pb::EvaluationResult& result) {
-  if (result.status() == pb::INVALID_INPUT) return {};  // Said why; counted as such.
-  if (result.fold_pattern() != job.pattern) return "a fold pattern other than the genome's";
-  if (!std::isfinite(result.fitness())) return "a fitness that is not a finite number";
-  return {};
+  const Status plausible =
+      ImplausibleResult(result, job.layout, job.instability_limit_m, job.pattern);
+  return plausible ? std::string() : plausible.error();
 }
 
 std::string RescoreCsv(const SweepPlan& plan, const std::vector<RescoreJob>& jobs,

@@ -31,6 +31,8 @@ struct RescoreJob {
   std::uint32_t generations = 0;  // The run's generations done when it was read.
   bool finished = false;
   std::string pattern;               // The fold pattern, decoded here as a worker does.
+  RibbonLayout layout;               // The treatment's ribbon.
+  double instability_limit_m = 0.0;  // Of the simulation asked for.
   std::uint32_t start_overlaps = 0;  // Segment pairs of different parts inside each other.
   ::ribo::v1::EvaluationJob job;     // Keyed by its index among the jobs (key.run).
 };
@@ -43,8 +45,8 @@ Result<std::vector<RescoreJob>> PlanRescore(
     const SweepPlan& plan, const std::map<std::uint32_t, ::ribo::v1::RunCheckpoint>& checkpoints,
     const RescoreOptions& options);
 
-// Why `result` cannot be the answer to `job` (a fold pattern or length other than the one
-// decoded here, a fitness that is not finite); empty when it could be.
+// Why `result` cannot be the answer to `job` (ImplausibleResult, with the fold pattern decoded
+// here); empty when it could be.
 std::string RescoreFault(const RescoreJob& job, const ::ribo::v1::EvaluationResult& result);
 
 // The CSV: a header, then a row a job with its result (results by job index).
