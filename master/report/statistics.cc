@@ -54,6 +54,24 @@ double Mean(const std::vector<double>& v) {
   return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
 }
 
+// The difference of means a - b with Welch's standard error and degrees of freedom.
+struct WelchParts {
+  double difference = 0.0;
+  double standard_error = 0.0;
+  double df = 0.0;
+};
+std::optional<WelchParts> Welch(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() < 2 || b.size() < 2) return std::nullopt;
+  const auto na = static_cast<double>(a.size());
+  const auto nb = static_cast<double>(b.size());
+  const double ma = Mean(a);
+  const double mb = Mean(b);
+  const double va = Variance(a, ma) / na;
+  const double vb = Variance(b, mb) / nb;
+  return WelchParts{ma - mb, std::sqrt(va + vb),
+                    (va + vb) * (va + vb) / (va * va / (na - 1) + vb * vb / (nb - 1))};
+}
+
 std::optional<TTest> MakeTest(double difference, double standard_error, double df) {
   if (!(standard_error > 0.0) || !(df > 0.0)) return std::nullopt;
   const double t = difference / standard_error;
@@ -119,15 +137,9 @@ std::optional<TTest> StudentTTest(const std::vector<double>& a, const std::vecto
 }
 
 std::optional<TTest> WelchTTest(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() < 2 || b.size() < 2) return std::nullopt;
-  const auto na = static_cast<double>(a.size());
-  const auto nb = static_cast<double>(b.size());
-  const double ma = Mean(a);
-  const double mb = Mean(b);
-  const double va = Variance(a, ma) / na;
-  const double vb = Variance(b, mb) / nb;
-  const double df = (va + vb) * (va + vb) / (va * va / (na - 1) + vb * vb / (nb - 1));
-  return MakeTest(ma - mb, std::sqrt(va + vb), df);
+  const std::optional<WelchParts> w = Welch(a, b);
+  if (!w) return std::nullopt;
+  return MakeTest(w->difference, w->standard_error, w->df);
 }
 
 }  // namespace ribo
@@ -211,18 +223,12 @@ double UpperTQuantile(double upper, double df) {
 
 std::optional<MeanDifference> WelchInterval(const std::vector<double>& a,
                                             const std::vector<double>& b, double confidence) {
-  if (a.size() < 2 || b.size() < 2) return std::nullopt;
-  const auto na = static_cast<double>(a.size());
-  const auto nb = static_cast<double>(b.size());
-  const double ma = Mean(a);
-  const double mb = Mean(b);
-  const double va = Variance(a, ma) / na;
-  const double vb = Variance(b, mb) / nb;
-  if (!(va + vb > 0.0)) return std::nullopt;
+  const std::optional<WelchParts> w = Welch(a, b);
+  if (!w || !(w->standard_error > 0.0)) return std::nullopt;
   MeanDifference d;
-  d.difference = ma - mb;
-  d.standard_error = std::sqrt(va + vb);
-  d.df = (va + vb) * (va + vb) / (va * va / (na - 1) + vb * vb / (nb - 1));
+  d.difference = w->difference;
+  d.standard_error = w->standard_error;
+  d.df = w->df;
   const double t = UpperTQuantile((1.0 - confidence) / 2.0, d.df);
   d.low = d.difference - t * d.standard_error;
   d.high = d.difference + t * d.standard_error;
