@@ -21,21 +21,6 @@ std::string Number(double value) {
   return text;
 }
 
-const char* StatusName(pb::EvaluationStatus status) {
-  switch (status) {
-    case pb::OK:
-      return "OK";
-    case pb::FOLD_COLLISION:
-      return "FOLD_COLLISION";
-    case pb::UNSTABLE:
-      return "UNSTABLE";
-    case pb::INVALID_INPUT:
-      return "INVALID_INPUT";
-    default:
-      return "OTHER";
-  }
-}
-
 // The robot of one run's best genome under `treatment` with `simulation` (its folding may
 // differ from the treatment's): its pattern, and the pairs that start inside each other.
 struct DecodedBest {
@@ -80,8 +65,9 @@ Result<std::vector<RescoreJob>> PlanRescore(
     const TreatmentPlan& treatment = plan.treatments[id.treatment];
     pb::SimulationSpec simulation = treatment.simulation;
     simulation.MergeFrom(options.settings);
-    Result<PhysicsConfig> physics = PhysicsFromProto(simulation);
-    if (!physics) return physics.failure().Within("treatment " + treatment.name + ": ");
+    if (Result<PhysicsConfig> physics = PhysicsFromProto(simulation); !physics) {
+      return physics.failure().Within("treatment " + treatment.name + ": ");
+    }
     Result<DecodedBest> best = DecodeBest(checkpoint.best_genome(), treatment, simulation);
     if (!best) {
       return best.failure().Within(RunName(plan, id) + ": its best genome: ");
@@ -137,8 +123,8 @@ std::string RescoreCsv(const SweepPlan& plan, const std::vector<RescoreJob>& job
                                      r.end_center_of_mass().y() - r.start_center_of_mass().y());
     csv += plan.treatments[job.treatment].name + "," + std::to_string(job.run) + "," + job.check +
            "," + std::to_string(job.ode_seed) + "," + std::to_string(job.generations) + "," +
-           (job.finished ? "1" : "0") + "," + StatusName(r.status()) + "," + Number(r.fitness()) +
-           "," + Number(r.status() == pb::OK ? travel : 0.0) + "," +
+           (job.finished ? "1" : "0") + "," + pb::EvaluationStatus_Name(r.status()) + "," +
+           Number(r.fitness()) + "," + Number(r.status() == pb::OK ? travel : 0.0) + "," +
            std::to_string(job.start_overlaps) + "," + std::to_string(r.segments()) + "," +
            std::to_string(r.motors()) + "\n";
   }

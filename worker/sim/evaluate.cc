@@ -18,8 +18,8 @@ Evaluation Invalid(std::string reason) {
 
 // The robot under physics.solver_seeds solver seeds from physics.ode_seed on (docs/model.md
 // "Simulation", robust fitness): the fitness is their mean; the first seed gives the path and
-// the steps; unstable or abandoned under any seed is that outcome, fitness 0. The observers see
-// the first seed's simulation only.
+// the steps; unstable or abandoned under any seed is that outcome, fitness 0. The step observer
+// sees the first seed's simulation only; the phase observer sees every seed's, so it can stop any.
 SimulationOutcome SimulateOverSeeds(const FoldedRibbon& ribbon, const PartContactModel& contacts,
                                     const PhysicsConfig& physics,
                                     std::span<const MotorDrive> drives, PhaseObserver* observer,

@@ -103,10 +103,22 @@ TEST_F(RescoreProcessTest, WorkersStartedElsewhereGiveTheSameRows) {
                                  "--seeds", "1", "--name", "local"},
                                 seconds(120));
   ASSERT_EQ(local.exit_code, 0) << local.err;
-  ChildProcess master({kMaster, "rescore", Sweep(), "--quiet", "--bind", "tcp://127.0.0.1:5599",
+  const std::string master_log = dir_->path() + "/remote-master.log";
+  ChildProcess master({kMaster, "rescore", Sweep(), "--quiet", "--bind", "tcp://127.0.0.1:*",
                        "--seeds", "1", "--name", "remote"},
-                      dir_->path() + "/remote-master.log");
-  ChildProcess worker({kWorker, "--connect", "tcp://127.0.0.1:5599", "--exit-with-master"},
+                      master_log);
+  // The port the master picked, from its log's "listening on ENDPOINT".
+  std::string endpoint;
+  ASSERT_TRUE(WaitFor(
+      [&] {
+        const std::string log = ReadWholeFile(master_log);
+        const std::size_t at = log.find("listening on ");
+        if (at == std::string::npos) return false;
+        endpoint = log.substr(at + 13, log.find('\n', at) - at - 13);
+        return true;
+      },
+      seconds(30)));
+  ChildProcess worker({kWorker, "--connect", endpoint, "--exit-with-master"},
                       dir_->path() + "/remote-worker.log");
   ASSERT_TRUE(WaitFor([&] { return fs::exists(Sweep() + "/rescore/remote.csv"); }, seconds(120)))
       << ReadWholeFile(dir_->path() + "/remote-master.log");
