@@ -2,6 +2,8 @@
 #include "master/report/claims.h"
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
@@ -123,86 +125,172 @@ std::vector<double> SampleOf(const pb::Claim& claim, const pb::TreatmentResult& 
   return claim.has_rescored() ? RescoredSample(t, claim.rescored()) : BestAt(t, g);
 }
 
-// -1, 0 or +1: whether a is significantly below, not, or significantly above b; nothing when a
-// sample has fewer than two runs. Two samples without spread and with different means differ
-// for certain.
-std::optional<int> Significance(const std::vector<double>& a, const std::vector<double>& b,
-                                pb::ClaimTest test, double level, std::optional<double>* student_p,
-                                std::optional<double>* welch_p) {
-  if (a.size() < 2 || b.size() < 2) return std::nullopt;
-  const auto student = StudentTTest(a, b);
-  const auto welch = WelchTTest(a, b);
-  if (student) *student_p = student->p;
-  if (welch) *welch_p = welch->p;
-  const double difference = Summarize(a).mean - Summarize(b).mean;
-  const int direction = difference > 0 ? 1 : (difference < 0 ? -1 : 0);
-  const auto& chosen = test == pb::WELCH ? welch : student;
-  if (chosen) return chosen->p < level ? direction : 0;
-  return direction;  // Both without spread.
+// Why two samples cannot be tested, or nothing.
+std::optional<std::string> Untestable(const pb::TreatmentComparison& x, std::size_t a,
+                                      std::size_t b) {
+  const auto runs = [](const std::string& id, std::size_t n) {
+    return id + " has " + std::to_string(n) + (n == 1 ? " run" : " runs");
+  };
+  if (a >= 2 && b >= 2) return std::nullopt;
+  return (a < 2 ? runs(x.first(), a) : runs(x.second(), b)) + "; a test needs 2 of each";
 }
 
-// What a comparison's outcome means for its expectation; an untestable one says nothing.
-pb::ClaimVerdict ComparisonVerdict(pb::Expectation expect, std::optional<int> significance,
-                                   double difference) {
-  if (!significance) return pb::NOT_SIGNIFICANT;
-  const int sign = *significance;
-  switch (expect) {
+// A comparison's statistics at one budget, raw: the verdict waits for the family's adjustment.
+// Two samples without spread have no t statistic; they differ for certain (p 0) or not at all
+// (p 1), and lie within the margin for certain or not.
+void Measure(const pb::Claim& claim, const pb::TreatmentComparison& x, const std::vector<double>& a,
+             const std::vector<double>& b, std::optional<double> margin,
+             pb::ClaimComparisonResult* r) {
+  r->set_first(x.first());
+  r->set_second(x.second());
+  r->set_expect(x.expect());
+  const double difference = Summarize(a).mean - Summarize(b).mean;
+  r->set_difference_of_means(difference);
+  if (margin) r->set_margin(*margin);
+  if (const auto why = Untestable(x, a.size(), b.size())) {
+    r->set_untestable(*why);
+    return;
+  }
+  const auto student = StudentTTest(a, b);
+  const auto welch = WelchTTest(a, b);
+  if (student) r->set_student_p(student->p);
+  if (welch) r->set_welch_p(welch->p);
+  if (const auto ci = WelchInterval(a, b)) {
+    r->set_ci_low(ci->low);
+    r->set_ci_high(ci->high);
+  } else {
+    r->set_ci_low(difference);  // No spread: the difference is known exactly.
+    r->set_ci_high(difference);
+  }
+  const auto ranks = MannWhitneyU(a, b);
+  r->set_mann_whitney_u(ranks->u);
+  r->set_mann_whitney_p(ranks->p);
+  r->set_a12(*VarghaDelaneyA12(a, b));
+  switch (claim.test()) {
+    case pb::MANN_WHITNEY:
+      r->set_p(ranks->p);
+      break;
+    case pb::WELCH:
+      r->set_p(welch ? welch->p : (difference != 0.0 ? 0.0 : 1.0));
+      break;
+    default:
+      r->set_p(student ? student->p : (difference != 0.0 ? 0.0 : 1.0));
+      break;
+  }
+  if (margin) {
+    const auto equivalence = WelchEquivalence(a, b, *margin);
+    r->set_equivalence_p(equivalence ? equivalence->p
+                                     : (std::abs(difference) < *margin ? 0.0 : 1.0));
+  }
+}
+
+// -1, 0 or +1: whether `first` is significantly below `second`, not, or above, by the adjusted
+// p; the direction of a rank test is A12's, of a t-test the difference of means'.
+int Significance(const pb::ClaimComparisonResult& r, pb::ClaimTest test, double level) {
+  if (!(r.adjusted_p() < level)) return 0;
+  const double direction = test == pb::MANN_WHITNEY ? r.a12() - 0.5 : r.difference_of_means();
+  return direction > 0 ? 1 : (direction < 0 ? -1 : 0);
+}
+
+// What a comparison's adjusted outcome means for its expectation. Equivalence is read before
+// difference: a difference inside the margin, even a significant one, is one the claim calls
+// none.
+pb::ClaimVerdict ComparisonVerdict(const pb::ClaimComparisonResult& r, pb::ClaimTest test,
+                                   double level) {
+  if (r.has_untestable()) return pb::NOT_TESTABLE;
+  const int sign = Significance(r, test, level);
+  switch (r.expect()) {
     case pb::GREATER:
       return sign > 0 ? pb::HOLDS : (sign < 0 ? pb::CONTRADICTED : pb::NOT_SIGNIFICANT);
     case pb::NOT_LESS:
       return sign < 0 ? pb::CONTRADICTED : pb::HOLDS;
     case pb::NO_DIFFERENCE:
-      return sign != 0 ? pb::CONTRADICTED : pb::HOLDS;
+      if (r.adjusted_equivalence_p() < level) return pb::HOLDS;
+      return sign != 0 ? pb::CONTRADICTED : pb::INCONCLUSIVE;
     case pb::MEAN_GREATER:
       if (sign < 0) return pb::CONTRADICTED;
-      return difference > 0 ? pb::HOLDS : pb::NOT_SIGNIFICANT;
+      return r.difference_of_means() > 0 ? pb::HOLDS : pb::NOT_SIGNIFICANT;
     case pb::EXPECTATION_UNSPECIFIED:
       break;
   }
   return pb::NOT_SIGNIFICANT;
 }
 
+// The verdicts of a check whose p values the family has adjusted.
+void Decide(const pb::Claim& claim, pb::ClaimCheck* check) {
+  if (claim.kind_case() != pb::Claim::kComparisons) {
+    if (!check->has_p()) {
+      check->set_verdict(pb::NOT_TESTABLE);
+    } else if (check->adjusted_p() < claim.level()) {
+      check->set_verdict(pb::HOLDS);
+    } else {
+      check->set_verdict(check->adjusted_opposite_p() < claim.level() ? pb::CONTRADICTED
+                                                                      : pb::NOT_SIGNIFICANT);
+    }
+    return;
+  }
+  int contradicted = 0;
+  int holding = 0;
+  int significant = 0;
+  int untestable = 0;
+  int inconclusive = 0;
+  for (pb::ClaimComparisonResult& r : *check->mutable_comparisons()) {
+    r.set_verdict(ComparisonVerdict(r, claim.test(), claim.level()));
+    contradicted += r.verdict() == pb::CONTRADICTED;
+    holding += r.verdict() == pb::HOLDS;
+    untestable += r.verdict() == pb::NOT_TESTABLE;
+    inconclusive += r.verdict() == pb::INCONCLUSIVE;
+    significant += r.expect() != pb::NO_DIFFERENCE && !r.has_untestable() &&
+                   Significance(r, claim.test(), claim.level()) > 0;
+  }
+  const int n = check->comparisons_size();
+  const int required =
+      claim.comparisons().min_holding() ? static_cast<int>(claim.comparisons().min_holding()) : n;
+  if (contradicted > 0) {
+    check->set_verdict(pb::CONTRADICTED);
+  } else if (holding >= required &&
+             significant >= static_cast<int>(claim.comparisons().min_significant())) {
+    check->set_verdict(pb::HOLDS);
+  } else if (untestable > 0) {
+    check->set_verdict(pb::NOT_TESTABLE);
+  } else if (inconclusive > 0 && holding + inconclusive == n) {
+    check->set_verdict(pb::INCONCLUSIVE);
+  } else {
+    check->set_verdict(pb::NOT_SIGNIFICANT);
+  }
+  check->set_count(
+      static_cast<std::uint32_t>(claim.comparisons().min_significant() ? significant : holding));
+  check->set_total(static_cast<std::uint32_t>(n));
+}
+
 using Matches = std::map<std::string, const pb::TreatmentResult*>;
+
+// The paper's mean of a claim treatment, as the claim gives it.
+std::optional<double> PaperMean(const pb::Claim& claim, const std::string& id) {
+  for (const pb::PaperFigures& f : claim.paper()) {
+    if (f.treatment() == id && f.has_mean()) return f.mean();
+  }
+  return std::nullopt;
+}
+
+// The equivalence margin of a comparison, in the compared unit; the claims file was checked,
+// so a share's reference has a paper mean.
+std::optional<double> MarginOf(const pb::Claim& claim, const pb::TreatmentComparison& x) {
+  if (x.expect() != pb::NO_DIFFERENCE || !claim.has_margin()) return std::nullopt;
+  const pb::EquivalenceMargin& m = claim.margin();
+  if (m.has_absolute()) return m.absolute();
+  const std::string& reference = m.has_reference() ? m.reference() : x.second();
+  return m.share_of_paper() * std::abs(PaperMean(claim, reference).value_or(0.0));
+}
 
 pb::ClaimCheck CheckComparisons(const pb::Claim& claim, const Matches& matches, int g) {
   pb::ClaimCheck check;
   check.set_generation(static_cast<std::uint32_t>(g));
-  int contradicted = 0;
-  int holding = 0;
-  int significant = 0;
   for (const pb::TreatmentComparison& x : claim.comparisons().comparison()) {
-    const std::vector<double> a = SampleOf(claim, *matches.at(x.first()), g);
-    const std::vector<double> b = SampleOf(claim, *matches.at(x.second()), g);
-    std::optional<double> student_p;
-    std::optional<double> welch_p;
-    const std::optional<int> sign =
-        Significance(a, b, claim.test(), claim.level(), &student_p, &welch_p);
-    pb::ClaimComparisonResult* r = check.add_comparisons();
-    r->set_first(x.first());
-    r->set_second(x.second());
-    r->set_expect(x.expect());
-    r->set_difference_of_means(Summarize(a).mean - Summarize(b).mean);
-    if (student_p) r->set_student_p(*student_p);
-    if (welch_p) r->set_welch_p(*welch_p);
-    r->set_verdict(ComparisonVerdict(x.expect(), sign, r->difference_of_means()));
-    contradicted += r->verdict() == pb::CONTRADICTED;
-    holding += r->verdict() == pb::HOLDS;
-    significant += sign.value_or(0) > 0 && x.expect() != pb::NO_DIFFERENCE;
+    Measure(claim, x, SampleOf(claim, *matches.at(x.first()), g),
+            SampleOf(claim, *matches.at(x.second()), g), MarginOf(claim, x),
+            check.add_comparisons());
   }
-  const int n = claim.comparisons().comparison_size();
-  const int required =
-      claim.comparisons().min_holding() ? static_cast<int>(claim.comparisons().min_holding()) : n;
-  if (contradicted > 0) {
-    check.set_verdict(pb::CONTRADICTED);
-  } else if (holding >= required &&
-             significant >= static_cast<int>(claim.comparisons().min_significant())) {
-    check.set_verdict(pb::HOLDS);
-  } else {
-    check.set_verdict(pb::NOT_SIGNIFICANT);
-  }
-  check.set_count(
-      static_cast<std::uint32_t>(claim.comparisons().min_significant() ? significant : holding));
-  check.set_total(static_cast<std::uint32_t>(n));
   return check;
 }
 
@@ -231,10 +319,10 @@ pb::ClaimCheck CheckLengthShare(const pb::Claim& claim, const Matches& matches, 
   check.set_share(total ? static_cast<double>(count) / total : 0.0);
   const double above = BinomialUpperTail(count, total, share.min_share());
   const double below = 1.0 - BinomialUpperTail(count + 1, total, share.min_share());
-  check.set_p(above);
-  check.set_verdict(above < claim.level()
-                        ? pb::HOLDS
-                        : (below < claim.level() ? pb::CONTRADICTED : pb::NOT_SIGNIFICANT));
+  if (total > 0) {
+    check.set_p(above);
+    check.set_opposite_p(below);
+  }
   return check;
 }
 
@@ -260,16 +348,11 @@ pb::ClaimCheck CheckFoldCollisionShare(const pb::Claim& claim, const Matches& ma
   const auto test = OneSampleTTest(shares, share.min_share());
   if (test) {
     check.set_p(UpperTPValue(test->t, test->df));
-    const double below = UpperTPValue(-test->t, test->df);
-    check.set_verdict(check.p() < claim.level()
-                          ? pb::HOLDS
-                          : (below < claim.level() ? pb::CONTRADICTED : pb::NOT_SIGNIFICANT));
-  } else if (shares.size() >= 2 && s.mean != share.min_share()) {
-    // Every run the same share: certainly above or below.
+    check.set_opposite_p(UpperTPValue(-test->t, test->df));
+  } else if (shares.size() >= 2) {
+    // Every run the same share: certainly above, below, or neither.
     check.set_p(s.mean > share.min_share() ? 0.0 : 1.0);
-    check.set_verdict(s.mean > share.min_share() ? pb::HOLDS : pb::CONTRADICTED);
-  } else {
-    check.set_verdict(pb::NOT_SIGNIFICANT);
+    check.set_opposite_p(s.mean < share.min_share() ? 0.0 : 1.0);
   }
   return check;
 }
@@ -324,6 +407,47 @@ std::string PaperLine(const pb::Claim& claim) {
   return line;
 }
 
+// Every test of a claims file at one budget is one family: each comparison's test, each
+// equivalence's two one-sided tests (their larger p), and both directions of each share claim.
+// Holm's adjustment, unless the file is uncorrected, is written beside each raw p.
+void AdjustFamily(const std::vector<pb::ClaimCheck*>& family, pb::Correction correction) {
+  std::vector<double> raw;
+  std::vector<std::function<void(double)>> store;
+  for (pb::ClaimCheck* check : family) {
+    if (check->has_p()) {
+      raw.push_back(check->p());
+      store.emplace_back([check](double p) { check->set_adjusted_p(p); });
+      raw.push_back(check->opposite_p());
+      store.emplace_back([check](double p) { check->set_adjusted_opposite_p(p); });
+    }
+    for (pb::ClaimComparisonResult& r : *check->mutable_comparisons()) {
+      if (r.has_p()) {
+        raw.push_back(r.p());
+        store.emplace_back([&r](double p) { r.set_adjusted_p(p); });
+      }
+      if (r.has_equivalence_p()) {
+        raw.push_back(r.equivalence_p());
+        store.emplace_back([&r](double p) { r.set_adjusted_equivalence_p(p); });
+      }
+    }
+  }
+  const std::vector<double> adjusted = correction == pb::NONE ? raw : HolmAdjusted(raw);
+  for (std::size_t i = 0; i < raw.size(); ++i) store[i](adjusted[i]);
+  for (pb::ClaimCheck* check : family)
+    check->set_family_size(static_cast<std::uint32_t>(raw.size()));
+}
+
+std::string MarginText(const pb::Claim& claim) {
+  if (!claim.has_margin()) return "";
+  const pb::EquivalenceMargin& m = claim.margin();
+  if (m.has_absolute()) return "+-" + Number(m.absolute(), 2);
+  const std::string share = Number(100.0 * m.share_of_paper(), 0) + "% of the paper's mean of ";
+  if (!m.has_reference()) return "+-" + share + "each comparison's second";
+  return "+-" + share + m.reference() + " (" +
+         Number(m.share_of_paper() * std::abs(PaperMean(claim, m.reference()).value_or(0.0)), 2) +
+         ")";
+}
+
 }  // namespace
 
 // The figure that shows a claim: Fig. 7 for comparisons that all set a treatment with the
@@ -357,6 +481,7 @@ pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
   pb::ClaimsReport out;
   out.set_name(plan.claims.name());
   out.set_file(plan.source);
+  out.set_correction(plan.claims.correction());
   std::map<std::string, Match> matched;
   for (int i = 0; i < plan.claims.treatment_size(); ++i) {
     const pb::ClaimTreatment& t = plan.claims.treatment(i);
@@ -370,6 +495,7 @@ pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
     r->set_paper(PaperLine(claim));
     r->set_test(claim.test());
     r->set_level(claim.level());
+    if (claim.has_margin()) r->set_margin(MarginText(claim));
     Matches matches;
     int last = std::numeric_limits<int>::max();
     const std::vector<std::string> used = UsedTreatments(claim);
@@ -416,6 +542,23 @@ pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
     }
     *r->mutable_final() = *r->budget().rbegin();
   }
+  // The families: the final checks, and each generation's budget checks.
+  std::vector<pb::ClaimCheck*> finals;
+  std::map<std::uint32_t, std::vector<pb::ClaimCheck*>> budgets;
+  for (pb::ClaimResult& r : *out.mutable_claims()) {
+    if (r.final().verdict() == pb::NOT_IN_SWEEP) continue;
+    finals.push_back(r.mutable_final());
+    for (pb::ClaimCheck& check : *r.mutable_budget()) budgets[check.generation()].push_back(&check);
+  }
+  AdjustFamily(finals, plan.claims.correction());
+  for (const auto& [generation, family] : budgets) AdjustFamily(family, plan.claims.correction());
+  for (int c = 0; c < out.claims_size(); ++c) {
+    pb::ClaimResult& r = *out.mutable_claims(c);
+    if (r.final().verdict() == pb::NOT_IN_SWEEP) continue;
+    const pb::Claim& claim = plan.claims.claim(c);
+    Decide(claim, r.mutable_final());
+    for (pb::ClaimCheck& check : *r.mutable_budget()) Decide(claim, &check);
+  }
   return out;
 }
 
@@ -429,10 +572,22 @@ std::string VerdictName(pb::ClaimVerdict verdict) {
       return "not significant";
     case pb::NOT_IN_SWEEP:
       return "not in this sweep";
+    case pb::INCONCLUSIVE:
+      return "inconclusive";
+    case pb::NOT_TESTABLE:
+      return "not testable";
     case pb::CLAIM_VERDICT_UNSPECIFIED:
       break;
   }
   return "unknown";
+}
+
+std::string ComparisonVerdictName(const pb::ClaimComparisonResult& c) {
+  if (c.expect() == pb::NO_DIFFERENCE) {
+    if (c.verdict() == pb::HOLDS) return "equivalent";
+    if (c.verdict() == pb::CONTRADICTED) return "different";
+  }
+  return VerdictName(c.verdict());
 }
 
 std::string DescribeComparison(const pb::ClaimComparisonResult& c) {

@@ -22,6 +22,9 @@ namespace ribo {
 
 // "holds", "contradicted", "not significant", "not in this sweep".
 std::string VerdictName(::ribo::v1::ClaimVerdict verdict);
+// A comparison's verdict as its expectation reads: a claim of no difference is "equivalent",
+// "different" or "inconclusive"; others as VerdictName.
+std::string ComparisonVerdictName(const ::ribo::v1::ClaimComparisonResult& comparison);
 // "60x30 > 150x30" and so on, for a comparison's expectation.
 std::string DescribeComparison(const ::ribo::v1::ClaimComparisonResult& comparison);
 

@@ -4,6 +4,8 @@
 
 #include <google/protobuf/text_format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "common/proto/convert.h"
@@ -53,6 +55,11 @@ Status CheckClaim(const pb::Claim& claim, int c, const std::set<std::string>& de
       return fail({{"claim", c}, {kind}, {"min_share"}}, ": min_share must be in [0, 1)");
     return Status::Ok();
   };
+  const auto has_paper_mean = [&claim](const std::string& id) {
+    return std::ranges::any_of(claim.paper(), [&](const pb::PaperFigures& f) {
+      return f.treatment() == id && f.has_mean();
+    });
+  };
   if (claim.statement().empty())
     return Error{where.At({{"claim", c}}) + ": " + label + " has no statement"};
   if (!(claim.level() > 0.0 && claim.level() < 1.0))
@@ -62,6 +69,29 @@ Status CheckClaim(const pb::Claim& claim, int c, const std::set<std::string>& de
     if (auto ok = known(claim.paper(p).treatment(), {{"claim", c}, {"paper", p}, {"treatment"}});
         !ok)
       return ok;
+  }
+  if (claim.test() == pb::CLAIM_TEST_UNSPECIFIED)
+    return fail({{"claim", c}, {"test"}}, ": test must be STUDENT, WELCH or MANN_WHITNEY");
+  if (claim.has_margin()) {
+    const pb::EquivalenceMargin& m = claim.margin();
+    const FieldPath at = {{"claim", c}, {"margin"}};
+    if (claim.kind_case() != pb::Claim::kComparisons)
+      return fail(at, ": a margin applies to comparisons only");
+    if (m.has_absolute() == m.has_share_of_paper())
+      return fail(at, ": a margin is either absolute or share_of_paper, one of them");
+    const double size = m.has_absolute() ? m.absolute() : m.share_of_paper();
+    if (!(size > 0.0 && std::isfinite(size)))
+      return fail({{"claim", c}, {"margin"}, {m.has_absolute() ? "absolute" : "share_of_paper"}},
+                  ": the margin must be above 0");
+    if (m.has_reference() && !m.has_share_of_paper())
+      return fail({{"claim", c}, {"margin"}, {"reference"}},
+                  ": reference names whose paper mean a share_of_paper is of");
+    if (m.has_reference()) {
+      if (auto ok = known(m.reference(), {{"claim", c}, {"margin"}, {"reference"}}); !ok) return ok;
+      if (!has_paper_mean(m.reference()))
+        return fail({{"claim", c}, {"margin"}, {"reference"}},
+                    ": the claim's paper figures give no mean of \"" + m.reference() + "\"");
+    }
   }
   if (claim.has_rescored()) {
     if (claim.kind_case() != pb::Claim::kComparisons) {
@@ -98,6 +128,15 @@ Status CheckClaim(const pb::Claim& claim, int c, const std::set<std::string>& de
         if (x.expect() == pb::EXPECTATION_UNSPECIFIED)
           return Error{at("expect") + ": " + label +
                        " needs an expectation (GREATER, NOT_LESS, NO_DIFFERENCE, MEAN_GREATER)"};
+        if (x.expect() == pb::NO_DIFFERENCE && !claim.has_margin())
+          return Error{at("expect") + ": " + label +
+                       " expects NO_DIFFERENCE without a margin: no difference can only be shown "
+                       "within one (margin { absolute: M } or margin { share_of_paper: S })"};
+        if (x.expect() == pb::NO_DIFFERENCE && claim.margin().has_share_of_paper() &&
+            !claim.margin().has_reference() && !has_paper_mean(x.second()))
+          return Error{at("second") + ": " + label +
+                       ": its margin is a share of the paper's mean of \"" + x.second() +
+                       "\", which the claim's paper figures do not give"};
       }
       if (comparisons.min_holding() > static_cast<std::uint32_t>(n))
         return Error{where.At({{"claim", c}, {"comparisons"}, {"min_holding"}}) + ": " + label +
@@ -147,6 +186,8 @@ Result<ClaimsPlan> ParseClaims(std::string_view text, std::string_view source) {
   const Locator where(source, tree);
   const pb::Claims& claims = plan.claims;
   if (claims.claim().empty()) return Error{std::string(source) + ": the file states no claim"};
+  if (claims.correction() == pb::CORRECTION_UNSPECIFIED)
+    return Error{where.At({{"correction"}}) + ": correction must be HOLM or NONE"};
 
   std::set<std::string> declared;
   for (int i = 0; i < claims.treatment_size(); ++i) {

@@ -13,6 +13,7 @@
 
 #include "master/report/claims.h"
 #include "master/report/report_data.h"
+#include "master/report/statistics.h"
 
 namespace ribo {
 namespace {
@@ -50,6 +51,17 @@ std::string LineStyle(int index) {
   constexpr int kColours = 8;
   const std::string colour = "lc " + std::to_string(index % kColours + 1);
   return index < kColours ? colour : colour + " dt " + std::to_string(index / kColours + 1);
+}
+
+// The half-width of the 95% confidence interval of a summary's mean; 0 below two runs.
+double HalfWidth(const pb::SampleSummary& s) { return MeanHalfWidth(s.n(), s.sd()).value_or(0.0); }
+
+// "n = 20 runs", or "n = 10-40 runs" where bars have different run counts.
+std::string RunsText(const std::vector<std::uint32_t>& runs) {
+  if (runs.empty()) return "no runs";
+  const auto [low, high] = std::ranges::minmax(runs);
+  return "n = " + std::to_string(low) + (low == high ? "" : "-" + std::to_string(high)) +
+         (high == 1 ? " run" : " runs");
 }
 
 // Every script starts from gnuplot's defaults: the report renders them all in one gnuplot
@@ -116,6 +128,7 @@ FigureScript FinalBestChart(const pb::Report& report) {
   std::string group_labels;
   std::string paper_points;
   std::size_t longest = 0;
+  std::vector<std::uint32_t> runs;
   int x = 0;
   for (const std::string& group : groups) {
     const int first = x + 1;
@@ -125,11 +138,13 @@ FigureScript FinalBestChart(const pb::Report& report) {
       longest = std::max(longest, t.name().size());
       const std::string motors = t.variable_length() ? "" : std::to_string(t.motors());
       bars[t.motor_spacing()] += std::to_string(x) + " " + Number(t.final_best().mean()) + " " +
-                                 Number(t.final_best().sd()) + " " + DataString(motors) + "\n";
+                                 Number(HalfWidth(t.final_best())) + " " + DataString(motors) +
+                                 "\n";
+      runs.push_back(t.final_best().n());
       tics += std::string(tics.empty() ? "" : ", ") + Quoted(t.name()) + " " + std::to_string(x);
       if (const auto it = paper.find(t.name()); it != paper.end()) {
         paper_points += Number(x + 0.38) + " " + Number(it->second.mean()) + " " +
-                        Number(it->second.sd()) + "\n";
+                        Number(HalfWidth(it->second)) + "\n";
       }
     }
     group_labels += "set label " + Quoted(group) + " at " + Number((first + x) / 2.0) +
@@ -139,6 +154,8 @@ FigureScript FinalBestChart(const pb::Report& report) {
   std::string data;
   std::string plot = "plot ";
   std::size_t i = 0;
+  plot += "NaN with points ps 0 title " + Quoted("mean and 95% CI over " + RunsText(runs)) +
+          ", \\\n     ";
   for (const auto& [spacing, rows] : bars) {
     const std::string block = "$x" + std::to_string(spacing);
     data += block + " << EOD\n" + rows + "EOD\n";
@@ -152,12 +169,12 @@ FigureScript FinalBestChart(const pb::Report& report) {
     data += "$paper << EOD\n" + paper_points + "EOD\n";
     plot +=
         ", \\\n     $paper using 1:2:3 with yerrorbars pt 7 ps 0.8 lc rgb 'black' "
-        "title 'the paper (mean and sd, from its text)'";
+        "title 'the paper (mean and 95% CI from its text: sd, runs)'";
   }
   if (bars.empty()) plot = "set label 'no run yet' at graph 0.5,0.5 center\nplot NaN notitle";
   return {"fig5-final-best",
-          "Final best fitness per treatment, grouped by ribbon length (mean and standard "
-          "deviation over runs; the number of motors above each bar)",
+          "Final best fitness per treatment, grouped by ribbon length (mean and 95% confidence "
+          "interval over runs; the number of motors above each bar)",
           Header("fig5-final-best", ChartWidth(static_cast<std::size_t>(x), longest),
                  400 + 4 * static_cast<int>(longest)) +
               data +
@@ -204,20 +221,24 @@ FigureScript CurvesChart(const pb::Report& report) {
 FigureScript CollisionChart(const pb::Report& report) {
   std::string data = "$pairs << EOD\n";
   std::size_t longest = 0;
+  std::vector<std::uint32_t> on_runs;
+  std::vector<std::uint32_t> off_runs;
   for (const pb::CollisionContrast& c : report.collision_contrasts()) {
     const pb::TreatmentResult* on = FindTreatment(report, c.collisions_on());
     const pb::TreatmentResult* off = FindTreatment(report, c.collisions_off());
     const std::string label = c.collisions_on() + " / " + c.collisions_off();
     longest = std::max(longest, label.size());
     data += DataString(label) + " " + Number(on->final_best().mean()) + " " +
-            Number(on->final_best().sd()) + " " + Number(off->final_best().mean()) + " " +
-            Number(off->final_best().sd()) + "\n";
+            Number(HalfWidth(on->final_best())) + " " + Number(off->final_best().mean()) + " " +
+            Number(HalfWidth(off->final_best())) + "\n";
+    on_runs.push_back(on->final_best().n());
+    off_runs.push_back(off->final_best().n());
   }
   data += "EOD\n";
   const auto pairs = static_cast<std::size_t>(report.collision_contrasts_size());
   return {"fig7-collisions",
           "Final best fitness with the collision rule on and off for the same ribbons (mean and "
-          "standard deviation over runs)",
+          "95% confidence interval over runs)",
           Header("fig7-collisions", ChartWidth(2 * pairs, longest),
                  400 + 4 * static_cast<int>(longest)) +
               data +
@@ -227,9 +248,10 @@ FigureScript CollisionChart(const pb::Report& report) {
               "set ylabel 'final best fitness (m, eq. 1)'\n"
               "set xtics nomirror rotate by -30 left noenhanced\n"
               "set key tmargin center horizontal noenhanced\n" +
-              RotatedLabelMargins(longest) +
-              "plot $pairs using 2:3:xtic(1) title 'collisions on' lc rgb '#4c72b0', "
-              "'' using 4:5 title 'collisions off' lc rgb '#dd8452'\n"};
+              RotatedLabelMargins(longest) + "plot $pairs using 2:3:xtic(1) title " +
+              Quoted("collisions on (" + RunsText(on_runs) + ")") +
+              " lc rgb '#4c72b0', '' using 4:5 title " +
+              Quoted("collisions off (" + RunsText(off_runs) + ")") + " lc rgb '#dd8452'\n"};
 }
 
 FigureScript LengthsChart(const pb::Report& report) {
@@ -460,10 +482,11 @@ std::string RobotPlot(const std::string& tag, bool has_motors, bool has_fallback
 
 }  // namespace
 
-// One panel per claim that the sweep can check: p of each of its tests against the generation
-// at which every run's best so far is taken, on a log scale, with the claim's level dashed.
+// One panel per claim that the sweep can check, against the generation at which every run's
+// best so far is taken: each comparison's difference of means with its 95% CI as a band (a
+// claim of no difference dashes its margin), and a share claim's share; the final p, adjusted
+// as the verdict reads it, in each line's title.
 FigureScript ClaimsBudgetChart(const pb::ClaimsReport& claims) {
-  constexpr double kFloor = 1e-8;  // p below this (or 0) is drawn at it.
   std::string data;
   std::vector<std::string> panels;
   int block = 0;
@@ -471,53 +494,65 @@ FigureScript ClaimsBudgetChart(const pb::ClaimsReport& claims) {
   for (const pb::ClaimResult& claim : claims.claims()) {
     if (claim.budget().empty()) continue;
     last = std::max(last, claim.final().generation());
-    std::vector<std::pair<std::string, std::string>> lines;  // Block name, title.
     const int items = claim.budget(0).comparisons_size();
-    for (int i = 0; i < std::max(items, 1); ++i) {
-      const std::string name = "$p" + std::to_string(block++);
+    std::string plot = "plot 0 with lines lc rgb '#999999' notitle";
+    if (items == 0) {
+      const std::string name = "$b" + std::to_string(block++);
+      data += name + " << EOD\n";
+      for (const pb::ClaimCheck& check : claim.budget())
+        data += std::to_string(check.generation()) + " " + Number(check.share()) + "\n";
+      data += "EOD\n";
+      const pb::ClaimCheck& end = claim.final();
+      plot += ", " + name + " using 1:2 with lines lw 1.5 " + LineStyle(0) + " title " +
+              Quoted("share" + (end.has_adjusted_p() ? " (p " + Number(end.adjusted_p()) + ")"
+                                                     : std::string()));
+    }
+    for (int i = 0; i < items; ++i) {
+      const std::string name = "$b" + std::to_string(block++);
       data += name + " << EOD\n";
       for (const pb::ClaimCheck& check : claim.budget()) {
-        double p = check.p();
-        if (items > 0) {
-          const pb::ClaimComparisonResult& c = check.comparisons(i);
-          const bool student = claim.test() != pb::WELCH;
-          if (student ? !c.has_student_p() : !c.has_welch_p()) continue;
-          p = student ? c.student_p() : c.welch_p();
-        }
-        data += std::to_string(check.generation()) + " " + Number(std::max(p, kFloor)) + "\n";
+        const pb::ClaimComparisonResult& c = check.comparisons(i);
+        if (!c.has_ci_low()) continue;
+        data += std::to_string(check.generation()) + " " + Number(c.difference_of_means()) + " " +
+                Number(c.ci_low()) + " " + Number(c.ci_high()) + "\n";
       }
       data += "EOD\n";
-      lines.emplace_back(name, items > 0 ? DescribeComparison(claim.budget(0).comparisons(i))
-                                         : std::string("share test"));
+      const pb::ClaimComparisonResult& end = claim.final().comparisons(i);
+      const std::string style = LineStyle(i);
+      const std::string title =
+          DescribeComparison(end) +
+          (end.has_adjusted_p() ? " (p " + Number(end.adjusted_p()) + ")" : std::string());
+      plot += ", " + name + " using 1:3:4 with filledcurves fs transparent solid 0.12 " + style +
+              " notitle, " + name + " using 1:2 with lines lw 1.5 " + style +
+              (items <= 4 ? " title " + Quoted(title) : " notitle");
+      if (end.has_margin()) {
+        plot += ", " + Number(end.margin()) + " with lines dt 2 " + style + " notitle, " +
+                Number(-end.margin()) + " with lines dt 2 " + style + " notitle";
+      }
     }
-    std::string panel =
-        "set title " + Quoted(claim.id() + ": " + VerdictName(claim.final().verdict())) +
-        "\nplot " + Number(claim.level()) + " with lines dt 2 lw 2 lc rgb '#c44e52' notitle";
-    for (std::size_t i = 0; i < lines.size(); ++i) {
-      panel += ", " + lines[i].first + " using 1:2 with lines lw 1.5 " +
-               LineStyle(static_cast<int>(i)) +
-               (lines.size() <= 4 ? " title " + Quoted(lines[i].second) : " notitle");
-    }
-    panels.push_back(panel + "\n");
+    const std::string ylabel = items == 0 ? "share of runs" : "difference of means";
+    panels.push_back("set title " +
+                     Quoted(claim.id() + ": " + VerdictName(claim.final().verdict())) +
+                     "\nset ylabel " + Quoted(ylabel) + "\n" + plot + "\n");
   }
   const int columns = 3;
   const int rows = std::max(1, (static_cast<int>(panels.size()) + columns - 1) / columns);
   // Earlier figures of the same gnuplot process leave their settings: start afresh.
   std::string script = Header("claims-budget", 1200, 300 * rows) + "reset\n" + data +
-                       "set xrange [0:" + std::to_string(last) + "]\nset logscale y\nset yrange [" +
-                       Number(kFloor) +
-                       ":1.5]\nset format y '10^{%L}'\nset grid\nset xlabel "
-                       "'generation'\nset ylabel 'p'\nset key top right noenhanced font "
+                       "set xrange [0:" + std::to_string(last) +
+                       "]\nset grid\nset xlabel 'generation'\nset key top left noenhanced font "
                        "',9'\nset title noenhanced\nset multiplot layout " +
                        std::to_string(rows) + "," + std::to_string(columns) + "\n";
   for (const std::string& panel : panels) script += panel;
   if (panels.empty())
     script += "set label 'no claim can be checked' at graph 0.5,0.5 center\nplot NaN notitle\n";
-  // One gnuplot process draws every figure: the log scale and titles must not reach the next.
+  // One gnuplot process draws every figure: the multiplot and titles must not reach the next.
   script += "unset multiplot\nreset\n";
   return {"claims-budget",
-          "The claims' p-values against the budget: each run's best so far up to each generation "
-          "(dashed: the claim's level; a claim with many comparisons draws them unlabelled)",
+          "The claims against the budget: each run's best so far up to each generation; the "
+          "difference of means with its 95% confidence interval (band), dashed the margin of a "
+          "claim of no difference, and the final p as the verdict reads it (a claim with many "
+          "comparisons draws them unlabelled)",
           script};
 }
 

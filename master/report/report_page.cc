@@ -69,8 +69,8 @@ td.significant { background: #e8f3e8; }
 #claims td:nth-child(3), #claims td:nth-child(4) { white-space: nowrap; font-size: 0.85em; }
 td.holds { background: #e8f3e8; }
 td.contradicted { background: #f6dede; }
-td.not-significant { background: #f3f0e0; }
-td.not-in-sweep { color: #777; }
+td.not-significant, td.inconclusive, td.not-testable { background: #f3f0e0; }
+td.not-in-this-sweep { color: #777; }
 .gallery { display: grid; grid-template-columns: repeat(auto-fill, minmax(220px, 1fr));
            gap: 0.8em; }
 .gallery figure { margin: 0; border: 1px solid #ddd; padding: 0.3em; }
@@ -188,12 +188,44 @@ std::string FigureName(const std::string& figure) {
   return figure;
 }
 
+std::string TestName(pb::ClaimTest test) {
+  switch (test) {
+    case pb::WELCH:
+      return "Welch";
+    case pb::MANN_WHITNEY:
+      return "Mann-Whitney";
+    default:
+      return "Student";
+  }
+}
+
+// " (Holm 0.0123)" when the adjustment changed p.
+std::string Adjusted(double p, double adjusted) {
+  return adjusted != p ? " (Holm " + PValue(adjusted) + ")" : "";
+}
+
+// "+2.31 [0.52, 4.10]; p 0.0123 (Holm 0.0370); A12 0.71", and for a claim of no difference its
+// two one-sided tests' p; or why it was not tested.
+std::string ComparisonFigures(const pb::ClaimComparisonResult& c) {
+  if (c.has_untestable()) return EscapeHtml(c.untestable());
+  const auto sign = [](double v) { return (v >= 0 ? "+" : "") + Fixed(v, 2); };
+  std::string out = sign(c.difference_of_means()) + " [" + Fixed(c.ci_low(), 2) + ", " +
+                    Fixed(c.ci_high(), 2) + "]; p " + PValue(c.p()) +
+                    Adjusted(c.p(), c.adjusted_p()) + "; A12 " + Fixed(c.a12(), 2);
+  if (c.has_equivalence_p()) {
+    out += "; within +-" + Fixed(c.margin(), 2) + ": p " + PValue(c.equivalence_p()) +
+           Adjusted(c.equivalence_p(), c.adjusted_equivalence_p());
+  }
+  return out;
+}
+
 // One row per claim: the statement, the paper's figures, this sweep's, the tests and a verdict.
 std::string ClaimsTable(const pb::ClaimsReport& claims) {
   std::string html =
       "<table id=\"claims\"><tr><th>claim</th><th>the paper</th><th>this sweep (best so far: "
-      "mean, sd, runs)</th><th>tests (Student's p, Welch's "
-      "p)</th><th>verdict</th></tr>\n";
+      "mean, sd, runs)</th><th>tests (difference of means [95% CI]; the claim's p, " +
+      std::string(claims.correction() == pb::NONE ? "uncorrected" : "Holm-adjusted") +
+      "; A12)</th><th>verdict</th></tr>\n";
   for (const pb::ClaimResult& claim : claims.claims()) {
     const pb::ClaimCheck& last = claim.final();
     std::string figures;
@@ -208,15 +240,16 @@ std::string ClaimsTable(const pb::ClaimsReport& claims) {
     std::string tests;
     for (const pb::ClaimComparisonResult& c : last.comparisons()) {
       tests += "<span class=\"" + VerdictClass(c.verdict()) + "\">" +
-               EscapeHtml(DescribeComparison(c)) + ": " +
-               (c.has_student_p() ? PValue(c.student_p()) : "-") + ", " +
-               (c.has_welch_p() ? PValue(c.welch_p()) : "-") + " (" + VerdictName(c.verdict()) +
-               ")</span><br>";
+               EscapeHtml(DescribeComparison(c)) + ": " + ComparisonFigures(c) + " (" +
+               EscapeHtml(ComparisonVerdictName(c)) + ")</span><br>";
     }
     if (claim.has_final() && last.comparisons().empty() && !claim.treatments().empty()) {
       tests += std::to_string(last.count()) + " of " + std::to_string(last.total()) +
-               " runs; mean share " + Fixed(last.share(), 3) + "; one-sided p " + PValue(last.p());
+               " runs; mean share " + Fixed(last.share(), 3) + "; one-sided p " +
+               (last.has_p() ? PValue(last.p()) + Adjusted(last.p(), last.adjusted_p()) : "-");
     }
+    if (!claim.margin().empty())
+      tests += "<span class=\"note\">margin " + EscapeHtml(claim.margin()) + "</span>";
     std::string verdict = VerdictName(last.verdict());
     if (!claim.missing().empty()) {
       verdict += ": ";
@@ -230,10 +263,9 @@ std::string ClaimsTable(const pb::ClaimsReport& claims) {
     html += "<tr data-claim=\"" + EscapeHtml(claim.id()) + "\"><td><b>" + EscapeHtml(claim.id()) +
             "</b>: " + EscapeHtml(claim.statement()) + " <span class=\"note\">(" +
             EscapeHtml(claim.source()) + "; level " + Level(claim.level()) + ", " +
-            (claim.test() == pb::WELCH ? "Welch" : "Student") + ")</span>" + figure + "</td><td>" +
-            EscapeHtml(claim.paper()) + "</td><td>" + figures + "</td><td>" + tests +
-            "</td><td class=\"" + VerdictClass(last.verdict()) + "\">" + EscapeHtml(verdict) +
-            "</td></tr>\n";
+            TestName(claim.test()) + ")</span>" + figure + "</td><td>" + EscapeHtml(claim.paper()) +
+            "</td><td>" + figures + "</td><td>" + tests + "</td><td class=\"" +
+            VerdictClass(last.verdict()) + "\">" + EscapeHtml(verdict) + "</td></tr>\n";
   }
   return html + "</table>\n";
 }

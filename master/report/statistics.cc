@@ -235,6 +235,12 @@ std::optional<MeanDifference> WelchInterval(const std::vector<double>& a,
   return d;
 }
 
+std::optional<double> MeanHalfWidth(std::size_t n, double sd, double confidence) {
+  if (n < 2) return std::nullopt;
+  const auto df = static_cast<double>(n - 1);
+  return UpperTQuantile((1.0 - confidence) / 2.0, df) * sd / std::sqrt(static_cast<double>(n));
+}
+
 std::optional<Equivalence> WelchEquivalence(const std::vector<double>& a,
                                             const std::vector<double>& b, double margin) {
   const std::optional<MeanDifference> d = WelchInterval(a, b);

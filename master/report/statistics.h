@@ -48,6 +48,10 @@ struct MeanDifference {
 std::optional<MeanDifference> WelchInterval(const std::vector<double>& a,
                                             const std::vector<double>& b, double confidence = 0.95);
 
+// The half-width of a mean's two-sided confidence interval at `confidence`, from a sample of n
+// with standard deviation sd: t(n - 1) sd / sqrt(n). Nothing for n < 2.
+std::optional<double> MeanHalfWidth(std::size_t n, double sd, double confidence = 0.95);
+
 // Equivalence within +-margin (margin > 0) by two one-sided Welch tests (TOST): p_lower tests
 // a - b > -margin, p_upper a - b < margin; p is the larger, and the difference lies within the
 // margin at level alpha when p < alpha. Nothing where WelchInterval gives nothing.

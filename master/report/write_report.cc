@@ -74,6 +74,13 @@ std::string Csv(double v) {
   return buffer;
 }
 
+// A setting as written ("0.05"), not to the last bit.
+std::string ShortNumber(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", v);
+  return buffer;
+}
+
 std::string OptionalCsv(bool has, double v) { return has ? Csv(v) : ""; }
 
 // Fields joined by commas, ending the line.
@@ -85,21 +92,69 @@ std::string CsvLine(const std::vector<std::string>& fields) {
 
 std::string Quoted(const std::string& text) { return "\"" + text + "\""; }
 
+std::string ClaimTestName(pb::ClaimTest test) {
+  switch (test) {
+    case pb::WELCH:
+      return "welch";
+    case pb::MANN_WHITNEY:
+      return "mann-whitney";
+    default:
+      return "student";
+  }
+}
+
+// The statistics of one comparison, in the column order of ComparisonColumns.
+constexpr char kComparisonColumns[] =
+    "difference_of_means,ci_low,ci_high,student_p,welch_p,mann_whitney_u,mann_whitney_p,a12,p,"
+    "adjusted_p,margin,equivalence_p,adjusted_equivalence_p";
+std::vector<std::string> ComparisonColumns(const pb::ClaimComparisonResult& c) {
+  return {Csv(c.difference_of_means()),
+          OptionalCsv(c.has_ci_low(), c.ci_low()),
+          OptionalCsv(c.has_ci_high(), c.ci_high()),
+          OptionalCsv(c.has_student_p(), c.student_p()),
+          OptionalCsv(c.has_welch_p(), c.welch_p()),
+          OptionalCsv(c.has_mann_whitney_u(), c.mann_whitney_u()),
+          OptionalCsv(c.has_mann_whitney_p(), c.mann_whitney_p()),
+          OptionalCsv(c.has_a12(), c.a12()),
+          OptionalCsv(c.has_p(), c.p()),
+          OptionalCsv(c.has_adjusted_p(), c.adjusted_p()),
+          OptionalCsv(c.has_margin(), c.margin()),
+          OptionalCsv(c.has_equivalence_p(), c.equivalence_p()),
+          OptionalCsv(c.has_adjusted_equivalence_p(), c.adjusted_equivalence_p())};
+}
+constexpr std::size_t kComparisonColumnCount = 13;
+
 // claims.csv: a row per claim and test at the final budget; claims-budget.csv: the same at
-// every generation.
+// every generation. A share claim's p and adjusted p share the comparisons' columns.
 std::pair<std::string, std::string> ClaimTables(const pb::ClaimsReport& claims) {
   std::string final_rows =
-      "claim,verdict,generation,test,first,second,first_mean,first_sd,first_runs,second_mean,"
-      "second_sd,second_runs,difference_of_means,student_p,welch_p,count,total,share,p,"
-      "test_verdict,missing\n";
-  std::string budget = "claim,generation,verdict,test,student_p,welch_p,p,test_verdict\n";
+      std::string(
+          "claim,verdict,generation,claim_test,level,family_size,test,first,second,"
+          "first_mean,first_sd,first_runs,second_mean,second_sd,second_runs,") +
+      kComparisonColumns + ",count,total,share,opposite_p,adjusted_opposite_p,test_verdict,note\n";
+  std::string budget = std::string("claim,generation,verdict,family_size,test,") +
+                       kComparisonColumns + ",opposite_p,adjusted_opposite_p,test_verdict\n";
+  // A share check's p columns, at the positions of the comparisons'.
+  const auto share_columns = [](const pb::ClaimCheck& check) {
+    std::vector<std::string> row(kComparisonColumnCount);
+    row[8] = OptionalCsv(check.has_p(), check.p());
+    row[9] = OptionalCsv(check.has_adjusted_p(), check.adjusted_p());
+    return row;
+  };
+  const auto append = [](std::vector<std::string>* row, const std::vector<std::string>& more) {
+    row->insert(row->end(), more.begin(), more.end());
+  };
   for (const pb::ClaimResult& claim : claims.claims()) {
     std::map<std::string, const pb::ClaimTreatmentResult*> treatments;
     for (const pb::ClaimTreatmentResult& t : claim.treatments()) treatments[t.id()] = &t;
     const pb::ClaimCheck& last = claim.final();
     const bool checked = !claim.treatments().empty();
-    const std::vector<std::string> head = {claim.id(), VerdictName(last.verdict()),
-                                           checked ? std::to_string(last.generation()) : ""};
+    const std::vector<std::string> head = {claim.id(),
+                                           VerdictName(last.verdict()),
+                                           checked ? std::to_string(last.generation()) : "",
+                                           ClaimTestName(claim.test()),
+                                           ShortNumber(claim.level()),
+                                           checked ? std::to_string(last.family_size()) : ""};
     // Mean, sd and runs of a claim treatment (empty when the sweep lacks it).
     const auto summary = [&](const std::string& id) -> std::vector<std::string> {
       const auto it = treatments.find(id);
@@ -112,13 +167,15 @@ std::pair<std::string, std::string> ClaimTables(const pb::ClaimsReport& claims) 
     if (last.comparisons().empty()) {
       std::vector<std::string> row = head;
       row.emplace_back(checked ? "share" : "");
-      row.resize(row.size() + 11);  // first .. welch_p.
+      row.resize(row.size() + 8);  // first .. second_runs.
+      append(&row,
+             checked ? share_columns(last) : std::vector<std::string>(kComparisonColumnCount));
       if (checked) {
-        for (const std::string& field : {std::to_string(last.count()), std::to_string(last.total()),
-                                         Csv(last.share()), Csv(last.p())})
-          row.push_back(field);
+        append(&row, {std::to_string(last.count()), std::to_string(last.total()), Csv(last.share()),
+                      OptionalCsv(last.has_opposite_p(), last.opposite_p()),
+                      OptionalCsv(last.has_adjusted_opposite_p(), last.adjusted_opposite_p())});
       } else {
-        row.resize(row.size() + 4);
+        row.resize(row.size() + 5);
       }
       row.push_back(VerdictName(last.verdict()));
       row.push_back(Quoted(missing));
@@ -126,31 +183,34 @@ std::pair<std::string, std::string> ClaimTables(const pb::ClaimsReport& claims) 
     }
     for (const pb::ClaimComparisonResult& c : last.comparisons()) {
       std::vector<std::string> row = head;
-      for (const std::string& field : {Quoted(DescribeComparison(c)), c.first(), c.second()})
-        row.push_back(field);
-      for (const std::string& id : {c.first(), c.second()}) {
-        for (const std::string& field : summary(id)) row.push_back(field);
-      }
-      for (const std::string& field :
-           {Csv(c.difference_of_means()), OptionalCsv(c.has_student_p(), c.student_p()),
-            OptionalCsv(c.has_welch_p(), c.welch_p())})
-        row.push_back(field);
-      row.resize(row.size() + 4);  // count .. p.
-      row.push_back(VerdictName(c.verdict()));
-      row.emplace_back("");
+      append(&row, {Quoted(DescribeComparison(c)), c.first(), c.second()});
+      append(&row, summary(c.first()));
+      append(&row, summary(c.second()));
+      append(&row, ComparisonColumns(c));
+      row.resize(row.size() + 5);  // count .. adjusted_opposite_p.
+      row.push_back(ComparisonVerdictName(c));
+      row.push_back(Quoted(c.untestable()));
       final_rows += CsvLine(row);
     }
     for (const pb::ClaimCheck& check : claim.budget()) {
-      const std::string& id = claim.id();
-      const std::string generation = std::to_string(check.generation());
-      const std::string verdict = VerdictName(check.verdict());
-      if (check.comparisons().empty())
-        budget += CsvLine({id, generation, verdict, "share", "", "", Csv(check.p()), verdict});
+      const std::vector<std::string> at = {claim.id(), std::to_string(check.generation()),
+                                           VerdictName(check.verdict()),
+                                           std::to_string(check.family_size())};
+      if (check.comparisons().empty()) {
+        std::vector<std::string> row = at;
+        row.emplace_back("share");
+        append(&row, share_columns(check));
+        append(&row, {OptionalCsv(check.has_opposite_p(), check.opposite_p()),
+                      OptionalCsv(check.has_adjusted_opposite_p(), check.adjusted_opposite_p()),
+                      VerdictName(check.verdict())});
+        budget += CsvLine(row);
+      }
       for (const pb::ClaimComparisonResult& c : check.comparisons()) {
-        budget +=
-            CsvLine({id, generation, verdict, Quoted(DescribeComparison(c)),
-                     OptionalCsv(c.has_student_p(), c.student_p()),
-                     OptionalCsv(c.has_welch_p(), c.welch_p()), "", VerdictName(c.verdict())});
+        std::vector<std::string> row = at;
+        row.push_back(Quoted(DescribeComparison(c)));
+        append(&row, ComparisonColumns(c));
+        append(&row, {"", "", ComparisonVerdictName(c)});
+        budget += CsvLine(row);
       }
     }
   }

@@ -7,10 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "master/report/report_data.h"
+#include "master/report/statistics.h"
 
 namespace ribo {
 namespace {
@@ -28,7 +30,10 @@ treatment { name: "c" ribbon { segments: 60 motor_spacing: 10 } }
 treatment { name: "v" ribbon { variable { min_segments: 60 max_segments: 120 } motor_spacing: 30 } }
 )";
 
+// Uncorrected, so that each test's verdict is its own; ClaimsTest.HolmAdjustsTheFileAsOneFamily
+// reads the same file corrected.
 constexpr char kClaims[] = R"(name: "test"
+correction: NONE
 treatment { id: "a" ribbon { segments: 60 motor_spacing: 30 } }
 treatment { id: "b" ribbon { segments: 60 motor_spacing: 15 } }
 treatment { id: "ten" ribbon { segments: 60 motor_spacing: 10 } }
@@ -314,6 +319,139 @@ TEST_F(ClaimsTest, ATreatmentOfTheSameNameWithAnotherControllerIsMissing) {
   EXPECT_NE(Find(report, "a-above-ten").final().verdict(), pb::NOT_IN_SWEEP);
 }
 
+TEST_F(ClaimsTest, EveryComparisonCarriesItsIntervalRankTestAndEffectSize) {
+  const pb::ClaimComparisonResult c = Find(Check(), "a-above-b").final().comparisons(0);
+  // a = 10..13 against b = 1, 1.5, 2, 2.5: every run of a beats every run of b.
+  EXPECT_LT(c.ci_low(), 11.5 - 1.75);
+  EXPECT_GT(c.ci_high(), 11.5 - 1.75);
+  EXPECT_GT(c.ci_low(), 0.0);
+  EXPECT_DOUBLE_EQ(c.a12(), 1.0);
+  EXPECT_DOUBLE_EQ(c.mann_whitney_u(), 16.0);
+  EXPECT_NEAR(c.mann_whitney_p(), 2.0 / 70.0, 1e-12);  // Exact: 2 of the C(8, 4) orders.
+  EXPECT_DOUBLE_EQ(c.p(), c.student_p());              // The claim's test is Student's.
+  EXPECT_DOUBLE_EQ(c.adjusted_p(), c.p());             // The fixture is uncorrected.
+}
+
+TEST_F(ClaimsTest, HolmAdjustsTheFileAsOneFamily) {
+  const pb::ClaimsReport raw = Check();
+  claims_.claims.set_correction(pb::HOLM);
+  const pb::ClaimsReport holm = Check();
+  // The final family: the comparisons of a-above-b, b-above-a and a-above-ten, and both
+  // directions of the two share claims (a-above-d is not in the sweep).
+  std::vector<double> p;
+  for (const pb::ClaimResult& c : raw.claims()) {
+    if (c.final().verdict() == pb::NOT_IN_SWEEP) continue;
+    for (const pb::ClaimComparisonResult& x : c.final().comparisons()) p.push_back(x.p());
+    if (c.final().comparisons().empty()) {
+      p.push_back(c.final().p());
+      p.push_back(c.final().opposite_p());
+    }
+  }
+  ASSERT_EQ(p.size(), 7u);
+  const std::vector<double> adjusted = HolmAdjusted(p);
+  std::size_t i = 0;
+  for (const pb::ClaimResult& c : holm.claims()) {
+    if (c.final().verdict() == pb::NOT_IN_SWEEP) continue;
+    EXPECT_EQ(c.final().family_size(), 7u) << c.id();
+    for (const pb::ClaimComparisonResult& x : c.final().comparisons())
+      EXPECT_DOUBLE_EQ(x.adjusted_p(), adjusted[i++]) << c.id();
+    if (c.final().comparisons().empty()) {
+      EXPECT_DOUBLE_EQ(c.final().adjusted_p(), adjusted[i++]) << c.id();
+      EXPECT_DOUBLE_EQ(c.final().adjusted_opposite_p(), adjusted[i++]) << c.id();
+    }
+  }
+  // v-picks-60's p of 0.084 holds at its level of 0.1 alone, not in a family of seven.
+  EXPECT_LT(Find(raw, "v-picks-60").final().p(), 0.1);
+  EXPECT_EQ(Find(raw, "v-picks-60").final().verdict(), pb::HOLDS);
+  EXPECT_EQ(Find(holm, "v-picks-60").final().verdict(), pb::NOT_SIGNIFICANT);
+  // a's lead over b survives the correction.
+  EXPECT_EQ(Find(holm, "a-above-b").final().verdict(), pb::HOLDS);
+}
+
+// Claims of no difference on the fixture's sweep: a (10..13) against c (10.5..13.5), and a
+// against b (far below).
+class EquivalenceTest : public ClaimsTest {
+ protected:
+  pb::ClaimResult CheckWith(const std::string& margin, const std::string& second = "ten") {
+    auto claims = ParseClaims(std::string(kClaims) + R"(claim { id: "same" statement: "s" )" +
+                                  margin + R"( comparisons { comparison { first: "a" second: ")" +
+                                  second + "\" expect: NO_DIFFERENCE } } }\n",
+                              "claims.txtpb");
+    EXPECT_TRUE(claims.ok()) << claims.error();
+    if (!claims.ok()) return {};
+    claims_ = *claims;
+    return Find(Check(), "same");
+  }
+};
+
+TEST_F(EquivalenceTest, TwoCloseSamplesAreEquivalentWithinAWideMargin) {
+  const pb::ClaimResult c = CheckWith("margin { absolute: 3 }");
+  const pb::ClaimComparisonResult& x = c.final().comparisons(0);
+  EXPECT_DOUBLE_EQ(x.margin(), 3.0);
+  // Difference -0.5, Welch's standard error sqrt(5/6), 6 degrees of freedom: the larger
+  // one-sided p is that of -0.5 + 3 against 0.
+  EXPECT_NEAR(x.equivalence_p(), UpperTPValue(2.5 / std::sqrt(5.0 / 6.0), 6.0), 1e-12);
+  EXPECT_LT(x.equivalence_p(), 0.05);
+  EXPECT_EQ(x.verdict(), pb::HOLDS);
+  EXPECT_EQ(ComparisonVerdictName(x), "equivalent");
+  EXPECT_EQ(c.final().verdict(), pb::HOLDS);
+  EXPECT_EQ(c.margin(), "+-3.00");
+}
+
+TEST_F(EquivalenceTest, ANarrowMarginLeavesItInconclusive) {
+  // Not significantly different, yet not shown equal either: absence of evidence.
+  const pb::ClaimResult c = CheckWith("margin { absolute: 0.5 }");
+  const pb::ClaimComparisonResult& x = c.final().comparisons(0);
+  EXPECT_GT(x.p(), 0.05);
+  EXPECT_GT(x.equivalence_p(), 0.05);
+  EXPECT_EQ(x.verdict(), pb::INCONCLUSIVE);
+  EXPECT_EQ(c.final().verdict(), pb::INCONCLUSIVE);
+  EXPECT_EQ(VerdictName(c.final().verdict()), "inconclusive");
+}
+
+TEST_F(EquivalenceTest, ASignificantDifferenceOutsideTheMarginIsDifferent) {
+  const pb::ClaimResult c = CheckWith("margin { absolute: 1 }", "b");
+  EXPECT_EQ(c.final().comparisons(0).verdict(), pb::CONTRADICTED);
+  EXPECT_EQ(ComparisonVerdictName(c.final().comparisons(0)), "different");
+  EXPECT_EQ(c.final().verdict(), pb::CONTRADICTED);
+}
+
+TEST_F(EquivalenceTest, AShareOfThePapersMeanIsTheMargin) {
+  const pb::ClaimResult c =
+      CheckWith("paper { treatment: \"ten\" mean: 40 } margin { share_of_paper: 0.05 }");
+  EXPECT_DOUBLE_EQ(c.final().comparisons(0).margin(), 2.0);
+  const pb::ClaimResult d = CheckWith(
+      R"(paper { treatment: "a" mean: -20 } margin { share_of_paper: 0.1 reference: "a" })");
+  EXPECT_DOUBLE_EQ(d.final().comparisons(0).margin(), 2.0);
+  EXPECT_EQ(d.margin(), "+-10% of the paper's mean of a (2.00)");
+}
+
+TEST_F(ClaimsTest, ARankTestReadsTheDirectionFromA12) {
+  auto claims = ParseClaims(std::string(kClaims) +
+                                "claim { id: \"ranks\" statement: \"r\" test: MANN_WHITNEY "
+                                "comparisons { comparison { first: \"b\" second: \"a\" "
+                                "expect: GREATER } } }\n",
+                            "claims.txtpb");
+  ASSERT_TRUE(claims.ok()) << claims.error();
+  claims_ = *claims;
+  const pb::ClaimResult c = Find(Check(), "ranks");
+  EXPECT_NEAR(c.final().comparisons(0).p(), 2.0 / 70.0, 1e-12);
+  EXPECT_DOUBLE_EQ(c.final().comparisons(0).a12(), 0.0);
+  EXPECT_EQ(c.final().verdict(), pb::CONTRADICTED);
+}
+
+TEST_F(ClaimsTest, OneRunIsNotTestableAndSaysWhy) {
+  std::map<std::uint32_t, RunRows> one = {{0, rows_[0]}, {4, rows_[4]}, {5, rows_[5]}};
+  rows_ = one;
+  const pb::ClaimResult c = Find(Check(), "a-above-b");
+  ASSERT_EQ(c.final().comparisons_size(), 1);
+  EXPECT_EQ(c.final().comparisons(0).verdict(), pb::NOT_TESTABLE);
+  EXPECT_EQ(c.final().comparisons(0).untestable(), "a has 1 run; a test needs 2 of each");
+  EXPECT_FALSE(c.final().comparisons(0).has_p());
+  EXPECT_EQ(c.final().verdict(), pb::NOT_TESTABLE);
+  EXPECT_EQ(VerdictName(c.final().verdict()), "not testable");
+}
+
 // Errors name the file, line and field.
 std::string ParseError(const std::string& text) {
   auto claims = ParseClaims(text, "mine.txtpb");
@@ -374,6 +512,32 @@ TEST(ParseClaims, ImpossibleComparisonsAreErrors) {
       HasSubstr("mine.txtpb:4:9: claim[1].id: claim \"x\" appears more than once"));
 }
 
+TEST(ParseClaims, NoDifferenceNeedsAMarginAndAMarginNeedsItsReference) {
+  const std::string head = std::string(kTreatments) + "claim { id: \"x\" statement: \"y\"\n";
+  const std::string same =
+      "  comparisons { comparison { first: \"a\" second: \"b\" expect: NO_DIFFERENCE } } }\n";
+  EXPECT_THAT(ParseError(head + same),
+              HasSubstr("mine.txtpb:4:53: claim[0].comparisons.comparison[0].expect: claim \"x\" "
+                        "expects NO_DIFFERENCE without a margin"));
+  EXPECT_THAT(ParseError(head + "  margin { share_of_paper: 0.1 }\n" + same),
+              HasSubstr("claim[0].comparisons.comparison[0].second: claim \"x\": its margin is a "
+                        "share of the paper's mean of \"b\""));
+  EXPECT_THAT(ParseError(head + "  margin { absolute: 1 share_of_paper: 0.1 }\n" + same),
+              HasSubstr("mine.txtpb:4:3: claim[0].margin: claim \"x\": a margin is either"));
+  EXPECT_THAT(ParseError(head + "  margin { absolute: -1 }\n" + same),
+              HasSubstr("claim[0].margin.absolute"));
+  EXPECT_THAT(ParseError(head + "  margin { share_of_paper: 0.1 reference: \"a\" }\n" + same),
+              HasSubstr("claim[0].margin.reference: claim \"x\": the claim's paper figures give "
+                        "no mean of \"a\""));
+  EXPECT_THAT(ParseError(head + "  margin { absolute: 1 } length_share { treatments: \"a\" "
+                                "segments: 60 } }\n"),
+              HasSubstr("a margin applies to comparisons only"));
+  EXPECT_THAT(ParseError("correction: CORRECTION_UNSPECIFIED\n" + head +
+                         "  margin { absolute: 1 }\n" + same),
+              HasSubstr("mine.txtpb:1:1: correction: correction must be HOLM or NONE"));
+  EXPECT_TRUE(ParseClaims(head + "  margin { absolute: 1 }\n" + same, "mine.txtpb").ok());
+}
+
 TEST(ParseClaims, ThePapersClaimsFileParsesWithEveryFinding) {
   std::ifstream file(RIBO_SOURCE_DIR "/deploy/claims/ribosomal-robots.txtpb");
   std::stringstream text;
@@ -405,7 +569,8 @@ TEST(ParseClaims, TheFutureWorkClaimsParseAndNameTheCoEvolvedController) {
 TEST(ParseClaims, TheReproductionSweepHasEveryTreatmentThePapersClaimsName) {
   std::ifstream claims_file(RIBO_SOURCE_DIR "/deploy/claims/ribosomal-robots.txtpb");
   std::ifstream sweep_file(RIBO_SOURCE_DIR "/deploy/sweeps/repro.txtpb");
-  std::stringstream claims_text, sweep_text;
+  std::stringstream claims_text;
+  std::stringstream sweep_text;
   claims_text << claims_file.rdbuf();
   sweep_text << sweep_file.rdbuf();
   auto claims = ParseClaims(claims_text.str(), "ribosomal-robots.txtpb");

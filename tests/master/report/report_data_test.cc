@@ -170,7 +170,9 @@ TEST_F(ReportDataTest, FigureScriptsCarryTheNumbers) {
   EXPECT_EQ(charts[0].name, "fig5-final-best");
   // Fig. 5: one bar a treatment at x = 1, 3, 5 (a gap between the three length groups), in the
   // block of its spacing, the motors above it; the group names above the groups.
-  EXPECT_THAT(charts[0].script, HasSubstr("$x30 << EOD\n1 4 1.41421 \"1\"\n3 8 1.41421 \"1\"\n"));
+  // The error bars are 95% CIs of the mean: t(0.975, 1) sd / sqrt(2) for two runs of sd sqrt(2).
+  EXPECT_THAT(charts[0].script, HasSubstr("$x30 << EOD\n1 4 12.7062 \"1\"\n3 8 12.7062 \"1\"\n"));
+  EXPECT_THAT(charts[0].script, HasSubstr("title 'mean and 95% CI over n = 2 runs'"));
   EXPECT_THAT(charts[0].script, HasSubstr("5 4 0 \"\"\nEOD\n"));  // No motor count.
   EXPECT_THAT(charts[0].script, HasSubstr("('on' 1, 'off' 3, 'var' 5)"));
   EXPECT_THAT(charts[0].script, HasSubstr("set label '60 segments' at 1, graph"));
@@ -185,7 +187,8 @@ TEST_F(ReportDataTest, FigureScriptsCarryTheNumbers) {
     EXPECT_TRUE(chart.script.starts_with("reset\n")) << chart.name;
   // Room for the rotated labels, the longest "off" of 3 characters.
   EXPECT_THAT(charts[0].script, HasSubstr("set bmargin 3\nset rmargin 4\n"));
-  EXPECT_THAT(charts[2].script, HasSubstr("\"on / off\" 4 1.41421 8 1.41421"));
+  EXPECT_THAT(charts[2].script, HasSubstr("\"on / off\" 4 12.7062 8 12.7062"));
+  EXPECT_THAT(charts[2].script, HasSubstr("title 'collisions on (n = 2 runs)'"));
   EXPECT_THAT(charts[3].script, HasSubstr("120 1"));
   const FigureScript robot =
       RobotScript(report.treatments(0).runs(0).best_robot(), "robot", "robot", 60, 300, 200);
@@ -294,6 +297,7 @@ TEST_F(ReportDataTest, ClaimsWithThePapersFiguresGetAChartBesideThisSweeps) {
     t->mutable_final_best()->set_sd(5.2);
     t->mutable_paper()->set_mean(24.33);
     t->mutable_paper()->set_sd(3.79);
+    t->mutable_paper()->set_n(40);
   }
   const std::vector<FigureScript> charts = ChartScripts(report);
   ASSERT_EQ(charts.size(), 6u);
@@ -305,7 +309,8 @@ TEST_F(ReportDataTest, ClaimsWithThePapersFiguresGetAChartBesideThisSweeps) {
   // Fig. 5 draws the paper's value beside the bar of the treatment the claim matched.
   EXPECT_EQ(charts[0].script.find("$paper"), std::string::npos);
   claim.mutable_treatments(0)->set_treatment("off");
-  EXPECT_THAT(ChartScripts(report)[0].script, HasSubstr("$paper << EOD\n3.38 24.33 3.79\nEOD\n"));
+  // As a 95% CI of its mean from the paper's sd and 40 runs.
+  EXPECT_THAT(ChartScripts(report)[0].script, HasSubstr("$paper << EOD\n3.38 24.33 1.2121\nEOD\n"));
 }
 
 TEST(ReportData, TheFoldingFramesMarkWhereSelfAvoidingFoldingChangedAFold) {

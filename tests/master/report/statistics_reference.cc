@@ -57,6 +57,12 @@ int main() {
   } else {
     None("tost_p");
   }
+  const ribo::SampleSummary sa = ribo::Summarize(a);
+  if (const auto half = ribo::MeanHalfWidth(sa.n, sa.sd)) {
+    Print("mean_half_width", *half);
+  } else {
+    None("mean_half_width");
+  }
   if (const auto u = ribo::MannWhitneyU(a, b)) {
     Print("mwu_u", u->u);
     Print("mwu_p", u->p);

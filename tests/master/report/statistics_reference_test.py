@@ -6,12 +6,14 @@ REFERENCE_BINARY. Needs Debian's python3-scipy (a test package).
 By design the two differ in one place: SciPy's t-tests give NaN for samples without spread,
 where the report gives nothing ("not testable"); the test checks that the binary says none
 there. SciPy has no TOST, Holm or A12: those are checked against their formulas on SciPy's t
-distribution and U statistic."""
+distribution and U statistic. Quantiles of t are SciPy's survival function inverted to the last
+bit: SciPy's own t.ppf is off by about 1e-8 at some degrees of freedom (at 39, t.sf of
+t.ppf(0.975) is 0.0250000004)."""
 import subprocess
 import sys
 
 import numpy as np
-from scipy import stats
+from scipy import optimize, stats
 
 TOLERANCE = 1e-9
 
@@ -31,6 +33,11 @@ CASES = {
     "forty runs": (list(np.round(np.linspace(10, 40, 40) ** 1.1 % 37, 6)),
                    list(np.round(np.linspace(12, 30, 40) ** 1.2 % 29, 6)), 4.0),
 }
+
+
+def t_quantile(upper, df):
+    """t with P(T >= t) = upper, by SciPy's survival function."""
+    return optimize.brentq(lambda t: stats.t.sf(t, df) - upper, -1e3, 1e3, xtol=1e-15, rtol=1e-15)
 
 
 def run(binary, a, b, margin):
@@ -82,7 +89,7 @@ def main():
             welch_df = (va + vb) ** 2 / (va ** 2 / (len(x) - 1) + vb ** 2 / (len(y) - 1))
             check(case, "welch_df", ours.get("welch_df"), welch_df)
             diff = x.mean() - y.mean()
-            half = stats.t.ppf(0.975, welch_df) * welch_se
+            half = t_quantile(0.025, welch_df) * welch_se
             check(case, "ci_low", ours.get("ci_low"), diff - half)
             check(case, "ci_high", ours.get("ci_high"), diff + half)
             check(case, "tost_p_lower", ours.get("tost_p_lower"),
@@ -95,6 +102,9 @@ def main():
         else:
             check(case, "ci_low", ours.get("ci_low"), None)
             check(case, "tost_p", ours.get("tost_p"), None)
+        # The error bars of Fig. 5 and 7: the 95% interval of a's mean.
+        check(case, "mean_half_width", ours.get("mean_half_width"),
+              t_quantile(0.025, len(a) - 1) * stats.sem(x) if len(a) > 1 else None)
         mwu = stats.mannwhitneyu(x, y, alternative="two-sided")
         check(case, "mwu_u", ours.get("mwu_u"), float(mwu.statistic))
         check(case, "mwu_p", ours.get("mwu_p"), float(mwu.pvalue))
