@@ -39,7 +39,8 @@ add_library(ribo_common_proto STATIC
 target_link_libraries(ribo_common_proto PUBLIC ribo_common ribo_proto PRIVATE ribo_warnings)
 
 # Command-line glue shared by the tools.
-add_library(ribo_common_cli STATIC cli/exit_status.cc cli/message_options.cc cli/progress_bar.cc)
+add_library(ribo_common_cli STATIC cli/exit_status.cc cli/message_options.cc cli/progress_bar.cc
+            cli/stop_signal.cc)
 target_link_libraries(ribo_common_cli PUBLIC ribo_common_proto CLI11::CLI11 PRIVATE ribo_warnings)
 
 # The protocol's framing, shared by master and worker (bytes <-> envelopes; no sockets).

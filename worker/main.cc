@@ -1,11 +1,10 @@
 // ribo-worker: evaluates ribbon robots. `--connect ENDPOINT` serves a master; `eval`, `fold`,
 // `replay` and `export` work on files and patterns given on the command line.
 #include <CLI/CLI.hpp>
-#include <atomic>
-#include <csignal>
 
 #include "common/cli/exit_status.h"
 #include "common/cli/guarded_main.h"
+#include "common/cli/stop_signal.h"
 #include "common/cli/version.h"
 #include "worker/cli/export_command.h"
 #include "worker/cli/lines_command.h"
@@ -13,9 +12,6 @@
 #include "worker/cli/serve_command.h"
 
 namespace {
-
-std::atomic<bool> stop_requested{false};
-extern "C" void RequestStop(int /*signal*/) { stop_requested = true; }
 
 int Main(int argc, char** argv) {
   CLI::App app{"ribo-worker: folds ribbon robots, simulates them in ODE and scores their walk"};
@@ -35,9 +31,11 @@ int Main(int argc, char** argv) {
   if (fold.parsed()) return fold.Run();
   if (replay.parsed()) return replay.Run();
   if (mesh.parsed()) return mesh.Run();
-  std::signal(SIGTERM, RequestStop);
-  std::signal(SIGINT, RequestStop);
-  return serve.Run(stop_requested);
+  ribo::InstallStopHandlers();
+  const int status = serve.Run(ribo::StopRequested());
+  // Stopped by a signal rather than by the master's goodbye: say which, as the master does.
+  return status == ribo::kServeStopped && ribo::StopRequested() ? ribo::StoppedExitStatus()
+                                                                : status;
 }
 
 }  // namespace

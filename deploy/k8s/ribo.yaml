@@ -37,13 +37,25 @@ kind: Job
 metadata:
   name: ribo-master
 spec:
-  backoffLimit: 20  # Each retry resumes from the checkpoints.
+  # Each retry resumes from the checkpoints. What counts is a crash or a lost node; bad input
+  # fails the Job at once, and an eviction or preemption (SIGTERM, exit 143) is not counted.
+  backoffLimit: 20
+  podFailurePolicy:
+    rules:
+      - action: FailJob  # Exit 2: a bad sweep file or option, which no retry mends.
+        onExitCodes:
+          containerName: master
+          operator: In
+          values: [2]
+      - action: Ignore  # Evicted, preempted or drained: the next pod resumes.
+        onPodConditions:
+          - type: DisruptionTarget
   template:
     metadata:
       labels:
         app: ribo-master
     spec:
-      restartPolicy: OnFailure
+      restartPolicy: Never  # Retries are new pods, which podFailurePolicy can judge.
       securityContext:
         runAsNonRoot: true
         runAsUser: 10001
@@ -52,14 +64,11 @@ spec:
       containers:
         - name: master
           image: ribo:latest
-          # The first start runs the sweep; a restarted pod resumes it.
-          command: ["/bin/sh", "-c"]
-          args:
-            - >-
-              if [ -f /out/sweep/sweep.txtpb ]; then set -- resume /out/sweep;
-              else set -- run /config/sweep.txtpb --out /out/sweep; fi;
-              exec ribo-master "$@" --bind tcp://0.0.0.0:5555 --quiet
-              --curve-secret /keys/master.key --authorized-keys /keys/authorized
+          # The first pod runs the sweep; a later one resumes it (--resume-if-exists).
+          command: ["ribo-master"]
+          args: ["run", "/config/sweep.txtpb", "--out", "/out/sweep", "--resume-if-exists",
+                 "--bind", "tcp://0.0.0.0:5555", "--quiet",
+                 "--curve-secret", "/keys/master.key", "--authorized-keys", "/keys/authorized"]
           ports:
             - name: workers
               containerPort: 5555

@@ -63,14 +63,11 @@ done
 if [[ -f "$out/summary.csv" ]]; then
   log "$out is complete (summary.csv); nothing to do"
   exit 0
-elif [[ -f "$out/sweep.txtpb" ]]; then
-  command=(resume "$out")
-  log "resuming $out (restart ${SLURM_RESTART_COUNT:-0})"
-else
-  [[ -f "$sweep" ]] || die "no sweep file $sweep"
-  command=(run "$sweep" --out "$out")
-  log "starting $sweep into $out"
 fi
+[[ -f "$sweep" ]] || die "no sweep file $sweep"
+# The first start runs the sweep; a requeued one resumes it (the master checks it is the same).
+command=(run "$sweep" --out "$out" --resume-if-exists)
+log "running $sweep into $out (restart ${SLURM_RESTART_COUNT:-0})"
 # shellcheck disable=SC2206
 master_args=(--bind "tcp://0.0.0.0:${RIBO_PORT:-*}" --curve-secret "$keys/master.key"
   --authorized-keys "$keys/worker.pub" --quiet --log-file "$out/state/master-${SLURM_JOB_ID}.log"
@@ -131,7 +128,7 @@ wait "$worker_pid" 2>/dev/null
 
 case $master_status in
   0) log "sweep done: $out/summary.csv" ;;
-  130)
+  130|143)  # Stopped by SIGINT or SIGTERM: the checkpoints are written.
     if (( requeue )); then
       log "requeueing; the next start resumes from the checkpoints"
       scontrol requeue "$SLURM_JOB_ID"

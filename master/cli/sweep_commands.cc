@@ -11,12 +11,10 @@
 #include <mutex>
 
 #include "common/cli/exit_status.h"
+#include "common/cli/stop_signal.h"
 
 namespace ribo {
 namespace {
-
-std::atomic<bool> stop_requested{false};
-extern "C" void RequestStop(int /*signal*/) { stop_requested = true; }
 
 // Log lines on stderr first clear the live progress line, which the next update redraws.
 class StderrSink : public spdlog::sinks::base_sink<std::mutex> {
@@ -67,6 +65,9 @@ SweepCommands::SweepCommands(CLI::App& app) {
 void SweepCommands::AddShared(CLI::App& command) {
   if (&command == run_) {
     command.add_option("--out", options_.dir, "Output directory (created)")->required();
+    command.add_flag("--resume-if-exists", options_.resume_if_exists,
+                     "If --out already holds this sweep, resume it (another sweep there is an "
+                     "error): one command for the first start and every restart");
   } else {
     command.add_option("dir", options_.dir, "The sweep's output directory")->required();
   }
@@ -149,12 +150,12 @@ int SweepCommands::Rescore() {
                        Error{"rescore under model settings needs a --name of its own (the "
                              "default, model, is the sweep's own model)"});
   }
-  const Result<std::optional<std::string>> written = RunRescore(rescore_options_, stop_requested);
+  const Result<std::optional<std::string>> written = RunRescore(rescore_options_, StopRequested());
   if (!written) {
     spdlog::error("{}", written.error());
     return ExitStatusOf(written.failure());
   }
-  return written->has_value() ? kExitDone : kExitStopped;
+  return written->has_value() ? kExitDone : StoppedExitStatus();
 }
 
 int SweepCommands::Run() {
@@ -176,18 +177,17 @@ int SweepCommands::Run() {
   logger->flush_on(spdlog::level::info);
   spdlog::set_default_logger(logger);
 
-  std::signal(SIGTERM, RequestStop);
-  std::signal(SIGINT, RequestStop);
+  InstallStopHandlers();
   std::signal(SIGPIPE, SIG_IGN);
   if (rescore_->parsed()) return Rescore();
   options_.cache = !no_cache_;
   if (run_->parsed()) options_.sweep_file = sweep_file_;
-  const Result<SweepEnd> end = RunSweep(options_, stop_requested);
+  const Result<SweepEnd> end = RunSweep(options_, StopRequested());
   if (!end) {
     spdlog::error("{}", end.error());
     return ExitStatusOf(end.failure());
   }
-  return *end == SweepEnd::kDone ? kExitDone : kExitStopped;
+  return *end == SweepEnd::kDone ? kExitDone : StoppedExitStatus();
 }
 
 }  // namespace ribo

@@ -545,7 +545,9 @@ FigureScript ClaimsBudgetChart(const pb::ClaimsReport& claims) {
                        std::to_string(rows) + "," + std::to_string(columns) + "\n";
   for (const std::string& panel : panels) script += panel;
   if (panels.empty())
-    script += "set label 'no claim can be checked' at graph 0.5,0.5 center\nplot NaN notitle\n";
+    script +=
+        "set yrange [0:1]\nset label 'no claim can be checked' at graph 0.5,0.5 center\nplot NaN "
+        "notitle\n";
   // One gnuplot process draws every figure: the multiplot and titles must not reach the next.
   script += "unset multiplot\nreset\n";
   return {"claims-budget",

@@ -86,6 +86,18 @@ Result<std::pair<SweepDir, std::string>> CreateOrOpen(const SweepRunOptions& opt
   if (Result<SweepPlan> check = ParseSweep(*text, *options.sweep_file); !check) {
     return check.failure();
   }
+  if (options.resume_if_exists && SweepDir::Holds(options.dir)) {
+    Result<SweepDir> dir = SweepDir::Open(options.dir);
+    if (!dir) return dir.failure();
+    Result<std::string> held = dir->SweepText();
+    if (!held) return held.failure();
+    if (Status same = SameSweep(*text, *options.sweep_file, *held, options.dir + "/sweep.txtpb");
+        !same)
+      return same.failure();
+    spdlog::info("{} holds this sweep already: resuming it", options.dir);
+    // The directory's text, byte for byte: it names the sweep on the wire.
+    return std::make_pair(std::move(dir).value(), std::move(held).value());
+  }
   Result<SweepDir> dir = SweepDir::Create(options.dir, *text);
   if (!dir) return dir.failure();
   return std::make_pair(std::move(dir).value(), std::move(text).value());

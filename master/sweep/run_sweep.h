@@ -15,6 +15,9 @@ namespace ribo {
 struct SweepRunOptions {
   std::string dir;
   std::optional<std::string> sweep_file;  // Set for `run`; unset for `resume`.
+  // `run` on a directory that already holds the same sweep resumes it (another sweep there is
+  // refused); without it, `run` refuses any directory that holds a sweep.
+  bool resume_if_exists = false;
   // `resume` only: first raise the sweep's generations to this (never lower them); finished runs
   // go on from their last generation as if the sweep had asked for this many from the start.
   std::optional<std::uint32_t> extend_generations;

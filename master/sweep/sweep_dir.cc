@@ -79,8 +79,9 @@ Result<std::string> ReadFile(const std::string& path) {
 
 Result<SweepDir> SweepDir::Create(const std::string& dir, const std::string& sweep_text) {
   std::error_code error;
-  if (fs::exists(dir + "/sweep.txtpb")) {
-    return Error{dir + ": already holds a sweep; use `ribo-master resume " + dir + "`"};
+  if (Holds(dir)) {
+    return Error{dir + ": already holds a sweep; use `ribo-master resume " + dir +
+                 "`, or `run --resume-if-exists`"};
   }
   fs::create_directories(dir + "/state", error);
   if (error) return Failure(dir + ": cannot create: " + error.message());
@@ -92,9 +93,10 @@ Result<SweepDir> SweepDir::Create(const std::string& dir, const std::string& swe
   return SweepDir(dir);
 }
 
+bool SweepDir::Holds(const std::string& dir) { return fs::exists(dir + "/sweep.txtpb"); }
+
 Result<SweepDir> SweepDir::Open(const std::string& dir) {
-  if (!fs::exists(dir + "/sweep.txtpb"))
-    return Error{dir + ": not a sweep directory (no sweep.txtpb)"};
+  if (!Holds(dir)) return Error{dir + ": not a sweep directory (no sweep.txtpb)"};
   return SweepDir(dir);
 }
 

@@ -34,6 +34,8 @@ class SweepDir {
   static Result<SweepDir> Create(const std::string& dir, const std::string& sweep_text);
   // Opens an existing sweep directory.
   static Result<SweepDir> Open(const std::string& dir);
+  // Whether dir holds a sweep (its sweep.txtpb).
+  static bool Holds(const std::string& dir);
 
   const std::string& path() const { return dir_; }
   Result<std::string> SweepText() const;

@@ -2,6 +2,7 @@
 #include "master/sweep/sweep_plan.h"
 
 #include <google/protobuf/text_format.h>
+#include <google/protobuf/util/message_differencer.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -52,6 +53,25 @@ class Locator {
 };
 
 }  // namespace
+
+Status SameSweep(std::string_view text, std::string_view source, std::string_view held,
+                 std::string_view held_source) {
+  pb::Sweep wanted;
+  pb::Sweep found;
+  TextFormat::ParseInfoTree tree;
+  if (Status parsed = ParseTextWithLocations(text, source, &wanted, &tree); !parsed)
+    return parsed.failure();
+  if (Status parsed = ParseTextWithLocations(held, held_source, &found, &tree); !parsed)
+    return parsed.failure();
+  std::string differences;
+  google::protobuf::util::MessageDifferencer differencer;
+  differencer.ReportDifferencesToString(&differences);
+  if (differencer.Compare(found, wanted)) return Status::Ok();
+  for (char& c : differences) c = c == '\n' ? ';' : c;
+  if (differences.size() > 400) differences = differences.substr(0, 400) + " ...";
+  return Error{std::string(held_source) + " is another sweep than " + std::string(source) + " (" +
+               differences + "); resume it with `ribo-master resume`, or give another --out"};
+}
 
 Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source) {
   pb::Sweep sweep;

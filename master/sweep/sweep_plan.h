@@ -46,6 +46,11 @@ struct SweepPlan {
 // Parses and checks a sweep in protobuf text format; `source` names it in errors.
 Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source);
 
+// Ok when two sweep files state the same sweep, comments and layout aside; otherwise an error
+// naming `held_source` and the fields that differ. For `ribo-master run --resume-if-exists`.
+Status SameSweep(std::string_view text, std::string_view source, std::string_view held,
+                 std::string_view held_source);
+
 // The sweep file's text with its top-level `generations` set to `generations`: the value on
 // the field's line replaced, every other byte (comments included) kept; appended where the file
 // leaves the field at its default. For extending a sweep (`ribo-master resume --generations`).

@@ -60,9 +60,7 @@ class Kubernetes(unittest.TestCase):
         worker = cls.by_kind["Deployment"]["spec"]["template"]
         cls.worker_pod = worker
         cls.worker = worker["spec"]["containers"][0]
-        # The master's shell line: the ribo-master arguments after `exec ribo-master "$@"`.
-        script = " ".join(cls.master["args"])
-        cls.master_tokens = shlex.split(script.replace(";", " ; "))
+        cls.master_tokens = cls.master["args"]
         cls.worker_tokens = cls.worker["args"]
 
     def test_every_kind_is_there(self):
@@ -72,11 +70,24 @@ class Kubernetes(unittest.TestCase):
     def test_both_run_the_same_image(self):
         self.assertEqual(self.master["image"], self.worker["image"])
 
-    def test_master_flags_are_accepted_by_run_and_resume(self):
+    def test_master_runs_or_resumes_with_flags_run_accepts(self):
+        self.assertEqual(self.master["command"], ["ribo-master"])
+        self.assertEqual(self.master_tokens[0], "run")
         used = flags(self.master_tokens)
         self.assertIn("--bind", used)
-        self.assertLessEqual(used - {"--out"}, MASTER_RESUME)
+        self.assertIn("--resume-if-exists", used)
         self.assertLessEqual(used, MASTER_RUN)
+
+    def test_job_fails_at_once_on_bad_input_and_ignores_evictions(self):
+        job = self.by_kind["Job"]["spec"]
+        self.assertEqual(self.job_pod["spec"]["restartPolicy"], "Never")
+        rules = job["podFailurePolicy"]["rules"]
+        fail = [r for r in rules if r["action"] == "FailJob"]
+        self.assertEqual(len(fail), 1)
+        self.assertEqual(fail[0]["onExitCodes"],
+                         {"containerName": self.master["name"], "operator": "In", "values": [2]})
+        ignore = [r for r in rules if r["action"] == "Ignore"]
+        self.assertEqual(ignore[0]["onPodConditions"], [{"type": "DisruptionTarget"}])
 
     def test_worker_flags_are_accepted(self):
         self.assertEqual(self.worker["command"], ["ribo-worker"])
@@ -110,8 +121,6 @@ class Kubernetes(unittest.TestCase):
         volume, _ = self.file_in(mounts, value_of(self.master_tokens, "--out"))
         self.assertEqual(volume["persistentVolumeClaim"]["claimName"],
                          self.by_kind["PersistentVolumeClaim"]["metadata"]["name"])
-        resume_dir = self.master_tokens[self.master_tokens.index("resume") + 1]
-        self.assertEqual(resume_dir, value_of(self.master_tokens, "--out"))
         sweep = self.master_tokens[self.master_tokens.index("run") + 1]
         volume, key = self.file_in(mounts, sweep)
         self.assertEqual(volume["configMap"]["name"],

@@ -174,7 +174,9 @@ scontrol update JobId="$job" StartTime=now
 wait_job "$job"
 same_as_reference "$out"
 [[ "$(job_field "$job" Restarts)" == 1 ]] || fail "job $job did not restart"
-grep -q "resuming $out (restart 1)" "$T/failures.out" || fail "the requeued job did not resume"
+grep -q "into $out (restart 1)" "$T/failures.out" || fail "the requeued job did not start again"
+grep -q "holds this sweep already: resuming it" "$out"/state/master-*.log ||
+  fail "the requeued job's master did not resume"
 say "2. worker step $step cancelled, job requeued: same files ($(( SECONDS - start )) s)"
 
 # 3. Two sweeps as a job array.

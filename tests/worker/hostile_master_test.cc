@@ -2,7 +2,7 @@
 // than the credit, jobs no experiment would ask for, and SIGTERM in the middle of a long
 // evaluation. The worker never crashes, answers what it can, and ends within a second.
 #include <gtest/gtest.h>
-#include <signal.h>
+#include <csignal>
 
 #include <algorithm>
 #include <chrono>
@@ -129,7 +129,7 @@ TEST(HostileMaster, TheWorkerSurvivesGarbageOversizedFramesAndImpossibleJobs) {
   EXPECT_NE(log.find("beyond this worker's credit"), std::string::npos) << log;
   EXPECT_EQ(log.find(std::string(300, 'r')), std::string::npos) << "the fault reason is bounded";
   worker.Kill(SIGTERM);
-  EXPECT_EQ(worker.Wait(seconds(5)), 0);
+  EXPECT_EQ(worker.Wait(seconds(5)), 143);  // Stopped by SIGTERM.
 }
 
 TEST(HostileMaster, SigtermEndsTheWorkerWithinASecondEvenMidEvaluation) {
@@ -143,7 +143,7 @@ TEST(HostileMaster, SigtermEndsTheWorkerWithinASecondEvenMidEvaluation) {
   std::this_thread::sleep_for(milliseconds(500));
   const auto signalled = std::chrono::steady_clock::now();
   worker.Kill(SIGTERM);
-  EXPECT_EQ(worker.Wait(seconds(5)), 0) << testing::ReadWholeFile(dir.path() + "/log");
+  EXPECT_EQ(worker.Wait(seconds(5)), 143) << testing::ReadWholeFile(dir.path() + "/log");
   EXPECT_LT(std::chrono::steady_clock::now() - signalled, seconds(1));
 }
 

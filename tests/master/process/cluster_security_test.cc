@@ -3,7 +3,7 @@
 // only unless told otherwise. Bad key files are one-line errors naming the file.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <signal.h>
+#include <csignal>
 #include <sys/stat.h>
 
 #include <filesystem>
@@ -125,7 +125,7 @@ TEST_F(ClusterSecurityTest, LocalWorkersServeAMasterWithKeysAndResume) {
     ASSERT_TRUE(WaitFor([&] { return testing::Checkpoints(out) >= 1; }, seconds(60)))
         << ReadWholeFile(Log("first"));
     master.Kill(SIGTERM);
-    EXPECT_EQ(master.Wait(seconds(20)), 130) << ReadWholeFile(Log("first"));
+    EXPECT_EQ(master.Wait(seconds(20)), 143) << ReadWholeFile(Log("first"));
   }
   std::vector<std::string> argv = {kMaster, "resume", out, "--quiet", "--local-workers", "2"};
   argv.insert(argv.end(), keys.begin(), keys.end());
@@ -152,7 +152,7 @@ TEST_F(ClusterSecurityTest, WithoutKeysOnlyLoopbackUnlessInsecureBindIsGiven) {
   EXPECT_THAT(Endpoint(out), HasSubstr("tcp://0.0.0.0:"));
   EXPECT_THAT(ReadWholeFile(Log("insecure")), HasSubstr("without keys (--insecure-bind)"));
   master.Kill(SIGTERM);
-  EXPECT_EQ(master.Wait(seconds(10)), 130);
+  EXPECT_EQ(master.Wait(seconds(10)), 143);
   // A resume listens where the last master did, so the same rule applies to it.
   const auto resumed = RunProcess({kMaster, "resume", out, "--quiet", "--local-workers", "0"});
   EXPECT_EQ(resumed.exit_code, 2);

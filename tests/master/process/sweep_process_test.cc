@@ -3,7 +3,7 @@
 // refusals and garbage on the sockets.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <signal.h>
+#include <csignal>
 
 #include <filesystem>
 #include <map>
@@ -50,7 +50,7 @@ class SweepProcessTest : public ::testing::Test {
 };
 
 TEST_F(SweepProcessTest, OneTwoAndFourLocalWorkersWriteTheSameFilesAsTheReference) {
-  const auto reference = ReferenceFiles();
+  const auto& reference = ReferenceFiles();
   ASSERT_EQ(reference.count("summary.csv"), 1u);
   ASSERT_EQ(reference.count("runs/a/run-01.csv"), 1u);
   EXPECT_EQ(std::count(reference.at("runs/a/run-01.csv").begin(),
@@ -184,7 +184,51 @@ TEST_F(SweepProcessTest, ASecondMasterOnTheSameDirectoryIsRefused) {
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_THAT(again.err, HasSubstr("already holds a sweep"));
   master.Kill(SIGTERM);
-  EXPECT_EQ(master.Wait(seconds(10)), 130);  // Stopped, resumable.
+  EXPECT_EQ(master.Wait(seconds(10)), 143);  // Stopped, resumable.
+}
+
+// Kubernetes and Slurm read 128 + the signal's number; one command serves the first start and
+// every restart.
+TEST_F(SweepProcessTest, TheExitStatusNamesTheStopSignalAndRunResumesWhatItFinds) {
+  const std::string out = Out("restarted");
+  const std::vector<std::string> run = {kMaster,
+                                        "run",
+                                        sweep_file_,
+                                        "--out",
+                                        out,
+                                        "--quiet",
+                                        "--resume-if-exists",
+                                        "--bind",
+                                        "tcp://127.0.0.1:*"};
+  ChildProcess interrupted(run, Log("interrupted"));  // No workers: it waits.
+  ASSERT_TRUE(WaitFor([&] { return fs::exists(out + "/endpoint"); }, seconds(20)));
+  interrupted.Kill(SIGINT);
+  EXPECT_EQ(interrupted.Wait(seconds(10)), 130);
+
+  ChildProcess worker({kWorker, "--connect", "tcp://127.0.0.1:1"}, Log("lonely-worker"));
+  ASSERT_TRUE(WaitFor([&] { return !ReadWholeFile(Log("lonely-worker")).empty(); }, seconds(10)));
+  worker.Kill(SIGTERM);
+  EXPECT_EQ(worker.Wait(seconds(10)), 143);
+
+  // The same sweep again, comments and layout aside: resumed to the reference's files.
+  const std::string reformatted =
+      dir_.Write("reformatted.txtpb", std::string("# again\n") + kSweep);
+  const auto resumed = RunProcess({kMaster, "run", reformatted, "--out", out, "--quiet",
+                                   "--resume-if-exists", "--local-workers", "2"},
+                                  seconds(240));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(ResultFiles(out), ReferenceFiles());
+  EXPECT_EQ(ReadWholeFile(out + "/sweep.txtpb"), kSweep);  // The directory's own text is kept.
+
+  // Another sweep in the directory is refused, naming what differs.
+  std::string other_text = kSweep;
+  other_text.replace(other_text.find("base_seed: 3"), 12, "base_seed: 4");
+  const std::string other = dir_.Write("other.txtpb", other_text);
+  const auto refused =
+      RunProcess({kMaster, "run", other, "--out", out, "--quiet", "--resume-if-exists"});
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_THAT(refused.err, HasSubstr("is another sweep than " + other));
+  EXPECT_THAT(refused.err, HasSubstr("base_seed"));
 }
 
 // Bad input of any kind exits 2 with one line saying what and where, whoever parses it.
@@ -252,7 +296,8 @@ class ScriptedMaster {
     while (std::chrono::steady_clock::now() < until) {
       zmq::poll(&item, 1, milliseconds(50));
       if (!(item.revents & ZMQ_POLLIN)) continue;
-      zmq::message_t peer, body;
+      zmq::message_t peer;
+      zmq::message_t body;
       (void)socket_.recv(peer);
       (void)socket_.recv(body);
       Result<pb::Envelope> envelope = DecodeEnvelope(body.to_string_view());

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <utility>
 
 #include "common/cppn/network.h"
 #include "common/proto/convert.h"
@@ -237,7 +238,9 @@ std::vector<double> Heights(const std::string& script, const std::string& name) 
   std::string line;
   std::getline(lines, line);
   while (std::getline(lines, line)) {
-    double x = 0, y = 0, h = 0;
+    double x = 0;
+    double y = 0;
+    double h = 0;
     if (std::istringstream(line) >> x >> y >> h) z.push_back(h);
   }
   return z;
@@ -376,7 +379,7 @@ treatment { name: "novel" neat { search: NOVELTY graded_rejection: true } }
 // A run of a search mode: its records with the archive's figures, and for MAP-Elites its grid.
 pb::RunCheckpoint SearchCheckpoint(std::uint32_t run, std::vector<double> best,
                                    const std::vector<std::pair<std::uint32_t, double>>& elites) {
-  pb::RunCheckpoint c = Checkpoint(run, best, 60);
+  pb::RunCheckpoint c = Checkpoint(run, std::move(best), 60);
   for (int g = 0; g < c.generations_size(); ++g) {
     c.mutable_generations(g)->set_archive_size(static_cast<std::uint32_t>(elites.size() + g));
     c.mutable_generations(g)->set_coverage(0.1 * (g + 1));
