@@ -31,6 +31,12 @@ find_package(CLI11 CONFIG REQUIRED)
 if(NOT RIBO_SANITIZE AND RIBO_BUILD_MASTER)
   pkg_check_modules(TCMALLOC REQUIRED IMPORTED_TARGET libtcmalloc_minimal)
 endif()
+# The master's metrics and health over HTTP (common/ops/status_server.h): prometheus-cpp's
+# registry and text format, served by civetweb, the server prometheus-cpp itself embeds.
+if(RIBO_BUILD_MASTER)
+  find_package(prometheus-cpp CONFIG REQUIRED)
+  find_package(civetweb CONFIG REQUIRED)
+endif()
 
 # Warnings and sanitizers are attached per target through this interface library.
 add_library(ribo_warnings INTERFACE)
@@ -108,6 +114,7 @@ for a master here or elsewhere. Sweep files are in /usr/share/ribo/sweeps.")
   if(TARGET PkgConfig::TCMALLOC)
     list(APPEND ribo_deb_depends "libtcmalloc-minimal4 (>= 2.10)")
   endif()
+  list(APPEND ribo_deb_depends "libprometheus-cpp-core1.0 (>= 1.0.1)" "libcivetweb1 (>= 1.15)")
   # `ribo-master report` draws its figures with gnuplot; workers do without.
   set(CPACK_DEBIAN_PACKAGE_RECOMMENDS gnuplot-nox)
 else()

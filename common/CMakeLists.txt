@@ -50,3 +50,10 @@ target_link_libraries(ribo_envelope PUBLIC ribo_common ribo_proto PRIVATE ribo_w
 # CURVE key files, key pairs and allow-lists (over libzmq's Z85 and CURVE functions).
 add_library(ribo_curve STATIC net/curve_keys.cc)
 target_link_libraries(ribo_curve PUBLIC ribo_common PRIVATE cppzmq ribo_warnings)
+
+# Metrics and health over HTTP, for the master (a worker-only build has no prometheus-cpp).
+if(RIBO_BUILD_MASTER)
+  add_library(ribo_status_server STATIC ops/status_server.cc)
+  target_link_libraries(ribo_status_server PUBLIC ribo_common prometheus-cpp::core
+                        PRIVATE civetweb::civetweb-cpp ribo_warnings)
+endif()

@@ -55,10 +55,11 @@ add_library(ribo_sweep STATIC
   sweep/progress_line.cc
   sweep/run_rescore.cc
   sweep/run_sweep.cc
+  sweep/sweep_metrics.cc
   sweep/worker_service.cc
   sweep/sweep_dir.cc)
 target_link_libraries(ribo_sweep PUBLIC ribo_sweep_core ribo_dispatcher_core ribo_envelope ribo_curve
-  cppzmq spdlog::spdlog
+  ribo_status_server cppzmq spdlog::spdlog
   PRIVATE ribo_beside_executable ribo_warnings)
 
 # The report of a sweep: its numbers (pure), figures as gnuplot scripts (pure), the page (pure),

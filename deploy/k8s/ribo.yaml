@@ -54,6 +54,9 @@ spec:
     metadata:
       labels:
         app: ribo-master
+      annotations:  # For a Prometheus that discovers pods by these (a common convention).
+        prometheus.io/scrape: "true"
+        prometheus.io/port: "9464"
     spec:
       restartPolicy: Never  # Retries are new pods, which podFailurePolicy can judge.
       securityContext:
@@ -68,10 +71,24 @@ spec:
           command: ["ribo-master"]
           args: ["run", "/config/sweep.txtpb", "--out", "/out/sweep", "--resume-if-exists",
                  "--bind", "tcp://0.0.0.0:5555", "--quiet",
-                 "--curve-secret", "/keys/master.key", "--authorized-keys", "/keys/authorized"]
+                 "--curve-secret", "/keys/master.key", "--authorized-keys", "/keys/authorized",
+                 "--metrics-bind", "0.0.0.0:9464"]
           ports:
             - name: workers
               containerPort: 5555
+            - name: metrics  # Prometheus metrics, /healthz and /readyz.
+              containerPort: 9464
+          # Ready once the sweep is loaded and listening; restarted (a new pod, which resumes)
+          # when its loop has not turned for 60 s (--health-stale-s) or it does not answer.
+          readinessProbe:
+            httpGet: { path: /readyz, port: metrics }
+            periodSeconds: 5
+          livenessProbe:
+            httpGet: { path: /healthz, port: metrics }
+            initialDelaySeconds: 30
+            periodSeconds: 20
+            timeoutSeconds: 5
+            failureThreshold: 3
           resources:
             requests:
               cpu: "1"
@@ -113,6 +130,9 @@ spec:
     - name: workers
       port: 5555
       targetPort: workers
+    - name: metrics
+      port: 9464
+      targetPort: metrics
 ---
 apiVersion: apps/v1
 kind: Deployment

@@ -72,6 +72,16 @@ void SweepCommands::AddShared(CLI::App& command) {
     command.add_option("dir", options_.dir, "The sweep's output directory")->required();
   }
   AddWorkerOptions(command);
+  command
+      .add_option("--metrics-bind", options_.metrics_bind,
+                  "Serve Prometheus metrics (/metrics), /healthz and /readyz over HTTP at "
+                  "HOST:PORT (port 0: any); loopback only without keys, as --bind")
+      ->type_name("HOST:PORT");
+  command
+      .add_option("--health-stale-s", options_.health_stale_s,
+                  "/healthz fails once the master's loop has not turned for this long")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 86400.0));
   command.add_option("--max-active-runs", options_.max_active_runs, "Runs in progress at once")
       ->capture_default_str()
       ->check(CLI::Range(1U, 100000U));

@@ -8,10 +8,13 @@
 #include <thread>
 #include <zmq.hpp>
 
+#include "common/ops/status_server.h"
 #include "master/cluster/dispatcher.h"
+#include "master/cluster/endpoint_policy.h"
 #include "master/sweep/progress_line.h"
 #include "master/sweep/sweep_core.h"
 #include "master/sweep/sweep_dir.h"
+#include "master/sweep/sweep_metrics.h"
 #include "master/sweep/sweep_plan.h"
 #include "master/sweep/worker_service.h"
 
@@ -61,6 +64,12 @@ void LogGeneration(const SweepPlan& plan, const CompletedGeneration& done) {
       r.species(), 100 * r.fold_collision_share(), r.best_hidden_nodes(), r.best_connections(),
       r.best_segments(), done.cache_hits, done.cache_lookups, done.compute_seconds);
 }
+
+// What --metrics-bind serves: the sweep's metrics and the server.
+struct Observed {
+  SweepMetrics metrics;
+  std::unique_ptr<StatusServer> server;
+};
 
 // The sweep directory (created for `run`, opened for `resume`), locked, with its plan and the
 // checkpoints of what was done before.
@@ -160,9 +169,55 @@ std::string WaitNote(const VerificationWait& wait) {
          std::to_string(wait.more_workers) + " more workers";
 }
 
+// The metrics server asked for, started before the sweep loads (so /readyz can say it is
+// loading), or nothing. Where it may listen is decided as for --bind.
+Result<std::unique_ptr<Observed>> Observe(const SweepRunOptions& options,
+                                          const Listening& listening) {
+  if (options.metrics_bind.empty()) return std::unique_ptr<Observed>();
+  const std::string as_endpoint = "tcp://" + options.metrics_bind;
+  if (const std::string refusal =
+          BindRefusal(as_endpoint, listening.curve.has_value(), options.insecure_bind);
+      !refusal.empty()) {
+    return Error{"--metrics-bind " + options.metrics_bind + ": " + refusal};
+  }
+  auto observed = std::make_unique<Observed>();
+  const auto stale = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(options.health_stale_s));
+  Result<std::unique_ptr<StatusServer>> server =
+      StatusServer::Start(options.metrics_bind, observed->metrics.registry(), stale);
+  if (!server) return server.failure();
+  observed->server = std::move(server).value();
+  spdlog::info("metrics on {}/metrics, health on /healthz and /readyz", observed->server->url());
+  return observed;
+}
+
+// Each treatment's best fitness so far, kept from the generations written.
+class BestByTreatment {
+ public:
+  BestByTreatment(const SweepPlan& plan,
+                  const std::map<std::uint32_t, pb::RunCheckpoint>& checkpoints)
+      : plan_(plan) {
+    for (const auto& [run, checkpoint] : checkpoints) {
+      if (!checkpoint.generations().empty()) See(run, checkpoint.best_fitness());
+    }
+  }
+  void See(std::uint32_t run, double fitness) {
+    const std::string& name = plan_.treatments[plan_.runs[run].treatment].name;
+    const auto [it, added] = best_.emplace(name, fitness);
+    if (!added) it->second = std::max(it->second, fitness);
+  }
+  std::vector<std::pair<std::string, double>> Values() const {
+    return {best_.begin(), best_.end()};
+  }
+
+ private:
+  const SweepPlan& plan_;
+  std::map<std::string, double> best_;
+};
+
 // Results in, jobs out, generations written, until the sweep is done, stopped, or fails.
 Status Drive(SweepCore& core, WorkerService& service, const OpenedSweep& sweep, bool quiet,
-             const std::atomic<bool>& stop) {
+             const std::atomic<bool>& stop, Observed* observed, BestByTreatment& best) {
   Dispatcher& dispatcher = service.dispatcher();
   CoreSource source(core);
   ProgressLine progress(!quiet);
@@ -183,10 +238,16 @@ Status Drive(SweepCore& core, WorkerService& service, const OpenedSweep& sweep, 
         return written;
       }
       LogGeneration(sweep.plan, done);
+      best.See(done.run, done.checkpoint->best_fitness());
     }
     service.Reap();
     progress.Update(core.Progress(), dispatcher.workers(),
                     WaitNote(dispatcher.verification_wait()));
+    if (observed) {
+      observed->metrics.Update({core.Progress(), dispatcher.counters(), dispatcher.workers(),
+                                dispatcher.jobs_in_flight(), best.Values()});
+      observed->server->Turned();
+    }
   }
   progress.Finish();
   const DispatcherCounters& c = dispatcher.counters();
@@ -223,6 +284,8 @@ Result<SweepEnd> RunSweep(const SweepRunOptions& options, const std::atomic<bool
   if (Status enough = CheckVerificationWorkers(options); !enough) return enough.failure();
   Result<Listening> listening = CheckListening(options);
   if (!listening) return listening.failure();
+  Result<std::unique_ptr<Observed>> observed = Observe(options, *listening);
+  if (!observed) return observed.failure();
   Result<OpenedSweep> sweep = OpenSweep(options);
   if (!sweep) return sweep.failure();
   SweepOptions sweep_options;
@@ -234,6 +297,7 @@ Result<SweepEnd> RunSweep(const SweepRunOptions& options, const std::atomic<bool
   Result<SweepCore> core = SweepCore::Create(sweep->plan, sweep->checkpoints, sweep_options);
   if (!core) return Failure(core.error());
   const std::size_t resumed = sweep->checkpoints.size();
+  BestByTreatment best(sweep->plan, sweep->checkpoints);
   sweep->checkpoints.clear();  // The core holds what it needs.
 
   std::string previous_endpoint;
@@ -260,7 +324,9 @@ Result<SweepEnd> RunSweep(const SweepRunOptions& options, const std::atomic<bool
     return started.failure();
   }
 
-  if (Status driven = Drive(*core, **service, *sweep, options.quiet, stop); !driven) {
+  if (*observed) (*observed)->server->SetReady(true);
+  if (Status driven = Drive(*core, **service, *sweep, options.quiet, stop, observed->get(), best);
+      !driven) {
     return driven.failure();
   }
   if (!core->Done()) {

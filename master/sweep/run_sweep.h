@@ -25,6 +25,10 @@ struct SweepRunOptions {
   int local_workers = -1;     // -1: one per core without --bind, none with it.
   std::string worker_binary;  // Empty: DefaultWorkerBinary().
   bool quiet = false;
+  // Serve metrics, /healthz and /readyz over HTTP here (HOST:PORT); empty: none. Loopback only
+  // unless the sweep has CURVE keys or insecure_bind, as for `bind`.
+  std::string metrics_bind;
+  double health_stale_s = 60.0;  // /healthz fails once the loop has not turned for this long.
   double heartbeat_interval_s = 1.0;
   double job_deadline_s = 120.0;
   double backup_after = 2.0;  // Median job times before an idle worker backs up a job; 0: never.

@@ -33,6 +33,11 @@ add_test(NAME containers
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/container_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(containers PROPERTIES LABELS "multiprocess;container" TIMEOUT 2400
   RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+# The master's metrics scraped by a real Prometheus server, promtool's check, and /healthz
+# against kill -STOP (loopback only).
+add_test(NAME metrics_prometheus
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/metrics_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(metrics_prometheus PROPERTIES LABELS multiprocess TIMEOUT 300)
 # Network faults between a master and two workers in network namespaces (root; skipped without).
 add_test(NAME netns_faults
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh ${PROJECT_BINARY_DIR})

@@ -245,6 +245,9 @@ for d in docs:
     spec = d["spec"]["template"]["spec"] if d["kind"] == "Deployment" else d.get("spec", {})
     for c in spec.get("containers", []):
         c["image"] = image
+        # podman 4 runs HTTP probes as commands inside the image, which has no curl.
+        c.pop("livenessProbe", None)
+        c.pop("readinessProbe", None)
     for v in spec.get("volumes", []):
         if "secret" not in v:
             continue

@@ -78,6 +78,20 @@ class Kubernetes(unittest.TestCase):
         self.assertIn("--resume-if-exists", used)
         self.assertLessEqual(used, MASTER_RUN)
 
+    def test_probes_and_metrics_are_on_the_metrics_port(self):
+        ports = {p["name"]: p["containerPort"] for p in self.master["ports"]}
+        self.assertEqual(value_of(self.master_tokens, "--metrics-bind"),
+                         "0.0.0.0:%d" % ports["metrics"])
+        self.assertIn("--curve-secret", self.master_tokens)  # Else only loopback is allowed.
+        self.assertEqual(self.master["livenessProbe"]["httpGet"],
+                         {"path": "/healthz", "port": "metrics"})
+        self.assertEqual(self.master["readinessProbe"]["httpGet"],
+                         {"path": "/readyz", "port": "metrics"})
+        annotations = self.job_pod["metadata"]["annotations"]
+        self.assertEqual(int(annotations["prometheus.io/port"]), ports["metrics"])
+        service_ports = {p["name"]: p for p in self.by_kind["Service"]["spec"]["ports"]}
+        self.assertEqual(service_ports["metrics"]["targetPort"], "metrics")
+
     def test_job_fails_at_once_on_bad_input_and_ignores_evictions(self):
         job = self.by_kind["Job"]["spec"]
         self.assertEqual(self.job_pod["spec"]["restartPolicy"], "Never")

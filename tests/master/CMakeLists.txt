@@ -31,6 +31,9 @@ ribo_add_test(dispatcher_test LABEL integration
 ribo_add_test(cluster_policy_test LABEL unit
   SOURCES cluster/cluster_policy_test.cc
   LIBS ribo_sweep)
+ribo_add_test(sweep_metrics_test LABEL unit
+  SOURCES sweep/sweep_metrics_test.cc
+  LIBS ribo_sweep)
 
 # report/: the statistics, the report's data and the claims.
 # The statistics against SciPy (Debian's python3-scipy) on fixed samples.
