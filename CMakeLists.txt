@@ -116,7 +116,8 @@ for a master here or elsewhere. Sweep files are in /usr/share/ribo/sweeps.")
   endif()
   list(APPEND ribo_deb_depends "libprometheus-cpp-core1.0 (>= 1.0.1)" "libcivetweb1 (>= 1.15)")
   # `ribo-master report` draws its figures with gnuplot; workers do without.
-  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS gnuplot-nox)
+  # `ribo-master report --videos` and `ribo-worker replay --video` encode with ffmpeg.
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, ffmpeg")
 else()
   set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "ribo-worker alone (built with RIBO_BUILD_MASTER=OFF), for
 cluster nodes: it evaluates robots in the Open Dynamics Engine for a ribo-master.")

@@ -97,6 +97,11 @@ bool SweepDir::Holds(const std::string& dir) { return fs::exists(dir + "/sweep.t
 
 Result<SweepDir> SweepDir::Open(const std::string& dir) {
   if (!Holds(dir)) return Error{dir + ": not a sweep directory (no sweep.txtpb)"};
+  // A sweep file alone (copied there, say) is not a sweep's output: `run` makes state/ with it.
+  if (!fs::is_directory(dir + "/state")) {
+    return Error{dir + ": not a sweep's output directory (a sweep.txtpb but no state/); " +
+                 "`ribo-master run FILE --out DIR` starts a sweep"};
+  }
   return SweepDir(dir);
 }
 

@@ -96,6 +96,7 @@ for soname in "${!path_of[@]}"; do
     fail "${linked_by[$soname]} links $soname of $owner, which Depends does not name: $depends"
 done
 [[ "$(dpkg-deb -f "$deb" Recommends)" == *gnuplot-nox* ]] || fail "gnuplot-nox is not recommended"
+[[ "$(dpkg-deb -f "$deb" Recommends)" == *ffmpeg* ]] || fail "ffmpeg (for the videos) is not recommended"
 version=$(dpkg-deb -f "$deb" Version)
 "$bin/ribo-worker" --version >"$T/version.log" 2>&1 || fail "ribo-worker --version failed"
 [[ "$(cat "$T/version.log")" == "ribo-worker $version (protocol "* ]] ||

@@ -3,8 +3,8 @@
 // refusals and garbage on the sockets.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <csignal>
 
+#include <csignal>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -238,6 +238,7 @@ TEST_F(SweepProcessTest, BadInputExitsTwoWithOneLine) {
       {kMaster, "run", dir_.path() + "/missing.txtpb", "--out", Out("missing")},  // CLI11's.
       {kMaster, "run", bad_sweep, "--out", Out("bad")},                           // The parser's.
       {kMaster, "resume", Out("never-made")},                                     // The directory.
+      {kMaster, "resume", fs::path(sweep_file_).parent_path().string()},  // A sweep file alone.
       {kMaster, "run", sweep_file_, "--out", Out("flag"), "--max-active-runs", "0"},
       {kMaster, "report", Out("never-made")},
       {kMaster, "xor", "--population-size", "0"},
