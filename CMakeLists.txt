@@ -31,12 +31,10 @@ find_package(CLI11 CONFIG REQUIRED)
 if(NOT RIBO_SANITIZE AND RIBO_BUILD_MASTER)
   pkg_check_modules(TCMALLOC REQUIRED IMPORTED_TARGET libtcmalloc_minimal)
 endif()
-# The master's metrics and health over HTTP (common/ops/status_server.h): prometheus-cpp's
-# registry and text format, served by civetweb, the server prometheus-cpp itself embeds.
-if(RIBO_BUILD_MASTER)
-  find_package(prometheus-cpp CONFIG REQUIRED)
-  find_package(civetweb CONFIG REQUIRED)
-endif()
+# Metrics and health over HTTP (common/ops/status_server.h): prometheus-cpp's registry and
+# text format, served by civetweb, the server prometheus-cpp itself embeds.
+find_package(prometheus-cpp CONFIG REQUIRED)
+find_package(civetweb CONFIG REQUIRED)
 
 # Warnings and sanitizers are attached per target through this interface library.
 add_library(ribo_warnings INTERFACE)
@@ -105,7 +103,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(ribo_deb_depends "libc6 (>= 2.35)" "libstdc++6 (>= 12)" "libgcc-s1 (>= 3.0)"
   "libzmq5 (>= 4.2.0)" "libprotobuf32 (>= 3.21.12)" "libspdlog1.10" "libfmt9 (>= 9.1.0+ds1)"
-  "libode8 (>= 2:0.16.2)")
+  "libode8 (>= 2:0.16.2)" "libprometheus-cpp-core1.0 (>= 1.0.1)" "libcivetweb1 (>= 1.15)")
 # The description's lines go under the summary, which cpack puts first.
 if(RIBO_BUILD_MASTER)
   set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "ribo-master runs sweeps of CPPN-NEAT over ribbon robots and
@@ -114,7 +112,6 @@ for a master here or elsewhere. Sweep files are in /usr/share/ribo/sweeps.")
   if(TARGET PkgConfig::TCMALLOC)
     list(APPEND ribo_deb_depends "libtcmalloc-minimal4 (>= 2.10)")
   endif()
-  list(APPEND ribo_deb_depends "libprometheus-cpp-core1.0 (>= 1.0.1)" "libcivetweb1 (>= 1.15)")
   # `ribo-master report` draws its figures with gnuplot; workers do without.
   # `ribo-master report --videos` and `ribo-worker replay --video` encode with ffmpeg.
   set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, ffmpeg")

@@ -47,13 +47,15 @@ target_link_libraries(ribo_common_cli PUBLIC ribo_common_proto CLI11::CLI11 PRIV
 add_library(ribo_envelope STATIC net/envelope.cc)
 target_link_libraries(ribo_envelope PUBLIC ribo_common ribo_proto PRIVATE ribo_warnings)
 
+# Which endpoints a program may listen on without keys (the master's --bind, --metrics-bind).
+add_library(ribo_endpoint_policy STATIC net/endpoint_policy.cc)
+target_link_libraries(ribo_endpoint_policy PUBLIC ribo_common PRIVATE ribo_warnings)
+
 # CURVE key files, key pairs and allow-lists (over libzmq's Z85 and CURVE functions).
 add_library(ribo_curve STATIC net/curve_keys.cc)
 target_link_libraries(ribo_curve PUBLIC ribo_common PRIVATE cppzmq ribo_warnings)
 
-# Metrics and health over HTTP, for the master (a worker-only build has no prometheus-cpp).
-if(RIBO_BUILD_MASTER)
-  add_library(ribo_status_server STATIC ops/status_server.cc)
-  target_link_libraries(ribo_status_server PUBLIC ribo_common prometheus-cpp::core
-                        PRIVATE civetweb::civetweb-cpp ribo_warnings)
-endif()
+# Metrics and health over HTTP, for the master and the worker (--metrics-bind).
+add_library(ribo_status_server STATIC ops/status_server.cc)
+target_link_libraries(ribo_status_server PUBLIC ribo_common prometheus-cpp::core
+                      PRIVATE civetweb::civetweb-cpp ribo_warnings)

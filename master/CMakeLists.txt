@@ -49,7 +49,6 @@ target_link_libraries(ribo_dispatcher_core PUBLIC ribo_envelope PRIVATE ribo_war
 # The shells: the dispatcher socket, local workers, the sweep directory, the main loop.
 add_library(ribo_sweep STATIC
   cluster/dispatcher.cc
-  cluster/endpoint_policy.cc
   cluster/local_workers.cc
   cluster/zap_handler.cc
   sweep/progress_line.cc
@@ -59,7 +58,7 @@ add_library(ribo_sweep STATIC
   sweep/worker_service.cc
   sweep/sweep_dir.cc)
 target_link_libraries(ribo_sweep PUBLIC ribo_sweep_core ribo_dispatcher_core ribo_envelope ribo_curve
-  ribo_status_server cppzmq spdlog::spdlog
+  ribo_status_server ribo_endpoint_policy cppzmq spdlog::spdlog
   PRIVATE ribo_beside_executable ribo_warnings)
 
 # The report of a sweep: its numbers (pure), figures as gnuplot scripts (pure), the page (pure),

@@ -22,8 +22,10 @@ add_library(ribo_worker_session STATIC serve/session.cc)
 target_link_libraries(ribo_worker_session PUBLIC ribo_envelope PRIVATE ribo_warnings)
 
 # The socket loop around it: connect, jobs to the evaluator thread, results out, reconnection.
-add_library(ribo_worker_serve STATIC serve/evaluator_thread.cc serve/serve.cc)
-target_link_libraries(ribo_worker_serve PUBLIC ribo_worker_job ribo_worker_session ribo_envelope ribo_curve cppzmq spdlog::spdlog
+add_library(ribo_worker_serve STATIC serve/evaluator_thread.cc serve/serve.cc
+            serve/worker_metrics.cc)
+target_link_libraries(ribo_worker_serve PUBLIC ribo_worker_job ribo_worker_session ribo_envelope ribo_curve
+  ribo_status_server ribo_endpoint_policy cppzmq spdlog::spdlog
   PRIVATE ribo_warnings)
 
 # Recording a simulation's poses for replays (ribo.v1.Trajectory).

@@ -57,6 +57,7 @@ FROM debian:12-slim AS worker
 # The shared libraries ribo-worker links.
 RUN apt-get update \
  && apt-get install -y --no-install-recommends libode8 libzmq5 libprotobuf32 libspdlog1.10 libfmt9 \
+      libprometheus-cpp-core1.0 libcivetweb1 \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 --user-group --home-dir /data --create-home ribo
 COPY --from=build-worker /out/ribo-worker /usr/local/bin/

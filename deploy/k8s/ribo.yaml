@@ -147,6 +147,9 @@ spec:
     metadata:
       labels:
         app: ribo-worker
+      annotations:
+        prometheus.io/scrape: "true"
+        prometheus.io/port: "9465"
     spec:
       securityContext:
         runAsNonRoot: true
@@ -164,6 +167,18 @@ spec:
             - /keys/worker.key
             - --master-key
             - /keys/master.pub
+            - --metrics-bind
+            - 0.0.0.0:9465
+          ports:
+            - name: metrics  # Prometheus metrics, /healthz and /readyz (welcomed by a master).
+              containerPort: 9465
+          # Restarted when its loop has not turned for 60 s (--health-stale-s), as a hung worker.
+          livenessProbe:
+            httpGet: { path: /healthz, port: metrics }
+            initialDelaySeconds: 10
+            periodSeconds: 20
+            timeoutSeconds: 5
+            failureThreshold: 3
           resources:
             requests:
               cpu: "1"

@@ -8,9 +8,9 @@
 #include <thread>
 #include <zmq.hpp>
 
+#include "common/net/endpoint_policy.h"
 #include "common/ops/status_server.h"
 #include "master/cluster/dispatcher.h"
-#include "master/cluster/endpoint_policy.h"
 #include "master/sweep/progress_line.h"
 #include "master/sweep/sweep_core.h"
 #include "master/sweep/sweep_dir.h"
@@ -174,11 +174,11 @@ std::string WaitNote(const VerificationWait& wait) {
 Result<std::unique_ptr<Observed>> Observe(const SweepRunOptions& options,
                                           const Listening& listening) {
   if (options.metrics_bind.empty()) return std::unique_ptr<Observed>();
-  const std::string as_endpoint = "tcp://" + options.metrics_bind;
-  if (const std::string refusal =
-          BindRefusal(as_endpoint, listening.curve.has_value(), options.insecure_bind);
-      !refusal.empty()) {
-    return Error{"--metrics-bind " + options.metrics_bind + ": " + refusal};
+  if (!listening.curve && !options.insecure_bind &&
+      !IsLoopbackEndpoint("tcp://" + options.metrics_bind)) {
+    return Error{"--metrics-bind " + options.metrics_bind +
+                 ": without CURVE keys (--curve-secret, --authorized-keys) only a loopback "
+                 "address may serve metrics, such as 127.0.0.1:9464, unless --insecure-bind"};
   }
   auto observed = std::make_unique<Observed>();
   const auto stale = std::chrono::duration_cast<std::chrono::steady_clock::duration>(

@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "common/net/curve_keys.h"
-#include "master/cluster/endpoint_policy.h"
+#include "common/net/endpoint_policy.h"
 #include "master/sweep/sweep_dir.h"
 
 namespace ribo {

@@ -14,8 +14,6 @@ ribo_add_test(common_envelope_test LABEL unit
 ribo_add_test(common_curve_keys_test LABEL unit
   SOURCES curve_keys_test.cc
   LIBS ribo_curve ribo_test_support)
-if(RIBO_BUILD_MASTER)
-  ribo_add_test(common_status_server_test LABEL unit
-    SOURCES status_server_test.cc
-    LIBS ribo_status_server)
-endif()
+ribo_add_test(common_status_server_test LABEL unit
+  SOURCES status_server_test.cc
+  LIBS ribo_status_server)

@@ -92,6 +92,16 @@ class Kubernetes(unittest.TestCase):
         service_ports = {p["name"]: p for p in self.by_kind["Service"]["spec"]["ports"]}
         self.assertEqual(service_ports["metrics"]["targetPort"], "metrics")
 
+    def test_worker_metrics_and_probe_are_on_its_metrics_port(self):
+        ports = {p["name"]: p["containerPort"] for p in self.worker["ports"]}
+        self.assertEqual(value_of(self.worker_tokens, "--metrics-bind"),
+                         "0.0.0.0:%d" % ports["metrics"])
+        self.assertIn("--curve-secret", self.worker_tokens)  # Else only loopback is allowed.
+        self.assertEqual(self.worker["livenessProbe"]["httpGet"],
+                         {"path": "/healthz", "port": "metrics"})
+        annotations = self.worker_pod["metadata"]["annotations"]
+        self.assertEqual(int(annotations["prometheus.io/port"]), ports["metrics"])
+
     def test_job_fails_at_once_on_bad_input_and_ignores_evictions(self):
         job = self.by_kind["Job"]["spec"]
         self.assertEqual(self.job_pod["spec"]["restartPolicy"], "Never")

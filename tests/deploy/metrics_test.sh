@@ -75,9 +75,20 @@ query() {  # query PROMQL: the first result's value, or nothing.
 scraped() { [[ -n "$(query ribo_runs)" ]]; }
 wait_for 60 scraped || fail "Prometheus scraped nothing"
 
-"$worker_bin" --connect "$(cat "$T/sweep/endpoint")" --exit-with-master >"$T/worker.log" 2>&1 &
+"$worker_bin" --connect "$(cat "$T/sweep/endpoint")" --exit-with-master \
+  --metrics-bind 127.0.0.1:0 >"$T/worker.log" 2>&1 &
 worker=$!
 pids+=("$worker")
+wait_for 20 grep -q "metrics on http" "$T/worker.log" || fail "the worker serves no metrics"
+worker_url=$(grep -o 'http://127\.0\.0\.1:[0-9]*' "$T/worker.log" | head -1)
+welcomed() { curl -sf "$worker_url/readyz" >/dev/null; }
+wait_for 20 welcomed || fail "the worker's /readyz never said a master welcomed it"
+curl -sf "$worker_url/metrics" >"$T/worker-metrics.txt" || fail "no /metrics from the worker"
+promtool check metrics <"$T/worker-metrics.txt" >"$T/promtool.log" 2>&1 ||
+  fail "promtool check metrics (worker): $(cat "$T/promtool.log")"
+grep -q '^ribo_worker_welcomed 1$' "$T/worker-metrics.txt" || fail "ribo_worker_welcomed is not 1"
+[[ "$(curl -s -o /dev/null -w '%{http_code}' "$worker_url/healthz")" == 200 ]] ||
+  fail "the worker's /healthz is not 200"
 written() { (( $(cat "$T"/sweep/runs/*/run-*.csv 2>/dev/null | grep -vc '^generation') >= 6 )); }
 wait_for 60 written || fail "no generations written"
 kill -STOP "$worker"
@@ -113,6 +124,20 @@ scraped_evaluations=$(query ribo_evaluations_total)
   fail "Prometheus has $scraped_evaluations evaluations, fewer than the CSVs' $evaluations"
 [[ "$(query ribo_workers_connected)" == 1 ]] || fail "ribo_workers_connected is not 1"
 say "Prometheus's figures are the CSVs': $rows run-generations, best $bests, $scraped_evaluations >= $evaluations evaluations"
+
+# The worker's counters: every job it took, and a result for each but those in flight.
+curl -sf -m 2 "$worker_url/healthz" >/dev/null 2>&1 && fail "a stopped worker answered /healthz"
+kill -CONT "$worker"
+kill -STOP "$master"  # Nothing more reaches the worker; what it has, it finishes.
+sleep 3
+curl -sf "$worker_url/metrics" >"$T/worker-metrics.txt" || fail "no /metrics from the worker"
+kill -CONT "$master"
+jobs=$(sed -n 's/^ribo_worker_jobs_total //p' "$T/worker-metrics.txt")
+results=$(sed -n 's/^ribo_worker_results_total //p' "$T/worker-metrics.txt")
+(( jobs >= ${scraped_evaluations%.*} - $(query ribo_cache_hits_total | sed 's/\..*//') )) ||
+  fail "the worker took $jobs jobs, fewer than the master's evaluations without cache hits"
+(( results <= jobs && results > 0 )) || fail "the worker sent $results results for $jobs jobs"
+say "the worker: $jobs jobs, $results results"
 
 # A master that does not turn fails its liveness probe, and heals.
 kill -STOP "$master"

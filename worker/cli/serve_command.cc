@@ -2,7 +2,13 @@
 
 #include <spdlog/spdlog.h>
 
+#include <chrono>
+#include <memory>
+
 #include "common/cli/exit_status.h"
+#include "common/net/endpoint_policy.h"
+#include "common/ops/status_server.h"
+#include "worker/serve/worker_metrics.h"
 
 namespace ribo {
 namespace {
@@ -36,6 +42,14 @@ ServeCommand::ServeCommand(CLI::App& app) {
   app.add_option("--master-key", master_key_,
                  "The master's CURVE public key (its .pub file): talk only to that master")
       ->type_name("FILE");
+  app.add_option("--metrics-bind", metrics_bind_,
+                 "Serve Prometheus metrics (/metrics), /healthz and /readyz over HTTP at "
+                 "HOST:PORT (port 0: any); loopback only without CURVE keys")
+      ->type_name("HOST:PORT");
+  app.add_option("--health-stale-s", health_stale_s_,
+                 "/healthz fails once the worker's loop has not turned for this long")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 86400.0));
 }
 
 int ServeCommand::Run(const std::atomic<bool>& stop) const {
@@ -58,6 +72,28 @@ int ServeCommand::Run(const std::atomic<bool>& stop) const {
   }
   spdlog::set_level(spdlog::level::from_str(log_level_));
   spdlog::set_pattern("%Y-%m-%d %H:%M:%S.%e [worker %P] %l: %v");
+  // Metrics: /readyz is 200 while a master has welcomed this worker.
+  WorkerMetrics metrics;
+  std::unique_ptr<StatusServer> server;
+  if (!metrics_bind_.empty()) {
+    if (!serve.curve && !IsLoopbackEndpoint("tcp://" + metrics_bind_)) {
+      return Fail(Error{"--metrics-bind " + metrics_bind_ +
+                        ": without CURVE keys (--curve-secret, --master-key) only a loopback "
+                        "address may serve metrics, such as 127.0.0.1:9465"});
+    }
+    const auto stale = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(health_stale_s_));
+    Result<std::unique_ptr<StatusServer>> started =
+        StatusServer::Start(metrics_bind_, metrics.registry(), stale);
+    if (!started) return Fail(started.failure());
+    server = std::move(started).value();
+    spdlog::info("metrics on {}/metrics, health on /healthz and /readyz", server->url());
+    serve.on_turn = [&metrics, &server](const ServeProgress& progress) {
+      metrics.Update(progress);
+      server->SetReady(progress.welcomed);
+      server->Turned();
+    };
+  }
   return Serve(serve, stop);
 }
 

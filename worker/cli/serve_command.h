@@ -25,6 +25,8 @@ class ServeCommand {
   std::string log_level_ = "info";
   std::string curve_secret_;
   std::string master_key_;
+  std::string metrics_bind_;
+  double health_stale_s_ = 60.0;
 };
 
 }  // namespace ribo

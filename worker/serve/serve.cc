@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <functional>
 #include <optional>
 #include <thread>
 #include <zmq.hpp>
@@ -87,7 +88,8 @@ class Connection {
 // Does what the session said, but reconnecting and exiting, which the loop reads from
 // `actions`.
 void Apply(const SessionActions& actions, WorkerSession& session, Connection& connection,
-           EvaluatorThread& evaluator) {
+           EvaluatorThread& evaluator, ServeProgress& progress) {
+  progress.jobs_received += actions.evaluate.size();
   WriteLog(actions.log);
   if (actions.clear_queue) {
     if (const std::size_t dropped = evaluator.ClearQueue(); dropped > 0) {
@@ -99,14 +101,19 @@ void Apply(const SessionActions& actions, WorkerSession& session, Connection& co
   }
   for (const pb::EvaluationJob& job : actions.evaluate) {
     if (!evaluator.Push(job))
-      Apply(session.JobDropped(Clock::now()), session, connection, evaluator);
+      Apply(session.JobDropped(Clock::now()), session, connection, evaluator, progress);
   }
 }
 
-// Sleeps for `seconds`, waking early when asked to stop.
-void SleepUnlessStopped(double seconds, const std::atomic<bool>& stop) {
+// Sleeps for `seconds`, waking early when asked to stop; waiting is the loop's work then, so
+// it still counts as turning.
+void SleepUnlessStopped(double seconds, const std::atomic<bool>& stop,
+                        const std::function<void()>& turned) {
   const auto until = Clock::now() + Seconds(seconds);
-  while (!stop && Clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  while (!stop && Clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    turned();
+  }
 }
 
 }  // namespace
@@ -124,10 +131,16 @@ int Serve(const ServeOptions& options, const std::atomic<bool>& stop) {
   spdlog::info("worker {} pid {}: connecting to {}{}", config.host, config.pid, options.endpoint,
                options.curve ? " with CURVE key " + options.curve->own.public_key : "");
 
+  ServeProgress progress;
+  const auto turned = [&] {
+    progress.welcomed = session.welcomed();
+    if (options.on_turn) options.on_turn(progress);
+  };
   while (!stop) {
     Connection connection(context, options);
+    ++progress.connections;
     SessionActions actions = session.Connect(Clock::now());
-    Apply(actions, session, connection, evaluator);
+    Apply(actions, session, connection, evaluator, progress);
     while (!stop && !actions.reconnect && !actions.exit) {
       zmq::pollitem_t items[] = {{connection.socket().handle(), 0, ZMQ_POLLIN, 0},
                                  {evaluator.results().handle(), 0, ZMQ_POLLIN, 0},
@@ -142,28 +155,32 @@ int Serve(const ServeOptions& options, const std::atomic<bool>& stop) {
         while (auto event = connection.ReadMonitorEvent()) {
           Apply(session.HandshakeFailed(event->first == ZMQ_EVENT_HANDSHAKE_FAILED_AUTH,
                                         event->second),
-                session, connection, evaluator);
+                session, connection, evaluator, progress);
         }
       }
       if (items[1].revents & ZMQ_POLLIN) {
         zmq::message_t message;
         if (evaluator.results().recv(message, zmq::recv_flags::dontwait)) {
-          Apply(session.Forward(message.to_string(), Clock::now()), session, connection, evaluator);
+          const SessionActions forwarded = session.Forward(message.to_string(), Clock::now());
+          progress.results_sent += forwarded.send.size();
+          Apply(forwarded, session, connection, evaluator, progress);
         }
       }
       while (items[0].revents & ZMQ_POLLIN && !actions.reconnect && !actions.exit) {
         zmq::message_t message;
         if (!connection.socket().recv(message, zmq::recv_flags::dontwait)) break;
         actions = session.Receive(message.to_string_view(), Clock::now());
-        Apply(actions, session, connection, evaluator);
+        Apply(actions, session, connection, evaluator, progress);
       }
       if (actions.reconnect || actions.exit) break;
       actions = session.Tick(Clock::now());
-      Apply(actions, session, connection, evaluator);
+      Apply(actions, session, connection, evaluator, progress);
+      turned();
     }
+    turned();
     if (actions.exit) return *actions.exit;
     if (stop) break;
-    SleepUnlessStopped(session.NextBackoff(), stop);
+    SleepUnlessStopped(session.NextBackoff(), stop, turned);
   }
   return kServeStopped;
 }

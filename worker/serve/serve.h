@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -14,6 +15,14 @@
 #include "worker/serve/session.h"
 
 namespace ribo {
+
+// What a serving worker has done so far, for its metrics (ribo-worker --metrics-bind).
+struct ServeProgress {
+  std::uint64_t jobs_received = 0;  // Jobs the master sent, queued for the evaluator.
+  std::uint64_t results_sent = 0;   // Results forwarded to a master.
+  std::uint64_t connections = 0;    // Connections opened (a master lost or restarted: another).
+  bool welcomed = false;            // A master has welcomed this connection.
+};
 
 struct ServeOptions {
   std::string endpoint;  // The master's, e.g. tcp://10.0.0.5:5555.
@@ -27,6 +36,8 @@ struct ServeOptions {
   };
   std::optional<Curve> curve;
   StragglerTest straggler;  // Test-only: late or withheld results.
+  // Called each time the loop turns (at least every 100 ms while connected).
+  std::function<void(const ServeProgress&)> on_turn;
 };
 
 // Exit codes of Serve.

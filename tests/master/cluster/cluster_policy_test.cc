@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "master/cluster/endpoint_policy.h"
+#include "common/net/endpoint_policy.h"
 #include "master/cluster/zap_handler.h"
 #include "master/sweep/progress_line.h"
 

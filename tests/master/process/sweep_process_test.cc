@@ -245,6 +245,10 @@ TEST_F(SweepProcessTest, BadInputExitsTwoWithOneLine) {
       // Verification with one local worker and no --bind: no marked job could ever count.
       {kMaster, "run", sweep_file_, "--out", Out("alone"), "--local-workers", "1", "--verify-share",
        "0.1"},
+      // Metrics off loopback without keys, from either program.
+      {kMaster, "run", sweep_file_, "--out", Out("metrics"), "--metrics-bind", "0.0.0.0:0"},
+      {kWorker, "--connect", "tcp://127.0.0.1:1", "--metrics-bind", "0.0.0.0:0"},
+      {kMaster, "run", sweep_file_, "--out", Out("portless"), "--metrics-bind", "127.0.0.1"},
   };
   for (const auto& command : commands) {
     const auto run = RunProcess(command);
@@ -253,6 +257,8 @@ TEST_F(SweepProcessTest, BadInputExitsTwoWithOneLine) {
   }
   EXPECT_FALSE(fs::exists(Out("bad")));  // A bad sweep file leaves nothing behind.
   EXPECT_FALSE(fs::exists(Out("alone")));
+  EXPECT_FALSE(fs::exists(Out("metrics")));
+  EXPECT_FALSE(fs::exists(Out("portless")));
 }
 
 TEST_F(SweepProcessTest, GarbageOnTheMastersSocketCrashesNothing) {

@@ -1,5 +1,5 @@
 // Parsing of the host part of ZeroMQ endpoints.
-#include "master/cluster/endpoint_policy.h"
+#include "common/net/endpoint_policy.h"
 
 #include <arpa/inet.h>
 #include <net/if.h>
