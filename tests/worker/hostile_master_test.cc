@@ -2,10 +2,10 @@
 // than the credit, jobs no experiment would ask for, and SIGTERM in the middle of a long
 // evaluation. The worker never crashes, answers what it can, and ends within a second.
 #include <gtest/gtest.h>
-#include <csignal>
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <optional>
 #include <string>
 #include <thread>

@@ -3,9 +3,9 @@
 // only unless told otherwise. Bad key files are one-line errors naming the file.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <csignal>
 #include <sys/stat.h>
 
+#include <csignal>
 #include <filesystem>
 #include <zmq.hpp>
 
