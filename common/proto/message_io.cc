@@ -6,6 +6,7 @@
 #include <google/protobuf/util/json_util.h>
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <sstream>
 
@@ -26,12 +27,42 @@ class FirstError : public google::protobuf::io::ErrorCollector {
   void AddWarning(int /*line*/, google::protobuf::io::ColumnNumber /*column*/,
                   const std::string& /*message*/) override {}
 
-  std::string Describe(std::string_view source) const {
+  // "FILE:LINE:COLUMN: message", naming the field whose value it is when the parser does not
+  // (its "Expected integer, got: -" for `population_size: -30`).
+  std::string Describe(std::string_view source, std::string_view text) const {
+    std::string message = message_;
+    const std::string field = FieldBefore(text);
+    if (!field.empty() && message.find(field) == std::string::npos)
+      message = "field " + field + ": " + message;
     return std::string(source) + ":" + std::to_string(line_) + ":" + std::to_string(column_) +
-           ": " + message_;
+           ": " + message;
   }
 
  private:
+  // The name of `name:` that ends the error's line before its column, or "".
+  std::string FieldBefore(std::string_view text) const {
+    std::size_t start = 0;
+    for (int l = 1; l < line_ && start != std::string_view::npos; ++l) {
+      start = text.find('\n', start);
+      if (start != std::string_view::npos) ++start;
+    }
+    if (start == std::string_view::npos || column_ < 1) return "";
+    std::string_view before = text.substr(start, static_cast<std::size_t>(column_ - 1));
+    if (const auto newline = before.find('\n'); newline != std::string_view::npos)
+      before = before.substr(0, newline);
+    while (!before.empty() && (before.back() == ' ' || before.back() == '\t'))
+      before.remove_suffix(1);
+    if (before.empty() || before.back() != ':') return "";
+    before.remove_suffix(1);
+    while (!before.empty() && (before.back() == ' ' || before.back() == '\t'))
+      before.remove_suffix(1);
+    std::size_t begin = before.size();
+    while (begin > 0 && (std::isalnum(static_cast<unsigned char>(before[begin - 1])) ||
+                         before[begin - 1] == '_'))
+      --begin;
+    return std::string(before.substr(begin));
+  }
+
   int line_ = 0;
   int column_ = 0;
   std::string message_;
@@ -54,7 +85,8 @@ Status ParseMessage(std::string_view text, std::string_view source,
   google::protobuf::TextFormat::Parser parser;
   FirstError errors;
   parser.RecordErrorsTo(&errors);
-  if (!parser.ParseFromString(std::string(text), message)) return Error{errors.Describe(source)};
+  if (!parser.ParseFromString(std::string(text), message))
+    return Error{errors.Describe(source, text)};
   return Status::Ok();
 }
 
@@ -65,7 +97,8 @@ Status ParseTextWithLocations(std::string_view text, std::string_view source,
   FirstError errors;
   parser.RecordErrorsTo(&errors);
   parser.WriteLocationsTo(locations);
-  if (!parser.ParseFromString(std::string(text), message)) return Error{errors.Describe(source)};
+  if (!parser.ParseFromString(std::string(text), message))
+    return Error{errors.Describe(source, text)};
   return Status::Ok();
 }
 

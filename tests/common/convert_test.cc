@@ -16,6 +16,7 @@ namespace {
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using ::testing::IsEmpty;
+using ::testing::Not;
 
 TEST(Convert, GenomeRoundTrips) {
   Genome genome = RibbonSeedGenome(true, 0.5);
@@ -143,6 +144,18 @@ TEST(MessageIo, TextFormatErrorsNameLineAndColumn) {
   ASSERT_FALSE(parsed.ok());
   EXPECT_THAT(parsed.error(), HasSubstr("g.txtpb:2:"));
   EXPECT_THAT(parsed.error(), HasSubstr("kindd"));
+}
+
+TEST(MessageIo, AValueTheParserRefusesNamesItsField) {
+  pb::Genome genome;
+  // The parser says "Expected integer, got: -" for a negative unsigned value, and no more.
+  Status parsed = ParseMessage("id: 3\nnodes {\n  id:  -1 }\n", "g.txtpb", &genome);
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_THAT(parsed.error(), HasSubstr("g.txtpb:3:8: field id: Expected integer"));
+  // An unknown field is named by the parser itself, once.
+  parsed = ParseMessage("idd: 3\n", "g.txtpb", &genome);
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_THAT(parsed.error(), Not(HasSubstr("field idd")));
 }
 
 TEST(MessageIo, ReadsJsonToo) {
