@@ -248,6 +248,11 @@ for d in docs:
         # podman 4 runs HTTP probes as commands inside the image, which has no curl.
         c.pop("livenessProbe", None)
         c.pop("readinessProbe", None)
+        # It also publishes every containerPort on the host, where two worker pods' metrics
+        # ports would collide; no one scrapes them here.
+        c["ports"] = [p for p in c.get("ports", []) if p.get("name") != "metrics"]
+        if not c["ports"]:
+            c.pop("ports")
     for v in spec.get("volumes", []):
         if "secret" not in v:
             continue
