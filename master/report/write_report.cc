@@ -92,17 +92,6 @@ std::string CsvLine(const std::vector<std::string>& fields) {
 
 std::string Quoted(const std::string& text) { return "\"" + text + "\""; }
 
-std::string ClaimTestName(pb::ClaimTest test) {
-  switch (test) {
-    case pb::WELCH:
-      return "welch";
-    case pb::MANN_WHITNEY:
-      return "mann-whitney";
-    default:
-      return "student";
-  }
-}
-
 // The statistics of one comparison, in the column order of ComparisonColumns.
 constexpr char kComparisonColumns[] =
     "difference_of_means,ci_low,ci_high,student_p,welch_p,mann_whitney_u,mann_whitney_p,a12,p,"
@@ -152,7 +141,7 @@ std::pair<std::string, std::string> ClaimTables(const pb::ClaimsReport& claims) 
     const std::vector<std::string> head = {claim.id(),
                                            VerdictName(last.verdict()),
                                            checked ? std::to_string(last.generation()) : "",
-                                           ClaimTestName(claim.test()),
+                                           pb::ClaimTest_Name(claim.test()),
                                            ShortNumber(claim.level()),
                                            checked ? std::to_string(last.family_size()) : ""};
     // Mean, sd and runs of a claim treatment (empty when the sweep lacks it).
