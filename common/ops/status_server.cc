@@ -5,6 +5,8 @@
 #include <prometheus/registry.h>
 #include <prometheus/text_serializer.h>
 
+#include <functional>
+#include <utility>
 #include <vector>
 
 namespace ribo {
@@ -35,53 +37,42 @@ HealthAnswer Health(Clock::time_point last_turn, Clock::time_point now,
                    " s)\n"};
 }
 
-// One handler a path, each reading the server's state.
+// One handler a path, each answering from the server's state.
 class StatusServer::Handlers {
  public:
-  class Metrics : public CivetHandler {
-   public:
-    explicit Metrics(const StatusServer& server) : server_(server) {}
-    bool handleGet(CivetServer* /*server*/, mg_connection* connection) override {
-      const prometheus::TextSerializer serializer;
-      Answer(connection, 200, "text/plain; version=0.0.4; charset=utf-8",
-             serializer.Serialize(server_.registry_->Collect()));
-      return true;
-    }
-
-   private:
-    const StatusServer& server_;
+  struct Answered {
+    int status;
+    std::string content_type;
+    std::string body;
   };
-  class Healthz : public CivetHandler {
+  class Route : public CivetHandler {
    public:
-    explicit Healthz(const StatusServer& server) : server_(server) {}
+    explicit Route(std::function<Answered()> answer) : answer_(std::move(answer)) {}
     bool handleGet(CivetServer* /*server*/, mg_connection* connection) override {
-      const Clock::time_point last{Clock::duration(server_.last_turn_.load())};
-      const HealthAnswer answer = Health(last, Clock::now(), server_.stale_after_);
-      Answer(connection, answer.status, "text/plain; charset=utf-8", answer.body);
+      const Answered a = answer_();
+      Answer(connection, a.status, a.content_type, a.body);
       return true;
     }
 
    private:
-    const StatusServer& server_;
-  };
-  class Readyz : public CivetHandler {
-   public:
-    explicit Readyz(const StatusServer& server) : server_(server) {}
-    bool handleGet(CivetServer* /*server*/, mg_connection* connection) override {
-      const bool ready = server_.ready_;
-      Answer(connection, ready ? 200 : 503, "text/plain; charset=utf-8",
-             ready ? "ready\n" : "not ready: the sweep is loading\n");
-      return true;
-    }
-
-   private:
-    const StatusServer& server_;
+    std::function<Answered()> answer_;
   };
 
   Handlers(const StatusServer& server, const std::string& address)
-      : metrics(server),
-        healthz(server),
-        readyz(server),
+      : metrics([&server] {
+          return Answered{200, "text/plain; version=0.0.4; charset=utf-8",
+                          prometheus::TextSerializer().Serialize(server.registry_->Collect())};
+        }),
+        healthz([&server] {
+          const Clock::time_point last{Clock::duration(server.last_turn_.load())};
+          HealthAnswer h = Health(last, Clock::now(), server.stale_after_);
+          return Answered{h.status, "text/plain; charset=utf-8", std::move(h.body)};
+        }),
+        readyz([&server] {
+          const bool ready = server.ready_;
+          return Answered{ready ? 200 : 503, "text/plain; charset=utf-8",
+                          ready ? "ready\n" : "not ready: the sweep is loading\n"};
+        }),
         civet(std::vector<std::string>{"listening_ports", address, "num_threads", "2",
                                        "enable_keep_alive", "no"}) {
     civet.addHandler("/metrics", metrics);
@@ -89,9 +80,9 @@ class StatusServer::Handlers {
     civet.addHandler("/readyz", readyz);
   }
 
-  Metrics metrics;
-  Healthz healthz;
-  Readyz readyz;
+  Route metrics;
+  Route healthz;
+  Route readyz;
   CivetServer civet;  // Last: it stops, joining its threads, before the handlers go.
 };
 

@@ -166,15 +166,16 @@ void Measure(const pb::Claim& claim, const pb::TreatmentComparison& x, const std
   r->set_mann_whitney_u(ranks->u);
   r->set_mann_whitney_p(ranks->p);
   r->set_a12(*VarghaDelaneyA12(a, b));
+  const double certain = difference != 0.0 ? 0.0 : 1.0;  // Both samples without spread.
   switch (claim.test()) {
     case pb::MANN_WHITNEY:
       r->set_p(ranks->p);
       break;
     case pb::WELCH:
-      r->set_p(welch ? welch->p : (difference != 0.0 ? 0.0 : 1.0));
+      r->set_p(welch ? welch->p : certain);
       break;
     default:
-      r->set_p(student ? student->p : (difference != 0.0 ? 0.0 : 1.0));
+      r->set_p(student ? student->p : certain);
       break;
   }
   if (margin) {

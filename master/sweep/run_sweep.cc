@@ -241,10 +241,10 @@ Status Drive(SweepCore& core, WorkerService& service, const OpenedSweep& sweep, 
       best.See(done.run, done.checkpoint->best_fitness());
     }
     service.Reap();
-    progress.Update(core.Progress(), dispatcher.workers(),
-                    WaitNote(dispatcher.verification_wait()));
+    const SweepProgress now = core.Progress();
+    progress.Update(now, dispatcher.workers(), WaitNote(dispatcher.verification_wait()));
     if (observed) {
-      observed->metrics.Update({core.Progress(), dispatcher.counters(), dispatcher.workers(),
+      observed->metrics.Update({now, dispatcher.counters(), dispatcher.workers(),
                                 dispatcher.jobs_in_flight(), best.Values()});
       observed->server->Turned();
     }
