@@ -34,6 +34,7 @@ add_library(ribo_sweep_core STATIC
   sweep/result_check.cc
   sweep/run_driver.cc
   sweep/sweep_core.cc
+  sweep/sweep_history.cc
   sweep/sweep_plan.cc
   sweep/sweep_progress.cc)
 target_link_libraries(ribo_sweep_core PUBLIC ribo_neat_proto ribo_common_proto ribo_envelope
@@ -46,8 +47,14 @@ add_library(ribo_dispatcher_core STATIC
   cluster/verification.cc)
 target_link_libraries(ribo_dispatcher_core PUBLIC ribo_envelope PRIVATE ribo_warnings)
 
+# The live dashboard's page, built into ribo-master from sweep/dashboard.html.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/sweep/dashboard.html RIBO_DASHBOARD_HTML)
+configure_file(sweep/dashboard_page.cc.in ${CMAKE_CURRENT_BINARY_DIR}/dashboard_page.cc @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS sweep/dashboard.html)
+
 # The shells: the dispatcher socket, local workers, the sweep directory, the main loop.
 add_library(ribo_sweep STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/dashboard_page.cc
   cluster/dispatcher.cc
   cluster/local_workers.cc
   cluster/zap_handler.cc

@@ -1,6 +1,6 @@
 # Generated protobuf code for the wire and storage schema; nothing hand-written lives here.
 add_library(ribo_proto STATIC ribo/v1/ribo.proto ribo/v1/neat.proto ribo/v1/protocol.proto ribo/v1/sweep.proto
-  ribo/v1/report.proto ribo/v1/claims.proto)
+  ribo/v1/report.proto ribo/v1/claims.proto ribo/v1/live.proto)
 protobuf_generate(TARGET ribo_proto LANGUAGE cpp
   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,4 +1,4 @@
-// civetweb's server with three handlers; the answers are built here and written whole.
+// civetweb's server with a handler a path; the answers are built here and written whole.
 #include "common/ops/status_server.h"
 
 #include <CivetServer.h>
@@ -58,7 +58,8 @@ class StatusServer::Handlers {
     std::function<Answered()> answer_;
   };
 
-  Handlers(const StatusServer& server, const std::string& address)
+  Handlers(const StatusServer& server, const std::string& address,
+           const std::vector<StatusPage>& pages)
       : metrics([&server] {
           return Answered{200, "text/plain; version=0.0.4; charset=utf-8",
                           prometheus::TextSerializer().Serialize(server.registry_->Collect())};
@@ -75,20 +76,28 @@ class StatusServer::Handlers {
         }),
         civet(std::vector<std::string>{"listening_ports", address, "num_threads", "2",
                                        "enable_keep_alive", "no"}) {
-    civet.addHandler("/metrics", metrics);
-    civet.addHandler("/healthz", healthz);
-    civet.addHandler("/readyz", readyz);
+    // civetweb matches a handler's path as a prefix; "$" makes it the whole path.
+    civet.addHandler("/metrics$", metrics);
+    civet.addHandler("/healthz$", healthz);
+    civet.addHandler("/readyz$", readyz);
+    for (const StatusPage& page : pages) {
+      more.push_back(std::make_unique<Route>([page] {
+        return Answered{200, page.content_type, page.body()};
+      }));
+      civet.addHandler(page.path + "$", *more.back());
+    }
   }
 
   Route metrics;
   Route healthz;
   Route readyz;
+  std::vector<std::unique_ptr<Route>> more;
   CivetServer civet;  // Last: it stops, joining its threads, before the handlers go.
 };
 
 Result<std::unique_ptr<StatusServer>> StatusServer::Start(
     const std::string& address, std::shared_ptr<prometheus::Registry> registry,
-    Clock::duration stale_after) {
+    Clock::duration stale_after, const std::vector<StatusPage>& pages) {
   const auto colon = address.rfind(':');
   if (colon == std::string::npos || colon + 1 == address.size())
     return Error{"--metrics-bind " + address + ": give HOST:PORT (127.0.0.1:9464; port 0: any)"};
@@ -97,7 +106,7 @@ Result<std::unique_ptr<StatusServer>> StatusServer::Start(
   server->stale_after_ = stale_after;
   server->Turned();
   try {
-    server->handlers_ = std::make_unique<Handlers>(*server, address);
+    server->handlers_ = std::make_unique<Handlers>(*server, address, pages);
   } catch (const CivetException& e) {
     return Failure("--metrics-bind " + address + ": cannot listen: " + e.what());
   }

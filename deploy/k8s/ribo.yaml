@@ -72,11 +72,13 @@ spec:
           args: ["run", "/config/sweep.txtpb", "--out", "/out/sweep", "--resume-if-exists",
                  "--bind", "tcp://0.0.0.0:5555", "--quiet",
                  "--curve-secret", "/keys/master.key", "--authorized-keys", "/keys/authorized",
-                 "--metrics-bind", "0.0.0.0:9464"]
+                 "--metrics-bind", "0.0.0.0:9464", "--dashboard"]
           ports:
             - name: workers
               containerPort: 5555
-            - name: metrics  # Prometheus metrics, /healthz and /readyz.
+            # Prometheus metrics, /healthz, /readyz, and the dashboard at /
+            # (kubectl port-forward job/ribo-master 9464, then http://localhost:9464/).
+            - name: metrics
               containerPort: 9464
           # Ready once the sweep is loaded and listening; restarted (a new pod, which resumes)
           # when its loop has not turned for 60 s (--health-stale-s) or it does not answer.

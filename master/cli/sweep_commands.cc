@@ -72,11 +72,17 @@ void SweepCommands::AddShared(CLI::App& command) {
     command.add_option("dir", options_.dir, "The sweep's output directory")->required();
   }
   AddWorkerOptions(command);
+  CLI::Option* metrics =
+      command
+          .add_option("--metrics-bind", options_.metrics_bind,
+                      "Serve Prometheus metrics (/metrics), /healthz and /readyz over HTTP at "
+                      "HOST:PORT (port 0: any); loopback only without keys, as --bind")
+          ->type_name("HOST:PORT");
   command
-      .add_option("--metrics-bind", options_.metrics_bind,
-                  "Serve Prometheus metrics (/metrics), /healthz and /readyz over HTTP at "
-                  "HOST:PORT (port 0: any); loopback only without keys, as --bind")
-      ->type_name("HOST:PORT");
+      .add_flag("--dashboard", options_.dashboard,
+                "Serve a live page of the sweep (fitness over generations, progress, workers) "
+                "at / on the --metrics-bind server")
+      ->needs(metrics);
   command
       .add_option("--health-stale-s", options_.health_stale_s,
                   "/healthz fails once the master's loop has not turned for this long")

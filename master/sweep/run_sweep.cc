@@ -5,15 +5,19 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <mutex>
 #include <thread>
 #include <zmq.hpp>
 
 #include "common/net/endpoint_policy.h"
 #include "common/ops/status_server.h"
+#include "common/proto/message_io.h"
 #include "master/cluster/dispatcher.h"
+#include "master/sweep/dashboard_page.h"
 #include "master/sweep/progress_line.h"
 #include "master/sweep/sweep_core.h"
 #include "master/sweep/sweep_dir.h"
+#include "master/sweep/sweep_history.h"
 #include "master/sweep/sweep_metrics.h"
 #include "master/sweep/sweep_plan.h"
 #include "master/sweep/worker_service.h"
@@ -65,9 +69,40 @@ void LogGeneration(const SweepPlan& plan, const CompletedGeneration& done) {
       r.best_segments(), done.cache_hits, done.cache_lookups, done.compute_seconds);
 }
 
-// What --metrics-bind serves: the sweep's metrics and the server.
+// The dashboard's JSON, rendered by the loop and read by the server's threads.
+class LiveJson {
+ public:
+  // `last`: the sweep's final view, which a page should see before the master exits.
+  void Set(std::string json, bool last) {
+    const std::lock_guard lock(mutex_);
+    json_ = std::move(json);
+    last_ = last;
+  }
+  std::string Get() {
+    const std::lock_guard lock(mutex_);
+    if (last_) last_served_ = true;
+    return json_;
+  }
+  bool LastServed() {
+    const std::lock_guard lock(mutex_);
+    return last_served_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::string json_ = "{}";  // No treatments yet: the page says the sweep is loading.
+  bool last_ = false;
+  bool last_served_ = false;
+};
+
+// A page polls each second; the master waits this long for one to fetch the sweep's end.
+constexpr auto kDashboardLastView = std::chrono::seconds(5);
+
+// What --metrics-bind serves: the sweep's metrics, the dashboard's view, and the server.
 struct Observed {
   SweepMetrics metrics;
+  LiveJson live;
+  std::chrono::steady_clock::time_point live_rendered;
   std::unique_ptr<StatusServer> server;
 };
 
@@ -183,45 +218,42 @@ Result<std::unique_ptr<Observed>> Observe(const SweepRunOptions& options,
   auto observed = std::make_unique<Observed>();
   const auto stale = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(options.health_stale_s));
+  std::vector<StatusPage> pages;
+  if (options.dashboard) {
+    const auto page = [] { return std::string(DashboardPage()); };
+    pages.push_back({"/", "text/html; charset=utf-8", page});
+    pages.push_back({"/dashboard", "text/html; charset=utf-8", page});
+    pages.push_back(
+        {"/dashboard.json", "application/json", [live = &observed->live] { return live->Get(); }});
+  }
   Result<std::unique_ptr<StatusServer>> server =
-      StatusServer::Start(options.metrics_bind, observed->metrics.registry(), stale);
+      StatusServer::Start(options.metrics_bind, observed->metrics.registry(), stale, pages);
   if (!server) return server.failure();
   observed->server = std::move(server).value();
-  spdlog::info("metrics on {}/metrics, health on /healthz and /readyz", observed->server->url());
+  spdlog::info("metrics on {}/metrics, health on /healthz and /readyz{}", observed->server->url(),
+               options.dashboard ? ", dashboard on " + observed->server->url() + "/" : "");
   return observed;
 }
 
-// Each treatment's best fitness so far, kept from the generations written.
-class BestByTreatment {
- public:
-  BestByTreatment(const SweepPlan& plan,
-                  const std::map<std::uint32_t, pb::RunCheckpoint>& checkpoints)
-      : plan_(plan) {
-    for (const auto& [run, checkpoint] : checkpoints) {
-      if (!checkpoint.generations().empty()) See(run, checkpoint.best_fitness());
-    }
-  }
-  void See(std::uint32_t run, double fitness) {
-    const std::string& name = plan_.treatments[plan_.runs[run].treatment].name;
-    const auto [it, added] = best_.emplace(name, fitness);
-    if (!added) it->second = std::max(it->second, fitness);
-  }
-  std::vector<std::pair<std::string, double>> Values() const {
-    return {best_.begin(), best_.end()};
-  }
-
- private:
-  const SweepPlan& plan_;
-  std::map<std::string, double> best_;
-};
+// The dashboard's view rendered again when a generation was written, or a second after the last
+// rendering (for the progress and the workers).
+void ShowLive(Observed& observed, const SweepHistory& history, const SweepHistory::Live& now,
+              bool written) {
+  const auto time = std::chrono::steady_clock::now();
+  if (!written && time - observed.live_rendered < std::chrono::seconds(1)) return;
+  const pb::LiveView view = history.View(now);
+  observed.live.Set(ToJsonLine(view), view.done());
+  observed.live_rendered = time;
+}
 
 // Results in, jobs out, generations written, until the sweep is done, stopped, or fails.
 Status Drive(SweepCore& core, WorkerService& service, const OpenedSweep& sweep, bool quiet,
-             const std::atomic<bool>& stop, Observed* observed, BestByTreatment& best) {
+             const std::atomic<bool>& stop, Observed* observed, SweepHistory& history) {
   Dispatcher& dispatcher = service.dispatcher();
   CoreSource source(core);
   ProgressLine progress(!quiet);
   LogLimiter notes_log{10, 10, std::chrono::seconds(60)};
+  bool written = true;  // Since the dashboard's view was last rendered.
   while (!core.Done() && !stop && !source.failed()) {
     dispatcher.Poll(std::chrono::milliseconds(100), source);
     if (core.fault()) return *core.fault();
@@ -238,16 +270,25 @@ Status Drive(SweepCore& core, WorkerService& service, const OpenedSweep& sweep, 
         return written;
       }
       LogGeneration(sweep.plan, done);
-      best.See(done.run, done.checkpoint->best_fitness());
+      history.See(done.run, *done.checkpoint);
+      written = true;
     }
     service.Reap();
     const SweepProgress now = core.Progress();
     progress.Update(now, dispatcher.workers(), WaitNote(dispatcher.verification_wait()));
     if (observed) {
       observed->metrics.Update({now, dispatcher.counters(), dispatcher.workers(),
-                                dispatcher.jobs_in_flight(), best.Values()});
+                                dispatcher.jobs_in_flight(), history.BestByTreatment()});
+      ShowLive(*observed, history,
+               {sweep.epoch, now, dispatcher.workers(), dispatcher.jobs_in_flight()}, written);
+      written = false;
       observed->server->Turned();
     }
+  }
+  if (observed) {
+    ShowLive(*observed, history,
+             {sweep.epoch, core.Progress(), dispatcher.workers(), dispatcher.jobs_in_flight()},
+             true);
   }
   progress.Finish();
   const DispatcherCounters& c = dispatcher.counters();
@@ -297,7 +338,7 @@ Result<SweepEnd> RunSweep(const SweepRunOptions& options, const std::atomic<bool
   Result<SweepCore> core = SweepCore::Create(sweep->plan, sweep->checkpoints, sweep_options);
   if (!core) return Failure(core.error());
   const std::size_t resumed = sweep->checkpoints.size();
-  BestByTreatment best(sweep->plan, sweep->checkpoints);
+  SweepHistory history(sweep->plan, sweep->checkpoints);
   sweep->checkpoints.clear();  // The core holds what it needs.
 
   std::string previous_endpoint;
@@ -325,7 +366,8 @@ Result<SweepEnd> RunSweep(const SweepRunOptions& options, const std::atomic<bool
   }
 
   if (*observed) (*observed)->server->SetReady(true);
-  if (Status driven = Drive(*core, **service, *sweep, options.quiet, stop, observed->get(), best);
+  if (Status driven =
+          Drive(*core, **service, *sweep, options.quiet, stop, observed->get(), history);
       !driven) {
     return driven.failure();
   }
@@ -339,6 +381,13 @@ Result<SweepEnd> RunSweep(const SweepRunOptions& options, const std::atomic<bool
   CoreSource source(*core);
   (*service)->SayGoodbye(source);
   spdlog::info("sweep done: {}/summary.csv", sweep->dir.path());
+  if (options.dashboard) {
+    const auto until = std::chrono::steady_clock::now() + kDashboardLastView;
+    while (!(*observed)->live.LastServed() && std::chrono::steady_clock::now() < until) {
+      (*observed)->server->Turned();
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  }
   return SweepEnd::kDone;
 }
 

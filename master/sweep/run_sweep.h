@@ -29,6 +29,8 @@ struct SweepRunOptions {
   // unless the sweep has CURVE keys or insecure_bind, as for `bind`.
   std::string metrics_bind;
   double health_stale_s = 60.0;  // /healthz fails once the loop has not turned for this long.
+  // Also serve the live dashboard (/ and /dashboard, fed by /dashboard.json) there.
+  bool dashboard = false;
   double heartbeat_interval_s = 1.0;
   double job_deadline_s = 120.0;
   double backup_after = 2.0;  // Median job times before an idle worker backs up a job; 0: never.

@@ -1,5 +1,6 @@
 // The health rule, and the server answering on loopback: /healthz fresh then stale, /readyz
-// before and after the program says it is ready, /metrics in Prometheus's text format.
+// before and after the program says it is ready, /metrics in Prometheus's text format, and the
+// pages a program adds.
 #include "common/ops/status_server.h"
 
 #include <gmock/gmock.h>
@@ -11,6 +12,7 @@
 #include <unistd.h>
 
 #include <thread>
+#include <vector>
 
 namespace ribo {
 namespace {
@@ -80,6 +82,29 @@ TEST(StatusServer, AnswersHealthReadinessAndMetrics) {
   EXPECT_THAT(metrics, HasSubstr("Content-Type: text/plain; version=0.0.4"));
   EXPECT_THAT(metrics, HasSubstr("# TYPE ribo_things_total counter\n"));
   EXPECT_THAT(metrics, HasSubstr("ribo_things_total{kind=\"x\"} 3\n"));
+}
+
+TEST(StatusServer, ServesAddedPagesAtTheirPathsAloneWithBodiesAskedForAtEachRequest) {
+  int asked = 0;
+  std::vector<StatusPage> pages;
+  pages.push_back({"/", "text/html; charset=utf-8", [] { return std::string("<p>root</p>"); }});
+  pages.push_back({"/view.json", "application/json",
+                   [&asked] { return "{\"asked\":" + std::to_string(++asked) + "}"; }});
+  auto server = StatusServer::Start("127.0.0.1:0", std::make_shared<prometheus::Registry>(),
+                                    seconds(10), pages);
+  ASSERT_TRUE(server.ok()) << server.error();
+  const int port = PortOf((*server)->url());
+  const std::string root = Get(port, "/");
+  EXPECT_THAT(root, StartsWith("HTTP/1.1 200"));
+  EXPECT_THAT(root, HasSubstr("Content-Type: text/html; charset=utf-8"));
+  EXPECT_THAT(root, HasSubstr("<p>root</p>"));
+  EXPECT_THAT(Get(port, "/view.json"), HasSubstr("{\"asked\":1}"));
+  EXPECT_THAT(Get(port, "/view.json?since=3"), HasSubstr("{\"asked\":2}"));
+  // A path is matched whole: neither the root nor /metrics answers for a longer one.
+  EXPECT_THAT(Get(port, "/elsewhere"), StartsWith("HTTP/1.1 404"));
+  EXPECT_THAT(Get(port, "/metricsx"), StartsWith("HTTP/1.1 404"));
+  EXPECT_THAT(Get(port, "/view.json/x"), StartsWith("HTTP/1.1 404"));
+  EXPECT_THAT(Get(port, "/metrics"), StartsWith("HTTP/1.1 200"));
 }
 
 TEST(StatusServer, AnAddressItCannotTakeIsAnError) {

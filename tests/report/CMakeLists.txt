@@ -7,3 +7,12 @@ add_test(NAME ReportPage.OpensInHeadlessChromiumWithEveryFigure
     --node-modules ${PROJECT_BINARY_DIR}/master/report-web/node_modules)
 set_tests_properties(ReportPage.OpensInHeadlessChromiumWithEveryFigure PROPERTIES
   LABELS multiprocess TIMEOUT 300)
+
+# The live dashboard in a real browser: a sweep with --dashboard, killed and resumed under the
+# open page.
+add_test(NAME Dashboard.GrowsLiveAndGoesOnThroughAResumeWithNoPointTwice
+  COMMAND ${RIBO_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_test.mjs
+    --master $<TARGET_FILE:ribo-master>
+    --node-modules ${PROJECT_BINARY_DIR}/master/report-web/node_modules)
+set_tests_properties(Dashboard.GrowsLiveAndGoesOnThroughAResumeWithNoPointTwice PROPERTIES
+  LABELS multiprocess TIMEOUT 300)

@@ -6,23 +6,11 @@
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
-import { createRequire } from 'node:module';
 import os from 'node:os';
 import path from 'node:path';
 import { inflateSync } from 'node:zlib';
 
-function Argument(name, fallback) {
-  const i = process.argv.indexOf(name);
-  return i > 0 ? process.argv[i + 1] : fallback;
-}
-
-const master = path.resolve(Argument('--master', ''));
-const nodeModules = path.resolve(Argument('--node-modules', ''));
-const screenshots = Argument('--screenshots', null);
-const chromiumPath = process.env.RIBO_CHROMIUM || '/usr/bin/chromium';
-assert.ok(master && nodeModules, 'usage: --master PATH --node-modules DIR');
-assert.ok(fs.existsSync(chromiumPath), `${chromiumPath} is missing: apt-get install chromium`);
-const { chromium } = createRequire(path.join(nodeModules, 'x.js'))('playwright-core');
+import { master, screenshots, chromium, chromiumPath } from './browser_setup.mjs';
 
 // A PNG's pixels as 8-bit RGB (8-bit RGB or RGBA, not interlaced, as Chromium writes them).
 function DecodePng(png) {
