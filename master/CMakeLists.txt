@@ -74,6 +74,7 @@ add_library(ribo_report_core STATIC
   report/claims.cc
   report/claims_file.cc
   report/figures.cc
+  report/joined_sweeps.cc
   report/physics_checks.cc
   report/report_data.cc
   report/report_page.cc

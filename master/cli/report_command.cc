@@ -11,8 +11,14 @@ namespace ribo {
 
 ReportCommand::ReportCommand(CLI::App& app) {
   command_ = app.add_subcommand(
-      "report", "Write DIR/report/index.html: figures, t-tests, robots and a replay of a sweep");
-  command_->add_option("dir", options_.sweep_dir, "The sweep's output directory")->required();
+      "report",
+      "Write DIR/report/index.html: figures, t-tests, robots and a replay of a sweep; or, with "
+      "several sweeps and --out, one report of them all");
+  command_->add_option("dir", options_.sweep_dirs, "The sweep's output directory, or several")
+      ->required();
+  command_->add_option("--out", options_.out_dir,
+                       "Where to write the report (default: DIR/report; needed for several "
+                       "sweeps, whose treatments it names SWEEP/TREATMENT)");
   command_->add_option("--replay-every", options_.replay_every, "Record every n-th step")
       ->capture_default_str()
       ->check(CLI::Range(1u, 1500u));
@@ -29,6 +35,11 @@ ReportCommand::ReportCommand(CLI::App& app) {
 }
 
 int ReportCommand::Run() {
+  if (options_.sweep_dirs.size() > 1 && options_.out_dir.empty()) {
+    return ReportError("ribo-master report",
+                       Error{"a report of " + std::to_string(options_.sweep_dirs.size()) +
+                             " sweeps needs --out DIR (it belongs to none of them)"});
+  }
   options_.replay = !no_replay_;
   if (options_.worker_binary.empty()) options_.worker_binary = DefaultWorkerBinary();
   options_.viewer_script = DefaultViewerScript();

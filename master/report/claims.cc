@@ -48,6 +48,21 @@ Match MatchTreatment(const pb::ClaimTreatment& wanted, const ClaimsPlan::Model& 
   for (const TreatmentPlan& t : plan.treatments) {
     if (t.name == wanted.id()) found = &t;
   }
+  // In a report of several sweeps, a plain id names the one SWEEP/ID there is.
+  if (!found && wanted.id().find('/') == std::string::npos) {
+    std::vector<const TreatmentPlan*> qualified;
+    for (const TreatmentPlan& t : plan.treatments) {
+      const std::size_t slash = t.name.find('/');
+      if (slash != std::string::npos && t.name.substr(slash + 1) == wanted.id())
+        qualified.push_back(&t);
+    }
+    if (qualified.size() > 1) {
+      match.missing = wanted.id() + " (several sweeps have a treatment " + wanted.id() +
+                      "; name one as SWEEP/" + wanted.id() + ")";
+      return match;
+    }
+    if (qualified.size() == 1) found = qualified.front();
+  }
   if (found) {
     if (const auto differs = Differs(*found, model)) {
       match.missing = wanted.id() + " (the sweep's " + wanted.id() + " has " + *differs + ")";

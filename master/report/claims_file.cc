@@ -19,6 +19,13 @@ namespace {
 namespace pb = ::ribo::v1;
 using google::protobuf::TextFormat;
 
+// A treatment's name, or SWEEP/NAME: a treatment of one sweep in a report of several.
+bool IsTreatmentId(std::string_view id) {
+  const std::size_t slash = id.find('/');
+  if (slash == std::string_view::npos) return IsPlainName(id);
+  return IsPlainName(id.substr(0, slash)) && IsPlainName(id.substr(slash + 1));
+}
+
 // "FILE:LINE:COLUMN: field a.b.c" for the deepest step of `path` that the file wrote.
 class Locator {
  public:
@@ -192,9 +199,10 @@ Result<ClaimsPlan> ParseClaims(std::string_view text, std::string_view source) {
   std::set<std::string> declared;
   for (int i = 0; i < claims.treatment_size(); ++i) {
     const pb::ClaimTreatment& t = claims.treatment(i);
-    if (!IsPlainName(t.id())) {
+    if (!IsTreatmentId(t.id())) {
       return Error{where.At({{"treatment", i}, {"id"}}) + ": treatment id \"" + t.id() +
-                   "\" must be letters, digits, '-', '_' or '.', not only dots"};
+                   "\" must be a name (letters, digits, '-', '_' or '.', not only dots), or "
+                   "SWEEP/NAME for a report of several sweeps"};
     }
     if (!declared.insert(t.id()).second)
       return Error{where.At({{"treatment", i}, {"id"}}) + ": treatment \"" + t.id() +

@@ -1,6 +1,7 @@
 // Rescore CSVs into the report.
 #include "master/report/physics_checks.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <map>
@@ -45,7 +46,8 @@ struct RunChecks {
 }  // namespace
 
 Status AddPhysicsCheck(const std::string& name, std::string_view csv, std::string_view source,
-                       const std::string& settings, pb::Report* report) {
+                       const std::string& settings, pb::Report* report,
+                       const std::string& treatment_prefix) {
   const std::string where(source);
   std::size_t line_start = 0;
   int line_number = 0;
@@ -75,7 +77,7 @@ Status AddPhysicsCheck(const std::string& name, std::string_view csv, std::strin
         !ParseNumber(f[9], &overlaps)) {
       return Error{at + "a number does not parse"};
     }
-    const std::string treatment(f[0]);
+    const std::string treatment = treatment_prefix + std::string(f[0]);
     if (!FindTreatment(*report, treatment)) {
       return Error{at + "treatment " + treatment + " is not in the sweep"};
     }
@@ -94,10 +96,21 @@ Status AddPhysicsCheck(const std::string& name, std::string_view csv, std::strin
     }
   }
 
-  pb::PhysicsCheck* physics = report->add_physics_checks();
-  physics->set_name(name);
-  physics->set_settings(settings);
-  physics->set_seeds(seeds);
+  pb::PhysicsCheck* physics = nullptr;
+  for (pb::PhysicsCheck& check : *report->mutable_physics_checks()) {
+    if (check.name() == name) physics = &check;
+  }
+  if (physics && physics->settings() != settings) {
+    return Error{where + ": the rescore \"" + name + "\" of another sweep has other settings (" +
+                 (physics->settings().empty() ? "none" : physics->settings()) +
+                 "); rename one of them"};
+  }
+  if (!physics) {
+    physics = report->add_physics_checks();
+    physics->set_name(name);
+    physics->set_settings(settings);
+  }
+  physics->set_seeds(std::max(physics->seeds(), seeds));
   for (pb::TreatmentResult& t : *report->mutable_treatments()) {
     const auto found = checks.find(t.name());
     if (found == checks.end()) continue;

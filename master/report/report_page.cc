@@ -396,9 +396,21 @@ std::string HeatMap(const pb::TreatmentResult& t) {
 
 }  // namespace
 
+namespace {
+
+// A treatment's name as part of a file's: SWEEP/TREATMENT (a report of several sweeps) as
+// SWEEP+TREATMENT, since no plain name holds a '+'.
+std::string FileStem(std::string treatment) {
+  std::replace(treatment.begin(), treatment.end(), '/', '+');
+  return treatment;
+}
+
+}  // namespace
+
 std::string GridCellName(const std::string& treatment, std::uint32_t height_bin,
                          std::uint32_t fold_bin) {
-  return "grid-" + treatment + "-" + std::to_string(height_bin) + "-" + std::to_string(fold_bin);
+  return "grid-" + FileStem(treatment) + "-" + std::to_string(height_bin) + "-" +
+         std::to_string(fold_bin);
 }
 
 std::string EscapeHtml(const std::string& text) {
@@ -427,7 +439,7 @@ std::string EscapeHtml(const std::string& text) {
 std::string GalleryName(const std::string& treatment, std::uint32_t run) {
   char buffer[16];
   std::snprintf(buffer, sizeof buffer, "run-%02u", run);
-  return treatment + "-" + buffer;
+  return FileStem(treatment) + "-" + buffer;
 }
 
 std::string RenderPage(const pb::Report& report, const PageParts& parts) {

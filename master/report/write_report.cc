@@ -19,6 +19,7 @@
 #include "common/util/beside_executable.h"
 #include "master/report/claims.h"
 #include "master/report/figures.h"
+#include "master/report/joined_sweeps.h"
 #include "master/report/physics_checks.h"
 #include "master/report/report_data.h"
 #include "master/report/report_page.h"
@@ -432,8 +433,9 @@ std::string DefaultViewerScript() {
 namespace {
 
 // Every rescore of the sweep (DIR/rescore/NAME.csv with NAME.txtpb beside it): "model" first,
-// then in name order.
-Status AddPhysicsChecks(const std::string& sweep_dir, pb::Report* report) {
+// then in name order. Its treatments are named `prefix` + their name in the report.
+Status AddPhysicsChecks(const std::string& sweep_dir, const std::string& prefix,
+                        pb::Report* report) {
   const std::string dir = sweep_dir + "/rescore";
   std::error_code error;
   if (!fs::is_directory(dir, error)) return Status::Ok();
@@ -458,7 +460,7 @@ Status AddPhysicsChecks(const std::string& sweep_dir, pb::Report* report) {
         if (!line.empty() && line[0] != '#') settings += line + "\n";
       }
     }
-    if (Status added = AddPhysicsCheck(name, *csv, csv_path, settings, report); !added) {
+    if (Status added = AddPhysicsCheck(name, *csv, csv_path, settings, report, prefix); !added) {
       return added;
     }
   }
@@ -471,12 +473,24 @@ Result<std::string> WriteReport(const ReportOptions& options) {
   const auto say = [&options](const std::string& line) {
     if (options.progress) options.progress(line);
   };
-  Result<SweepOnDisk> sweep = ReadSweepDir(options.sweep_dir);
-  if (!sweep) return sweep.failure();
-  const SweepPlan& plan = sweep->plan;
-  const auto& checkpoints = sweep->checkpoints;
+  if (options.sweep_dirs.empty()) return Error{"no sweep to report"};
+  std::vector<SweepToJoin> read;
+  for (const std::string& dir : options.sweep_dirs) {
+    Result<SweepOnDisk> sweep = ReadSweepDir(dir);
+    if (!sweep) return sweep.failure();
+    read.push_back({dir, std::move(sweep->plan), std::move(sweep->checkpoints)});
+  }
+  Result<JoinedSweeps> sweeps = JoinSweeps(std::move(read));
+  if (!sweeps) return sweeps.failure();
+  const SweepPlan& plan = sweeps->plan;
+  const auto& checkpoints = sweeps->checkpoints;
   pb::Report report = BuildReport(plan, checkpoints);
-  if (Status added = AddPhysicsChecks(options.sweep_dir, &report); !added) return added.failure();
+  for (std::size_t i = 0; i < options.sweep_dirs.size(); ++i) {
+    if (Status added = AddPhysicsChecks(options.sweep_dirs[i], sweeps->prefixes[i], &report);
+        !added) {
+      return added.failure();
+    }
+  }
   if (!options.claims_file.empty()) {
     Result<std::string> claims_text = ReadFile(options.claims_file);
     if (!claims_text) return claims_text.failure().Within("--claims: ");
@@ -485,7 +499,8 @@ Result<std::string> WriteReport(const ReportOptions& options) {
     *report.mutable_claims() = CheckClaims(*claims, plan, report);
   }
 
-  const std::string out = options.sweep_dir + "/report";
+  const std::string out =
+      options.out_dir.empty() ? options.sweep_dirs.front() + "/report" : options.out_dir;
   std::error_code error;
   std::vector<std::string> dirs = {out, out + "/figures", out + "/gallery"};
   if (options.videos) dirs.push_back(out + "/videos");

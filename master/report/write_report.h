@@ -1,20 +1,24 @@
 // WriteReport: DIR/report/ for a sweep's output directory: index.html (one page that opens
 // offline), the figures as SVG files with the gnuplot scripts that drew them, the numbers as
 // JSON and CSV, and a recorded replay of the sweep's best robot. Reads the sweep; changes nothing
-// outside DIR/report, so it also works while the sweep runs.
+// outside DIR/report, so it also works while the sweep runs. Several sweeps make one report
+// (in a directory of its own) with their treatments side by side, as SWEEP/TREATMENT
+// (joined_sweeps.h).
 #pragma once
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "common/util/result.h"
 
 namespace ribo {
 
 struct ReportOptions {
-  std::string sweep_dir;
-  std::string worker_binary;  // ribo-worker, for the replay.
-  std::string viewer_script;  // The bundled 3D viewer (report-viewer.js).
+  std::vector<std::string> sweep_dirs;  // One or more.
+  std::string out_dir;                  // Empty: DIR/report of the one sweep.
+  std::string worker_binary;            // ribo-worker, for the replay.
+  std::string viewer_script;            // The bundled 3D viewer (report-viewer.js).
   std::string gnuplot = "gnuplot";
   std::string claims_file;         // A ribo.v1.Claims text file to check; empty for none.
   std::uint32_t replay_every = 5;  // Record every n-th step of the replay.

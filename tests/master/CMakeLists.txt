@@ -46,7 +46,7 @@ add_test(NAME statistics_against_scipy
 set_tests_properties(statistics_against_scipy PROPERTIES LABELS unit TIMEOUT 60)
 ribo_add_test(report_test LABEL unit
   SOURCES report/statistics_test.cc report/report_data_test.cc report/claims_test.cc
-    report/physics_checks_test.cc
+    report/physics_checks_test.cc report/joined_sweeps_test.cc
   LIBS ribo_report_core)
 
 # process/: real ribo-master and ribo-worker processes on loopback, driven through the

@@ -16,3 +16,10 @@ add_test(NAME Dashboard.GrowsLiveAndGoesOnThroughAResumeWithNoPointTwice
     --node-modules ${PROJECT_BINARY_DIR}/master/report-web/node_modules)
 set_tests_properties(Dashboard.GrowsLiveAndGoesOnThroughAResumeWithNoPointTwice PROPERTIES
   LABELS multiprocess TIMEOUT 300)
+
+# A sweep split across two masters by treatments, reported together, against the unsplit sweep.
+add_test(NAME Report.ASplitSweepReportedTogetherIsTheUnsplitOne
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/split_sweep_test.py
+    $<TARGET_FILE:ribo-master>)
+set_tests_properties(Report.ASplitSweepReportedTogetherIsTheUnsplitOne PROPERTIES
+  LABELS multiprocess TIMEOUT 300)

@@ -46,7 +46,7 @@ pb::Report TwoByTwo() {
     for (std::uint32_t g = 0; g < 2; ++g) {
       pb::GenerationRecord* r = c.add_generations();
       r->set_generation(g);
-      r->set_evaluations(10 * (g + 1));
+      r->set_evaluations(10ULL * (g + 1));
       r->set_best_fitness(i < 2 ? 20.0 + i : 40.0 + i);  // Recorded: a (20, 21), b (42, 43).
       r->set_best_segments(60);
     }
@@ -59,6 +59,38 @@ pb::Report TwoByTwo() {
 std::string Csv() {
   return std::string(kHeader) + Rows("a", 0, 30, 28, 3, 40) + Rows("a", 1, 32, 25, 1, 60) +
          Rows("b", 0, 20, 0.1, 2, 0) + Rows("b", 1, 22, 0.3, 0, 2);
+}
+
+// A report of two sweeps (their treatments renamed x/a, x/b and y/a, y/b): each sweep's rescore
+// of one name fills one check, its rows read under the sweep's prefix.
+TEST(PhysicsChecks, TheRescoresOfOneNameInSeveralSweepsAreOneCheck) {
+  pb::Report report = TwoByTwo();
+  pb::Report second = TwoByTwo();
+  for (pb::TreatmentResult& t : *report.mutable_treatments()) t.set_name("x/" + t.name());
+  for (pb::TreatmentResult& t : *second.mutable_treatments()) {
+    t.set_name("y/" + t.name());
+    *report.add_treatments() = t;
+  }
+  const std::string y =
+      std::string(kHeader) + Rows("a", 0, 3, 0.2, 0, 0) + Rows("a", 1, 5, 0.4, 0, 0);
+  ASSERT_TRUE(AddPhysicsCheck("model", Csv(), "x/model.csv", "", &report, "x/").ok());
+  ASSERT_TRUE(AddPhysicsCheck("model", y, "y/model.csv", "", &report, "y/").ok());
+  ASSERT_EQ(report.physics_checks_size(), 1);
+  const pb::PhysicsCheck& check = report.physics_checks(0);
+  ASSERT_EQ(check.treatments_size(), 3);
+  EXPECT_EQ(check.treatments(0).treatment(), "x/a");
+  EXPECT_EQ(check.treatments(1).treatment(), "x/b");
+  EXPECT_EQ(check.treatments(2).treatment(), "y/a");
+  EXPECT_DOUBLE_EQ(check.treatments(2).as_evolved().mean(), 4.0);
+  EXPECT_DOUBLE_EQ(check.treatments(2).motors_held_travel().mean(), 0.3);
+  // Another sweep's rescore of the same name with other settings is a conflict, not a merge.
+  const Status other =
+      AddPhysicsCheck("model", y, "z/model.csv", "simulation { x: 1 }\n", &report, "y/");
+  ASSERT_FALSE(other.ok());
+  EXPECT_THAT(other.error(), HasSubstr("z/model.csv: the rescore \"model\" of another sweep "
+                                       "has other settings"));
+  // A row of the other sweep's treatment is not this sweep's.
+  EXPECT_FALSE(AddPhysicsCheck("held", y, "y/held.csv", "", &report, "z/").ok());
 }
 
 TEST(PhysicsChecks, EachTreatmentIsSummarisedOverItsRuns) {
