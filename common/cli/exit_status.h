@@ -1,6 +1,7 @@
 // The exit status of every ribo tool, decided here and nowhere else: 0 done, 1 a failure of
 // what the tool depends on, 2 bad input (an option, a file, a value), 3 a worker the master
-// refused, 130 stopped by SIGINT and 143 by SIGTERM (common/cli/stop_signal.h).
+// refused, 4 a sweep `status` finds not done, 130 stopped by SIGINT and 143 by SIGTERM
+// (common/cli/stop_signal.h).
 #pragma once
 
 #include <string_view>
@@ -18,6 +19,7 @@ inline constexpr int kExitDone = 0;
 inline constexpr int kExitFailed = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitRefused = 3;  // ribo-worker: the master refused it (protocol, keys).
+inline constexpr int kExitNotDone = 4;  // ribo-master status: the sweep is not done yet.
 // Stopped by a signal, 128 + its number; a sweep continues with `resume`.
 inline constexpr int kExitInterrupted = 130;  // SIGINT.
 inline constexpr int kExitTerminated = 143;   // SIGTERM.

@@ -5,6 +5,7 @@
 
 #include "common/cli/exit_status.h"
 #include "common/cli/progress_bar.h"
+#include "common/cli/version.h"
 #include "master/cluster/local_workers.h"
 
 namespace ribo {
@@ -41,6 +42,7 @@ int ReportCommand::Run() {
                              " sweeps needs --out DIR (it belongs to none of them)"});
   }
   options_.replay = !no_replay_;
+  options_.version = VersionLine("ribo-master");
   if (options_.worker_binary.empty()) options_.worker_binary = DefaultWorkerBinary();
   options_.viewer_script = DefaultViewerScript();
   if (no_claims_) {

@@ -16,6 +16,7 @@ class StatusCommand {
  private:
   CLI::App* command_ = nullptr;
   std::string dir_;
+  bool json_ = false;
 };
 
 }  // namespace ribo

@@ -12,6 +12,7 @@
 
 #include "common/cli/exit_status.h"
 #include "common/cli/stop_signal.h"
+#include "common/cli/version.h"
 
 namespace ribo {
 namespace {
@@ -198,6 +199,7 @@ int SweepCommands::Run() {
   if (rescore_->parsed()) return Rescore();
   options_.cache = !no_cache_;
   if (run_->parsed()) options_.sweep_file = sweep_file_;
+  options_.version = VersionLine("ribo-master");
   const Result<SweepEnd> end = RunSweep(options_, StopRequested());
   if (!end) {
     spdlog::error("{}", end.error());

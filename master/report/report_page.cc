@@ -442,6 +442,29 @@ std::string GalleryName(const std::string& treatment, std::uint32_t run) {
   return FileStem(treatment) + "-" + buffer;
 }
 
+namespace {
+
+// Where the numbers come from: each sweep's base seed and the masters that ran it, and the
+// program that wrote the report.
+std::string ProvenanceNote(const pb::Report& report) {
+  std::string note;
+  for (const pb::SweepProvenance& s : report.sweeps()) {
+    std::string masters;
+    for (const std::string& m : s.masters()) masters += (masters.empty() ? "" : "; ") + m;
+    note += "<li>" + EscapeHtml(s.name().empty() ? s.sweep_id() : s.name()) + ": base seed " +
+            std::to_string(s.base_seed()) + ", sweep id " + EscapeHtml(s.sweep_id()) + ", run by " +
+            (masters.empty() ? std::string("masters not recorded") : EscapeHtml(masters)) + "</li>";
+  }
+  if (note.empty() && report.written_by().empty()) return "";
+  return "<ul class=\"note provenance\">" + note +
+         (report.written_by().empty()
+              ? std::string()
+              : "<li>report written by " + EscapeHtml(report.written_by()) + "</li>") +
+         "</ul>";
+}
+
+}  // namespace
+
 std::string RenderPage(const pb::Report& report, const PageParts& parts) {
   std::uint32_t finished = 0;
   std::uint32_t planned = 0;
@@ -461,7 +484,7 @@ std::string RenderPage(const pb::Report& report, const PageParts& parts) {
           (report.has_claims() ? std::string(", <a href=\"claims.csv\">claims.csv</a>, "
                                              "<a href=\"claims-budget.csv\">claims-budget.csv</a>")
                                : std::string()) +
-          ".</p></header>\n";
+          ".</p>" + ProvenanceNote(report) + "</header>\n";
   html +=
       R"(<nav><a href="#final">Final fitness</a><a href="#curves">Over evaluations</a>)" +
       std::string(report.collision_contrasts().empty() ? ""

@@ -475,9 +475,11 @@ Result<std::string> WriteReport(const ReportOptions& options) {
   };
   if (options.sweep_dirs.empty()) return Error{"no sweep to report"};
   std::vector<SweepToJoin> read;
+  std::vector<pb::SweepProvenance> provenance;
   for (const std::string& dir : options.sweep_dirs) {
     Result<SweepOnDisk> sweep = ReadSweepDir(dir);
     if (!sweep) return sweep.failure();
+    provenance.push_back(Provenance(*sweep));
     read.push_back({dir, std::move(sweep->plan), std::move(sweep->checkpoints)});
   }
   Result<JoinedSweeps> sweeps = JoinSweeps(std::move(read));
@@ -485,6 +487,8 @@ Result<std::string> WriteReport(const ReportOptions& options) {
   const SweepPlan& plan = sweeps->plan;
   const auto& checkpoints = sweeps->checkpoints;
   pb::Report report = BuildReport(plan, checkpoints);
+  for (pb::SweepProvenance& p : provenance) *report.add_sweeps() = std::move(p);
+  report.set_written_by(options.version);
   for (std::size_t i = 0; i < options.sweep_dirs.size(); ++i) {
     if (Status added = AddPhysicsChecks(options.sweep_dirs[i], sweeps->prefixes[i], &report);
         !added) {

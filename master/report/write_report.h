@@ -16,6 +16,7 @@ namespace ribo {
 
 struct ReportOptions {
   std::vector<std::string> sweep_dirs;  // One or more.
+  std::string version;                  // Of the program writing the report, stated on it.
   std::string out_dir;                  // Empty: DIR/report of the one sweep.
   std::string worker_binary;            // ribo-worker, for the replay.
   std::string viewer_script;            // The bundled 3D viewer (report-viewer.js).

@@ -176,6 +176,11 @@ Result<OpenedSweep> OpenSweep(const SweepRunOptions& options) {
   auto& [dir, text] = *opened;
   Result<std::uint64_t> epoch = dir.LockAndBumpEpoch();
   if (!epoch) return epoch.failure();
+  if (!options.version.empty()) {
+    if (Status recorded = dir.RecordMaster(*epoch, options.version); !recorded) {
+      return recorded.failure();
+    }
+  }
   if (options.extend_generations) {
     Result<std::string> extended = ExtendGenerations(dir, text, *options.extend_generations);
     if (!extended) return extended.failure();
@@ -238,9 +243,9 @@ Result<std::unique_ptr<Observed>> Observe(const SweepRunOptions& options,
 // The dashboard's view rendered again when a generation was written, or a second after the last
 // rendering (for the progress and the workers).
 void ShowLive(Observed& observed, const SweepHistory& history, const SweepHistory::Live& now,
-              bool written) {
+              bool new_generation) {
   const auto time = std::chrono::steady_clock::now();
-  if (!written && time - observed.live_rendered < std::chrono::seconds(1)) return;
+  if (!new_generation && time - observed.live_rendered < std::chrono::seconds(1)) return;
   const pb::LiveView view = history.View(now);
   observed.live.Set(ToJsonLine(view), view.done());
   observed.live_rendered = time;
@@ -253,7 +258,7 @@ Status Drive(SweepCore& core, WorkerService& service, const OpenedSweep& sweep, 
   CoreSource source(core);
   ProgressLine progress(!quiet);
   LogLimiter notes_log{10, 10, std::chrono::seconds(60)};
-  bool written = true;  // Since the dashboard's view was last rendered.
+  bool new_generation = true;  // Since the dashboard's view was last rendered.
   while (!core.Done() && !stop && !source.failed()) {
     dispatcher.Poll(std::chrono::milliseconds(100), source);
     if (core.fault()) return *core.fault();
@@ -271,7 +276,7 @@ Status Drive(SweepCore& core, WorkerService& service, const OpenedSweep& sweep, 
       }
       LogGeneration(sweep.plan, done);
       history.See(done.run, *done.checkpoint);
-      written = true;
+      new_generation = true;
     }
     service.Reap();
     const SweepProgress now = core.Progress();
@@ -280,8 +285,9 @@ Status Drive(SweepCore& core, WorkerService& service, const OpenedSweep& sweep, 
       observed->metrics.Update({now, dispatcher.counters(), dispatcher.workers(),
                                 dispatcher.jobs_in_flight(), history.BestByTreatment()});
       ShowLive(*observed, history,
-               {sweep.epoch, now, dispatcher.workers(), dispatcher.jobs_in_flight()}, written);
-      written = false;
+               {sweep.epoch, now, dispatcher.workers(), dispatcher.jobs_in_flight()},
+               new_generation);
+      new_generation = false;
       observed->server->Turned();
     }
   }

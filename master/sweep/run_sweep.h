@@ -44,6 +44,8 @@ struct SweepRunOptions {
   std::string curve_secret_file;
   std::string authorized_keys;
   bool insecure_bind = false;  // Allow a non-loopback --bind without keys (with a warning).
+  // The program's version line, recorded in DIR/state/masters; empty: none recorded.
+  std::string version;
 };
 
 // How a sweep that did not fail ended.

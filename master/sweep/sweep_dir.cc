@@ -163,6 +163,24 @@ Result<std::map<std::uint32_t, pb::RunCheckpoint>> SweepDir::LoadCheckpoints() c
   return checkpoints;
 }
 
+Status SweepDir::RecordMaster(std::uint64_t epoch, const std::string& version) const {
+  std::string text;
+  for (const std::string& line : Masters()) text += line + "\n";
+  return WriteFileAtomically(dir_ + "/state/masters",
+                             text + std::to_string(epoch) + " " + version + "\n");
+}
+
+std::vector<std::string> SweepDir::Masters() const {
+  std::vector<std::string> lines;
+  Result<std::string> text = ReadFile(dir_ + "/state/masters");
+  if (!text) return lines;
+  std::istringstream in(*text);
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty()) lines.push_back(line);
+  }
+  return lines;
+}
+
 Result<SweepOnDisk> ReadSweepDir(const std::string& dir) {
   Result<SweepDir> opened = SweepDir::Open(dir);
   if (!opened) return opened.failure();
@@ -176,17 +194,31 @@ Result<SweepOnDisk> ReadSweepDir(const std::string& dir) {
                      std::move(checkpoints).value()};
 }
 
+pb::SweepProvenance Provenance(const SweepOnDisk& sweep) {
+  pb::SweepProvenance out;
+  out.set_name(sweep.plan.name);
+  out.set_dir(sweep.dir.path());
+  out.set_sweep_id(sweep.plan.sweep_id);
+  out.set_base_seed(sweep.plan.base_seed);
+  out.set_generations(sweep.plan.generations);
+  for (const std::string& line : sweep.dir.Masters()) out.add_masters(line);
+  return out;
+}
+
 std::string RunCsv(const pb::RunCheckpoint& checkpoint) {
   // The search modes beyond the paper add their archive's columns; the paper's has none.
   const pb::Search search = checkpoint.neat().config().search();
+  // Each row names its run (treatment, index, seed), so that concatenated CSVs stay apart.
   std::string csv =
-      "generation,evaluations,best_fitness,mean_fitness,species,fold_collision_share,"
-      "best_hidden_nodes,best_connections,best_segments";
+      "treatment,run,seed,generation,evaluations,best_fitness,mean_fitness,species,"
+      "fold_collision_share,best_hidden_nodes,best_connections,best_segments";
   if (search == pb::NOVELTY) csv += ",archive_size";
   if (search == pb::MAP_ELITES) csv += ",archive_size,coverage,qd_score";
   csv += "\n";
+  const std::string run = checkpoint.treatment() + "," + std::to_string(checkpoint.run()) + "," +
+                          std::to_string(checkpoint.seed()) + ",";
   for (const pb::GenerationRecord& r : checkpoint.generations()) {
-    csv += std::to_string(r.generation()) + "," + std::to_string(r.evaluations()) + "," +
+    csv += run + std::to_string(r.generation()) + "," + std::to_string(r.evaluations()) + "," +
            Number(r.best_fitness()) + "," + Number(r.mean_fitness()) + "," +
            std::to_string(r.species()) + "," + Number(r.fold_collision_share()) + "," +
            std::to_string(r.best_hidden_nodes()) + "," + std::to_string(r.best_connections()) +
@@ -225,7 +257,7 @@ Status SweepDir::WriteSummary(const SweepPlan& plan,
                               const std::vector<std::optional<double>>& final_best) const {
   std::string csv =
       "treatment,segments,motor_spacing,collisions,runs,runs_finished,mean_best_fitness,sd_best_"
-      "fitness\n";
+      "fitness,base_seed\n";
   for (std::uint32_t t = 0; t < plan.treatments.size(); ++t) {
     const TreatmentPlan& treatment = plan.treatments[t];
     std::vector<double> best;
@@ -245,7 +277,7 @@ Status SweepDir::WriteSummary(const SweepPlan& plan,
     csv += treatment.name + "," + segments + "," + std::to_string(treatment.layout.motor_spacing) +
            "," + (treatment.layout.collisions == CollisionMode::kOn ? "on" : "off") + "," +
            std::to_string(treatment.runs) + "," + std::to_string(best.size()) + "," + Number(mean) +
-           "," + Number(sd) + "\n";
+           "," + Number(sd) + "," + std::to_string(plan.base_seed) + "\n";
   }
   return WriteFileAtomically(dir_ + "/summary.csv", csv);
 }

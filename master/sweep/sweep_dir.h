@@ -8,6 +8,7 @@
 //   DIR/endpoint                         where the master listens (for workers started elsewhere)
 //   DIR/state/run-NNNN.pb                checkpoints (ribo.v1.RunCheckpoint), by run index
 //   DIR/state/epoch, DIR/state/lock      the master's incarnation; one master at a time
+//   DIR/state/masters                    a line per master started: its epoch and version
 #pragma once
 
 #include <cstdint>
@@ -46,6 +47,12 @@ class SweepDir {
 
   Result<std::map<std::uint32_t, ::ribo::v1::RunCheckpoint>> LoadCheckpoints() const;
 
+  // Adds "EPOCH VERSION" to DIR/state/masters: which builds worked on the sweep (provenance;
+  // no result file depends on it).
+  Status RecordMaster(std::uint64_t epoch, const std::string& version) const;
+  // Its lines, oldest first; none for a sweep made before it was kept.
+  std::vector<std::string> Masters() const;
+
   // The checkpoint, then the run's CSV and best genome.
   Status WriteGeneration(const SweepPlan& plan, std::uint32_t run,
                          const ::ribo::v1::RunCheckpoint& checkpoint) const;
@@ -69,6 +76,9 @@ struct SweepOnDisk {
   std::map<std::uint32_t, ::ribo::v1::RunCheckpoint> checkpoints;
 };
 Result<SweepOnDisk> ReadSweepDir(const std::string& dir);
+
+// The sweep's name, directory, id, base seed, generations and the masters that worked on it.
+::ribo::v1::SweepProvenance Provenance(const SweepOnDisk& sweep);
 
 // The CSV of a run's generation records, header included.
 std::string RunCsv(const ::ribo::v1::RunCheckpoint& checkpoint);

@@ -89,7 +89,7 @@ promtool check metrics <"$T/worker-metrics.txt" >"$T/promtool.log" 2>&1 ||
 grep -q '^ribo_worker_welcomed 1$' "$T/worker-metrics.txt" || fail "ribo_worker_welcomed is not 1"
 [[ "$(curl -s -o /dev/null -w '%{http_code}' "$worker_url/healthz")" == 200 ]] ||
   fail "the worker's /healthz is not 200"
-written() { (( $(cat "$T"/sweep/runs/*/run-*.csv 2>/dev/null | grep -vc '^generation') >= 6 )); }
+written() { (( $(cat "$T"/sweep/runs/*/run-*.csv 2>/dev/null | grep -vc '^treatment,') >= 6 )); }
 wait_for 60 written || fail "no generations written"
 kill -STOP "$worker"
 sleep 2  # A generation whose last result was in flight completes now, or never.

@@ -100,7 +100,7 @@ TEST_F(SweepProcessTest, AMasterKilledMidSweepResumesToTheSameFiles) {
   ASSERT_FALSE(fs::exists(out + "/summary.csv")) << "the sweep ended before the kill";
   // `status` reads how far it came: some run-generations, not all.
   const auto stopped = RunProcess({kMaster, "status", out}, seconds(30));
-  ASSERT_EQ(stopped.exit_code, 0) << stopped.err;
+  ASSERT_EQ(stopped.exit_code, 4) << stopped.err;  // Not done.
   EXPECT_THAT(stopped.out, HasSubstr("sweep not done"));
   EXPECT_THAT(stopped.out, ContainsRegex("\nall +[0-9]+ +[1-9][0-9]* +[0-9]+ +[1-9][0-9]* / "));
   EXPECT_THAT(stopped.out, Not(HasSubstr("100.0%")));
@@ -113,6 +113,14 @@ TEST_F(SweepProcessTest, AMasterKilledMidSweepResumesToTheSameFiles) {
   ASSERT_EQ(done.exit_code, 0) << done.err;
   EXPECT_THAT(done.out, HasSubstr("sweep done"));
   EXPECT_THAT(done.out, ContainsRegex("\nall .* 100.0%"));
+  // The machine form: the sweep's provenance (two masters: the killed one and the resumed),
+  // each treatment's progress, and whether it is done.
+  const auto json = RunProcess({kMaster, "status", out, "--json"}, seconds(30));
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  EXPECT_THAT(json.out, HasSubstr("\"done\":true"));
+  EXPECT_THAT(json.out, ContainsRegex("\"masters\":\\[\"1 ribo-master [^\"]*\",\"2 ribo-master "));
+  EXPECT_THAT(json.out, HasSubstr("{\"name\":\"all\""));
+  EXPECT_THAT(json.out, HasSubstr("\"base_seed\":\""));
   EXPECT_EQ(RunProcess({kMaster, "status", Out("no-such-sweep")}, seconds(30)).exit_code, 2);
 }
 
