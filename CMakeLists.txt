@@ -35,6 +35,10 @@ endif()
 # text format, served by civetweb, the server prometheus-cpp itself embeds.
 find_package(prometheus-cpp CONFIG REQUIRED)
 find_package(civetweb CONFIG REQUIRED)
+# The sweep database (DIR/results.sqlite; master/sweep/sweep_database.h).
+if(RIBO_BUILD_MASTER)
+  find_package(SQLite3 REQUIRED)
+endif()
 
 # Warnings and sanitizers are attached per target through this interface library.
 add_library(ribo_warnings INTERFACE)
@@ -112,6 +116,7 @@ for a master here or elsewhere. Sweep files are in /usr/share/ribo/sweeps.")
   if(TARGET PkgConfig::TCMALLOC)
     list(APPEND ribo_deb_depends "libtcmalloc-minimal4 (>= 2.10)")
   endif()
+  list(APPEND ribo_deb_depends "libsqlite3-0 (>= 3.40.1)")  # The sweep database.
   # `ribo-master report` draws its figures with gnuplot; workers do without.
   # `ribo-master report --videos` and `ribo-worker replay --video` encode with ffmpeg.
   set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, ffmpeg")

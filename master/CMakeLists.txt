@@ -61,12 +61,13 @@ add_library(ribo_sweep STATIC
   sweep/progress_line.cc
   sweep/run_rescore.cc
   sweep/run_sweep.cc
+  sweep/sweep_database.cc
   sweep/sweep_metrics.cc
   sweep/worker_service.cc
   sweep/sweep_dir.cc)
 target_link_libraries(ribo_sweep PUBLIC ribo_sweep_core ribo_dispatcher_core ribo_envelope ribo_curve
   ribo_status_server ribo_endpoint_policy cppzmq spdlog::spdlog
-  PRIVATE ribo_beside_executable ribo_warnings)
+  PRIVATE ribo_beside_executable ribo_warnings SQLite::SQLite3)
 
 # The report of a sweep: its numbers (pure), figures as gnuplot scripts (pure), the page (pure),
 # and the shell that writes them and runs gnuplot and ribo-worker replay.
@@ -112,7 +113,7 @@ add_custom_target(report_viewer ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/report-v
 configure_file(${PROJECT_SOURCE_DIR}/deploy/claims/ribosomal-robots.txtpb
   ${CMAKE_CURRENT_BINARY_DIR}/claims/ribosomal-robots.txtpb COPYONLY)
 
-add_executable(ribo-master main.cc cli/keygen_command.cc cli/report_command.cc
+add_executable(ribo-master main.cc cli/export_command.cc cli/keygen_command.cc cli/report_command.cc
   cli/status_command.cc cli/sweep_commands.cc cli/trials_command.cc)
 target_link_libraries(ribo-master PRIVATE ribo_sweep ribo_report ribo_domains ribo_neat_proto
   ribo_common_cli ribo_warnings)

@@ -5,6 +5,7 @@
 #include "common/cli/exit_status.h"
 #include "common/cli/guarded_main.h"
 #include "common/cli/version.h"
+#include "master/cli/export_command.h"
 #include "master/cli/keygen_command.h"
 #include "master/cli/report_command.h"
 #include "master/cli/status_command.h"
@@ -29,6 +30,7 @@ int Main(int argc, char** argv) {
   const ribo::KeygenCommand keygen(app);
   ribo::ReportCommand report(app);
   const ribo::StatusCommand status(app);
+  const ribo::ExportCommand export_command(app);
 
   try {
     app.parse(argc, argv);
@@ -40,6 +42,7 @@ int Main(int argc, char** argv) {
   if (keygen.parsed()) return keygen.Run();
   if (report.parsed()) return report.Run();
   if (status.parsed()) return status.Run();
+  if (export_command.parsed()) return export_command.Run();
   if (xor_trials.parsed()) return xor_trials.Run();
   return fold_trials.Run();
 }

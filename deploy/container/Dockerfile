@@ -71,7 +71,7 @@ FROM debian:12-slim AS full
 # gnuplot, which `ribo-master report` runs.
 RUN apt-get update \
  && apt-get install -y --no-install-recommends libode8 libzmq5 libprotobuf32 libspdlog1.10 libfmt9 \
-      libtcmalloc-minimal4 libprometheus-cpp-core1.0 libcivetweb1 gnuplot-nox \
+      libtcmalloc-minimal4 libprometheus-cpp-core1.0 libcivetweb1 libsqlite3-0 gnuplot-nox \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 --user-group --home-dir /data --create-home ribo
 # What ribo-master finds beside itself: ribo-worker, the report's viewer and the claims file

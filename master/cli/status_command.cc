@@ -31,7 +31,7 @@ int StatusCommand::Run() const {
   const bool done = std::filesystem::exists(sweep->dir.path() + "/summary.csv");
   if (json_) {
     pb::SweepStatus status;
-    *status.mutable_sweep() = Provenance(*sweep);
+    *status.mutable_sweep() = Provenance(sweep->dir, sweep->plan);
     for (const TreatmentProgress& t : progress) {
       pb::TreatmentStatus* out = status.add_treatments();
       out->set_name(t.name);

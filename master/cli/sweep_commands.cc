@@ -93,6 +93,9 @@ void SweepCommands::AddShared(CLI::App& command) {
       ->capture_default_str()
       ->check(CLI::Range(1U, 100000U));
   command.add_flag("--no-cache", no_cache_, "Evaluate repeated fold patterns again");
+  command.add_flag("--no-database", no_database_,
+                   "Write no DIR/results.sqlite (the run CSVs and checkpoints are written either "
+                   "way; `ribo-master export` makes the database from them later)");
   command
       .add_option("--cache-entries", options_.cache_entries,
                   "Fold patterns the cache keeps per treatment; beyond, the least recently used "
@@ -198,6 +201,7 @@ int SweepCommands::Run() {
   std::signal(SIGPIPE, SIG_IGN);
   if (rescore_->parsed()) return Rescore();
   options_.cache = !no_cache_;
+  options_.database = !no_database_;
   if (run_->parsed()) options_.sweep_file = sweep_file_;
   options_.version = VersionLine("ribo-master");
   const Result<SweepEnd> end = RunSweep(options_, StopRequested());

@@ -30,6 +30,7 @@ class SweepCommands {
   std::string log_file_;
   std::string log_level_ = "info";
   bool no_cache_ = false;
+  bool no_database_ = false;
   SweepRunOptions options_;
   RescoreRunOptions rescore_options_;
   std::unique_ptr<MessageOptions> rescore_settings_;

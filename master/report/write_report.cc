@@ -479,7 +479,7 @@ Result<std::string> WriteReport(const ReportOptions& options) {
   for (const std::string& dir : options.sweep_dirs) {
     Result<SweepOnDisk> sweep = ReadSweepDir(dir);
     if (!sweep) return sweep.failure();
-    provenance.push_back(Provenance(*sweep));
+    provenance.push_back(Provenance(sweep->dir, sweep->plan));
     read.push_back({dir, std::move(sweep->plan), std::move(sweep->checkpoints)});
   }
   Result<JoinedSweeps> sweeps = JoinSweeps(std::move(read));

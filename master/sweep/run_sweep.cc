@@ -16,6 +16,7 @@
 #include "master/sweep/dashboard_page.h"
 #include "master/sweep/progress_line.h"
 #include "master/sweep/sweep_core.h"
+#include "master/sweep/sweep_database.h"
 #include "master/sweep/sweep_dir.h"
 #include "master/sweep/sweep_history.h"
 #include "master/sweep/sweep_metrics.h"
@@ -111,6 +112,7 @@ struct Observed {
 struct OpenedSweep {
   SweepDir dir;
   std::uint64_t epoch = 0;
+  std::string text;  // The sweep file's.
   SweepPlan plan;
   std::map<std::uint32_t, pb::RunCheckpoint> checkpoints;
 };
@@ -190,7 +192,7 @@ Result<OpenedSweep> OpenSweep(const SweepRunOptions& options) {
   if (!plan) return plan.failure();
   Result<std::map<std::uint32_t, pb::RunCheckpoint>> checkpoints = dir.LoadCheckpoints();
   if (!checkpoints) return checkpoints.failure();
-  return OpenedSweep{std::move(dir), *epoch, std::move(plan).value(),
+  return OpenedSweep{std::move(dir), *epoch, std::move(text), std::move(plan).value(),
                      std::move(checkpoints).value()};
 }
 
@@ -252,8 +254,9 @@ void ShowLive(Observed& observed, const SweepHistory& history, const SweepHistor
 }
 
 // Results in, jobs out, generations written, until the sweep is done, stopped, or fails.
-Status Drive(SweepCore& core, WorkerService& service, const OpenedSweep& sweep, bool quiet,
-             const std::atomic<bool>& stop, Observed* observed, SweepHistory& history) {
+Status Drive(SweepCore& core, WorkerService& service, const OpenedSweep& sweep,
+             SweepDatabase* database, bool quiet, const std::atomic<bool>& stop, Observed* observed,
+             SweepHistory& history) {
   Dispatcher& dispatcher = service.dispatcher();
   CoreSource source(core);
   ProgressLine progress(!quiet);
@@ -273,6 +276,13 @@ Status Drive(SweepCore& core, WorkerService& service, const OpenedSweep& sweep, 
       if (Status written = sweep.dir.WriteGeneration(sweep.plan, done.run, *done.checkpoint);
           !written) {
         return written;
+      }
+      if (database) {
+        const GenerationCost cost{done.cache_lookups, done.cache_hits, done.compute_seconds};
+        if (Status recorded = database->WriteGeneration(done.run, *done.checkpoint, cost);
+            !recorded) {
+          return recorded;
+        }
       }
       LogGeneration(sweep.plan, done);
       history.See(done.run, *done.checkpoint);
@@ -341,6 +351,14 @@ Result<SweepEnd> RunSweep(const SweepRunOptions& options, const std::atomic<bool
   sweep_options.verify_share = options.verify_share;
   sweep_options.cache_capacity = options.cache_entries;
   sweep_options.decode_threads = DecodeThreads(options);
+  std::optional<SweepDatabase> database;
+  if (options.database) {
+    Result<SweepDatabase> opened =
+        SweepDatabase::Open(sweep->dir.path() + "/results.sqlite", sweep->plan, sweep->text,
+                            Provenance(sweep->dir, sweep->plan), sweep->checkpoints);
+    if (!opened) return opened.failure();
+    database = std::move(opened).value();
+  }
   Result<SweepCore> core = SweepCore::Create(sweep->plan, sweep->checkpoints, sweep_options);
   if (!core) return Failure(core.error());
   const std::size_t resumed = sweep->checkpoints.size();
@@ -372,8 +390,8 @@ Result<SweepEnd> RunSweep(const SweepRunOptions& options, const std::atomic<bool
   }
 
   if (*observed) (*observed)->server->SetReady(true);
-  if (Status driven =
-          Drive(*core, **service, *sweep, options.quiet, stop, observed->get(), history);
+  if (Status driven = Drive(*core, **service, *sweep, database ? &*database : nullptr,
+                            options.quiet, stop, observed->get(), history);
       !driven) {
     return driven.failure();
   }
@@ -383,6 +401,11 @@ Result<SweepEnd> RunSweep(const SweepRunOptions& options, const std::atomic<bool
   }
   if (Status written = sweep->dir.WriteSummary(plan, core->final_best()); !written) {
     return written.failure();
+  }
+  if (database) {
+    if (Status written = database->WriteSummary(core->final_best()); !written) {
+      return written.failure();
+    }
   }
   CoreSource source(*core);
   (*service)->SayGoodbye(source);

@@ -36,6 +36,7 @@ struct SweepRunOptions {
   double backup_after = 2.0;  // Median job times before an idle worker backs up a job; 0: never.
   std::uint32_t max_active_runs = 64;
   bool cache = true;
+  bool database = true;                // DIR/results.sqlite (sweep_database.h).
   double verify_share = 0.0;           // Of jobs a second worker evaluates too (SweepOptions).
   std::size_t cache_entries = 100000;  // Per treatment (SweepOptions::cache_capacity).
   int decode_threads = -1;  // -1: the cores beside the master's loop and its local workers.

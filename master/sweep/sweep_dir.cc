@@ -194,14 +194,14 @@ Result<SweepOnDisk> ReadSweepDir(const std::string& dir) {
                      std::move(checkpoints).value()};
 }
 
-pb::SweepProvenance Provenance(const SweepOnDisk& sweep) {
+pb::SweepProvenance Provenance(const SweepDir& dir, const SweepPlan& plan) {
   pb::SweepProvenance out;
-  out.set_name(sweep.plan.name);
-  out.set_dir(sweep.dir.path());
-  out.set_sweep_id(sweep.plan.sweep_id);
-  out.set_base_seed(sweep.plan.base_seed);
-  out.set_generations(sweep.plan.generations);
-  for (const std::string& line : sweep.dir.Masters()) out.add_masters(line);
+  out.set_name(plan.name);
+  out.set_dir(dir.path());
+  out.set_sweep_id(plan.sweep_id);
+  out.set_base_seed(plan.base_seed);
+  out.set_generations(plan.generations);
+  for (const std::string& line : dir.Masters()) out.add_masters(line);
   return out;
 }
 
@@ -253,13 +253,10 @@ Status SweepDir::WriteGeneration(const SweepPlan& plan, std::uint32_t run,
   return WriteFileAtomically(base + ".best.txtpb", header + genome);
 }
 
-Status SweepDir::WriteSummary(const SweepPlan& plan,
-                              const std::vector<std::optional<double>>& final_best) const {
-  std::string csv =
-      "treatment,segments,motor_spacing,collisions,runs,runs_finished,mean_best_fitness,sd_best_"
-      "fitness,base_seed\n";
+std::vector<SummaryRow> SummaryRows(const SweepPlan& plan,
+                                    const std::vector<std::optional<double>>& final_best) {
+  std::vector<SummaryRow> rows;
   for (std::uint32_t t = 0; t < plan.treatments.size(); ++t) {
-    const TreatmentPlan& treatment = plan.treatments[t];
     std::vector<double> best;
     for (std::uint32_t run = 0; run < plan.runs.size(); ++run) {
       if (plan.runs[run].treatment == t && final_best[run]) best.push_back(*final_best[run]);
@@ -270,14 +267,26 @@ Status SweepDir::WriteSummary(const SweepPlan& plan,
     double var = 0;
     for (double b : best) var += (b - mean) * (b - mean);
     const double sd = best.size() > 1 ? std::sqrt(var / static_cast<double>(best.size() - 1)) : 0;
+    rows.push_back({&plan.treatments[t], static_cast<std::uint32_t>(best.size()), mean, sd});
+  }
+  return rows;
+}
+
+Status SweepDir::WriteSummary(const SweepPlan& plan,
+                              const std::vector<std::optional<double>>& final_best) const {
+  std::string csv =
+      "treatment,segments,motor_spacing,collisions,runs,runs_finished,mean_best_fitness,sd_best_"
+      "fitness,base_seed\n";
+  for (const SummaryRow& row : SummaryRows(plan, final_best)) {
+    const TreatmentPlan& treatment = *row.treatment;
     const std::string segments =
         treatment.layout.variable ? std::to_string(treatment.layout.variable->min_segments) + "-" +
                                         std::to_string(treatment.layout.variable->max_segments)
                                   : std::to_string(treatment.layout.segments);
     csv += treatment.name + "," + segments + "," + std::to_string(treatment.layout.motor_spacing) +
            "," + (treatment.layout.collisions == CollisionMode::kOn ? "on" : "off") + "," +
-           std::to_string(treatment.runs) + "," + std::to_string(best.size()) + "," + Number(mean) +
-           "," + Number(sd) + "," + std::to_string(plan.base_seed) + "\n";
+           std::to_string(treatment.runs) + "," + std::to_string(row.runs_finished) + "," +
+           Number(row.mean) + "," + Number(row.sd) + "," + std::to_string(plan.base_seed) + "\n";
   }
   return WriteFileAtomically(dir_ + "/summary.csv", csv);
 }

@@ -156,7 +156,7 @@ cp "$T/keys/worker.pub" "$T/keys/authorized/"
 wait "$reference_pid" || fail "the reference run failed"
 [[ -f "$T/reference/summary.csv" ]] || fail "the reference wrote no summary"
 same_as_reference() {
-  diff -r -x state -x endpoint "$T/reference" "$1" >"$T/diff.log" ||
+  diff -r -x state -x endpoint -x "results.sqlite*" "$T/reference" "$1" >"$T/diff.log" ||
     fail "$1 differs from the reference: $(head -c 2000 "$T/diff.log")"
 }
 checkpoints() { ls "$1"/state/run-*.pb 2>/dev/null | wc -l; }

@@ -111,7 +111,7 @@ say "link of worker 1: $shaped, then down for 3 s, and up again"
 for _ in $(seq 600); do kill -0 "$master_pid" 2>/dev/null || break; sleep 0.5; done
 kill -0 "$master_pid" 2>/dev/null && fail "the sweep did not finish in 300 s"
 wait "$master_pid" || fail "the master failed"
-diff -r -x state -x endpoint "$T/reference" "$T/out" >"$T/diff.log" ||
+diff -r -x state -x endpoint -x "results.sqlite*" "$T/reference" "$T/out" >"$T/diff.log" ||
   fail "the files differ from the reference: $(head -c 2000 "$T/diff.log")"
 joined=$(grep -c "joined" "$T/master.log" || true)
 grep -q "fell silent" "$T/master.log" || fail "the master never lost worker 1"

@@ -133,7 +133,7 @@ wait_job() {
     fail "job $1 ended $state, exit $(job_field "$1" ExitCode)"
 }
 same_as_reference() {
-  diff -r -x state -x endpoint "$T/reference" "$1" >"$T/log/diff" ||
+  diff -r -x state -x endpoint -x "results.sqlite*" "$T/reference" "$1" >"$T/log/diff" ||
     fail "$1 differs from the reference: $(head -c 2000 "$T/log/diff")"
 }
 checkpoints() { ls "$1"/state/run-*.pb 2>/dev/null | wc -l; }

@@ -67,3 +67,11 @@ ribo_add_test(hostile_worker_test LABEL multiprocess TIMEOUT 300
   SOURCES process/hostile_worker_test.cc process/reference_sweep.cc
   LIBS ribo_sweep ribo_worker_job ribo_test_support)
 add_dependencies(hostile_worker_test ribo-master ribo-worker)
+
+# The sweep database (DIR/results.sqlite) for real: workers and the master killed, a reader
+# polling, the rows against the run CSVs, and `ribo-master export` against the live database.
+add_test(NAME SweepDatabase.SurvivesKillsWithWholeGenerationsAndExportsTheSame
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process/database_test.py
+    $<TARGET_FILE:ribo-master> $<TARGET_FILE:ribo-worker>)
+set_tests_properties(SweepDatabase.SurvivesKillsWithWholeGenerationsAndExportsTheSame
+  PROPERTIES LABELS multiprocess TIMEOUT 300)

@@ -39,7 +39,10 @@ std::map<std::string, std::string> ResultFiles(const std::string& dir) {
   std::map<std::string, std::string> files;
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     const std::string relative = fs::relative(entry.path(), dir).string();
-    if (!entry.is_regular_file() || relative.starts_with("state") || relative == "endpoint")
+    // The database holds each generation's timings, so its bytes differ run to run; its rows
+    // are checked against these files by tests/master/process/database_test.py.
+    if (!entry.is_regular_file() || relative.starts_with("state") || relative == "endpoint" ||
+        relative.starts_with("results.sqlite"))
       continue;
     files[relative] = ReadWholeFile(entry.path().string());
   }
