@@ -24,6 +24,7 @@ add_subdirectory(worker)
 if(RIBO_BUILD_MASTER)
   add_subdirectory(master)
   add_subdirectory(report)
+  add_subdirectory(python)
 endif()
 add_subdirectory(deploy)
 
