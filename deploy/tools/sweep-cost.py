@@ -1,16 +1,21 @@
 #!/usr/bin/env python3
-"""The cost of a sweep per treatment, from its log (ribo-master --log-file).
+"""The cost of a sweep per treatment, from its database (DIR/results.sqlite) or its log.
 
-Each generation's line ends `| cache H/L hits, S worker s`: S is the seconds the workers spent
-simulating that generation's robots (cache misses). Prints, per treatment, worker seconds per
-run-generation, the cache's hit rate, milliseconds per simulated robot, and the core-hours of
-RUNS runs of GENERATIONS generations at that rate, as a Markdown table.
+Each generation records its cache hits and lookups and S, the seconds the workers spent
+simulating its robots (cache misses): in the database's generation table, or at the end of its
+log line (`| cache H/L hits, S worker s`, ribo-master --log-file). Prints, per treatment, worker
+seconds per run-generation, the cache's hit rate, milliseconds per simulated robot, and the
+core-hours of RUNS runs of GENERATIONS generations at that rate, as a Markdown table.
+Generations without a recorded cost (a database made by `ribo-master export`) are left out.
 
-    deploy/tools/sweep-cost.py out/repro.log [--runs 40] [--generations 500]
+    deploy/tools/sweep-cost.py out/repro [--runs 40] [--generations 500]
+    deploy/tools/sweep-cost.py out/repro.log
 """
 import argparse
 import collections
+import os
 import re
+import sqlite3
 import sys
 
 LINE = re.compile(r"\] info: (\S+)/run-\d+ generation \d+: .*\| cache (\d+)/(\d+) hits, (\S+) worker s")
@@ -26,18 +31,28 @@ def main():
     rows = collections.Counter()
     hits = collections.Counter()
     lookups = collections.Counter()
-    with open(args.log, errors="replace") as log:
-        for line in log:
-            match = LINE.search(line)
-            if not match:
-                continue
-            treatment, hit, looked, worker_s = match.groups()
-            seconds[treatment] += float(worker_s)
-            rows[treatment] += 1
-            hits[treatment] += int(hit)
-            lookups[treatment] += int(looked)
+    database = os.path.join(args.log, "results.sqlite") if os.path.isdir(args.log) else args.log
+    if database.endswith(".sqlite"):
+        db = sqlite3.connect(f"file:{database}?mode=ro", uri=True)
+        for treatment, worker_s, n, hit, looked in db.execute(
+                "SELECT treatment, sum(worker_seconds), count(*), sum(cache_hits), "
+                "sum(cache_lookups) FROM generation WHERE worker_seconds IS NOT NULL "
+                "GROUP BY treatment ORDER BY min(rowid)"):
+            seconds[treatment], rows[treatment] = worker_s, n
+            hits[treatment], lookups[treatment] = hit, looked
+    else:
+        with open(args.log, errors="replace") as log:
+            for line in log:
+                match = LINE.search(line)
+                if not match:
+                    continue
+                treatment, hit, looked, worker_s = match.groups()
+                seconds[treatment] += float(worker_s)
+                rows[treatment] += 1
+                hits[treatment] += int(hit)
+                lookups[treatment] += int(looked)
     if not rows:
-        sys.exit(f"{args.log}: no generation lines with worker seconds")
+        sys.exit(f"{args.log}: no generations with worker seconds")
     print(f"| treatment | worker s per run-generation | cache hits | ms per simulated robot | "
           f"core-hours at {args.runs} runs x {args.generations} generations |")
     print("| --- | --- | --- | --- | --- |")

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""deploy/tools/sweep-cost.py on a log written here: the per-treatment table it prints.
+"""deploy/tools/sweep-cost.py on a log and on a database written here: the per-treatment table
+it prints, the same from both.
 
 Usage: sweep_cost_test.py SOURCE_DIR
 """
 import os
+import sqlite3
 import subprocess
 import sys
 import tempfile
@@ -40,10 +42,27 @@ class SweepCost(unittest.TestCase):
         self.assertIn("| 300x30 | 0.00 | 100% | - | 0.0 |", done.stdout)
         self.assertIn("| all | | | | 2.0 |", done.stdout)
 
+    def test_a_database_gives_the_logs_table(self):
+        with tempfile.TemporaryDirectory() as sweep:
+            db = sqlite3.connect(os.path.join(sweep, "results.sqlite"))
+            db.execute("CREATE TABLE generation (treatment TEXT, run INTEGER, generation INTEGER, "
+                       "cache_lookups INTEGER, cache_hits INTEGER, worker_seconds REAL)")
+            db.executemany("INSERT INTO generation VALUES (?, ?, ?, ?, ?, ?)", [
+                ("60x10", 0, 0, 100, 0, 1.5), ("60x10", 1, 0, 100, 50, 0.5),
+                ("300x30", 0, 0, 100, 100, 0.0),
+                ("300x30", 0, 1, None, None, None)])  # Exported: no cost recorded.
+            db.commit()
+            db.close()
+            done = subprocess.run([sys.executable, TOOL, sweep, "--runs", "2", "--generations",
+                                   "3600"], capture_output=True, text=True, check=False)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertEqual(done.stdout, self.run_tool(LOG, "--runs", "2", "--generations",
+                                                    "3600").stdout)
+
     def test_a_log_without_generations_is_an_error(self):
         done = self.run_tool("nothing here\n")
         self.assertNotEqual(done.returncode, 0)
-        self.assertIn("no generation lines", done.stderr)
+        self.assertIn("no generations", done.stderr)
 
 
 if __name__ == "__main__":
