@@ -171,6 +171,8 @@ spec:
             - /keys/master.pub
             - --metrics-bind
             - 0.0.0.0:9465
+            # A Deployment's workers outlive a sweep: they wait for the next master.
+            - --wait-for-next-sweep
           ports:
             - name: metrics  # Prometheus metrics, /healthz and /readyz (welcomed by a master).
               containerPort: 9465

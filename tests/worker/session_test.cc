@@ -160,22 +160,41 @@ TEST_F(Session, AResetSaysHelloAgainAtOnce) {
   EXPECT_EQ(session_.NextBackoff(), 0.1);
 }
 
-TEST_F(Session, GoodbyeWaitsForTheNextMasterOrExits) {
-  Join();
+TEST_F(Session, GoodbyeExitsOrWaitsQuietlyForTheNextMaster) {
+  SessionConfig config = Config();
+  config.exit_on_goodbye = true;  // The default.
+  WorkerSession ends(config);
+  (void)ends.Connect(At(0));
+  const SessionActions done =
+      ends.Receive(Message([](pb::Envelope& e) { e.mutable_goodbye(); }), At(50));
+  EXPECT_EQ(done.exit, kExitDone);
+  EXPECT_TRUE(done.clear_queue);
+  ASSERT_THAT(done.log, SizeIs(1));
+  EXPECT_EQ(done.log[0].text, "the master ended its sweep; exiting");
+
+  config.exit_on_goodbye = false;  // --wait-for-next-sweep.
+  WorkerSession pool(config);
+  (void)pool.Connect(At(0));
+  (void)pool.Receive(Message([](pb::Envelope& e) { e.mutable_welcome(); }), At(1));
   const SessionActions wait =
-      session_.Receive(Message([](pb::Envelope& e) { e.mutable_goodbye(); }), At(50));
+      pool.Receive(Message([](pb::Envelope& e) { e.mutable_goodbye(); }), At(50));
   EXPECT_TRUE(wait.reconnect);
   EXPECT_TRUE(wait.clear_queue);
   EXPECT_FALSE(wait.exit.has_value());
-
-  SessionConfig config = Config();
-  config.exit_on_goodbye = true;
-  WorkerSession local(config);
-  (void)local.Connect(At(0));
-  const SessionActions done =
-      local.Receive(Message([](pb::Envelope& e) { e.mutable_goodbye(); }), At(50));
-  EXPECT_EQ(done.exit, kExitDone);
-  EXPECT_TRUE(done.clear_queue);
+  ASSERT_THAT(wait.log, SizeIs(1));
+  EXPECT_THAT(wait.log[0].text, HasSubstr("waiting for the next master"));
+  // The master is gone, as it said: no warning of keys or silence while waiting, only retries.
+  (void)pool.Connect(At(51));
+  for (int s = 60; s < 120; s += 5) {
+    const SessionActions tick = pool.Tick(At(s * 1000));
+    EXPECT_THAT(tick.log, IsEmpty()) << "at " << s << " s";
+    if (tick.reconnect) (void)pool.Connect(At(s * 1000));
+  }
+  // A new master's welcome ends the wait: its silence is a fault again.
+  (void)pool.Receive(Message([](pb::Envelope& e) { e.mutable_welcome(); }), At(121000));
+  const SessionActions lost = pool.Tick(At(200000));
+  ASSERT_THAT(lost.log, SizeIs(1));
+  EXPECT_THAT(lost.log[0].text, HasSubstr("no word from the master"));
 }
 
 TEST_F(Session, ARefusalOrAnotherProtocolVersionEndsTheWorker) {
@@ -211,6 +230,7 @@ TEST_F(Session, AFailedHandshakeIsSaidOnce) {
   const SessionActions first = session_.HandshakeFailed(/*auth=*/true, 400);
   ASSERT_THAT(first.log, SizeIs(1));
   EXPECT_THAT(first.log[0].text, HasSubstr("ZAP status 400"));
+  EXPECT_EQ(first.exit, kExitRefused);  // Retrying cannot change a refused key.
   EXPECT_THAT(session_.HandshakeFailed(true, 400).log, IsEmpty());
 }
 

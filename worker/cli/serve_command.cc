@@ -24,8 +24,12 @@ ServeCommand::ServeCommand(CLI::App& app) {
                  "Jobs held at once: one running, the rest queued")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
-  app.add_flag("--exit-with-master", serve_.session.exit_on_goodbye,
-               "Exit when the master ends its sweep (for workers a master starts itself)");
+  app.add_flag("--wait-for-next-sweep", wait_for_next_sweep_,
+               "When the master ends its sweep, wait for the next master at the same endpoint "
+               "instead of exiting 0 (a pool of workers on a machine)");
+  app.add_flag("--exit-with-master", exit_with_master_,
+               "Exit 0 when the master ends its sweep: the default, kept for scripts")
+      ->excludes("--wait-for-next-sweep");
   app.add_option("--log-level", log_level_, "trace, debug, info, warn, error")
       ->capture_default_str();
   app.add_option("--test-slowdown", serve_.straggler.slowdown,
@@ -62,6 +66,7 @@ int ServeCommand::Run(const std::atomic<bool>& stop) const {
     return Fail(Error{"--curve-secret and --master-key go together"});
   }
   ServeOptions serve = serve_;
+  serve.session.exit_on_goodbye = !wait_for_next_sweep_;
   if (!curve_secret_.empty()) {
     if (!CurveAvailable()) return Fail(Error{"this libzmq was built without CURVE"});
     Result<CurveKeyPair> own = ReadSecretKeyFile(curve_secret_);

@@ -27,6 +27,8 @@ class ServeCommand {
   std::string master_key_;
   std::string metrics_bind_;
   double health_stale_s_ = 60.0;
+  bool wait_for_next_sweep_ = false;
+  bool exit_with_master_ = false;  // The default; the flag stays for scripts that pass it.
 };
 
 }  // namespace ribo

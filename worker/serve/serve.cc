@@ -153,10 +153,13 @@ int Serve(const ServeOptions& options, const std::atomic<bool>& stop) {
       }
       if (items[2].revents & ZMQ_POLLIN) {
         while (auto event = connection.ReadMonitorEvent()) {
-          Apply(session.HandshakeFailed(event->first == ZMQ_EVENT_HANDSHAKE_FAILED_AUTH,
-                                        event->second),
-                session, connection, evaluator, progress);
+          SessionActions failed = session.HandshakeFailed(
+              event->first == ZMQ_EVENT_HANDSHAKE_FAILED_AUTH, event->second);
+          const std::optional<int> refused = failed.exit;  // A refused key ends the worker.
+          Apply(failed, session, connection, evaluator, progress);
+          if (refused) actions.exit = refused;
         }
+        if (actions.exit) break;
       }
       if (items[1].revents & ZMQ_POLLIN) {
         zmq::message_t message;

@@ -70,6 +70,7 @@ SessionActions WorkerSession::Receive(std::string_view bytes, Clock::time_point 
   switch (envelope->body_case()) {
     case pb::Envelope::kWelcome:
       welcomed_ = true;
+      after_goodbye_ = false;
       if (envelope->welcome().heartbeat_interval_s() > 0) {
         heartbeat_s_ = envelope->welcome().heartbeat_interval_s();
       }
@@ -107,12 +108,14 @@ SessionActions WorkerSession::Receive(std::string_view bytes, Clock::time_point 
     case pb::Envelope::kGoodbye:
       actions.clear_queue = true;
       if (config_.exit_on_goodbye) {
-        actions.log.push_back({LogLevel::kInfo, "the sweep is over; exiting"});
+        actions.log.push_back({LogLevel::kInfo, "the master ended its sweep; exiting"});
         actions.exit = kExitDone;
       } else {
-        actions.log.push_back(
-            {LogLevel::kInfo, "the master said goodbye; waiting for the next one"});
+        actions.log.push_back({LogLevel::kInfo,
+                               "the master ended its sweep; waiting for the next master at the "
+                               "same endpoint (--wait-for-next-sweep)"});
         actions.reconnect = true;
+        after_goodbye_ = true;
       }
       break;
     default:  // Heartbeats only prove the master alive; others are not for workers.
@@ -141,10 +144,12 @@ SessionActions WorkerSession::HandshakeFailed(bool auth, std::uint32_t value) {
   SessionActions actions;
   if (++failed_handshakes_ > 1) return actions;
   if (auth) {
+    // A deliberate refusal, which retrying cannot change: exit 3, as for a protocol refusal.
     actions.log.push_back({LogLevel::kError, "the master refused this worker's key (ZAP status " +
                                                  std::to_string(value) + "): add its public key " +
                                                  config_.curve_public_key +
-                                                 " to the master's --authorized-keys; retrying"});
+                                                 " to the master's --authorized-keys; exiting"});
+    actions.exit = kExitRefused;
   } else {
     char hex[16];
     std::snprintf(hex, sizeof(hex), "%#x", value);
@@ -159,6 +164,10 @@ SessionActions WorkerSession::Tick(Clock::time_point now) {
   SessionActions actions;
   // Before the Welcome, a master that does not answer within the same grace is just as lost.
   const auto grace = Seconds(heartbeat_s_ * static_cast<double>(config_.missed_beats));
+  if (now - last_heard_ > grace && after_goodbye_) {
+    actions.reconnect = true;  // Waiting for the next master, as said at the goodbye.
+    return actions;
+  }
   if (now - last_heard_ > grace) {
     char seconds[32];
     std::snprintf(seconds, sizeof(seconds), "%.1f", grace.count());

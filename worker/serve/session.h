@@ -29,8 +29,10 @@ struct SessionConfig {
   std::uint32_t missed_beats = 3;   // Silence for this many beats: the master is lost.
   double min_backoff_s = 0.1;       // Between reconnection attempts, doubling up to the max.
   double max_backoff_s = 5;
-  bool exit_on_goodbye = false;  // Local workers end with their master's sweep.
-  bool curve = false;            // Only for the hints in log lines.
+  // The master ended its sweep: exit 0, or (false: --wait-for-next-sweep) wait for the next
+  // master at the same endpoint, as a pool of workers on a machine does.
+  bool exit_on_goodbye = true;
+  bool curve = false;  // Only for the hints in log lines.
   std::string curve_public_key;
   std::string host;
   std::uint32_t pid = 0;
@@ -84,6 +86,9 @@ class WorkerSession {
   double heartbeat_s_;
   double backoff_s_;
   bool welcomed_ = false;
+  // A master ended its sweep and no other has welcomed this worker since: its silence is
+  // expected, not a fault to warn of.
+  bool after_goodbye_ = false;
   Clock::time_point last_heard_{};
   Clock::time_point last_sent_{};
   std::uint64_t malformed_ = 0;

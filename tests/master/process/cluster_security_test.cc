@@ -95,13 +95,15 @@ TEST_F(ClusterSecurityTest, OnlyListedWorkersGetJobsAndTheSweepStillCompletes) {
   for (const ChildProcess* outsider : {&stranger, &misdirected, &plain}) {
     EXPECT_THAT(master_log, Not(HasSubstr(":" + std::to_string(outsider->pid()) + " joined")));
   }
-  // The outsiders never got a job, still wait, and said why.
-  EXPECT_TRUE(stranger.running());
+  // The outsiders never got a job and said why. The stranger, whose key the master refused,
+  // exited 3 (retrying cannot change that); the others still wait.
+  EXPECT_EQ(stranger.Wait(std::chrono::seconds(10)), 3);
   EXPECT_TRUE(misdirected.running());
   EXPECT_TRUE(plain.running());
   const std::string stranger_log = ReadWholeFile(Log("stranger"));
   EXPECT_THAT(stranger_log, Not(HasSubstr("serving sweep")));
   EXPECT_THAT(stranger_log, HasSubstr("the master refused this worker's key (ZAP status 400)"));
+  EXPECT_THAT(stranger_log, HasSubstr("--authorized-keys; exiting"));
   EXPECT_THAT(ReadWholeFile(Log("misdirected")), Not(HasSubstr("serving sweep")));
   EXPECT_THAT(ReadWholeFile(Log("misdirected")), HasSubstr("handshake with the master failed"));
   EXPECT_THAT(ReadWholeFile(Log("plain")), Not(HasSubstr("serving sweep")));
