@@ -11,6 +11,7 @@
 
 #include "common/util/sample_statistics.h"
 #include "master/report/claims.h"
+#include "master/report/report_data.h"
 
 namespace ribo {
 namespace {
@@ -71,6 +72,7 @@ td.holds { background: #e8f3e8; }
 td.contradicted { background: #f6dede; }
 td.not-significant, td.inconclusive, td.not-testable { background: #f3f0e0; }
 td.not-in-this-sweep { color: #777; }
+tr.not-meaningful td { color: #777; }
 .gallery { display: grid; grid-template-columns: repeat(auto-fill, minmax(220px, 1fr));
            gap: 0.8em; }
 .gallery figure { margin: 0; border: 1px solid #ddd; padding: 0.3em; }
@@ -146,13 +148,26 @@ std::string ComparisonTable(const pb::Report& report) {
   std::string html =
       "<table id=\"comparisons\"><tr><th>first</th><th>second</th><th>difference of means</th>"
       "<th>95% CI (Welch)</th><th>Student t</th><th>df</th><th>p</th><th>Welch t</th><th>df</th>"
-      "<th>p</th><th>Mann-Whitney p</th><th>A12</th></tr>\n";
-  const auto p_cell = [](double p) {
-    return std::string(p < 0.05 ? "<td class=\"significant\">" : "<td>") + PValue(p) + "</td>";
-  };
+      "<th>p</th><th>Mann-Whitney p</th><th>A12</th><th>note</th></tr>\n";
   for (const pb::Comparison& c : report.comparisons()) {
-    html += "<tr><td>" + EscapeHtml(c.first()) + "</td><td>" + EscapeHtml(c.second()) +
-            "</td><td>" + Fixed(c.difference_of_means(), 3) + "</td><td>" +
+    // A sample whose every run scored the same (a treatment whose robots all fold into
+    // themselves scores 0 in each run) is no measurement of spread: a test against it is
+    // computed, but says nothing, so it is marked and not shaded.
+    std::string flat;
+    for (const std::string& name : {c.first(), c.second()}) {
+      const pb::TreatmentResult* t = FindTreatment(report, name);
+      if (t && t->final_best().n() >= 2 && t->final_best().sd() == 0.0) {
+        flat += (flat.empty() ? "" : "; ") + name + ": all " + std::to_string(t->final_best().n()) +
+                " runs scored " + Fixed(t->final_best().mean(), 3);
+      }
+    }
+    const auto p_cell = [&flat](double p) {
+      return std::string(p < 0.05 && flat.empty() ? "<td class=\"significant\">" : "<td>") +
+             PValue(p) + "</td>";
+    };
+    html += std::string(flat.empty() ? "<tr>" : "<tr class=\"not-meaningful\">") + "<td>" +
+            EscapeHtml(c.first()) + "</td><td>" + EscapeHtml(c.second()) + "</td><td>" +
+            Fixed(c.difference_of_means(), 3) + "</td><td>" +
             (c.has_ci_low() ? Fixed(c.ci_low(), 2) + " to " + Fixed(c.ci_high(), 2) : "-") +
             "</td>";
     if (!c.testable()) {
@@ -162,8 +177,11 @@ std::string ComparisonTable(const pb::Report& report) {
               p_cell(c.student_p()) + "<td>" + Fixed(c.welch_t(), 3) + "</td><td>" +
               Fixed(c.welch_df(), 1) + "</td>" + p_cell(c.welch_p());
     }
-    html += (c.has_mann_whitney_p() ? p_cell(c.mann_whitney_p()) : std::string("<td>-</td>")) +
-            "<td>" + (c.has_a12() ? Fixed(c.a12(), 2) : std::string("-")) + "</td></tr>\n";
+    html +=
+        (c.has_mann_whitney_p() ? p_cell(c.mann_whitney_p()) : std::string("<td>-</td>")) + "<td>" +
+        (c.has_a12() ? Fixed(c.a12(), 2) : std::string("-")) + "</td><td>" +
+        (flat.empty() ? std::string() : "not meaningful: " + EscapeHtml(flat) + " (no spread)") +
+        "</td></tr>\n";
   }
   return html + "</table>\n";
 }
@@ -543,7 +561,9 @@ std::string RenderPage(const pb::Report& report, const PageParts& parts) {
       "does not. The interval is Welch's, of the difference of means. Mann-Whitney U is the rank "
       "test (exact without ties at 8 runs or fewer, else normal with the tie correction); A12 is "
       "the chance that a run of the first beats one of the second (0.5: none). Shaded: p &lt; "
-      "0.05, uncorrected for the many comparisons.</p>\n" +
+      "0.05, uncorrected for the many comparisons. A test against a treatment whose every run "
+      "scored "
+      "the same is not meaningful, and is marked so.</p>\n" +
       ComparisonTable(report) + "</section>\n";
   html +=
       "<section id=\"gallery\"><h2>The best robot of every run</h2>\n<p class=\"note\">As "

@@ -367,6 +367,30 @@ TEST(ReportPage, EscapesAndLinksTheParts) {
   EXPECT_THAT(html, HasSubstr(R"({"a":"<\/script>"})"));
 }
 
+TEST(ReportPage, ATestAgainstASampleWithoutSpreadIsMarkedNotMeaningful) {
+  pb::Report report;
+  for (const auto& [name, sd] : {std::pair<const char*, double>{"walks", 2.0}, {"zeros", 0.0}}) {
+    pb::TreatmentResult* t = report.add_treatments();
+    t->set_name(name);
+    t->mutable_final_best()->set_n(4);
+    t->mutable_final_best()->set_mean(sd > 0 ? 10.0 : 0.0);
+    t->mutable_final_best()->set_sd(sd);
+  }
+  pb::Comparison* c = report.add_comparisons();
+  c->set_first("walks");
+  c->set_second("zeros");
+  c->set_difference_of_means(10.0);
+  c->set_testable(true);
+  c->set_student_p(1e-6);
+  c->set_welch_p(1e-3);
+  const std::string html = RenderPage(report, {});
+  const std::size_t row = html.find("<tr class=\"not-meaningful\"><td>walks</td><td>zeros</td>");
+  ASSERT_NE(row, std::string::npos);
+  const std::string line = html.substr(row, html.find("</tr>", row) - row);
+  EXPECT_THAT(line, HasSubstr("not meaningful: zeros: all 4 runs scored 0.000 (no spread)"));
+  EXPECT_THAT(line, ::testing::Not(HasSubstr("significant")));
+}
+
 constexpr char kSearchSweep[] = R"(name: "s"
 generations: 2
 runs_per_treatment: 2
