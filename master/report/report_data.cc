@@ -258,6 +258,24 @@ const pb::TreatmentResult* FindTreatment(const pb::Report& report, const std::st
   return nullptr;
 }
 
+std::optional<std::string> InProgress(const pb::Report& report) {
+  std::uint64_t finished = 0;
+  std::uint64_t planned = 0;
+  std::uint64_t written = 0;
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    planned += t.runs_planned();
+    for (const pb::RunResult& run : t.runs()) {
+      finished += run.finished() ? 1 : 0;
+      written += std::min<std::uint64_t>(static_cast<std::uint64_t>(run.best_so_far_size()),
+                                         report.generations());
+    }
+  }
+  if (finished >= planned) return std::nullopt;
+  return "in progress: " + std::to_string(written) + " of " +
+         std::to_string(planned * report.generations()) + " run-generations written, " +
+         std::to_string(finished) + " of " + std::to_string(planned) + " runs finished";
+}
+
 pb::Report BuildReport(const SweepPlan& plan,
                        const std::map<std::uint32_t, pb::RunCheckpoint>& checkpoints) {
   pb::Report report;

@@ -73,6 +73,7 @@ td.contradicted { background: #f6dede; }
 td.not-significant, td.inconclusive, td.not-testable { background: #f3f0e0; }
 td.not-in-this-sweep { color: #777; }
 tr.not-meaningful td { color: #777; }
+p.in-progress { background: #f3f0e0; padding: 0.4em 0.8em; }
 .gallery { display: grid; grid-template-columns: repeat(auto-fill, minmax(220px, 1fr));
            gap: 0.8em; }
 .gallery figure { margin: 0; border: 1px solid #ddd; padding: 0.3em; }
@@ -462,6 +463,17 @@ std::string GalleryName(const std::string& treatment, std::uint32_t run) {
 
 namespace {
 
+// A sweep not done says so first: its numbers are of the runs so far.
+std::string InProgressNote(const pb::Report& report) {
+  const std::optional<std::string> progress = InProgress(report);
+  if (!progress) return "";
+  std::string line = *progress;
+  line[0] = 'I';
+  return "<p class=\"in-progress\">" + EscapeHtml(line) +
+         ". Every number below is of the runs so far: a run not finished counts at its best so "
+         "far, and a treatment with no run started has no sample.</p>";
+}
+
 // Where the numbers come from: each sweep's base seed and the masters that ran it, and the
 // program that wrote the report.
 std::string ProvenanceNote(const pb::Report& report) {
@@ -502,7 +514,7 @@ std::string RenderPage(const pb::Report& report, const PageParts& parts) {
           (report.has_claims() ? std::string(", <a href=\"claims.csv\">claims.csv</a>, "
                                              "<a href=\"claims-budget.csv\">claims-budget.csv</a>")
                                : std::string()) +
-          ".</p>" + ProvenanceNote(report) + "</header>\n";
+          ".</p>" + InProgressNote(report) + ProvenanceNote(report) + "</header>\n";
   html +=
       R"(<nav><a href="#final">Final fitness</a><a href="#curves">Over evaluations</a>)" +
       std::string(report.collision_contrasts().empty() ? ""

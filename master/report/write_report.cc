@@ -488,6 +488,9 @@ Result<std::string> WriteReport(const ReportOptions& options) {
   const auto& checkpoints = sweeps->checkpoints;
   pb::Report report = BuildReport(plan, checkpoints);
   for (pb::SweepProvenance& p : provenance) *report.add_sweeps() = std::move(p);
+  if (const std::optional<std::string> progress = InProgress(report)) {
+    say("warning: " + *progress + "; the numbers are of the runs so far");
+  }
   report.set_written_by(options.version);
   for (std::size_t i = 0; i < options.sweep_dirs.size(); ++i) {
     if (Status added = AddPhysicsChecks(options.sweep_dirs[i], sweeps->prefixes[i], &report);

@@ -367,6 +367,27 @@ TEST(ReportPage, EscapesAndLinksTheParts) {
   EXPECT_THAT(html, HasSubstr(R"({"a":"<\/script>"})"));
 }
 
+TEST(ReportPage, ASweepNotDoneSaysSoFirst) {
+  pb::Report report;
+  report.set_generations(3);
+  pb::TreatmentResult* t = report.add_treatments();
+  t->set_name("a");
+  t->set_runs_planned(3);
+  pb::RunResult* done = t->add_runs();
+  done->set_finished(true);
+  for (double b : {1.0, 2.0, 3.0}) done->add_best_so_far(b);
+  t->add_runs()->add_best_so_far(1.0);  // One generation of the second run; the third not begun.
+  EXPECT_EQ(InProgress(report),
+            "in progress: 4 of 9 run-generations written, 1 of 3 runs finished");
+  EXPECT_THAT(RenderPage(report, {}),
+              HasSubstr("<p class=\"in-progress\">In progress: 4 of 9 run-generations written"));
+  t->mutable_runs(1)->set_finished(true);
+  pb::RunResult* third = t->add_runs();
+  third->set_finished(true);
+  EXPECT_EQ(InProgress(report), std::nullopt);
+  EXPECT_THAT(RenderPage(report, {}), ::testing::Not(HasSubstr("<p class=\"in-progress\">")));
+}
+
 TEST(ReportPage, ATestAgainstASampleWithoutSpreadIsMarkedNotMeaningful) {
   pb::Report report;
   for (const auto& [name, sd] : {std::pair<const char*, double>{"walks", 2.0}, {"zeros", 0.0}}) {
