@@ -397,7 +397,7 @@ void PhysicsToProto(const PhysicsConfig& c, pb::SimulationSpec* m) {
   m->set_controller(c.controller == Controller::kCppnPhase ? pb::CPPN_PHASE : pb::ANTIPHASE);
   // Set only when not the default, so that the messages of existing sweeps keep their bytes.
   if (c.drive == Drive::kVelocitySine) m->set_drive(pb::VELOCITY_SINE);
-  if (c.part_contacts != PartContacts::kAllParts)
+  if (c.part_contacts != PartContacts::kOverlapsUnpushed)
     m->set_part_contacts(PartContactsToProto(c.part_contacts));
   if (c.solver_seeds != 1) m->set_solver_seeds(c.solver_seeds);
   m->set_terrain(c.terrain.kind == TerrainKind::kRough   ? pb::ROUGH

@@ -43,7 +43,7 @@ enum class Drive : std::uint8_t {
 // Which contacts parts make with each other with collisions on (docs/model.md "Collisions").
 // "Overlapping" pairs interpenetrate by more than the fold check's tolerance in the folded pose.
 enum class PartContacts : std::uint8_t {
-  kAllParts,           // Every pair but the segments that meet at a hinge (the paper's reading).
+  kAllParts,           // Every pair but the segments that meet at a hinge (model version 2).
   kOverlapsIgnored,    // As kAllParts; overlapping pairs make no contacts.
   kOverlapsUnpushed,   // As kAllParts; overlapping pairs' contacts have no error correction.
   kNeighboursIgnored,  // As kAllParts; parts one motor apart never collide.
@@ -78,7 +78,8 @@ struct PhysicsConfig {
   std::uint32_t max_contacts_per_pair = 4;  // Contact points dCollide may return per geom pair.
   std::uint32_t ode_seed = 0;               // dRandSetSeed before every evaluation.
   SimulationEngine engine = SimulationEngine::kFast;
-  PartContacts part_contacts = PartContacts::kAllParts;
+  // Overlapping parts lock, never push (docs/model.md "Collisions"; kAllParts until model 3).
+  PartContacts part_contacts = PartContacts::kOverlapsUnpushed;
   // Robust fitness: the mean over seeds ode_seed, ode_seed + 1, ... (this many times the cost).
   std::uint32_t solver_seeds = 1;
   TerrainConfig terrain;        // The paper's flat plane by default.

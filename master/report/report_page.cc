@@ -474,7 +474,7 @@ std::string InProgressNote(const pb::Report& report) {
          "far, and a treatment with no run started has no sample.</p>";
 }
 
-// Where the numbers come from: each sweep's base seed and the masters that ran it, and the
+// Where the numbers come from: each sweep's base seed, model and the masters that ran it, and the
 // program that wrote the report.
 std::string ProvenanceNote(const pb::Report& report) {
   std::string note;
@@ -482,7 +482,9 @@ std::string ProvenanceNote(const pb::Report& report) {
     std::string masters;
     for (const std::string& m : s.masters()) masters += (masters.empty() ? "" : "; ") + m;
     note += "<li>" + EscapeHtml(s.name().empty() ? s.sweep_id() : s.name()) + ": base seed " +
-            std::to_string(s.base_seed()) + ", sweep id " + EscapeHtml(s.sweep_id()) + ", run by " +
+            std::to_string(s.base_seed()) +
+            (s.has_model_version() ? ", model " + std::to_string(s.model_version()) : "") +
+            ", sweep id " + EscapeHtml(s.sweep_id()) + ", run by " +
             (masters.empty() ? std::string("masters not recorded") : EscapeHtml(masters)) + "</li>";
   }
   if (note.empty() && report.written_by().empty()) return "";

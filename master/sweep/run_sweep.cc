@@ -188,7 +188,13 @@ Result<OpenedSweep> OpenSweep(const SweepRunOptions& options) {
     if (!extended) return extended.failure();
     text = std::move(extended).value();
   }
-  Result<SweepPlan> plan = ParseSweep(text, dir.path() + "/sweep.txtpb");
+  Result<std::uint32_t> model = dir.Model();
+  if (!model) return model.failure();
+  if (*model != pb::MODEL_VERSION_CURRENT) {
+    spdlog::info("{} was begun under model {}: its treatments keep that model's defaults",
+                 dir.path(), *model);
+  }
+  Result<SweepPlan> plan = ParseSweep(text, dir.path() + "/sweep.txtpb", *model);
   if (!plan) return plan.failure();
   Result<std::map<std::uint32_t, pb::RunCheckpoint>> checkpoints = dir.LoadCheckpoints();
   if (!checkpoints) return checkpoints.failure();

@@ -252,7 +252,9 @@ Status SweepDatabase::WriteSweep(const std::string& sweep_text,
               .Bind(std::to_string(plan_->base_seed))
               .Bind(std::int64_t{plan_->generations})
               .Bind(version.substr(version.find(' ') + 1))
-              .Bind(std::int64_t{kModelVersion})
+              // The model the sweep is of: the one it was begun under (SweepDir::Model).
+              .Bind(std::int64_t{provenance.has_model_version() ? provenance.model_version()
+                                                                : kModelVersion})
               .Bind(std::int64_t{kProtocolVersion})
               .Bind(sweep_text)
               .Run();

@@ -87,6 +87,11 @@ Result<SweepDir> SweepDir::Create(const std::string& dir, const std::string& swe
   if (error) return Failure(dir + ": cannot create: " + error.message());
   fs::create_directories(dir + "/runs", error);
   if (error) return Failure(dir + "/runs: cannot create: " + error.message());
+  if (Status written = WriteFileAtomically(dir + "/state/model",
+                                           std::to_string(pb::MODEL_VERSION_CURRENT) + "\n");
+      !written) {
+    return written.failure();
+  }
   if (Status written = WriteFileAtomically(dir + "/sweep.txtpb", sweep_text); !written) {
     return written.failure();
   }
@@ -94,6 +99,26 @@ Result<SweepDir> SweepDir::Create(const std::string& dir, const std::string& swe
 }
 
 bool SweepDir::Holds(const std::string& dir) { return fs::exists(dir + "/sweep.txtpb"); }
+
+Result<std::uint32_t> SweepDir::Model() const {
+  // The models before the record (1 and 2) share their defaults; 2 stands for both.
+  constexpr std::uint32_t kBeforeTheRecord = 2;
+  const std::string path = dir_ + "/state/model";
+  if (!fs::exists(path)) return kBeforeTheRecord;
+  Result<std::string> text = ReadFile(path);
+  if (!text) return text.failure();
+  unsigned model = 0;
+  char tail = 0;
+  if (std::sscanf(text->c_str(), "%u%c", &model, &tail) != 2 || tail != '\n' || model == 0) {
+    return Error{path + ": not a model version (a number and a newline)"};
+  }
+  if (model > static_cast<unsigned>(pb::MODEL_VERSION_CURRENT)) {
+    return Error{dir_ + " was begun under model " + std::to_string(model) +
+                 ", which this build (model " + std::to_string(pb::MODEL_VERSION_CURRENT) +
+                 ") does not compute: use a newer build"};
+  }
+  return static_cast<std::uint32_t>(model);
+}
 
 Result<SweepDir> SweepDir::Open(const std::string& dir) {
   if (!Holds(dir)) return Error{dir + ": not a sweep directory (no sweep.txtpb)"};
@@ -186,7 +211,9 @@ Result<SweepOnDisk> ReadSweepDir(const std::string& dir) {
   if (!opened) return opened.failure();
   Result<std::string> text = opened->SweepText();
   if (!text) return text.failure();
-  Result<SweepPlan> plan = ParseSweep(*text, opened->path() + "/sweep.txtpb");
+  Result<std::uint32_t> model = opened->Model();
+  if (!model) return model.failure();
+  Result<SweepPlan> plan = ParseSweep(*text, opened->path() + "/sweep.txtpb", *model);
   if (!plan) return plan.failure();
   Result<std::map<std::uint32_t, pb::RunCheckpoint>> checkpoints = opened->LoadCheckpoints();
   if (!checkpoints) return checkpoints.failure();
@@ -201,6 +228,7 @@ pb::SweepProvenance Provenance(const SweepDir& dir, const SweepPlan& plan) {
   out.set_sweep_id(plan.sweep_id);
   out.set_base_seed(plan.base_seed);
   out.set_generations(plan.generations);
+  if (Result<std::uint32_t> model = dir.Model(); model) out.set_model_version(*model);
   for (const std::string& line : dir.Masters()) out.add_masters(line);
   return out;
 }

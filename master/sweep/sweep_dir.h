@@ -9,6 +9,7 @@
 //   DIR/state/run-NNNN.pb                checkpoints (ribo.v1.RunCheckpoint), by run index
 //   DIR/state/epoch, DIR/state/lock      the master's incarnation; one master at a time
 //   DIR/state/masters                    a line per master started: its epoch and version
+//   DIR/state/model                      the model version the sweep was begun under
 #pragma once
 
 #include <cstdint>
@@ -40,6 +41,10 @@ class SweepDir {
 
   const std::string& path() const { return dir_; }
   Result<std::string> SweepText() const;
+  // The model version the sweep was begun under, which gives its file's unset fields their
+  // meaning (ParseSweep). A sweep made before the record is of model 2: every earlier model had
+  // its defaults. Fails for a model this build does not compute.
+  Result<std::uint32_t> Model() const;
 
   // Takes the directory's lock for the life of this process; fails naming the holder when
   // another master has it. Also counts up and returns the master's epoch.

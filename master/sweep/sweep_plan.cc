@@ -20,6 +20,13 @@ namespace {
 namespace pb = ::ribo::v1;
 using google::protobuf::TextFormat;
 
+// Sets, where a sweep of an older model leaves them unset, the fields whose default has changed
+// since: the defaults that model's sweeps were run under (CHANGELOG.md says when each changed).
+void ApplyDefaultsOfModel(std::uint32_t model, pb::SimulationSpec* simulation) {
+  // Model 3 made OVERLAPS_UNPUSHED the default (docs/model.md "Collisions").
+  if (model < 3 && !simulation->has_part_contacts()) simulation->set_part_contacts(pb::ALL_PARTS);
+}
+
 std::uint64_t Fnv1a(std::string_view text) {
   std::uint64_t hash = 0xcbf29ce484222325ULL;
   for (const char c : text) {
@@ -73,7 +80,7 @@ Status SameSweep(std::string_view text, std::string_view source, std::string_vie
                differences + "); resume it with `ribo-master resume`, or give another --out"};
 }
 
-Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source) {
+Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source, std::uint32_t model) {
   pb::Sweep sweep;
   TextFormat::ParseInfoTree tree;
   if (Status parsed = ParseTextWithLocations(text, source, &sweep, &tree); !parsed)
@@ -112,6 +119,7 @@ Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source) {
     if (t.runs == 0) return Error{where.At(i, "runs") + ": " + label + ": runs must be at least 1"};
     t.ribbon = treatment.ribbon();
     t.simulation = treatment.simulation();
+    ApplyDefaultsOfModel(model, &t.simulation);
 
     Result<RibbonLayout> layout = LayoutFromProto(t.ribbon);
     if (!layout) return layout.failure().Within(where.At(i, "ribbon") + ": " + label + ": ");

@@ -43,8 +43,12 @@ struct SweepPlan {
   std::string sweep_id;     // Identifies the sweep on the wire: a hash of the sweep file.
 };
 
-// Parses and checks a sweep in protobuf text format; `source` names it in errors.
-Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source);
+// Parses and checks a sweep in protobuf text format; `source` names it in errors. `model` is the
+// model version the sweep was begun under (SweepDir::Model): a field the file leaves unset means
+// that model's default, so a sweep keeps its results under a later build. A new sweep is of
+// this build's model.
+Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source,
+                             std::uint32_t model = ::ribo::v1::MODEL_VERSION_CURRENT);
 
 // Ok when two sweep files state the same sweep, comments and layout aside; otherwise an error
 // naming `held_source` and the fields that differ. For `ribo-master run --resume-if-exists`.

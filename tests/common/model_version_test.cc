@@ -47,6 +47,7 @@ TEST(ModelVersion, IsPinnedToTheJobsSchema) {
   // Model version -> the job schema's fingerprint under it.
   const std::map<int, std::uint64_t> pinned = {
       {2, 0xc46d892fd1163642ULL},
+      {3, 0x6c0613638178495dULL},
   };
   const auto found = pinned.find(pb::MODEL_VERSION_CURRENT);
   ASSERT_NE(found, pinned.end()) << "MODEL_VERSION_CURRENT " << pb::MODEL_VERSION_CURRENT

@@ -5,6 +5,10 @@
 add_test(NAME sweep_cost_tool
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cost_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(sweep_cost_tool PROPERTIES LABELS multiprocess TIMEOUT 60)
+# Needs python3-scipy (deploy/debian-packages.txt).
+add_test(NAME held_travel_tool
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/held_travel_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(held_travel_tool PROPERTIES LABELS multiprocess TIMEOUT 60)
 add_test(NAME search_summary_tool
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/search_summary_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(search_summary_tool PROPERTIES LABELS multiprocess TIMEOUT 60)

@@ -35,6 +35,9 @@ ribo_add_test(cluster_policy_test LABEL unit
 ribo_add_test(sweep_metrics_test LABEL unit
   SOURCES sweep/sweep_metrics_test.cc
   LIBS ribo_sweep)
+ribo_add_test(sweep_dir_test LABEL unit
+  SOURCES sweep/sweep_dir_test.cc
+  LIBS ribo_sweep)
 
 # report/: the statistics, the report's data and the claims.
 # The statistics against SciPy (Debian's python3-scipy) on fixed samples.

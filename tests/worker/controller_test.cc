@@ -41,8 +41,9 @@ EvaluationRequest Request(const Genome& genome, Controller controller, std::uint
 
 TEST(Controller, OneMotorAtPhaseZeroAndFullLimitIsThePapersGaitBitForBit) {
   // Bias weights of +-100 saturate the outputs to exactly -1 (phase 0) and 1 (scale 1): the
-  // paper's drive of motor 0. Dropping the two outputs gives the paper's genome.
-  const Genome driven = DrivenGenome(-100.0, 100.0);
+  // paper's drive of motor 0. Dropping the two outputs gives the paper's genome. The ribbon is
+  // straight: no part starts inside another, so the motor alone moves it.
+  const Genome driven = DrivenGenome(-100.0, 100.0, 0.0);
   Genome paper = driven;
   std::erase_if(paper.nodes,
                 [](const NodeGene& n) { return n.id == kPhase || n.id == kAmplitude; });
@@ -55,7 +56,8 @@ TEST(Controller, OneMotorAtPhaseZeroAndFullLimitIsThePapersGaitBitForBit) {
   EXPECT_EQ(ours.pattern, theirs.pattern);
   EXPECT_EQ(ours.fitness, theirs.fitness);
   EXPECT_EQ(ours.end_com, theirs.end_com);
-  EXPECT_GT(ours.fitness, 0.1);  // It walks: the comparison is not between two still robots.
+  // It moves: the comparison is not between two still robots.
+  EXPECT_GT((ours.end_com - ours.start_com).norm(), 0.1);
 }
 
 TEST(Controller, DrivesReachTheHinges) {

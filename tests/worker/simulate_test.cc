@@ -124,11 +124,13 @@ double Travel(const Evaluation& e) {
 
 TEST_P(Simulate, PartsThatStartInsideEachOtherArePushedApartOnlyUnderFullContacts) {
   // Motors held at the folded angles: a robot whose parts start inside each other travels
-  // metres under full contacts, the error correction pushing the pair apart step after step
-  // (docs/model.md "Collisions"). Without contacts for those pairs, or with contacts that do
-  // not push, it stays where it fell.
+  // metres under full contacts (model 2's default), the error correction pushing the pair apart
+  // step after step (docs/model.md "Collisions"). Without contacts for those pairs, or with
+  // contacts that do not push (the default), it stays where it fell.
   EvaluationRequest held = Request(kInterpenetratingCoils, 30);
   held.physics.amplitude_rad = 0.0;
+  EXPECT_EQ(held.physics.part_contacts, PartContacts::kOverlapsUnpushed);
+  held.physics.part_contacts = PartContacts::kAllParts;
   const Evaluation full = Evaluate(held);
   ASSERT_EQ(full.status, EvaluationStatus::kOk) << full.reason;
   EXPECT_GT(Travel(full), 2.0);

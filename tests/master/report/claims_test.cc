@@ -615,11 +615,13 @@ pb::Report TwoRunsOfEach(const SweepPlan& sweep, std::uint32_t segments) {
   return report;
 }
 
-Result<SweepPlan> ShippedSweepFile(const std::string& name) {
+// `model`: the model version it is read under (ParseSweep).
+Result<SweepPlan> ShippedSweepFile(const std::string& name,
+                                   std::uint32_t model = pb::MODEL_VERSION_CURRENT) {
   std::ifstream file(std::string(RIBO_SOURCE_DIR) + "/deploy/sweeps/" + name);
   std::stringstream text;
   text << file.rdbuf();
-  return ParseSweep(text.str(), name);
+  return ParseSweep(text.str(), name, model);
 }
 
 TEST(ParseClaims, TheReadingsSweepsHaveEveryTreatmentTheirClaimsNameUnderItsReading) {
@@ -731,8 +733,9 @@ TEST(ParseClaims, ThePhysicsClaimsNameOnlyTreatmentsOfThePhysicsSweeps) {
   auto factorial = ShippedSweepFile("physics-factorial.txtpb");
   ASSERT_TRUE(today.ok()) << today.error();
   ASSERT_TRUE(factorial.ok()) << factorial.error();
-  // Today's cell is paper-runs' runs 0-19: the same names, base seed and settings.
-  auto paper_runs = ShippedSweepFile("paper-runs.txtpb");
+  // Today's cell is paper-runs' runs 0-19 as run under model 2: the same names, base seed and
+  // settings.
+  auto paper_runs = ShippedSweepFile("paper-runs.txtpb", 2);
   ASSERT_TRUE(paper_runs.ok()) << paper_runs.error();
   EXPECT_EQ(today->base_seed, paper_runs->base_seed);
   for (const TreatmentPlan& t : today->treatments) {

@@ -64,6 +64,21 @@ TEST(SweepPlan, RunSeedsDependOnTreatmentNameNotOrder) {
   EXPECT_EQ(RunName(*plan, RunId{1, 2}), "b/run-02");
 }
 
+TEST(SweepPlan, AnUnsetFieldMeansTheDefaultOfTheModelTheSweepWasBegunUnder) {
+  const std::string sweep =
+      std::string(kSweep) + "treatment { name: \"g\" simulation { part_contacts: GROUND_ONLY } }\n";
+  Result<SweepPlan> now = ParseSweep(sweep, "t.txtpb");
+  ASSERT_TRUE(now.ok()) << now.error();
+  EXPECT_FALSE(now->treatments[0].simulation.has_part_contacts());
+  EXPECT_EQ(now->treatments[0].simulation.part_contacts(), ::ribo::v1::OVERLAPS_UNPUSHED);
+  // Begun under model 2, whose default was ALL_PARTS: the sweep keeps it; a setting stays.
+  Result<SweepPlan> before = ParseSweep(sweep, "t.txtpb", 2);
+  ASSERT_TRUE(before.ok()) << before.error();
+  EXPECT_EQ(before->treatments[0].simulation.part_contacts(), ::ribo::v1::ALL_PARTS);
+  EXPECT_EQ(before->treatments[3].simulation.part_contacts(), ::ribo::v1::GROUND_ONLY);
+  EXPECT_EQ(before->sweep_id, now->sweep_id);  // The file, not its reading, names the sweep.
+}
+
 TEST(SweepPlan, TypoNamesFileLineAndField) {
   std::string typo = kSweep;
   typo.replace(typo.find("runs: 3"), 7, "rnus: 3");
