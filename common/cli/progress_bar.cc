@@ -28,6 +28,11 @@ void ProgressBar::Update(std::size_t done, std::size_t total) {
   std::string text = Text(label_, done, total, kCells);
   if (text == last_) return;
   std::fprintf(stream_, "\r%s", text.c_str());
+  // A full bar ends its line, so that what is printed next starts on its own.
+  if (done >= total) {
+    std::fputc('\n', stream_);
+    drawing_ = false;
+  }
   std::fflush(stream_);
   last_ = std::move(text);
 }

@@ -17,7 +17,8 @@ class ProgressBar {
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
 
-  // `done` of `total` finished; redraws only when the bar or the count changes.
+  // `done` of `total` finished; redraws only when the bar or the count changes. The full bar
+  // ends the line, and nothing is drawn after it.
   void Update(std::size_t done, std::size_t total);
 
   // The bar's text, for tests: `width` cells filled in proportion.

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "common/proto/convert.h"
+#include "master/report/report_data.h"
 #include "master/report/statistics.h"
 
 namespace ribo {
@@ -144,7 +145,7 @@ std::vector<double> SampleOf(const pb::Claim& claim, const pb::TreatmentResult& 
 std::optional<std::string> Untestable(const pb::TreatmentComparison& x, std::size_t a,
                                       std::size_t b) {
   const auto runs = [](const std::string& id, std::size_t n) {
-    return id + " has " + std::to_string(n) + (n == 1 ? " run" : " runs");
+    return id + " has " + Count(n, "run");
   };
   if (a >= 2 && b >= 2) return std::nullopt;
   return (a < 2 ? runs(x.first(), a) : runs(x.second(), b)) + "; a test needs 2 of each";
@@ -415,9 +416,8 @@ std::string PaperLine(const pb::Claim& claim) {
     line += f.treatment() + ":";
     if (f.has_mean()) line += " " + Number(f.mean(), 2);
     if (f.has_sd()) line += " (sd " + Number(f.sd(), 2) + ")";
-    if (f.has_runs()) line += ", " + std::to_string(f.runs()) + " runs";
-    if (f.has_motors())
-      line += ", " + std::to_string(f.motors()) + (f.motors() == 1 ? " motor" : " motors");
+    if (f.has_runs()) line += ", " + Count(f.runs(), "run");
+    if (f.has_motors()) line += ", " + Count(f.motors(), "motor");
   }
   if (claim.has_paper_note()) line += (line.empty() ? "" : "; ") + claim.paper_note();
   return line;

@@ -60,8 +60,8 @@ double HalfWidth(const pb::SampleSummary& s) { return MeanHalfWidth(s.n(), s.sd(
 std::string RunsText(const std::vector<std::uint32_t>& runs) {
   if (runs.empty()) return "no runs";
   const auto [low, high] = std::ranges::minmax(runs);
-  return "n = " + std::to_string(low) + (low == high ? "" : "-" + std::to_string(high)) +
-         (high == 1 ? " run" : " runs");
+  if (low == high) return "n = " + Count(low, "run");
+  return "n = " + std::to_string(low) + "-" + std::to_string(high) + " runs";
 }
 
 // Every script starts from gnuplot's defaults: the report renders them all in one gnuplot
@@ -87,7 +87,7 @@ int ChartWidth(std::size_t bars, std::size_t longest) {
 
 std::string Label(const pb::TreatmentResult& t) {
   if (t.variable_length()) return t.name() + " (variable)";
-  return t.name() + " (" + std::to_string(t.motors()) + (t.motors() == 1 ? " motor)" : " motors)");
+  return t.name() + " (" + Count(t.motors(), "motor") + ")";
 }
 
 // The group a treatment's bar stands in on Fig. 5: its ribbon's length, and the collision rule

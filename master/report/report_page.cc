@@ -317,8 +317,7 @@ std::string Gallery(const pb::Report& report, const std::set<std::string>& video
       html += "<figure><img alt=\"best robot of run " + std::to_string(run.run()) +
               "\" src=\"gallery/" + name + ".svg\">" + video + "<figcaption>run " +
               std::to_string(run.run()) + ": fitness " + Fixed(run.final_best_fitness(), 2) + ", " +
-              std::to_string(run.best_segments()) + " segments, " +
-              std::to_string(run.best_motors()) + " motors" +
+              Count(run.best_segments(), "segment") + ", " + Count(run.best_motors(), "motor") +
               (run.best_robot().fold_collision() ? ", rejected by the fold check" : "") +
               (run.finished() ? "" : " (running)") + "</figcaption></figure>\n";
     }

@@ -348,7 +348,7 @@ namespace {
 // The angle between the first two bodies, from their poses: what the hinge joining them did.
 class HingeAngleRecorder : public StepObserver {
  public:
-  void Built(const BuiltRobot&) override {}
+  void Built(const BuiltRobot& /*robot*/) override {}
   void Stepped(std::uint32_t step, const std::vector<BodyPose>& poses) override {
     const Eigen::Quaterniond a(poses[0].quaternion[0], poses[0].quaternion[1],
                                poses[0].quaternion[2], poses[0].quaternion[3]);

@@ -3,6 +3,8 @@
 // its pose puts it; and the settings a video file can be made with.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <pty.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -300,6 +302,29 @@ TEST(ProgressBar, FillsInProportion) {
   EXPECT_EQ(ProgressBar::Text("video", 3, 4, 8), "video [######..] 3/4");
   EXPECT_EQ(ProgressBar::Text("video", 4, 4, 8), "video [########] 4/4");
   EXPECT_EQ(ProgressBar::Text("none", 0, 0, 4), "none [####] 0/0");
+}
+
+TEST(ProgressBar, OnATerminalTheFullBarEndsItsLine) {
+  int terminal = -1;
+  int side = -1;
+  ASSERT_EQ(openpty(&terminal, &side, nullptr, nullptr, nullptr), 0);
+  std::FILE* stream = fdopen(side, "w");
+  ASSERT_NE(stream, nullptr);
+  {
+    ProgressBar bar("videos", stream);
+    bar.Update(1, 2);
+    bar.Update(2, 2);
+    std::fputs("next line", stream);  // What is printed after it starts on its own line.
+    std::fflush(stream);
+  }  // Its end adds no second newline.
+  std::fclose(stream);
+  std::string seen;
+  char buffer[512];
+  for (ssize_t n; (n = read(terminal, buffer, sizeof(buffer))) > 0;) seen.append(buffer, n);
+  close(terminal);
+  // The terminal turns "\n" into "\r\n".
+  EXPECT_EQ(seen, "\r" + ProgressBar::Text("videos", 1, 2, 30) + "\r" +
+                      ProgressBar::Text("videos", 2, 2, 30) + "\r\nnext line");
 }
 
 }  // namespace

@@ -127,21 +127,22 @@ TEST_F(RescoreProcessTest, WorkersStartedElsewhereGiveTheSameRows) {
 }
 
 TEST_F(RescoreProcessTest, AnOverlapReadingChangesOnlyRobotsThatStartInsideThemselves) {
-  // Evolution finds the push of parts that start inside each other even in six generations:
-  // most best robots start so, and their travel with motors held falls without the push.
+  // Most best robots start with parts inside each other, even after six generations. Under
+  // model 2's reading, ALL_PARTS, those parts push each other apart, so with motors held the
+  // robots travel further than under the model's (docs/model.md "Collisions").
   const auto model = RunProcess({kMaster, "rescore", Sweep(), "--quiet", "--local-workers", "2",
                                  "--seeds", "0", "--name", "as-run"},
                                 seconds(120));
   ASSERT_EQ(model.exit_code, 0) << model.err;
-  const auto unpushed =
+  const auto pushed =
       RunProcess({kMaster, "rescore", Sweep(), "--quiet", "--local-workers", "2", "--seeds", "0",
-                  "--part-contacts", "OVERLAPS_UNPUSHED", "--name", "unpushed"},
+                  "--part-contacts", "ALL_PARTS", "--name", "all-parts"},
                  seconds(120));
-  ASSERT_EQ(unpushed.exit_code, 0) << unpushed.err;
-  EXPECT_THAT(ReadWholeFile(Sweep() + "/rescore/unpushed.txtpb"),
-              HasSubstr("part_contacts: OVERLAPS_UNPUSHED"));
+  ASSERT_EQ(pushed.exit_code, 0) << pushed.err;
+  EXPECT_THAT(ReadWholeFile(Sweep() + "/rescore/all-parts.txtpb"),
+              HasSubstr("part_contacts: ALL_PARTS"));
   const std::vector<Row> before = ReadCsv(Sweep() + "/rescore/as-run.csv");
-  const std::vector<Row> after = ReadCsv(Sweep() + "/rescore/unpushed.csv");
+  const std::vector<Row> after = ReadCsv(Sweep() + "/rescore/all-parts.csv");
   ASSERT_EQ(before.size(), after.size());
   double held_before = 0.0;
   double held_after = 0.0;
@@ -159,7 +160,7 @@ TEST_F(RescoreProcessTest, AnOverlapReadingChangesOnlyRobotsThatStartInsideThems
     }
   }
   EXPECT_GT(changed, 0);
-  EXPECT_LT(held_after, held_before);
+  EXPECT_GT(held_after, held_before);
 }
 
 TEST_F(RescoreProcessTest, BadInputIsOneLineAndExitTwo) {

@@ -148,6 +148,56 @@ TEST_F(SweepProcessTest, ASweepExtendedToMoreGenerationsIsTheLongerSweep) {
   EXPECT_EQ(ResultFiles(out), ReferenceFiles());
 }
 
+TEST_F(SweepProcessTest, ASweepBegunUnderModel2ResumesUnderItsReading) {
+  // A ribbon whose parts start inside each other, so the contact reading shows. The same sweep
+  // stating ALL_PARTS, model 2's default, is the reference; a directory without DIR/state/model
+  // (as model 2 left them) resumes under ALL_PARTS too, and one of this model does not.
+  const std::string sweep = R"(name: "model-record"
+base_seed: 5
+generations: 3
+runs_per_treatment: 2
+defaults { simulation { steps: 600 } neat { population_size: 16 } }
+treatment { name: "b" ribbon { segments: 60 motor_spacing: 30 } }
+)";
+  std::string stated = sweep;
+  stated.replace(stated.find("steps: 600"), 10, "steps: 600 part_contacts: ALL_PARTS");
+  const auto run = [&](const std::string& file, const std::string& out) {
+    return RunProcess({kMaster, "run", file, "--out", out, "--quiet", "--local-workers", "2"},
+                      seconds(240));
+  };
+  const auto runs = [](const std::string& out) {
+    std::map<std::string, std::string> csvs = ResultFiles(out);
+    std::erase_if(csvs, [](const auto& file) { return !file.first.starts_with("runs/"); });
+    return csvs;
+  };
+  ASSERT_EQ(run(dir_.Write("stated.txtpb", stated), Out("stated")).exit_code, 0);
+  const std::string unset = dir_.Write("unset.txtpb", sweep);
+  ASSERT_EQ(run(unset, Out("now")).exit_code, 0);
+  EXPECT_EQ(ReadWholeFile(Out("now") + "/state/model"),
+            std::to_string(pb::MODEL_VERSION_CURRENT) + "\n");
+  ASSERT_NE(runs(Out("now")), runs(Out("stated")));  // The reading matters to this sweep.
+
+  // Made as model 2 made it: the sweep file and a state/ with no record of the model.
+  const std::string old = Out("model-2");
+  fs::create_directories(old + "/state");
+  fs::copy_file(unset, old + "/sweep.txtpb");
+  const auto resumed =
+      RunProcess({kMaster, "resume", old, "--quiet", "--local-workers", "2"}, seconds(240));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(runs(old), runs(Out("stated")));
+  const auto status = RunProcess({kMaster, "status", old, "--json"}, seconds(30));
+  EXPECT_THAT(status.out, HasSubstr("\"model_version\":2"));
+
+  // A sweep of a model this build does not compute is refused, naming it.
+  fs::create_directories(Out("newer") + "/state");
+  fs::copy_file(unset, Out("newer") + "/sweep.txtpb");
+  const std::string newer = std::to_string(pb::MODEL_VERSION_CURRENT + 1);
+  dir_.Write("newer/state/model", newer + "\n");
+  const auto refused = RunProcess({kMaster, "resume", Out("newer"), "--local-workers", "1"});
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_THAT(refused.err, HasSubstr("begun under model " + newer));
+}
+
 TEST_F(SweepProcessTest, WorkersStartedElsewhereServeTheResumedMaster) {
   const std::string out = Out("restarted");
   std::string endpoint;

@@ -512,3 +512,15 @@ TEST(ReportSearch, MapsTheBestEliteOfEachCellAndChartsTheArchives) {
 
 }  // namespace
 }  // namespace ribo
+
+namespace ribo {
+namespace {
+
+TEST(ReportText, ACountTakesItsNounsPluralUnlessOne) {
+  EXPECT_EQ(Count(1, "motor"), "1 motor");
+  EXPECT_EQ(Count(0, "motor"), "0 motors");
+  EXPECT_EQ(Count(14, "motor"), "14 motors");
+}
+
+}  // namespace
+}  // namespace ribo
