@@ -36,7 +36,8 @@ add_library(ribo_sweep_core STATIC
   sweep/sweep_core.cc
   sweep/sweep_history.cc
   sweep/sweep_plan.cc
-  sweep/sweep_progress.cc)
+  sweep/sweep_progress.cc
+  sweep/sweep_summary.cc)
 target_link_libraries(ribo_sweep_core PUBLIC ribo_neat_proto ribo_common_proto ribo_envelope
   PRIVATE ribo_warnings)
 

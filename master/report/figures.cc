@@ -109,9 +109,21 @@ std::map<std::string, pb::SampleSummary> PaperFinalBest(const pb::Report& report
   return paper;
 }
 
+// For a treatment whose every run ended at 0, what its bar says instead of a bar: why, when the
+// fold check rejected every robot of every run; nothing for a treatment with a run above 0.
+std::string ZeroBarNote(const pb::TreatmentResult& t) {
+  bool rejected = true;
+  for (const pb::RunResult& run : t.runs()) {
+    if (run.final_best_fitness() > 0.0) return "";
+    rejected = rejected && std::ranges::all_of(run.fold_collision_share(),
+                                               [](double share) { return share >= 1.0; });
+  }
+  return rejected ? "every run 0: the fold check rejected every robot" : "every run 0";
+}
+
 // Fig. 5 as the paper draws it: bars grouped by ribbon length (the group's name above it), one
 // colour a motor spacing, the number of motors above each bar, and the paper's value as a black
-// point beside the bar where the claims give one.
+// point beside the bar where the claims give one. A bar of zeros says why.
 FigureScript FinalBestChart(const pb::Report& report) {
   static constexpr std::array<const char*, 6> kColours = {"#4c72b0", "#dd8452", "#55a868",
                                                           "#c44e52", "#8172b3", "#937860"};
@@ -142,6 +154,10 @@ FigureScript FinalBestChart(const pb::Report& report) {
                                  "\n";
       runs.push_back(t.final_best().n());
       tics += std::string(tics.empty() ? "" : ", ") + Quoted(t.name()) + " " + std::to_string(x);
+      if (const std::string note = ZeroBarNote(t); !note.empty()) {
+        group_labels += "set label " + Quoted(note) + " at first " + std::to_string(x) +
+                        ", graph 0.03 rotate by 90 left font ',9' noenhanced\n";
+      }
       if (const auto it = paper.find(t.name()); it != paper.end()) {
         paper_points += Number(x + 0.38) + " " + Number(it->second.mean()) + " " +
                         Number(HalfWidth(it->second)) + "\n";

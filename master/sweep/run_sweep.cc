@@ -21,6 +21,7 @@
 #include "master/sweep/sweep_history.h"
 #include "master/sweep/sweep_metrics.h"
 #include "master/sweep/sweep_plan.h"
+#include "master/sweep/sweep_summary.h"
 #include "master/sweep/worker_service.h"
 
 namespace ribo {
@@ -416,6 +417,10 @@ Result<SweepEnd> RunSweep(const SweepRunOptions& options, const std::atomic<bool
   CoreSource source(*core);
   (*service)->SayGoodbye(source);
   spdlog::info("sweep done: {}/summary.csv", sweep->dir.path());
+  if (Result<std::map<std::uint32_t, pb::RunCheckpoint>> done = sweep->dir.LoadCheckpoints();
+      done) {
+    for (const std::string& line : SummaryLines(plan, *done)) spdlog::info("{}", line);
+  }
   if (options.dashboard) {
     const auto until = std::chrono::steady_clock::now() + kDashboardLastView;
     while (!(*observed)->live.LastServed() && std::chrono::steady_clock::now() < until) {

@@ -19,7 +19,7 @@ ribo_add_test(domains_test LABEL unit
 ribo_add_test(sweep_core_test LABEL unit
   SOURCES sweep/sweep_plan_test.cc sweep/sweep_core_test.cc sweep/outcome_cache_test.cc
           sweep/sweep_progress_test.cc sweep/assess_outcome_test.cc sweep/rescore_plan_test.cc
-          sweep/sweep_history_test.cc
+          sweep/sweep_history_test.cc sweep/sweep_summary_test.cc
   LIBS ribo_sweep_core ribo_worker_job)
 
 # cluster/: the dispatcher (pure core, verification, socket shell) and the endpoint policy.

@@ -524,3 +524,37 @@ TEST(ReportText, ACountTakesItsNounsPluralUnlessOne) {
 
 }  // namespace
 }  // namespace ribo
+
+namespace ribo {
+namespace {
+
+TEST(ReportFigures, ABarOfZerosSaysWhy) {
+  // Three treatments: one walks, one whose every robot the fold check rejected, one whose
+  // robots were let through and scored 0.
+  pb::Report report;
+  const auto add = [&](const std::string& name, double best, double share) {
+    pb::TreatmentResult& t = *report.add_treatments();
+    t.set_name(name);
+    t.set_segments(60);
+    t.set_motor_spacing(10);
+    for (int r = 0; r < 2; ++r) {
+      pb::RunResult& run = *t.add_runs();
+      run.set_final_best_fitness(best);
+      run.add_fold_collision_share(share);
+      run.add_fold_collision_share(share);
+    }
+    t.mutable_final_best()->set_n(2);
+    t.mutable_final_best()->set_mean(best);
+  };
+  add("walks", 3.0, 0.5);
+  add("rejected", 0.0, 1.0);
+  add("still", 0.0, 0.9);
+  const std::string fig5 = ChartScripts(report)[0].script;
+  EXPECT_THAT(fig5, HasSubstr("set label 'every run 0: the fold check rejected every robot' at "
+                              "first 2, graph 0.03 rotate by 90"));
+  EXPECT_THAT(fig5, HasSubstr("set label 'every run 0' at first 3, graph 0.03 rotate by 90"));
+  EXPECT_EQ(fig5.find("at first 1, graph 0.03"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ribo
