@@ -19,6 +19,7 @@ add_library(ribo_common STATIC
   sim/physics_config.cc
   sim/terrain.cc
   util/log_limiter.cc
+  util/number_text.cc
   util/sample_statistics.cc
   util/rng.cc)
 target_include_directories(ribo_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "common/proto/convert.h"
+#include "common/util/number_text.h"
 #include "master/report/report_data.h"
 #include "master/report/statistics.h"
 
@@ -403,19 +404,13 @@ std::vector<std::string> UsedTreatments(const pb::Claim& claim) {
   return ids;
 }
 
-std::string Number(double v, int digits) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
-  return buffer;
-}
-
 std::string PaperLine(const pb::Claim& claim) {
   std::string line;
   for (const pb::PaperFigures& f : claim.paper()) {
     if (!line.empty()) line += "; ";
     line += f.treatment() + ":";
-    if (f.has_mean()) line += " " + Number(f.mean(), 2);
-    if (f.has_sd()) line += " (sd " + Number(f.sd(), 2) + ")";
+    if (f.has_mean()) line += " " + Fixed(f.mean(), 2);
+    if (f.has_sd()) line += " (sd " + Fixed(f.sd(), 2) + ")";
     if (f.has_runs()) line += ", " + Count(f.runs(), "run");
     if (f.has_motors()) line += ", " + Count(f.motors(), "motor");
   }
@@ -456,11 +451,11 @@ void AdjustFamily(const std::vector<pb::ClaimCheck*>& family, pb::Correction cor
 std::string MarginText(const pb::Claim& claim) {
   if (!claim.has_margin()) return "";
   const pb::EquivalenceMargin& m = claim.margin();
-  if (m.has_absolute()) return "+-" + Number(m.absolute(), 2);
-  const std::string share = Number(100.0 * m.share_of_paper(), 0) + "% of the paper's mean of ";
+  if (m.has_absolute()) return "+-" + Fixed(m.absolute(), 2);
+  const std::string share = Fixed(100.0 * m.share_of_paper(), 0) + "% of the paper's mean of ";
   if (!m.has_reference()) return "+-" + share + "each comparison's second";
   return "+-" + share + m.reference() + " (" +
-         Number(m.share_of_paper() * std::abs(PaperMean(claim, m.reference()).value_or(0.0)), 2) +
+         Fixed(m.share_of_paper() * std::abs(PaperMean(claim, m.reference()).value_or(0.0)), 2) +
          ")";
 }
 

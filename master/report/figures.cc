@@ -11,6 +11,7 @@
 #include <map>
 #include <string>
 
+#include "common/util/number_text.h"
 #include "master/report/claims.h"
 #include "master/report/report_data.h"
 #include "master/report/statistics.h"

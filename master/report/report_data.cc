@@ -243,10 +243,6 @@ bool SameRibbonButCollisions(const TreatmentPlan& a, const TreatmentPlan& b) {
 
 }  // namespace
 
-std::string Count(std::uint64_t n, const std::string& noun) {
-  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
-}
-
 void SummaryToProto(const SampleSummary& s, pb::SampleSummary* out) {
   out->set_n(static_cast<std::uint32_t>(s.n));
   out->set_mean(s.mean);

@@ -23,9 +23,6 @@ namespace ribo {
 // nothing once every planned run has finished. The page heads with it; the terminal warns.
 std::optional<std::string> InProgress(const ::ribo::v1::Report& report);
 
-// "1 motor", "3 motors": a count and its noun, plural unless the count is one.
-std::string Count(std::uint64_t n, const std::string& noun);
-
 // A summary as the report writes it.
 void SummaryToProto(const SampleSummary& summary, ::ribo::v1::SampleSummary* out);
 

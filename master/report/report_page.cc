@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/util/number_text.h"
 #include "common/util/sample_statistics.h"
 #include "master/report/claims.h"
 #include "master/report/report_data.h"
@@ -17,12 +18,6 @@ namespace ribo {
 namespace {
 
 namespace pb = ::ribo::v1;
-
-std::string Fixed(double v, int digits) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
-  return buffer;
-}
 
 std::string PValue(double p) {
   if (p < 1e-4) {

@@ -17,6 +17,7 @@
 #include "common/proto/convert.h"
 #include "common/proto/message_io.h"
 #include "common/util/beside_executable.h"
+#include "common/util/number_text.h"
 #include "master/report/claims.h"
 #include "master/report/figures.h"
 #include "master/report/joined_sweeps.h"
@@ -69,12 +70,6 @@ Status RunTool(std::vector<std::string> argv, const std::string& cwd,
   return Status::Ok();
 }
 
-std::string Csv(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
-
 // A setting as written ("0.05"), not to the last bit.
 std::string ShortNumber(double v) {
   char buffer[32];
@@ -82,7 +77,7 @@ std::string ShortNumber(double v) {
   return buffer;
 }
 
-std::string OptionalCsv(bool has, double v) { return has ? Csv(v) : ""; }
+std::string OptionalCsv(bool has, double v) { return has ? RoundTrip(v) : ""; }
 
 // Fields joined by commas, ending the line.
 std::string CsvLine(const std::vector<std::string>& fields) {
@@ -98,7 +93,7 @@ constexpr char kComparisonColumns[] =
     "difference_of_means,ci_low,ci_high,student_p,welch_p,mann_whitney_u,mann_whitney_p,a12,p,"
     "adjusted_p,margin,equivalence_p,adjusted_equivalence_p";
 std::vector<std::string> ComparisonColumns(const pb::ClaimComparisonResult& c) {
-  return {Csv(c.difference_of_means()),
+  return {RoundTrip(c.difference_of_means()),
           OptionalCsv(c.has_ci_low(), c.ci_low()),
           OptionalCsv(c.has_ci_high(), c.ci_high()),
           OptionalCsv(c.has_student_p(), c.student_p()),
@@ -150,7 +145,7 @@ std::pair<std::string, std::string> ClaimTables(const pb::ClaimsReport& claims) 
       const auto it = treatments.find(id);
       if (it == treatments.end()) return {"", "", ""};
       const pb::SampleSummary& s = it->second->final_best();
-      return {Csv(s.mean()), Csv(s.sd()), std::to_string(s.n())};
+      return {RoundTrip(s.mean()), RoundTrip(s.sd()), std::to_string(s.n())};
     };
     std::string missing;
     for (const std::string& m : claim.missing()) missing += (missing.empty() ? "" : "; ") + m;
@@ -161,9 +156,10 @@ std::pair<std::string, std::string> ClaimTables(const pb::ClaimsReport& claims) 
       append(&row,
              checked ? share_columns(last) : std::vector<std::string>(kComparisonColumnCount));
       if (checked) {
-        append(&row, {std::to_string(last.count()), std::to_string(last.total()), Csv(last.share()),
-                      OptionalCsv(last.has_opposite_p(), last.opposite_p()),
-                      OptionalCsv(last.has_adjusted_opposite_p(), last.adjusted_opposite_p())});
+        append(&row,
+               {std::to_string(last.count()), std::to_string(last.total()), RoundTrip(last.share()),
+                OptionalCsv(last.has_opposite_p(), last.opposite_p()),
+                OptionalCsv(last.has_adjusted_opposite_p(), last.adjusted_opposite_p())});
       } else {
         row.resize(row.size() + 5);
       }
@@ -214,9 +210,9 @@ Status WriteTables(const pb::Report& report, const std::string& out) {
   std::string lengths = "treatment,segments,runs\n";
   for (const pb::TreatmentResult& t : report.treatments()) {
     final_best += t.name() + ",\"" + t.ribbon() + "\"," + std::to_string(t.motors()) + "," +
-                  std::to_string(t.final_best().n()) + "," + Csv(t.final_best().mean()) + "," +
-                  Csv(t.final_best().sd()) + "," + Csv(t.final_best().min()) + "," +
-                  Csv(t.final_best().max()) + ",";
+                  std::to_string(t.final_best().n()) + "," + RoundTrip(t.final_best().mean()) +
+                  "," + RoundTrip(t.final_best().sd()) + "," + RoundTrip(t.final_best().min()) +
+                  "," + RoundTrip(t.final_best().max()) + ",";
     std::string first_viable;
     int never = 0;
     for (const pb::RunResult& run : t.runs()) {
@@ -229,9 +225,9 @@ Status WriteTables(const pb::Report& report, const std::string& out) {
     }
     final_best += std::to_string(never) + "," + first_viable + "\n";
     for (int g = 0; g < t.curve().mean_size(); ++g) {
-      curves += t.name() + "," + std::to_string(g) + "," + Csv(t.curve().evaluations(g)) + "," +
-                Csv(t.curve().mean(g)) + "," + Csv(t.curve().sd(g)) + "," + Csv(t.curve().min(g)) +
-                "," + Csv(t.curve().max(g)) + "\n";
+      curves += t.name() + "," + std::to_string(g) + "," + RoundTrip(t.curve().evaluations(g)) +
+                "," + RoundTrip(t.curve().mean(g)) + "," + RoundTrip(t.curve().sd(g)) + "," +
+                RoundTrip(t.curve().min(g)) + "," + RoundTrip(t.curve().max(g)) + "\n";
     }
     for (const pb::LengthCount& l : t.lengths()) {
       lengths +=
@@ -242,11 +238,11 @@ Status WriteTables(const pb::Report& report, const std::string& out) {
       "first,second,difference_of_means,student_t,student_df,student_p,welch_t,welch_df,welch_p,"
       "ci_low,ci_high,mann_whitney_u,mann_whitney_p,a12\n";
   for (const pb::Comparison& c : report.comparisons()) {
-    comparisons += c.first() + "," + c.second() + "," + Csv(c.difference_of_means());
+    comparisons += c.first() + "," + c.second() + "," + RoundTrip(c.difference_of_means());
     if (c.testable()) {
       for (double v :
            {c.student_t(), c.student_df(), c.student_p(), c.welch_t(), c.welch_df(), c.welch_p()}) {
-        comparisons += "," + Csv(v);
+        comparisons += "," + RoundTrip(v);
       }
     } else {
       comparisons += ",,,,,,";

@@ -7,6 +7,7 @@
 #include "common/proto/convert.h"
 #include "common/ribbon/fold_collision.h"
 #include "common/ribbon/geometry.h"
+#include "common/util/number_text.h"
 #include "master/sweep/cache_key.h"
 #include "master/sweep/result_check.h"
 
@@ -14,12 +15,6 @@ namespace ribo {
 namespace {
 
 namespace pb = ::ribo::v1;
-
-std::string Number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.17g", value);
-  return text;
-}
 
 // The robot of one run's best genome under `treatment` with `simulation` (its folding may
 // differ from the treatment's): its pattern, and the pairs that start inside each other.
@@ -124,7 +119,7 @@ std::string RescoreCsv(const SweepPlan& plan, const std::vector<RescoreJob>& job
     csv += plan.treatments[job.treatment].name + "," + std::to_string(job.run) + "," + job.check +
            "," + std::to_string(job.ode_seed) + "," + std::to_string(job.generations) + "," +
            (job.finished ? "1" : "0") + "," + pb::EvaluationStatus_Name(r.status()) + "," +
-           Number(r.fitness()) + "," + Number(r.status() == pb::OK ? travel : 0.0) + "," +
+           RoundTrip(r.fitness()) + "," + RoundTrip(r.status() == pb::OK ? travel : 0.0) + "," +
            std::to_string(job.start_overlaps) + "," + std::to_string(r.segments()) + "," +
            std::to_string(r.motors()) + "\n";
   }

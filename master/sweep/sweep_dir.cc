@@ -14,6 +14,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/util/number_text.h"
+
 namespace ribo {
 
 namespace fs = std::filesystem;
@@ -32,12 +34,6 @@ std::string CheckpointPath(const std::string& dir, std::uint32_t run) {
 }
 
 // Shortest text that reads back as the same double.
-std::string Number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.17g", v);
-  return text;
-}
-
 }  // namespace
 
 Status WriteFileAtomically(const std::string& path, const std::string& contents) {
@@ -247,12 +243,13 @@ std::string RunCsv(const pb::RunCheckpoint& checkpoint) {
                           std::to_string(checkpoint.seed()) + ",";
   for (const pb::GenerationRecord& r : checkpoint.generations()) {
     csv += run + std::to_string(r.generation()) + "," + std::to_string(r.evaluations()) + "," +
-           Number(r.best_fitness()) + "," + Number(r.mean_fitness()) + "," +
-           std::to_string(r.species()) + "," + Number(r.fold_collision_share()) + "," +
+           RoundTrip(r.best_fitness()) + "," + RoundTrip(r.mean_fitness()) + "," +
+           std::to_string(r.species()) + "," + RoundTrip(r.fold_collision_share()) + "," +
            std::to_string(r.best_hidden_nodes()) + "," + std::to_string(r.best_connections()) +
            "," + std::to_string(r.best_segments());
     if (search != pb::OBJECTIVE) csv += "," + std::to_string(r.archive_size());
-    if (search == pb::MAP_ELITES) csv += "," + Number(r.coverage()) + "," + Number(r.qd_score());
+    if (search == pb::MAP_ELITES)
+      csv += "," + RoundTrip(r.coverage()) + "," + RoundTrip(r.qd_score());
     csv += "\n";
   }
   return csv;
@@ -274,7 +271,7 @@ Status SweepDir::WriteGeneration(const SweepPlan& plan, std::uint32_t run,
   std::string genome;
   google::protobuf::TextFormat::PrintToString(checkpoint.best_genome(), &genome);
   const std::string header = "# Best genome of " + RunName(plan, id) + ": fitness " +
-                             Number(checkpoint.best_fitness()) + ", " +
+                             RoundTrip(checkpoint.best_fitness()) + ", " +
                              std::to_string(checkpoint.best_segments()) + " segments, " +
                              std::to_string(checkpoint.best_motors()) + " motors\n# folds " +
                              checkpoint.best_fold_pattern() + "\n";
@@ -314,7 +311,8 @@ Status SweepDir::WriteSummary(const SweepPlan& plan,
     csv += treatment.name + "," + segments + "," + std::to_string(treatment.layout.motor_spacing) +
            "," + (treatment.layout.collisions == CollisionMode::kOn ? "on" : "off") + "," +
            std::to_string(treatment.runs) + "," + std::to_string(row.runs_finished) + "," +
-           Number(row.mean) + "," + Number(row.sd) + "," + std::to_string(plan.base_seed) + "\n";
+           RoundTrip(row.mean) + "," + RoundTrip(row.sd) + "," + std::to_string(plan.base_seed) +
+           "\n";
   }
   return WriteFileAtomically(dir_ + "/summary.csv", csv);
 }

@@ -4,18 +4,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/util/number_text.h"
+
 namespace ribo {
 namespace {
 
 namespace pb = ::ribo::v1;
-
-std::string Fixed(double v) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.2f", v);
-  return text;
-}
-
-std::string Runs(std::size_t n) { return std::to_string(n) + (n == 1 ? " run" : " runs"); }
 
 // The best fitness a run reached, over its generations.
 double FinalBest(const pb::RunCheckpoint& run) {
@@ -63,20 +57,20 @@ std::vector<std::string> SummaryLines(
     for (const double b : best) squares += (b - mean) * (b - mean);
     const double sd =
         best.size() < 2 ? 0.0 : std::sqrt(squares / static_cast<double>(best.size() - 1));
-    std::string line = name + ": final best " + Fixed(mean) + " m (sd " + Fixed(sd) + ") over " +
-                       Runs(best.size());
+    std::string line = name + ": final best " + Fixed(mean, 2) + " m (sd " + Fixed(sd, 2) +
+                       ") over " + Count(best.size(), "run");
     const std::size_t zeros = rejected + still;
     if (zeros > 0) {
-      line +=
-          zeros == best.size() ? "; every run ended at 0: " : "; " + Runs(zeros) + " ended at 0: ";
+      line += zeros == best.size() ? "; every run ended at 0: "
+                                   : "; " + Count(zeros, "run") + " ended at 0: ";
       std::string why;
       if (rejected > 0) {
-        why += Runs(rejected) +
+        why += Count(rejected, "run") +
                " found no robot the fold check lets through (parts two motors apart overlap, "
                "docs/model.md \"Collisions\")";
       }
       if (still > 0) {
-        why += (why.empty() ? "" : "; ") + Runs(still) +
+        why += (why.empty() ? "" : "; ") + Count(still, "run") +
                " had robots the fold check let through, but none scored above 0";
       }
       line += why;

@@ -516,18 +516,6 @@ TEST(ReportSearch, MapsTheBestEliteOfEachCellAndChartsTheArchives) {
 namespace ribo {
 namespace {
 
-TEST(ReportText, ACountTakesItsNounsPluralUnlessOne) {
-  EXPECT_EQ(Count(1, "motor"), "1 motor");
-  EXPECT_EQ(Count(0, "motor"), "0 motors");
-  EXPECT_EQ(Count(14, "motor"), "14 motors");
-}
-
-}  // namespace
-}  // namespace ribo
-
-namespace ribo {
-namespace {
-
 TEST(ReportFigures, ABarOfZerosSaysWhy) {
   // Three treatments: one walks, one whose every robot the fold check rejected, one whose
   // robots were let through and scored 0.
