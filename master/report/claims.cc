@@ -459,8 +459,6 @@ std::string MarginText(const pb::Claim& claim) {
          ")";
 }
 
-}  // namespace
-
 // The figure that shows a claim: Fig. 7 for comparisons that all set a treatment with the
 // collision rule against its twin without, Fig. 5 for other comparisons, the lengths chosen
 // for a length share; none for the fold check's share of rejections.
@@ -486,6 +484,8 @@ std::string ClaimFigure(const pb::Claim& claim, const Matches& matches, const pb
       return "";
   }
 }
+
+}  // namespace
 
 pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
                              const pb::Report& report) {

@@ -1,6 +1,6 @@
 // The report's figures as gnuplot scripts: each script holds its own data (inline data blocks)
 // and writes one SVG file, so a researcher can restyle and re-render any figure alone. Pure:
-// text in, text out; render_figures.h runs gnuplot on them.
+// text in, text out; write_report.cc runs gnuplot on them.
 #pragma once
 
 #include <string>

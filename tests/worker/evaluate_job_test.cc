@@ -45,6 +45,10 @@ TEST(EvaluateJob, ResultNamesTheJob) {
 TEST(EvaluateJob, IdenticalJobsGiveIdenticalResultsButForTheTime) {
   pb::EvaluationResult a = EvaluateJob(PatternJob(std::string(60, '.'), 10));
   pb::EvaluationResult b = EvaluateJob(PatternJob(std::string(60, '.'), 10));
+  // Simulated, not two refusals that agree.
+  ASSERT_EQ(a.status(), pb::OK) << a.reason();
+  EXPECT_EQ(a.steps_simulated(), b.steps_simulated());
+  EXPECT_GT(a.steps_simulated(), 0u);
   a.clear_compute_time_s();
   b.clear_compute_time_s();
   EXPECT_EQ(a.SerializeAsString(), b.SerializeAsString());

@@ -108,7 +108,9 @@ TEST_F(Session, HeartbeatsWhenQuietForOneInterval) {
 
 TEST_F(Session, NoHeartbeatBeforeTheWelcome) {
   (void)session_.Connect(At(0));
-  EXPECT_THAT(session_.Tick(At(2000)).send, IsEmpty());
+  const SessionActions waiting = session_.Tick(At(2000));
+  EXPECT_THAT(waiting.send, IsEmpty());
+  EXPECT_FALSE(waiting.reconnect);  // Silence, not a new connection, while it waits.
 }
 
 TEST_F(Session, TheMasterIsLostAfterItsMissedBeats) {

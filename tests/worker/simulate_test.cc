@@ -160,12 +160,15 @@ TEST_P(Simulate, ContactsThatDoNotPushStillHoldTheOverlappingParts) {
 
 TEST_P(Simulate, ARobotWithoutOverlapsIsTheSameUnderEveryOverlapReading) {
   // Parts that touch during the walk but not in the folded pose: part 1 turns back 1.2 m above
-  // part 0 and falls onto it. The overlap readings change nothing, bit for bit.
+  // part 0 and falls onto it. The overlap readings change nothing, bit for bit: full contacts
+  // (model 2's default), none for overlapping pairs, or unpushed ones (the default).
   const std::string pattern =
       testing::PatternWith(60, {{31, 'U'}, {32, 'U'}, {33, 'U'}, {34, 'U'}});
-  const EvaluationRequest request = Request(pattern, 30);
+  EvaluationRequest request = Request(pattern, 30);
+  request.physics.part_contacts = PartContacts::kAllParts;
   const Evaluation full = Evaluate(request);
   ASSERT_EQ(full.status, EvaluationStatus::kOk) << full.reason;
+  ASSERT_EQ(full.steps_simulated, request.physics.steps);
   ASSERT_GT(full.part_contacts, 0u);  // Its parts do touch.
   for (const PartContacts reading :
        {PartContacts::kOverlapsIgnored, PartContacts::kOverlapsUnpushed}) {

@@ -40,10 +40,9 @@ struct ServeOptions {
   std::function<void(const ServeProgress&)> on_turn;
 };
 
-// Exit codes of Serve.
-inline constexpr int kServeStopped = kExitDone;  // Stop requested, or Goodbye with exit_on_goodbye.
-inline constexpr int kServeRefused =
-    kExitRefused;  // The master refused this worker (e.g. protocol version).
+// Exit codes of Serve: kServeStopped when a stop was requested or a Goodbye came with
+// exit_on_goodbye; kExitRefused (common/cli/exit_status.h) when the master refused this worker.
+inline constexpr int kServeStopped = kExitDone;
 
 // Runs until `stop` becomes true (checked at least every 100 ms), a refusal, or a Goodbye when
 // exit_on_goodbye. Logs through spdlog's default logger.
