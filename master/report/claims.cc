@@ -29,13 +29,20 @@ struct Match {
 };
 
 // Which part of the model a sweep treatment has otherwise than a claim treatment, or nothing.
-std::optional<std::string> Differs(const TreatmentPlan& t, const ClaimsPlan::Model& wanted) {
+// The claim's settings are read under the model the sweep was begun under: a claims file names
+// treatments, and a field it leaves unset means what it meant to that sweep.
+std::optional<std::string> Differs(const TreatmentPlan& t, const ClaimsPlan::Model& wanted,
+                                   const pb::ClaimTreatment& declared) {
   if (!(t.layout == wanted.layout)) return "another ribbon";
-  // The sweep was validated, so its simulation converts.
+  // The sweep and the claims file were validated, so their simulations convert.
   Result<PhysicsConfig> converted = PhysicsFromProto(t.simulation);
   PhysicsConfig physics = converted ? *converted : PhysicsConfig{};
-  physics.engine = wanted.physics.engine;  // The same model either way.
-  if (!(t.folding == wanted.folding) || !(physics == wanted.physics)) return "another simulation";
+  pb::SimulationSpec claimed = declared.simulation();
+  ApplyDefaultsOfModel(t.model, &claimed);
+  Result<PhysicsConfig> resolved = PhysicsFromProto(claimed);
+  const PhysicsConfig& want = resolved ? *resolved : wanted.physics;
+  physics.engine = want.engine;  // The same model either way.
+  if (!(t.folding == wanted.folding) || !(physics == want)) return "another simulation";
   // The population is budget, as the runs and generations are: claims hold for any.
   NeatConfig neat = t.neat;
   neat.population_size = wanted.neat.population_size;
@@ -66,14 +73,14 @@ Match MatchTreatment(const pb::ClaimTreatment& wanted, const ClaimsPlan::Model& 
     if (qualified.size() == 1) found = qualified.front();
   }
   if (found) {
-    if (const auto differs = Differs(*found, model)) {
+    if (const auto differs = Differs(*found, model, wanted)) {
       match.missing = wanted.id() + " (the sweep's " + wanted.id() + " has " + *differs + ")";
       return match;
     }
   } else {
     int candidates = 0;
     for (const TreatmentPlan& t : plan.treatments) {
-      if (!Differs(t, model)) {
+      if (!Differs(t, model, wanted)) {
         found = &t;
         ++candidates;
       }

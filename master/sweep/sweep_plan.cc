@@ -20,13 +20,6 @@ namespace {
 namespace pb = ::ribo::v1;
 using google::protobuf::TextFormat;
 
-// Sets, where a sweep of an older model leaves them unset, the fields whose default has changed
-// since: the defaults that model's sweeps were run under (CHANGELOG.md says when each changed).
-void ApplyDefaultsOfModel(std::uint32_t model, pb::SimulationSpec* simulation) {
-  // Model 3 made OVERLAPS_UNPUSHED the default (docs/model.md "Collisions").
-  if (model < 3 && !simulation->has_part_contacts()) simulation->set_part_contacts(pb::ALL_PARTS);
-}
-
 std::uint64_t Fnv1a(std::string_view text) {
   std::uint64_t hash = 0xcbf29ce484222325ULL;
   for (const char c : text) {
@@ -60,6 +53,11 @@ class Locator {
 };
 
 }  // namespace
+
+void ApplyDefaultsOfModel(std::uint32_t model, pb::SimulationSpec* simulation) {
+  // Model 3 made OVERLAPS_UNPUSHED the default (docs/model.md "Collisions").
+  if (model < 3 && !simulation->has_part_contacts()) simulation->set_part_contacts(pb::ALL_PARTS);
+}
 
 Status SameSweep(std::string_view text, std::string_view source, std::string_view held,
                  std::string_view held_source) {
@@ -120,6 +118,7 @@ Result<SweepPlan> ParseSweep(std::string_view text, std::string_view source, std
     t.ribbon = treatment.ribbon();
     t.simulation = treatment.simulation();
     ApplyDefaultsOfModel(model, &t.simulation);
+    t.model = model;
 
     Result<RibbonLayout> layout = LayoutFromProto(t.ribbon);
     if (!layout) return layout.failure().Within(where.At(i, "ribbon") + ": " + label + ": ");

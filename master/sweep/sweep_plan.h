@@ -24,6 +24,8 @@ struct TreatmentPlan {
   Controller controller = Controller::kAntiphase;  // Sets the CPPN's outputs (decode.h).
   NeatConfig neat;
   std::uint32_t runs = 0;
+  // The model version the sweep was begun under: `simulation` has that model's defaults.
+  std::uint32_t model = ::ribo::v1::MODEL_VERSION_CURRENT;
 };
 
 // Names one run of a sweep: its treatment and its index there.
@@ -42,6 +44,10 @@ struct SweepPlan {
   std::vector<RunId> runs;  // Every run, treatment by treatment; a run's index here is its key.
   std::string sweep_id;     // Identifies the sweep on the wire: a hash of the sweep file.
 };
+
+// Sets, where `simulation` leaves them unset, the fields whose default has changed since
+// `model`: their values under that model (CHANGELOG.md says when each changed).
+void ApplyDefaultsOfModel(std::uint32_t model, ::ribo::v1::SimulationSpec* simulation);
 
 // Parses and checks a sweep in protobuf text format; `source` names it in errors. `model` is the
 // model version the sweep was begun under (SweepDir::Model): a field the file leaves unset means

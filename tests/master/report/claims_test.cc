@@ -574,22 +574,28 @@ TEST(ParseClaims, TheReproductionSweepHasEveryTreatmentThePapersClaimsName) {
   claims_text << claims_file.rdbuf();
   sweep_text << sweep_file.rdbuf();
   auto claims = ParseClaims(claims_text.str(), "ribosomal-robots.txtpb");
-  auto sweep = ParseSweep(sweep_text.str(), "repro.txtpb");
-  ASSERT_TRUE(claims.ok() && sweep.ok());
-  pb::Report report;
-  for (const TreatmentPlan& t : sweep->treatments) {
-    pb::TreatmentResult* result = report.add_treatments();
-    result->set_name(t.name);
-    for (int r = 0; r < 2; ++r) {
-      pb::RunResult* run = result->add_runs();
-      run->add_best_so_far(r);
-      run->add_best_segments_so_far(60);
-      run->add_fold_collision_share(0.5);
+  ASSERT_TRUE(claims.ok());
+  // Under this model, and as a sweep begun under model 2 reads: the claims name treatments, and
+  // their unset fields mean what they meant to the sweep (part_contacts ALL_PARTS then).
+  for (const std::uint32_t model : {std::uint32_t{2}, std::uint32_t{pb::MODEL_VERSION_CURRENT}}) {
+    auto sweep = ParseSweep(sweep_text.str(), "repro.txtpb", model);
+    ASSERT_TRUE(sweep.ok());
+    pb::Report report;
+    for (const TreatmentPlan& t : sweep->treatments) {
+      pb::TreatmentResult* result = report.add_treatments();
+      result->set_name(t.name);
+      for (int r = 0; r < 2; ++r) {
+        pb::RunResult* run = result->add_runs();
+        run->add_best_so_far(r);
+        run->add_best_segments_so_far(60);
+        run->add_fold_collision_share(0.5);
+      }
     }
-  }
-  const pb::ClaimsReport checked = CheckClaims(*claims, *sweep, report);
-  for (const pb::ClaimResult& c : checked.claims()) {
-    EXPECT_TRUE(c.missing().empty()) << c.id() << ": " << c.missing(0);
+    const pb::ClaimsReport checked = CheckClaims(*claims, *sweep, report);
+    for (const pb::ClaimResult& c : checked.claims()) {
+      EXPECT_TRUE(c.missing().empty())
+          << "model " << model << ": " << c.id() << ": " << c.missing(0);
+    }
   }
 }
 
