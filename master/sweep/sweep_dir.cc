@@ -33,7 +33,6 @@ std::string CheckpointPath(const std::string& dir, std::uint32_t run) {
   return dir + "/state/" + name;
 }
 
-// Shortest text that reads back as the same double.
 }  // namespace
 
 Status WriteFileAtomically(const std::string& path, const std::string& contents) {
