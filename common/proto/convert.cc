@@ -2,6 +2,8 @@
 #include "common/proto/convert.h"
 
 namespace ribo {
+
+namespace pb = ::ribo::v1;
 namespace {
 
 Result<Activation> ActivationFromProto(pb::Activation a) {

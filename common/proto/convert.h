@@ -16,43 +16,41 @@
 
 namespace ribo {
 
-namespace pb = ::ribo::v1;
-
 // Fails on a node kind left unspecified, or on a hidden or output node without an activation.
-Result<Genome> GenomeFromProto(const pb::Genome& message);
-pb::Genome GenomeToProto(const Genome& genome);
+Result<Genome> GenomeFromProto(const ::ribo::v1::Genome& message);
+::ribo::v1::Genome GenomeToProto(const Genome& genome);
 // The same into `message` (cleared first), which may live on an arena.
-void GenomeToProto(const Genome& genome, pb::Genome* message);
+void GenomeToProto(const Genome& genome, ::ribo::v1::Genome* message);
 // The schema's values of a node's activation and kind.
-pb::Activation ActivationToProto(Activation activation);
-pb::NodeKind KindToProto(NodeKind kind);
+::ribo::v1::Activation ActivationToProto(Activation activation);
+::ribo::v1::NodeKind KindToProto(NodeKind kind);
 
 // Unset fields take their schema defaults; the result is validated (ValidateLayout).
-Result<RibbonLayout> LayoutFromProto(const pb::RibbonSpec& message);
-pb::RibbonSpec LayoutToProto(const RibbonLayout& layout);
+Result<RibbonLayout> LayoutFromProto(const ::ribo::v1::RibbonSpec& message);
+::ribo::v1::RibbonSpec LayoutToProto(const RibbonLayout& layout);
 
 // The folding fields of a simulation spec, validated (ValidateFolding).
-Result<FoldingConfig> FoldingFromProto(const pb::SimulationSpec& message);
-void FoldingToProto(const FoldingConfig& folding, pb::SimulationSpec* message);
+Result<FoldingConfig> FoldingFromProto(const ::ribo::v1::SimulationSpec& message);
+void FoldingToProto(const FoldingConfig& folding, ::ribo::v1::SimulationSpec* message);
 
 // The physics fields of a simulation spec, validated (ValidatePhysics); unset fields take the
 // schema defaults.
-Result<PhysicsConfig> PhysicsFromProto(const pb::SimulationSpec& message);
-void PhysicsToProto(const PhysicsConfig& config, pb::SimulationSpec* message);
-pb::PartContacts PartContactsToProto(PartContacts contacts);
-Result<Controller> ControllerFromProto(pb::Controller controller);
+Result<PhysicsConfig> PhysicsFromProto(const ::ribo::v1::SimulationSpec& message);
+void PhysicsToProto(const PhysicsConfig& config, ::ribo::v1::SimulationSpec* message);
+::ribo::v1::PartContacts PartContactsToProto(PartContacts contacts);
+Result<Controller> ControllerFromProto(::ribo::v1::Controller controller);
 
 // The terrain's shape, for viewers of a replay.
-pb::TrajectoryTerrain TerrainToProto(const Terrain& terrain);
+::ribo::v1::TrajectoryTerrain TerrainToProto(const Terrain& terrain);
 
-pb::Vec3 Vec3ToProto(const Eigen::Vector3d& v);
+::ribo::v1::Vec3 Vec3ToProto(const Eigen::Vector3d& v);
 
-pb::SegmentPair SegmentPairToProto(const SegmentPair& pair, std::uint32_t motor_spacing);
+::ribo::v1::SegmentPair SegmentPairToProto(const SegmentPair& pair, std::uint32_t motor_spacing);
 
 // The folded geometry with the collision verdict, as `ribo-worker fold` prints it, and where
 // self-avoiding folding did not take the most desired fold.
-pb::FoldedRobot FoldedRobotToProto(const FoldPattern& pattern, const FoldedRibbon& ribbon,
-                                   const std::optional<SegmentPair>& collision,
-                                   const std::vector<Fallback>& fallbacks = {});
+::ribo::v1::FoldedRobot FoldedRobotToProto(const FoldPattern& pattern, const FoldedRibbon& ribbon,
+                                           const std::optional<SegmentPair>& collision,
+                                           const std::vector<Fallback>& fallbacks = {});
 
 }  // namespace ribo

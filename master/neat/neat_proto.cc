@@ -8,6 +8,8 @@
 #include "common/proto/convert.h"
 
 namespace ribo {
+
+namespace pb = ::ribo::v1;
 namespace {
 
 Result<Genome> GenomeFrom(const pb::Genome& message, const std::string& where) {

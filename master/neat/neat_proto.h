@@ -9,19 +9,17 @@
 
 namespace ribo {
 
-namespace pb = ::ribo::v1;
-
 // Unset fields take their schema defaults; the result is validated (ValidateNeatConfig).
-Result<NeatConfig> NeatConfigFromProto(const pb::NeatConfig& message);
-pb::NeatConfig NeatConfigToProto(const NeatConfig& config);
+Result<NeatConfig> NeatConfigFromProto(const ::ribo::v1::NeatConfig& message);
+::ribo::v1::NeatConfig NeatConfigToProto(const NeatConfig& config);
 
 // The run's config and state in one message.
-pb::RunState SaveRun(const Neat& run);
+::ribo::v1::RunState SaveRun(const Neat& run);
 // The same into `out` (cleared first), which may live on an arena.
-void SaveRun(const Neat& run, pb::RunState* out);
+void SaveRun(const Neat& run, ::ribo::v1::RunState* out);
 
 // The run a message saved, continuing exactly where it was. Fails, naming the field, on a
 // malformed message, and on a state Neat::Restore refuses.
-Result<Neat> RestoreRun(const pb::RunState& message);
+Result<Neat> RestoreRun(const ::ribo::v1::RunState& message);
 
 }  // namespace ribo

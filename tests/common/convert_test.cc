@@ -11,6 +11,8 @@
 #include "tests/support/schema_walk.h"
 
 namespace ribo {
+
+namespace pb = ::ribo::v1;
 namespace {
 
 using ::testing::ElementsAre;

@@ -8,6 +8,8 @@
 #include "common/ribbon/seed_genome.h"
 
 namespace ribo {
+
+namespace pb = ::ribo::v1;
 namespace {
 
 using ::testing::HasSubstr;

@@ -7,6 +7,8 @@
 #include "common/proto/unknown_fields.h"
 
 namespace ribo {
+
+namespace pb = ::ribo::v1;
 namespace {
 
 pb::EvaluationStatus StatusToProto(EvaluationStatus status) {

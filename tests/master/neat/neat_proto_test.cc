@@ -12,6 +12,8 @@
 #include "tests/support/schema_walk.h"
 
 namespace ribo {
+
+namespace pb = ::ribo::v1;
 namespace {
 
 Result<double> XorFitness(const Genome& genome) {
