@@ -8,8 +8,11 @@ metadata:
   name: ribo-sweep
 data:
   sweep.txtpb: |
-    # A small sweep that finishes in a few minutes on a 2-core laptop: three ribbons, 4 runs each,
-    # 15 generations of 30 robots (the paper: 40 runs, 500 generations of 100).
+    # A small sweep that finishes in a few minutes on a 2-core laptop and checks two of the paper's
+    # claims at a reduced budget (deploy/claims/ribosomal-robots.txtpb): the 60-segment ribbons with
+    # a motor every 10, 15 and 30 segments, with the folding collision rule on and off (Fig. 5's
+    # dip at x15 and Fig. 7). 4 runs each, 15 generations of 30 robots (the paper: 40 runs, 500
+    # generations of 100). deploy/sweeps/repro.txtpb checks every claim, in about 3 hours.
     #   ribo-master run deploy/sweeps/quick.txtpb --out out/quick
     name: "quick"
     base_seed: 1
@@ -18,9 +21,12 @@ data:
     defaults {
       neat { population_size: 30 }
     }
-    treatment { name: "60x30" ribbon { segments: 60 motor_spacing: 30 } }
     treatment { name: "60x10" ribbon { segments: 60 motor_spacing: 10 } }
-    treatment { name: "150x10" ribbon { segments: 150 motor_spacing: 10 } }
+    treatment { name: "60x15" ribbon { segments: 60 motor_spacing: 15 } }
+    treatment { name: "60x30" ribbon { segments: 60 motor_spacing: 30 } }
+    treatment { name: "60x10-off" ribbon { segments: 60 motor_spacing: 10 collision_mode: COLLISIONS_OFF } }
+    treatment { name: "60x15-off" ribbon { segments: 60 motor_spacing: 15 collision_mode: COLLISIONS_OFF } }
+    treatment { name: "60x30-off" ribbon { segments: 60 motor_spacing: 30 collision_mode: COLLISIONS_OFF } }
 ---
 apiVersion: v1
 kind: PersistentVolumeClaim

@@ -49,6 +49,7 @@ int ReportCommand::Run() {
     options_.claims_file.clear();
   } else if (options_.claims_file.empty()) {
     options_.claims_file = DefaultClaimsFile();
+    options_.claims_name = kDefaultClaimsName;
   }
   options_.progress = [](const std::string& line) { std::cerr << "report: " << line << "\n"; };
   ProgressBar videos("report: videos", stderr);

@@ -492,6 +492,36 @@ std::string ClaimFigure(const pb::Claim& claim, const Matches& matches, const pb
   }
 }
 
+// The paper's figures of a claim treatment, from the first claim that gives its mean.
+const pb::PaperFigures* PaperFiguresOf(const pb::Claims& claims, const std::string& id) {
+  for (const pb::Claim& claim : claims.claim()) {
+    for (const pb::PaperFigures& f : claim.paper()) {
+      if (f.treatment() == id && f.has_mean()) return &f;
+    }
+  }
+  return nullptr;
+}
+
+// Every claim treatment the paper gives figures for, whether or not a claim of it is checked.
+void AddPaperFigures(const ClaimsPlan& plan, const std::map<std::string, Match>& matched,
+                     pb::ClaimsReport* out) {
+  for (const pb::ClaimTreatment& treatment : plan.claims.treatment()) {
+    const pb::PaperFigures* paper = PaperFiguresOf(plan.claims, treatment.id());
+    if (!paper) continue;
+    pb::ClaimTreatmentResult* t = out->add_paper_figures();
+    t->set_id(treatment.id());
+    t->mutable_paper()->set_mean(paper->mean());
+    if (paper->has_sd()) t->mutable_paper()->set_sd(paper->sd());
+    if (paper->has_runs()) t->mutable_paper()->set_n(paper->runs());
+    const Match& m = matched.at(treatment.id());
+    if (!m.result) continue;
+    const int last = LastCommonGeneration(*m.result);
+    t->set_treatment(m.result->name());
+    t->set_generation(static_cast<std::uint32_t>(last));
+    SummaryToProto(Summarize(BestAt(*m.result, last)), t->mutable_final_best());
+  }
+}
+
 }  // namespace
 
 pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
@@ -500,11 +530,14 @@ pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
   out.set_name(plan.claims.name());
   out.set_file(plan.source);
   out.set_correction(plan.claims.correction());
+  if (plan.claims.has_paper_budget()) out.set_paper_budget(plan.claims.paper_budget());
+  if (plan.claims.has_complete_sweep()) out.set_complete_sweep(plan.claims.complete_sweep());
   std::map<std::string, Match> matched;
   for (int i = 0; i < plan.claims.treatment_size(); ++i) {
     const pb::ClaimTreatment& t = plan.claims.treatment(i);
     matched[t.id()] = MatchTreatment(t, plan.models[i], sweep, report);
   }
+  AddPaperFigures(plan, matched, &out);
   for (const pb::Claim& claim : plan.claims.claim()) {
     pb::ClaimResult* r = out.add_claims();
     r->set_id(claim.id());
@@ -540,12 +573,7 @@ pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
       t->set_id(id);
       t->set_treatment(matches[id]->name());
       t->set_generation(static_cast<std::uint32_t>(last));
-      const SampleSummary s = Summarize(SampleOf(claim, *matches[id], last));
-      t->mutable_final_best()->set_n(static_cast<std::uint32_t>(s.n));
-      t->mutable_final_best()->set_mean(s.mean);
-      t->mutable_final_best()->set_sd(s.sd);
-      t->mutable_final_best()->set_min(s.min);
-      t->mutable_final_best()->set_max(s.max);
+      SummaryToProto(Summarize(SampleOf(claim, *matches[id], last)), t->mutable_final_best());
       for (const pb::PaperFigures& paper : claim.paper()) {
         if (paper.treatment() != id || !paper.has_mean()) continue;
         t->mutable_paper()->set_mean(paper.mean());

@@ -99,13 +99,12 @@ std::string LengthGroup(const pb::TreatmentResult& t) {
   return t.collisions() ? group : group + ", collisions off";
 }
 
-// The paper's final best (mean, sd) of each sweep treatment that a claim gives it for.
+// The paper's final best (mean, sd) of each sweep treatment that a claim gives it for, whether
+// or not the sweep checks that claim.
 std::map<std::string, pb::SampleSummary> PaperFinalBest(const pb::Report& report) {
   std::map<std::string, pb::SampleSummary> paper;
-  for (const pb::ClaimResult& claim : report.claims().claims()) {
-    for (const pb::ClaimTreatmentResult& t : claim.treatments()) {
-      if (t.has_paper() && !t.treatment().empty()) paper.emplace(t.treatment(), t.paper());
-    }
+  for (const pb::ClaimTreatmentResult& t : report.claims().paper_figures()) {
+    if (!t.treatment().empty()) paper.emplace(t.treatment(), t.paper());
   }
   return paper;
 }
@@ -149,7 +148,8 @@ FigureScript FinalBestChart(const pb::Report& report) {
       if (t.runs().empty() || LengthGroup(t) != group) continue;
       ++x;
       longest = std::max(longest, t.name().size());
-      const std::string motors = t.variable_length() ? "" : std::to_string(t.motors());
+      // "1 motor" rather than a bare number, which reads as the runs.
+      const std::string motors = t.variable_length() ? "" : Count(t.motors(), "motor");
       bars[t.motor_spacing()] += std::to_string(x) + " " + Number(t.final_best().mean()) + " " +
                                  Number(HalfWidth(t.final_best())) + " " + DataString(motors) +
                                  "\n";
@@ -179,7 +179,8 @@ FigureScript FinalBestChart(const pb::Report& report) {
     const std::string colour = "lc rgb '" + std::string(kColours[i % kColours.size()]) + "'";
     plot += std::string(i == 0 ? "" : ", \\\n     ") + block + " using 1:2:3 with boxerrorbars " +
             colour + " title " + Quoted("a motor every " + std::to_string(spacing) + " segments") +
-            ", \\\n     " + block + " using 1:($2+$3):4 with labels offset 0,0.8 notitle";
+            ", \\\n     " + block +
+            " using 1:($2+$3):4 with labels offset 0,0.8 font ',10' notitle";
     ++i;
   }
   if (!paper_points.empty()) {
@@ -191,7 +192,7 @@ FigureScript FinalBestChart(const pb::Report& report) {
   if (bars.empty()) plot = "set label 'no run yet' at graph 0.5,0.5 center\nplot NaN notitle";
   return {"fig5-final-best",
           "Final best fitness per treatment, grouped by ribbon length (mean and 95% confidence "
-          "interval over runs; the number of motors above each bar)",
+          "interval over runs; the motors above each bar)",
           Header("fig5-final-best", ChartWidth(static_cast<std::size_t>(x), longest),
                  400 + 4 * static_cast<int>(longest)) +
               data +
@@ -218,7 +219,9 @@ FigureScript CurvesChart(const pb::Report& report) {
     data += "EOD\n";
     const std::string style = LineStyle(index);
     if (index > 0) plot += ", \\\n     ";
-    plot += block + " using 1:($2-$3):($2+$3) with filledcurves fs transparent solid 0.15 " +
+    // Fitness is never negative: the band stops at 0.
+    plot += block +
+            " using 1:($2>$3 ? $2-$3 : 0):($2+$3) with filledcurves fs transparent solid 0.15 " +
             style + " notitle, \\\n     " + block + " using 1:2 with lines lw 2 " + style +
             " title " + Quoted(Label(t));
     ++index;
@@ -229,6 +232,8 @@ FigureScript CurvesChart(const pb::Report& report) {
               "set title 'Best fitness over evaluations (Fig. 6)'\n"
               "set grid\nset xlabel 'evaluations (robots simulated or rejected)'\n"
               "set ylabel 'best fitness so far (m, eq. 1)'\n"
+              // From 0, with the border behind the lines so that a treatment at 0 shows.
+              "set yrange [0:*]\nset border back\n"
               "set key outside right noenhanced\n" +
               (index ? plot + "\n"
                      : "set label 'no generation finished yet' at graph 0.5,0.5 "
@@ -577,19 +582,17 @@ FigureScript ClaimsBudgetChart(const pb::ClaimsReport& claims) {
 
 namespace {
 
-// Each claim treatment the paper gives figures for, once: this sweep's final best beside the
-// paper's (mean and standard deviation).
+// Each claim treatment the paper gives figures for: this sweep's final best beside the paper's
+// (mean and standard deviation), the paper's alone where the sweep has no such treatment.
 FigureScript PaperChart(const pb::ClaimsReport& claims) {
   std::string data = "$paper << EOD\n";
   std::vector<std::string> drawn;
-  for (const pb::ClaimResult& claim : claims.claims()) {
-    for (const pb::ClaimTreatmentResult& t : claim.treatments()) {
-      if (!t.has_paper() || std::find(drawn.begin(), drawn.end(), t.id()) != drawn.end()) continue;
-      drawn.push_back(t.id());
-      data += DataString(t.id()) + " " + Number(t.final_best().mean()) + " " +
-              Number(t.final_best().sd()) + " " + Number(t.paper().mean()) + " " +
-              Number(t.paper().sd()) + "\n";
-    }
+  for (const pb::ClaimTreatmentResult& t : claims.paper_figures()) {
+    drawn.push_back(t.id());
+    const bool swept = !t.treatment().empty();
+    data += DataString(t.id()) + " " + (swept ? Number(t.final_best().mean()) : "NaN") + " " +
+            (swept ? Number(t.final_best().sd()) : "NaN") + " " + Number(t.paper().mean()) + " " +
+            Number(t.paper().sd()) + "\n";
   }
   data += "EOD\n";
   std::size_t longest = 0;
@@ -607,13 +610,6 @@ FigureScript PaperChart(const pb::ClaimsReport& claims) {
               RotatedLabelMargins(longest) +
               "plot $paper using 2:3:xtic(1) title 'this sweep' lc rgb '#4c72b0', "
               "'' using 4:5 title 'the paper' lc rgb '#8c8c8c'\n"};
-}
-
-bool HasPaperFigures(const pb::ClaimsReport& claims) {
-  return std::any_of(claims.claims().begin(), claims.claims().end(), [](const auto& claim) {
-    return std::any_of(claim.treatments().begin(), claim.treatments().end(),
-                       [](const auto& t) { return t.has_paper(); });
-  });
 }
 
 }  // namespace
@@ -680,8 +676,7 @@ FigureScript PhysicsCheckChart(const pb::PhysicsCheck& check) {
 std::vector<FigureScript> ChartScripts(const pb::Report& report) {
   std::vector<FigureScript> scripts = {FinalBestChart(report), CurvesChart(report)};
   if (report.has_claims()) scripts.push_back(ClaimsBudgetChart(report.claims()));
-  if (report.has_claims() && HasPaperFigures(report.claims()))
-    scripts.push_back(PaperChart(report.claims()));
+  if (!report.claims().paper_figures().empty()) scripts.push_back(PaperChart(report.claims()));
   if (!report.collision_contrasts().empty()) scripts.push_back(CollisionChart(report));
   const bool variable = std::any_of(report.treatments().begin(), report.treatments().end(),
                                     [](const auto& t) { return t.variable_length(); });

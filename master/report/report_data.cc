@@ -293,6 +293,7 @@ pb::Report BuildReport(const SweepPlan& plan,
                       : MotorCount(treatment.layout.segments, treatment.layout.motor_spacing));
     t->set_collisions(treatment.layout.collisions == CollisionMode::kOn);
     t->set_runs_planned(treatment.runs);
+    t->set_population_size(treatment.neat.population_size);
   }
   std::vector<std::vector<const pb::RunCheckpoint*>> runs_of(plan.treatments.size());
   for (std::uint32_t index = 0; index < plan.runs.size(); ++index) {

@@ -69,6 +69,7 @@ td.not-significant, td.inconclusive, td.not-testable { background: #f3f0e0; }
 td.not-in-this-sweep { color: #777; }
 tr.not-meaningful td { color: #777; }
 p.in-progress { background: #f3f0e0; padding: 0.4em 0.8em; }
+p.summary { font-size: 1.05em; }
 .gallery { display: grid; grid-template-columns: repeat(auto-fill, minmax(220px, 1fr));
            gap: 0.8em; }
 .gallery figure { margin: 0; border: 1px solid #ddd; padding: 0.3em; }
@@ -489,6 +490,63 @@ std::string ProvenanceNote(const pb::Report& report) {
          "</ul>";
 }
 
+// "4 runs" or "2-4 runs": a range where treatments differ.
+std::string Span(std::uint32_t low, std::uint32_t high, const std::string& noun) {
+  return low == high ? Count(low, noun) : std::to_string(low) + "-" + Count(high, noun);
+}
+
+// The sweep's budget: generations, robots a generation and runs a treatment.
+std::string BudgetText(const pb::Report& report) {
+  std::uint32_t fewest_robots = UINT32_MAX;
+  std::uint32_t most_robots = 0;
+  std::uint32_t fewest_runs = UINT32_MAX;
+  std::uint32_t most_runs = 0;
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    fewest_robots = std::min(fewest_robots, t.population_size());
+    most_robots = std::max(most_robots, t.population_size());
+    fewest_runs = std::min(fewest_runs, t.runs_planned());
+    most_runs = std::max(most_runs, t.runs_planned());
+  }
+  if (report.treatments().empty()) return Count(report.generations(), "generation");
+  return Count(report.generations(), "generation") + " of " +
+         Span(fewest_robots, most_robots, "robot") + ", " + Span(fewest_runs, most_runs, "run") +
+         " a treatment";
+}
+
+// The page in one line: the best treatment, the budget beside the paper's, and how many claims
+// the sweep checks, with the sweep that checks the rest.
+std::string SummaryLine(const pb::Report& report) {
+  const pb::TreatmentResult* best = nullptr;
+  for (const pb::TreatmentResult& t : report.treatments()) {
+    if (t.runs().empty()) continue;
+    if (!best || t.final_best().mean() > best->final_best().mean()) best = &t;
+  }
+  std::string line = best ? "Best: " + best->name() + ", " + Fixed(best->final_best().mean(), 2) +
+                                " m (mean final best of " + Count(best->final_best().n(), "run") +
+                                "). "
+                          : "No run has finished a generation yet. ";
+  line += "Budget: " + BudgetText(report);
+  const pb::ClaimsReport& claims = report.claims();
+  if (claims.has_paper_budget()) line += "; the paper's: " + claims.paper_budget();
+  line += ".";
+  if (!report.has_claims()) return line;
+  std::map<std::string, int> verdicts;  // By name, alphabetically.
+  int checked = 0;
+  for (const pb::ClaimResult& claim : claims.claims()) {
+    if (claim.final().verdict() == pb::NOT_IN_SWEEP) continue;
+    ++checked;
+    ++verdicts[VerdictName(claim.final().verdict())];
+  }
+  std::string tally;
+  for (const auto& [verdict, n] : verdicts)
+    tally += (tally.empty() ? "" : ", ") + std::to_string(n) + " " + verdict;
+  line += " Claims: " + std::to_string(checked) + " of " + std::to_string(claims.claims_size()) +
+          " checked" + (tally.empty() ? "" : " (" + tally + ")");
+  if (checked < claims.claims_size() && claims.has_complete_sweep())
+    line += "; " + claims.complete_sweep() + " checks them all";
+  return line + ".";
+}
+
 }  // namespace
 
 std::string RenderPage(const pb::Report& report, const PageParts& parts) {
@@ -501,8 +559,9 @@ std::string RenderPage(const pb::Report& report, const PageParts& parts) {
   std::string html = "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" +
                      EscapeHtml("ribo report: " + report.sweep_name()) + "</title>\n<style>" +
                      kStyle + "</style></head>\n<body>\n";
-  html += "<header><h1>" + EscapeHtml(report.sweep_name()) + "</h1><p class=\"note\">" +
-          std::to_string(finished) + " of " + std::to_string(planned) + " runs finished, " +
+  html += "<header><h1>" + EscapeHtml(report.sweep_name()) + "</h1><p class=\"summary\">" +
+          EscapeHtml(SummaryLine(report)) + "</p><p class=\"note\">" + std::to_string(finished) +
+          " of " + std::to_string(planned) + " runs finished, " +
           std::to_string(report.generations()) +
           " generations each. Numbers: <a href=\"report.json\">report.json</a>, "
           "<a href=\"final-best.csv\">final-best.csv</a>, <a href=\"curves.csv\">curves.csv</a>, "

@@ -500,6 +500,7 @@ Result<std::string> WriteReport(const ReportOptions& options) {
     Result<ClaimsPlan> claims = ParseClaims(*claims_text, options.claims_file);
     if (!claims) return claims.failure();
     *report.mutable_claims() = CheckClaims(*claims, plan, report);
+    if (!options.claims_name.empty()) report.mutable_claims()->set_file(options.claims_name);
   }
 
   const std::string out =

@@ -22,6 +22,7 @@ struct ReportOptions {
   std::string viewer_script;            // The bundled 3D viewer (report-viewer.js).
   std::string gnuplot = "gnuplot";
   std::string claims_file;         // A ribo.v1.Claims text file to check; empty for none.
+  std::string claims_name;         // What the page calls it; empty: claims_file.
   std::uint32_t replay_every = 5;  // Record every n-th step of the replay.
   bool replay = true;
   // A video of every run's best robot (videos/NAME.mp4) and its GIF thumbnail in the gallery,
@@ -37,6 +38,9 @@ Result<std::string> WriteReport(const ReportOptions& options);
 // The paper's claims file beside this executable (claims/ribosomal-robots.txtpb, which the
 // build copies from deploy/claims/), or that path in words when there is none.
 std::string DefaultClaimsFile();
+
+// The default claims file's name in the repository, which the page gives rather than the copy's.
+inline constexpr char kDefaultClaimsName[] = "deploy/claims/ribosomal-robots.txtpb";
 
 // The viewer script beside this executable (or in the build tree's master/), if there is one.
 std::string DefaultViewerScript();

@@ -194,6 +194,35 @@ TEST_F(ClaimsTest, AClaimWhoseTreatmentIsMissingNamesIt) {
   EXPECT_TRUE(c.budget().empty());
 }
 
+TEST_F(ClaimsTest, ThePapersFiguresAreKeptForEveryTreatmentCheckedOrNot) {
+  auto claims = ParseClaims(std::string(kClaims) + R"(paper_budget: "500 generations"
+complete_sweep: "all.txtpb"
+claim { id: "figures" statement: "a and d as the paper has them"
+        paper { treatment: "a" mean: 33 sd: 3 runs: 40 } paper { treatment: "d" mean: 12 }
+        comparisons { comparison { first: "a" second: "d" expect: GREATER } } }
+)",
+                            "claims.txtpb");
+  ASSERT_TRUE(claims.ok()) << claims.error();
+  claims_ = *claims;
+  const pb::ClaimsReport report = Check();
+  EXPECT_EQ(Find(report, "figures").final().verdict(), pb::NOT_IN_SWEEP);  // No "d".
+  EXPECT_EQ(report.paper_budget(), "500 generations");
+  EXPECT_EQ(report.complete_sweep(), "all.txtpb");
+  ASSERT_EQ(report.paper_figures_size(), 2);
+  const pb::ClaimTreatmentResult& a = report.paper_figures(0);
+  EXPECT_EQ(a.id(), "a");
+  EXPECT_EQ(a.treatment(), "a");
+  EXPECT_DOUBLE_EQ(a.paper().mean(), 33);
+  EXPECT_EQ(a.paper().n(), 40u);
+  EXPECT_EQ(a.final_best().n(), 4u);
+  EXPECT_DOUBLE_EQ(a.final_best().mean(), 11.5);
+  const pb::ClaimTreatmentResult& d = report.paper_figures(1);
+  EXPECT_EQ(d.id(), "d");
+  EXPECT_FALSE(d.has_treatment()) << "the sweep has no 300-segment ribbon";
+  EXPECT_FALSE(d.has_final_best());
+  EXPECT_DOUBLE_EQ(d.paper().mean(), 12);
+}
+
 TEST_F(ClaimsTest, TheVerdictAtAGenerationUsesOnlyTheRowsUpToIt) {
   const pb::ClaimsReport before = Check();
   const pb::ClaimResult c = Find(before, "a-above-b");
@@ -566,32 +595,55 @@ TEST(ParseClaims, TheFutureWorkClaimsParseAndNameTheCoEvolvedController) {
       1);
 }
 
-TEST(ParseClaims, TheReproductionSweepHasEveryTreatmentThePapersClaimsName) {
-  std::ifstream claims_file(RIBO_SOURCE_DIR "/deploy/claims/ribosomal-robots.txtpb");
-  std::ifstream sweep_file(RIBO_SOURCE_DIR "/deploy/sweeps/repro.txtpb");
-  std::stringstream claims_text;
-  std::stringstream sweep_text;
-  claims_text << claims_file.rdbuf();
-  sweep_text << sweep_file.rdbuf();
-  auto claims = ParseClaims(claims_text.str(), "ribosomal-robots.txtpb");
+// The text of a file of the repository.
+std::string SourceFile(const std::string& path) {
+  std::ifstream file(RIBO_SOURCE_DIR "/" + path);
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+// A report of `sweep` with `runs` runs of every treatment, for checking which claims it can
+// test: one generation, at 0, 1, ...
+pb::Report RunsOfEach(const SweepPlan& sweep, int runs, std::uint32_t segments = 60) {
+  pb::Report report;
+  for (const TreatmentPlan& t : sweep.treatments) {
+    pb::TreatmentResult* result = report.add_treatments();
+    result->set_name(t.name);
+    for (int r = 0; r < runs; ++r) {
+      pb::RunResult* run = result->add_runs();
+      run->add_best_so_far(r);
+      run->add_best_segments_so_far(segments);
+      run->add_fold_collision_share(0.5);
+    }
+  }
+  return report;
+}
+
+TEST(ParseClaims, TheQuickSweepChecksThePapersClaimsOnItsRibbons) {
+  auto claims = ParseClaims(SourceFile("deploy/claims/ribosomal-robots.txtpb"), "claims");
+  ASSERT_TRUE(claims.ok()) << claims.error();
+  auto sweep = ParseSweep(SourceFile("deploy/sweeps/quick.txtpb"), "quick.txtpb");
+  ASSERT_TRUE(sweep.ok()) << sweep.error();
+  const pb::ClaimsReport checked = CheckClaims(*claims, *sweep, RunsOfEach(*sweep, 4));
+  std::vector<std::string> in_sweep;
+  for (const pb::ClaimResult& c : checked.claims()) {
+    if (c.final().verdict() != pb::NOT_IN_SWEEP) in_sweep.push_back(c.id());
+  }
+  EXPECT_THAT(in_sweep, ::testing::UnorderedElementsAre("60-dip-x15", "collisions-off-higher"));
+}
+
+TEST(ParseClaims, TheCompleteSweepHasEveryTreatmentThePapersClaimsName) {
+  auto claims = ParseClaims(SourceFile("deploy/claims/ribosomal-robots.txtpb"), "claims");
   ASSERT_TRUE(claims.ok());
+  ASSERT_EQ(claims->claims.complete_sweep(), "deploy/sweeps/repro.txtpb");
+  const std::string sweep_text = SourceFile(claims->claims.complete_sweep());
   // Under this model, and as a sweep begun under model 2 reads: the claims name treatments, and
   // their unset fields mean what they meant to the sweep (part_contacts ALL_PARTS then).
   for (const std::uint32_t model : {std::uint32_t{2}, std::uint32_t{pb::MODEL_VERSION_CURRENT}}) {
-    auto sweep = ParseSweep(sweep_text.str(), "repro.txtpb", model);
+    auto sweep = ParseSweep(sweep_text, "repro.txtpb", model);
     ASSERT_TRUE(sweep.ok());
-    pb::Report report;
-    for (const TreatmentPlan& t : sweep->treatments) {
-      pb::TreatmentResult* result = report.add_treatments();
-      result->set_name(t.name);
-      for (int r = 0; r < 2; ++r) {
-        pb::RunResult* run = result->add_runs();
-        run->add_best_so_far(r);
-        run->add_best_segments_so_far(60);
-        run->add_fold_collision_share(0.5);
-      }
-    }
-    const pb::ClaimsReport checked = CheckClaims(*claims, *sweep, report);
+    const pb::ClaimsReport checked = CheckClaims(*claims, *sweep, RunsOfEach(*sweep, 2));
     for (const pb::ClaimResult& c : checked.claims()) {
       EXPECT_TRUE(c.missing().empty())
           << "model " << model << ": " << c.id() << ": " << c.missing(0);
@@ -604,22 +656,6 @@ TEST(ParseClaims, TheReproductionSweepHasEveryTreatmentThePapersClaimsName) {
 
 namespace ribo {
 namespace {
-
-// A report of `sweep` with two runs of every treatment, for checking which claims it can test.
-pb::Report TwoRunsOfEach(const SweepPlan& sweep, std::uint32_t segments) {
-  pb::Report report;
-  for (const TreatmentPlan& t : sweep.treatments) {
-    pb::TreatmentResult* result = report.add_treatments();
-    result->set_name(t.name);
-    for (int r = 0; r < 2; ++r) {
-      pb::RunResult* run = result->add_runs();
-      run->add_best_so_far(r);
-      run->add_best_segments_so_far(segments);
-      run->add_fold_collision_share(0.5);
-    }
-  }
-  return report;
-}
 
 // `model`: the model version it is read under (ParseSweep).
 Result<SweepPlan> ShippedSweepFile(const std::string& name,
@@ -658,9 +694,9 @@ TEST(ParseClaims, TheReadingsSweepsHaveEveryTreatmentTheirClaimsNameUnderItsRead
                           }),
             4);
   // Each claim is tested by exactly one of the two sweeps, under the reading it names.
-  const pb::ClaimsReport first_checked = CheckClaims(*claims, *sweep, TwoRunsOfEach(*sweep, 150));
+  const pb::ClaimsReport first_checked = CheckClaims(*claims, *sweep, RunsOfEach(*sweep, 2, 150));
   const pb::ClaimsReport second_checked =
-      CheckClaims(*claims, *second, TwoRunsOfEach(*second, 150));
+      CheckClaims(*claims, *second, RunsOfEach(*second, 2, 150));
   int tested_first = 0;
   int tested_second = 0;
   for (int i = 0; i < claims->claims.claim_size(); ++i) {
@@ -701,7 +737,7 @@ TEST(ParseClaims, TheSearchSweepTestsEverySearchClaimUnderItsMode) {
   EXPECT_EQ(count(SearchMode::kObjective, true), 3);
   EXPECT_EQ(count(SearchMode::kNovelty, false), 3);
   EXPECT_EQ(count(SearchMode::kMapElites, false), 3);
-  const pb::ClaimsReport checked = CheckClaims(*claims, *sweep, TwoRunsOfEach(*sweep, 300));
+  const pb::ClaimsReport checked = CheckClaims(*claims, *sweep, RunsOfEach(*sweep, 2, 300));
   for (const pb::ClaimResult& c : checked.claims()) {
     EXPECT_TRUE(c.missing().empty()) << c.id() << ": " << c.missing(0);
   }
@@ -755,7 +791,7 @@ TEST(ParseClaims, ThePhysicsClaimsNameOnlyTreatmentsOfThePhysicsSweeps) {
   // Every treatment the claims declare is in one of the two sweeps, under its settings.
   SweepPlan both = *today;
   for (const TreatmentPlan& t : factorial->treatments) both.treatments.push_back(t);
-  const pb::ClaimsReport checked = CheckClaims(*claims, both, TwoRunsOfEach(both, 60));
+  const pb::ClaimsReport checked = CheckClaims(*claims, both, RunsOfEach(both, 2, 60));
   int testable_today = 0;
   for (const pb::ClaimResult& c : checked.claims()) {
     for (const std::string& missing : c.missing()) {
@@ -763,7 +799,7 @@ TEST(ParseClaims, ThePhysicsClaimsNameOnlyTreatmentsOfThePhysicsSweeps) {
       EXPECT_THAT(missing, HasSubstr("no rescore")) << c.id();
     }
   }
-  const pb::ClaimsReport today_only = CheckClaims(*claims, *today, TwoRunsOfEach(*today, 60));
+  const pb::ClaimsReport today_only = CheckClaims(*claims, *today, RunsOfEach(*today, 2, 60));
   for (const pb::ClaimResult& c : today_only.claims()) {
     bool needs_factorial = false;
     for (const std::string& missing : c.missing()) {

@@ -172,7 +172,8 @@ TEST_F(ReportDataTest, FigureScriptsCarryTheNumbers) {
   // Fig. 5: one bar a treatment at x = 1, 3, 5 (a gap between the three length groups), in the
   // block of its spacing, the motors above it; the group names above the groups.
   // The error bars are 95% CIs of the mean: t(0.975, 1) sd / sqrt(2) for two runs of sd sqrt(2).
-  EXPECT_THAT(charts[0].script, HasSubstr("$x30 << EOD\n1 4 12.7062 \"1\"\n3 8 12.7062 \"1\"\n"));
+  EXPECT_THAT(charts[0].script,
+              HasSubstr("$x30 << EOD\n1 4 12.7062 \"1 motor\"\n3 8 12.7062 \"1 motor\"\n"));
   EXPECT_THAT(charts[0].script, HasSubstr("title 'mean and 95% CI over n = 2 runs'"));
   EXPECT_THAT(charts[0].script, HasSubstr("5 4 0 \"\"\nEOD\n"));  // No motor count.
   EXPECT_THAT(charts[0].script, HasSubstr("('on' 1, 'off' 3, 'var' 5)"));
@@ -289,31 +290,29 @@ TEST_F(ReportDataTest, ClaimsWithThePapersFiguresGetAChartBesideThisSweeps) {
   pb::Report report = BuildReport(plan_, checkpoints_);
   EXPECT_EQ(ChartScripts(report).size(), 4u);
   pb::ClaimsReport& claims = *report.mutable_claims();
-  pb::ClaimTreatmentResult* none = claims.add_claims()->add_treatments();
-  none->set_id("without");
+  claims.add_claims()->add_treatments()->set_id("without");
   EXPECT_EQ(ChartScripts(report).size(), 5u);  // The budget chart, no paper chart.
-  pb::ClaimResult& claim = *claims.add_claims();
-  for (int i = 0; i < 2; ++i) {  // The same treatment in two claims is drawn once.
-    pb::ClaimTreatmentResult* t = (i == 0 ? claim : *claims.add_claims()).add_treatments();
-    t->set_id("150x10");
-    t->mutable_final_best()->set_mean(11.19);
-    t->mutable_final_best()->set_sd(5.2);
-    t->mutable_paper()->set_mean(24.33);
-    t->mutable_paper()->set_sd(3.79);
-    t->mutable_paper()->set_n(40);
-  }
+  pb::ClaimTreatmentResult* swept = claims.add_paper_figures();
+  swept->set_id("150x10");
+  swept->set_treatment("off");  // The sweep's treatment it matched.
+  swept->mutable_final_best()->set_mean(11.19);
+  swept->mutable_final_best()->set_sd(5.2);
+  swept->mutable_paper()->set_mean(24.33);
+  swept->mutable_paper()->set_sd(3.79);
+  swept->mutable_paper()->set_n(40);
+  pb::ClaimTreatmentResult* unswept = claims.add_paper_figures();  // No such treatment here.
+  unswept->set_id("150x30");
+  unswept->mutable_paper()->set_mean(17.28);
+  unswept->mutable_paper()->set_sd(2.74);
   const std::vector<FigureScript> charts = ChartScripts(report);
   ASSERT_EQ(charts.size(), 6u);
   EXPECT_EQ(charts[3].name, "claims-paper");
-  EXPECT_THAT(charts[3].script, HasSubstr("\"150x10\" 11.19 5.2 24.33 3.79\n"));
-  EXPECT_EQ(charts[3].script.find("\"150x10\"", charts[3].script.find("\"150x10\"") + 1),
-            std::string::npos);
+  EXPECT_THAT(charts[3].script, HasSubstr("\"150x10\" 11.19 5.2 24.33 3.79\n"
+                                          "\"150x30\" NaN NaN 17.28 2.74\nEOD\n"));
   EXPECT_EQ(charts[3].script.find("without"), std::string::npos);
-  // Fig. 5 draws the paper's value beside the bar of the treatment the claim matched.
-  EXPECT_EQ(charts[0].script.find("$paper"), std::string::npos);
-  claim.mutable_treatments(0)->set_treatment("off");
-  // As a 95% CI of its mean from the paper's sd and 40 runs.
-  EXPECT_THAT(ChartScripts(report)[0].script, HasSubstr("$paper << EOD\n3.38 24.33 1.2121\nEOD\n"));
+  // Fig. 5 draws the paper's value beside the bar of the treatment the figures matched, as a
+  // 95% CI of its mean from the paper's sd and 40 runs; the unmatched one has no bar.
+  EXPECT_THAT(charts[0].script, HasSubstr("$paper << EOD\n3.38 24.33 1.2121\nEOD\n"));
 }
 
 TEST(ReportData, TheFoldingFramesMarkWhereSelfAvoidingFoldingChangedAFold) {
@@ -386,6 +385,46 @@ TEST(ReportPage, ASweepNotDoneSaysSoFirst) {
   third->set_finished(true);
   EXPECT_EQ(InProgress(report), std::nullopt);
   EXPECT_THAT(RenderPage(report, {}), ::testing::Not(HasSubstr("<p class=\"in-progress\">")));
+}
+
+TEST(ReportPage, TheFirstLineGivesTheBestTheBudgetAndTheClaimsChecked) {
+  pb::Report report;
+  report.set_generations(15);
+  for (const auto& [name, mean] :
+       {std::pair<const char*, double>{"60x30", 9.5}, {"60x10", 11.68}}) {
+    pb::TreatmentResult* t = report.add_treatments();
+    t->set_name(name);
+    t->set_population_size(30);
+    t->set_runs_planned(4);
+    t->add_runs();
+    t->mutable_final_best()->set_n(4);
+    t->mutable_final_best()->set_mean(mean);
+  }
+  report.add_treatments()->set_name("not begun");  // No run: no sample, never the best.
+  const auto summary = [&] {
+    const std::string html = RenderPage(report, {});
+    const std::size_t at = html.find("<p class=\"summary\">");
+    return at == std::string::npos ? std::string() : html.substr(at, html.find("</p>", at) - at);
+  };
+  EXPECT_THAT(summary(), HasSubstr("Best: 60x10, 11.68 m (mean final best of 4 runs). Budget: 15 "
+                                   "generations of 0-30 robots, 0-4 runs a treatment."));
+  report.mutable_treatments()->RemoveLast();
+  EXPECT_THAT(summary(), HasSubstr("15 generations of 30 robots, 4 runs a treatment."));
+  EXPECT_THAT(summary(), Not(HasSubstr("Claims")));
+
+  pb::ClaimsReport* claims = report.mutable_claims();
+  claims->set_paper_budget("500 generations of 100 robots, 40 runs a treatment");
+  claims->set_complete_sweep("deploy/sweeps/repro.txtpb");
+  for (const pb::ClaimVerdict verdict :
+       {pb::HOLDS, pb::NOT_IN_SWEEP, pb::NOT_SIGNIFICANT, pb::HOLDS})
+    claims->add_claims()->mutable_final()->set_verdict(verdict);
+  EXPECT_THAT(summary(),
+              HasSubstr("4 runs a treatment; the paper's: 500 generations of 100 robots, 40 runs a "
+                        "treatment. Claims: 3 of 4 checked (2 holds, 1 not significant); "
+                        "deploy/sweeps/repro.txtpb checks them all."));
+  claims->mutable_claims(1)->mutable_final()->set_verdict(pb::CONTRADICTED);
+  EXPECT_THAT(summary(), HasSubstr("Claims: 4 of 4 checked (1 contradicted, 2 holds, 1 not "
+                                   "significant)."));
 }
 
 TEST(ReportPage, ATestAgainstASampleWithoutSpreadIsMarkedNotMeaningful) {

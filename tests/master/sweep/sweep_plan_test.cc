@@ -185,8 +185,9 @@ TEST(ShippedSweeps, TheFutureWorkSweepHasTheControllersAndTheRoughGround) {
 TEST(ShippedSweeps, QuickSweepIsSmall) {
   Result<SweepPlan> plan = ShippedSweep("quick.txtpb");
   ASSERT_TRUE(plan.ok()) << plan.error();
+  // Evaluations: the sweep takes about 2.5 minutes with two workers on two cores.
   EXPECT_LE(plan->runs.size() * plan->generations * plan->treatments[0].neat.population_size,
-            6000u);
+            11000u);
 }
 
 TEST(SweepPlan, WithGenerationsChangesTheOneValueAndKeepsTheRest) {
