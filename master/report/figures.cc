@@ -219,9 +219,11 @@ FigureScript CurvesChart(const pb::Report& report) {
     data += "EOD\n";
     const std::string style = LineStyle(index);
     if (index > 0) plot += ", \\\n     ";
-    // Fitness is never negative: the band stops at 0.
+    // A best so far is seldom negative (eq. 1 can be): a band about a mean at or above 0 stops
+    // at 0.
     plot += block +
-            " using 1:($2>$3 ? $2-$3 : 0):($2+$3) with filledcurves fs transparent solid 0.15 " +
+            " using 1:($2>=0 && $2<$3 ? 0 : $2-$3):($2+$3) with filledcurves fs transparent "
+            "solid 0.15 " +
             style + " notitle, \\\n     " + block + " using 1:2 with lines lw 2 " + style +
             " title " + Quoted(Label(t));
     ++index;
@@ -232,8 +234,9 @@ FigureScript CurvesChart(const pb::Report& report) {
               "set title 'Best fitness over evaluations (Fig. 6)'\n"
               "set grid\nset xlabel 'evaluations (robots simulated or rejected)'\n"
               "set ylabel 'best fitness so far (m, eq. 1)'\n"
-              // From 0, with the border behind the lines so that a treatment at 0 shows.
-              "set yrange [0:*]\nset border back\n"
+              // From 0 unless a mean is below it, with the border behind the lines so that a
+              // treatment at 0 shows.
+              "set yrange [*<0:*]\nset border back\n"
               "set key outside right noenhanced\n" +
               (index ? plot + "\n"
                      : "set label 'no generation finished yet' at graph 0.5,0.5 "
