@@ -25,6 +25,7 @@ if(RIBO_BUILD_MASTER)
   add_subdirectory(master)
   add_subdirectory(report)
   add_subdirectory(python)
+  add_subdirectory(docs)
 endif()
 add_subdirectory(deploy)
 
