@@ -13,6 +13,7 @@
 #include "common/cli/exit_status.h"
 #include "common/cli/stop_signal.h"
 #include "common/cli/version.h"
+#include "master/sweep/progress_line.h"
 
 namespace ribo {
 namespace {
@@ -23,7 +24,7 @@ class StderrSink : public spdlog::sinks::base_sink<std::mutex> {
   void sink_it_(const spdlog::details::log_msg& msg) override {
     spdlog::memory_buf_t formatted;
     formatter_->format(msg, formatted);
-    if (isatty(STDERR_FILENO)) std::fputs("\r\033[K", stderr);
+    if (isatty(STDERR_FILENO)) ProgressLine::Erase();
     std::fwrite(formatted.data(), 1, formatted.size(), stderr);
   }
   void flush_() override { std::fflush(stderr); }
@@ -125,6 +126,9 @@ void SweepCommands::AddWorkerOptions(CLI::App& command) {
                      "Worker processes to start here (default: one per core, none with --bind)");
   command.add_option("--worker-binary", options_.worker_binary, "The ribo-worker to start");
   command.add_flag("--quiet", options_.quiet, "No progress line");
+  command.add_flag("--verbose", verbose_,
+                   "On a terminal, also print the line of each run-generation (it always goes to "
+                   "--log-file, and is printed when the output is not a terminal)");
   command.add_option("--log-file", log_file_, "Also log to this file");
   command.add_option("--log-level", log_level_, "trace, debug, info, warn, error")
       ->capture_default_str();
@@ -188,14 +192,23 @@ int SweepCommands::Run() {
       return ReportError("ribo-master", Error{"--log-file " + log_file_ + ": " + e.what()});
     }
   }
-  auto logger = std::make_shared<spdlog::logger>("ribo-master", sinks.begin(), sinks.end());
-  logger->set_pattern("%Y-%m-%d %H:%M:%S.%e [master] %l: %v");
-  logger->set_level(spdlog::level::from_str(log_level_));
-  // With a live progress line, info lines go to the log file only.
-  if (!options_.quiet && !log_file_.empty() && isatty(STDERR_FILENO))
-    sink->set_level(spdlog::level::warn);
-  logger->flush_on(spdlog::level::info);
-  spdlog::set_default_logger(logger);
+  const bool display = !options_.quiet && isatty(STDERR_FILENO);
+  // Under the terminal's progress display a line a run-generation is too many: they go to the
+  // log file only, unless --verbose.
+  std::vector<spdlog::sink_ptr> generation_sinks = sinks;
+  if (display && !verbose_) generation_sinks.erase(generation_sinks.begin());
+  const auto make = [this](const std::string& name, const std::vector<spdlog::sink_ptr>& to) {
+    auto logger = std::make_shared<spdlog::logger>(name, to.begin(), to.end());
+    logger->set_pattern("%Y-%m-%d %H:%M:%S.%e [master] %l: %v");
+    logger->set_level(spdlog::level::from_str(log_level_));
+    logger->flush_on(spdlog::level::info);
+    return logger;
+  };
+  spdlog::set_default_logger(make("ribo-master", sinks));
+  spdlog::drop(kGenerationLogger);
+  spdlog::register_logger(make(kGenerationLogger, generation_sinks));
+  // With a progress display and a log file, info lines go to the log file only.
+  if (display && !log_file_.empty()) sink->set_level(spdlog::level::warn);
 
   InstallStopHandlers();
   std::signal(SIGPIPE, SIG_IGN);

@@ -29,6 +29,7 @@ class SweepCommands {
   std::string sweep_file_;
   std::string log_file_;
   std::string log_level_ = "info";
+  bool verbose_ = false;
   bool no_cache_ = false;
   bool no_database_ = false;
   SweepRunOptions options_;

@@ -61,9 +61,13 @@ class CoreSource : public JobSource {
   LogLimiter invalid_log_{10, 10, std::chrono::seconds(60)};
 };
 
+// A line a run-generation, through the logger kGenerationLogger names when there is one (the
+// command line's choice of where they go), else the default.
 void LogGeneration(const SweepPlan& plan, const CompletedGeneration& done) {
   const pb::GenerationRecord& r = *done.checkpoint->generations().rbegin();
-  spdlog::info(
+  const std::shared_ptr<spdlog::logger> named = spdlog::get(kGenerationLogger);
+  spdlog::logger& logger = named ? *named : *spdlog::default_logger();
+  logger.info(
       "{} generation {}: best {:.4f} mean {:.4f} species {} fold collisions {:.0f}% best CPPN {} "
       "hidden {} links, {} segments | cache {}/{} hits, {:.1f} worker s",
       RunName(plan, plan.runs[done.run]), r.generation(), r.best_fitness(), r.mean_fitness(),
@@ -297,7 +301,9 @@ Status Drive(SweepCore& core, WorkerService& service, const OpenedSweep& sweep,
     }
     service.Reap();
     const SweepProgress now = core.Progress();
-    progress.Update(now, dispatcher.workers(), WaitNote(dispatcher.verification_wait()));
+    progress.Update(now, dispatcher.workers(), WaitNote(dispatcher.verification_wait()), [&] {
+      return history.View({sweep.epoch, now, dispatcher.workers(), dispatcher.jobs_in_flight()});
+    });
     if (observed) {
       observed->metrics.Update({now, dispatcher.counters(), dispatcher.workers(),
                                 dispatcher.jobs_in_flight(), history.BestByTreatment()});
@@ -313,7 +319,10 @@ Status Drive(SweepCore& core, WorkerService& service, const OpenedSweep& sweep,
              {sweep.epoch, core.Progress(), dispatcher.workers(), dispatcher.jobs_in_flight()},
              true);
   }
-  progress.Finish();
+  progress.Finish(core.Progress(), dispatcher.workers(), [&] {
+    return history.View(
+        {sweep.epoch, core.Progress(), dispatcher.workers(), dispatcher.jobs_in_flight()});
+  });
   const DispatcherCounters& c = dispatcher.counters();
   spdlog::info(
       "jobs sent {}, results {}, resent {}, stale {}, duplicates {}, unsolicited {}, faulty {}, "

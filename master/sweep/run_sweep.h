@@ -12,6 +12,11 @@
 
 namespace ribo {
 
+// The spdlog logger the line of each run-generation goes to, when one is registered under this
+// name (the command line routes it: to the log file alone under a terminal's progress display);
+// the default logger otherwise.
+inline constexpr char kGenerationLogger[] = "ribo-master.generations";
+
 struct SweepRunOptions {
   std::string dir;
   std::optional<std::string> sweep_file;  // Set for `run`; unset for `resume`.

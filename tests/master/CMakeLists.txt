@@ -30,7 +30,7 @@ ribo_add_test(dispatcher_test LABEL integration
   SOURCES cluster/dispatcher_test.cc
   LIBS ribo_sweep)
 ribo_add_test(cluster_policy_test LABEL unit
-  SOURCES cluster/cluster_policy_test.cc
+  SOURCES cluster/cluster_policy_test.cc sweep/progress_line_test.cc
   LIBS ribo_sweep)
 ribo_add_test(sweep_metrics_test LABEL unit
   SOURCES sweep/sweep_metrics_test.cc
@@ -58,6 +58,11 @@ ribo_add_test(sweep_process_test LABEL multiprocess TIMEOUT 300
   SOURCES process/sweep_process_test.cc process/reference_sweep.cc
   LIBS ribo_sweep ribo_worker_job ribo_test_support)
 add_dependencies(sweep_process_test ribo-master ribo-worker)
+# What the master prints on a pseudo-terminal and on a pipe (Debian's python3).
+add_test(NAME terminal_display
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process/terminal_display_test.py
+          $<TARGET_FILE:ribo-master>)
+set_tests_properties(terminal_display PROPERTIES LABELS multiprocess TIMEOUT 300)
 ribo_add_test(rescore_process_test LABEL multiprocess TIMEOUT 300
   SOURCES process/rescore_process_test.cc process/reference_sweep.cc
   LIBS ribo_sweep ribo_worker_job ribo_test_support)

@@ -100,9 +100,9 @@ TEST(ProgressLine, SaysWhatHoldsTheSweepBack) {
   progress.runs_total = 4;
   const std::string plain = ProgressLine::Format(progress, 1, 10.0, 60.0);
   EXPECT_EQ(plain.find(" | 3 jobs"), std::string::npos);
-  const std::string waiting =
-      ProgressLine::Format(progress, 1, 0.0, NAN, "3 jobs to verify wait for 1 more workers");
-  EXPECT_EQ(waiting, ProgressLine::Format(progress, 1, 0.0, NAN) +
+  const std::string waiting = ProgressLine::Format(progress, 1, 0.0, std::nullopt,
+                                                   "3 jobs to verify wait for 1 more workers");
+  EXPECT_EQ(waiting, ProgressLine::Format(progress, 1, 0.0, std::nullopt) +
                          " | 3 jobs to verify wait for 1 more workers");
 }
 
