@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <string>
 
 #include "common/util/number_text.h"
@@ -199,7 +200,7 @@ FigureScript FinalBestChart(const pb::Report& report) {
               "set title 'Final best fitness (Fig. 5)'\n"
               "set style fill solid 0.7 border -1\nset boxwidth 0.6\nset grid ytics\n"
               "set ylabel 'final best fitness (m, eq. 1)'\nset yrange [0:*]\n"
-              "set offsets 0.6, 0.6, graph 0.12, 0\nset key tmargin center horizontal noenhanced\n"
+              "set offsets 0.6, 0.6, graph 0.2, 0\nset key tmargin center horizontal noenhanced\n"
               "set xtics nomirror rotate by -30 left noenhanced (" +
               tics + ")\n" + group_labels + RotatedLabelMargins(longest) + plot + "\n"};
 }
@@ -490,10 +491,104 @@ std::string GroundData(const pb::FoldedRobot& robot, const Terrain& ground) {
   return out + "EOD\n";
 }
 
-std::string RobotView() {
-  return "set view equal xyz\nset view 60,30,1.4\nunset border\nunset tics\nunset key\n"
+// The view every robot drawing shares (gnuplot's rot_x, rot_z).
+constexpr double kViewRotX = 60.0;
+constexpr double kViewRotZ = 30.0;
+
+std::string RobotStyle() {
+  return "unset border\nunset tics\nunset key\n"
          "set pm3d depthorder border lc rgb '#404040' lw 0.5\nset xyplane relative 0\n";
 }
+
+// The autoscaled view, for a robot drawn with the ground around it.
+std::string RobotView() { return "set view equal xyz\nset view 60,30,1.4\n" + RobotStyle(); }
+
+// Where gnuplot puts a point of the view's unit cube on the screen: right and down, in units of
+// the cube's half side (at view scale 1, one such unit is PixelsPerUnit pixels).
+Eigen::Vector2d Projected(const Eigen::Vector3d& p) {
+  const double z = kViewRotZ * std::numbers::pi / 180.0;
+  const double x = kViewRotX * std::numbers::pi / 180.0;
+  return {p.x() * std::cos(z) + p.y() * std::sin(z),
+          (p.x() * std::sin(z) - p.y() * std::cos(z)) * std::cos(x) - p.z() * std::sin(x)};
+}
+
+// gnuplot (5.4) scales the view so that the cube's bounding sphere, of radius sqrt(3) half
+// sides, fits the plot area: the canvas less about 52 pixels across and 72 down (margins,
+// measured with tics and titles unset).
+constexpr double kMarginAcross = 52.0;
+constexpr double kMarginDown = 72.0;
+double PixelsPerUnit(int width, int height) {
+  return std::min(width - kMarginAcross, height - kMarginDown) / (2.0 * std::sqrt(3.0));
+}
+
+}  // namespace
+
+std::string FittedRobotView(const pb::FoldedRobot& robot, int width, int height) {
+  std::vector<Eigen::Vector3d> corners;
+  for (const pb::SegmentPlacement& s : robot.segment()) {
+    const Eigen::Vector3d h = FromProto(s.half_extents_m());
+    for (const double a : {-1.0, 1.0}) {
+      for (const double b : {-1.0, 1.0}) {
+        for (const double c : {-1.0, 1.0}) {
+          corners.emplace_back(FromProto(s.center()) + a * h.x() * FromProto(s.feed_axis()) +
+                               b * h.y() * FromProto(s.width_axis()) +
+                               c * h.z() * FromProto(s.normal_axis()));
+        }
+      }
+    }
+  }
+  if (corners.empty()) return RobotView();
+  Eigen::Vector3d low = corners.front();
+  Eigen::Vector3d high = corners.front();
+  for (const Eigen::Vector3d& p : corners) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  // A cube about the bounding box, moved so that the robot's projection is centred in it...
+  Eigen::Vector3d centre = (low + high) / 2;
+  double half = std::max((high - low).maxCoeff() / 2, 1e-6);
+  Eigen::Vector2d lo_screen(std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
+  Eigen::Vector2d hi_screen = -lo_screen;
+  for (const Eigen::Vector3d& p : corners) {
+    const Eigen::Vector2d q = Projected((p - centre) / half);
+    lo_screen = lo_screen.cwiseMin(q);
+    hi_screen = hi_screen.cwiseMax(q);
+  }
+  const Eigen::Vector2d middle = (lo_screen + hi_screen) / 2;
+  // A shift in x and z alone that projects onto `middle`.
+  const double dx = middle.x() / std::cos(kViewRotZ * std::numbers::pi / 180.0);
+  const double dz = (dx * std::sin(kViewRotZ * std::numbers::pi / 180.0) *
+                         std::cos(kViewRotX * std::numbers::pi / 180.0) -
+                     middle.y()) /
+                    std::sin(kViewRotX * std::numbers::pi / 180.0);
+  centre += half * Eigen::Vector3d(dx, 0.0, dz);
+  // ...and grown to hold every corner, since gnuplot leaves out what lies outside the ranges.
+  for (const Eigen::Vector3d& p : corners)
+    half = std::max(half, (p - centre).cwiseAbs().maxCoeff());
+  half *= 1.001;
+  double across = 0.0;
+  double down = 0.0;
+  for (const Eigen::Vector3d& p : corners) {
+    const Eigen::Vector2d q = Projected((p - centre) / half);
+    across = std::max(across, std::abs(q.x()));
+    down = std::max(down, std::abs(q.y()));
+  }
+  // ...at the scale that makes the projection fill the plot area, with a little room.
+  const double unit = PixelsPerUnit(width, height);
+  const double scale =
+      0.94 * std::min((width - kMarginAcross) / 2 / (unit * std::max(across, 1e-9)),
+                      (height - kMarginDown) / 2 / (unit * std::max(down, 1e-9)));
+  std::string view = "set view equal xyz\nset view " + Number(kViewRotX) + "," + Number(kViewRotZ) +
+                     "," + Number(scale) + "\n";
+  const char* axes[] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    view += std::string("set ") + axes[i] + "range [" + Number(centre[i] - half) + ":" +
+            Number(centre[i] + half) + "]\n";
+  }
+  return view + RobotStyle();
+}
+
+namespace {
 
 std::string RobotPlot(const std::string& tag, bool has_motors, bool has_fallbacks = false,
                       bool has_ground = false) {
@@ -698,14 +793,16 @@ FigureScript RobotScript(const pb::FoldedRobot& robot, const std::string& name,
   const bool has_ground = ground && ground->config().kind != TerrainKind::kFlat;
   return {name, title,
           Header(name, width, height) + RobotData(robot, shown, "") +
-              (has_ground ? GroundData(robot, *ground) : "") + RobotView() +
+              (has_ground ? GroundData(robot, *ground) + RobotView()
+                          : FittedRobotView(robot, width, height)) +
               RobotPlot("", !robot.motor().empty(), !FallbackSegments(robot, shown).empty(),
                         has_ground)};
 }
 
 FigureScript FoldingScript(const pb::FoldedRobot& robot, const std::string& name, int panels) {
   std::string script = Header(name, 260 * panels, 300);
-  script += RobotView();
+  // Every panel in the view of the whole robot: one scale and place, the robot growing in it.
+  script += FittedRobotView(robot, 260, 300);
   script += "set multiplot layout 1," + std::to_string(panels) + "\n";
   for (int p = 1; p <= panels; ++p) {
     const std::uint32_t shown = std::max<std::uint32_t>(

@@ -32,6 +32,11 @@ std::vector<FigureScript> SearchScripts(const ::ribo::v1::Report& report);
 // progress, Fig. 9). With `ground` (rough or steps), the ground under the robot and a metre
 // around it (on stairs the first two steps too), in the replay's colour, raised or lowered to touch
 // the robot's lowest point, as the simulation drops it onto the highest point under it.
+// gnuplot's view of one robot drawn alone on a canvas of width x height pixels: ranges a cube
+// about it, and the scale at which its projection fills the plot area. Autoscaled, a long robot
+// is a hairline and a tall one is cut.
+std::string FittedRobotView(const ::ribo::v1::FoldedRobot& robot, int width, int height);
+
 FigureScript RobotScript(const ::ribo::v1::FoldedRobot& robot, const std::string& name,
                          const std::string& title, std::uint32_t segments_shown, int width,
                          int height, const Terrain* ground = nullptr);

@@ -335,9 +335,14 @@ pb::Report BuildReport(const SweepPlan& plan,
       }
     }
   }
-  // The replay shows the best robot of the whole sweep.
+  // The replay shows the best robot of the sweep that could be built: of the treatments with
+  // the collision rule, whose parts cannot pass through each other, when there are any.
+  const bool any_buildable =
+      std::any_of(report.treatments().begin(), report.treatments().end(),
+                  [](const pb::TreatmentResult& t) { return t.collisions() && !t.runs().empty(); });
   double best = -std::numeric_limits<double>::infinity();
   for (const pb::TreatmentResult& t : report.treatments()) {
+    if (any_buildable && !t.collisions()) continue;
     for (const pb::RunResult& run : t.runs()) {
       if (run.final_best_fitness() > best && run.has_best_robot()) {
         best = run.final_best_fitness();

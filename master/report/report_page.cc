@@ -61,8 +61,10 @@ table { border-collapse: collapse; margin: 1em 0; font-size: 0.9em; }
 th, td { border: 1px solid #ccc; padding: 0.25em 0.6em; text-align: right; }
 th:first-child, td:first-child { text-align: left; }
 td.significant { background: #e8f3e8; }
-#claims td, #claims th { text-align: left; vertical-align: top; }
-#claims td:nth-child(3), #claims td:nth-child(4) { white-space: nowrap; font-size: 0.85em; }
+#claims { table-layout: fixed; width: 100%; }
+#claims td, #claims th { text-align: left; vertical-align: top; overflow-wrap: anywhere; }
+#claims td:nth-child(3), #claims td:nth-child(4) { font-size: 0.85em; }
+#claims td:nth-child(4) > span { display: block; margin-bottom: 0.3em; }
 td.holds { background: #e8f3e8; }
 td.contradicted { background: #f6dede; }
 td.not-significant, td.inconclusive, td.not-testable { background: #f3f0e0; }
@@ -237,7 +239,9 @@ std::string ComparisonFigures(const pb::ClaimComparisonResult& c) {
 // One row per claim: the statement, the paper's figures, this sweep's, the tests and a verdict.
 std::string ClaimsTable(const pb::ClaimsReport& claims) {
   std::string html =
-      "<table id=\"claims\"><tr><th>claim</th><th>the paper</th><th>this sweep (best so far: "
+      "<table id=\"claims\"><colgroup><col style=\"width: 22%\"><col style=\"width: 13%\">"
+      "<col style=\"width: 17%\"><col style=\"width: 36%\"><col style=\"width: 12%\">"
+      "</colgroup><tr><th>claim</th><th>the paper</th><th>this sweep (best so far: "
       "mean, sd, runs)</th><th>tests (difference of means [95% CI]; the claim's p, " +
       std::string(claims.correction() == pb::NONE ? "uncorrected" : "Holm-adjusted") +
       "; A12)</th><th>verdict</th></tr>\n";
@@ -256,7 +260,7 @@ std::string ClaimsTable(const pb::ClaimsReport& claims) {
     for (const pb::ClaimComparisonResult& c : last.comparisons()) {
       tests += "<span class=\"" + VerdictClass(c.verdict()) + "\">" +
                EscapeHtml(DescribeComparison(c)) + ": " + ComparisonFigures(c) + " (" +
-               EscapeHtml(ComparisonVerdictName(c)) + ")</span><br>";
+               EscapeHtml(ComparisonVerdictName(c)) + ")</span>";
     }
     if (claim.has_final() && last.comparisons().empty() && !claim.treatments().empty()) {
       tests += std::to_string(last.count()) + " of " + std::to_string(last.total()) +
@@ -547,6 +551,18 @@ std::string SummaryLine(const pb::Report& report) {
   return line + ".";
 }
 
+// The robot the replay and Fig. 9 show: "60x10, run 3: fitness 17.30 m".
+std::string ReplayedRobot(const pb::Report& report) {
+  std::string robot = report.replay_treatment() + ", run " + std::to_string(report.replay_run());
+  if (const pb::TreatmentResult* t = FindTreatment(report, report.replay_treatment())) {
+    for (const pb::RunResult& run : t->runs()) {
+      if (run.run() == report.replay_run())
+        robot += ": fitness " + Fixed(run.final_best_fitness(), 2) + " m";
+    }
+  }
+  return robot;
+}
+
 }  // namespace
 
 std::string RenderPage(const pb::Report& report, const PageParts& parts) {
@@ -641,15 +657,13 @@ std::string RenderPage(const pb::Report& report, const PageParts& parts) {
                               "video.") +
       "</p>\n" + Gallery(report, parts.videos);
   if (!parts.folding_image.empty()) {
-    html +=
-        "<h3>Folding, segment by segment</h3>\n<figure class=\"folding\"><img alt=\"folding\" "
-        "src=\"" +
-        EscapeHtml(parts.folding_image) + "\" style=\"width:100%\"></figure>\n";
+    html += "<h3>Folding, segment by segment: " + EscapeHtml(ReplayedRobot(report)) +
+            "</h3>\n<figure class=\"folding\"><img alt=\"folding\" src=\"" +
+            EscapeHtml(parts.folding_image) + "\" style=\"width:100%\"></figure>\n";
   }
   html += "</section>\n";
   if (!parts.trajectory_json.empty()) {
-    html += "<section id=\"replay\"><h2>Replay: " + EscapeHtml(report.replay_treatment()) +
-            ", run " + std::to_string(report.replay_run()) +
+    html += "<section id=\"replay\"><h2>Replay: " + EscapeHtml(ReplayedRobot(report)) +
             "</h2>\n<div id=\"replay-view\"></div>\n<div id=\"replay-controls\"><button "
             "id=\"replay-play\">pause</button> <input id=\"replay-step\" type=\"range\" min=\"0\" "
             "value=\"0\"> <span id=\"replay-label\"></span></div>\n<p class=\"note\">Drag to turn "

@@ -52,6 +52,11 @@ ribo_add_test(report_test LABEL unit
     report/physics_checks_test.cc report/joined_sweeps_test.cc
   LIBS ribo_report_core)
 
+# Robot drawings rendered by gnuplot (a process, hence not a unit test).
+ribo_add_test(robot_drawing_test LABEL integration
+  SOURCES report/robot_drawing_test.cc
+  LIBS ribo_report_core)
+
 # process/: real ribo-master and ribo-worker processes on loopback, driven through the
 # reference sweep; they test the binaries as a whole rather than one folder of master/.
 ribo_add_test(sweep_process_test LABEL multiprocess TIMEOUT 300

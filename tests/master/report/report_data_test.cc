@@ -120,7 +120,9 @@ TEST_F(ReportDataTest, PairwiseTestsContrastsAndTheReplayedRobot) {
   ASSERT_EQ(report.collision_contrasts_size(), 1);
   EXPECT_EQ(report.collision_contrasts(0).collisions_on(), "on");
   EXPECT_EQ(report.collision_contrasts(0).collisions_off(), "off");
-  EXPECT_EQ(report.replay_treatment(), "off");
+  // The replay's robot is the best that could be built: "off" (9) passes through itself, so
+  // "on"'s run 1 (5), above "var"'s 4.
+  EXPECT_EQ(report.replay_treatment(), "on");
   EXPECT_EQ(report.replay_run(), 1u);
 }
 
@@ -425,6 +427,24 @@ TEST(ReportPage, TheFirstLineGivesTheBestTheBudgetAndTheClaimsChecked) {
   claims->mutable_claims(1)->mutable_final()->set_verdict(pb::CONTRADICTED);
   EXPECT_THAT(summary(), HasSubstr("Claims: 4 of 4 checked (1 contradicted, 2 holds, 1 not "
                                    "significant)."));
+}
+
+TEST_F(ReportDataTest, TheReplayAndTheFoldingNameTheirRobotAndItsFitness) {
+  const pb::Report report = BuildReport(plan_, checkpoints_);
+  PageParts parts;
+  parts.trajectory_json = "{}";
+  parts.folding_image = "figures/fig9-folding.svg";
+  const std::string html = RenderPage(report, parts);
+  EXPECT_THAT(html, HasSubstr("<h2>Replay: on, run 1: fitness 5.00 m</h2>"));
+  EXPECT_THAT(html, HasSubstr("<h3>Folding, segment by segment: on, run 1: fitness 5.00 m</h3>"));
+}
+
+TEST_F(ReportDataTest, WithoutATreatmentUnderTheCollisionRuleTheReplayIsTheBestOfAll) {
+  std::map<std::uint32_t, pb::RunCheckpoint> off_only = {{2, checkpoints_[2]},
+                                                         {3, checkpoints_[3]}};
+  const pb::Report report = BuildReport(plan_, off_only);
+  EXPECT_EQ(report.replay_treatment(), "off");
+  EXPECT_EQ(report.replay_run(), 1u);
 }
 
 TEST(ReportPage, ATestAgainstASampleWithoutSpreadIsMarkedNotMeaningful) {
