@@ -277,25 +277,6 @@ Status SweepDir::WriteGeneration(const SweepPlan& plan, std::uint32_t run,
   return WriteFileAtomically(base + ".best.txtpb", header + genome);
 }
 
-std::vector<SummaryRow> SummaryRows(const SweepPlan& plan,
-                                    const std::vector<std::optional<double>>& final_best) {
-  std::vector<SummaryRow> rows;
-  for (std::uint32_t t = 0; t < plan.treatments.size(); ++t) {
-    std::vector<double> best;
-    for (std::uint32_t run = 0; run < plan.runs.size(); ++run) {
-      if (plan.runs[run].treatment == t && final_best[run]) best.push_back(*final_best[run]);
-    }
-    double mean = 0;
-    for (double b : best) mean += b;
-    mean = best.empty() ? 0 : mean / static_cast<double>(best.size());
-    double var = 0;
-    for (double b : best) var += (b - mean) * (b - mean);
-    const double sd = best.size() > 1 ? std::sqrt(var / static_cast<double>(best.size() - 1)) : 0;
-    rows.push_back({&plan.treatments[t], static_cast<std::uint32_t>(best.size()), mean, sd});
-  }
-  return rows;
-}
-
 Status SweepDir::WriteSummary(const SweepPlan& plan,
                               const std::vector<std::optional<double>>& final_best) const {
   std::string csv =

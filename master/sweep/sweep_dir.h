@@ -21,6 +21,7 @@
 
 #include "common/util/result.h"
 #include "master/sweep/sweep_plan.h"
+#include "master/sweep/sweep_summary.h"
 #include "ribo/v1/sweep.pb.h"
 
 namespace ribo {
@@ -84,17 +85,6 @@ Result<SweepOnDisk> ReadSweepDir(const std::string& dir);
 
 // The sweep's name, directory, id, base seed, generations and the masters that worked on it.
 ::ribo::v1::SweepProvenance Provenance(const SweepDir& dir, const SweepPlan& plan);
-
-// summary.csv's numbers for each treatment: its runs with a final best in `final_best` (by run
-// index), their mean and sample standard deviation (0 for fewer than two).
-struct SummaryRow {
-  const TreatmentPlan* treatment = nullptr;
-  std::uint32_t runs_finished = 0;
-  double mean = 0.0;
-  double sd = 0.0;
-};
-std::vector<SummaryRow> SummaryRows(const SweepPlan& plan,
-                                    const std::vector<std::optional<double>>& final_best);
 
 // The CSV of a run's generation records, header included.
 std::string RunCsv(const ::ribo::v1::RunCheckpoint& checkpoint);

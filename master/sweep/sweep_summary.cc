@@ -11,13 +11,6 @@ namespace {
 
 namespace pb = ::ribo::v1;
 
-// The best fitness a run reached, over its generations.
-double FinalBest(const pb::RunCheckpoint& run) {
-  double best = 0.0;
-  for (const pb::GenerationRecord& g : run.generations()) best = std::max(best, g.best_fitness());
-  return best;
-}
-
 // Whether the fold check rejected every robot of every generation of the run.
 bool AllRejected(const pb::RunCheckpoint& run) {
   return std::ranges::all_of(run.generations(), [](const pb::GenerationRecord& g) {
@@ -27,15 +20,37 @@ bool AllRejected(const pb::RunCheckpoint& run) {
 
 }  // namespace
 
+std::vector<SummaryRow> SummaryRows(const SweepPlan& plan,
+                                    const std::vector<std::optional<double>>& final_best) {
+  std::vector<SummaryRow> rows;
+  for (std::uint32_t t = 0; t < plan.treatments.size(); ++t) {
+    std::vector<double> best;
+    for (std::uint32_t run = 0; run < plan.runs.size(); ++run) {
+      if (plan.runs[run].treatment == t && final_best[run]) best.push_back(*final_best[run]);
+    }
+    double mean = 0;
+    for (double b : best) mean += b;
+    mean = best.empty() ? 0 : mean / static_cast<double>(best.size());
+    double var = 0;
+    for (double b : best) var += (b - mean) * (b - mean);
+    const double sd = best.size() > 1 ? std::sqrt(var / static_cast<double>(best.size() - 1)) : 0;
+    rows.push_back({&plan.treatments[t], static_cast<std::uint32_t>(best.size()), mean, sd});
+  }
+  return rows;
+}
+
 std::vector<std::string> SummaryLines(
     const SweepPlan& plan, const std::map<std::uint32_t, pb::RunCheckpoint>& checkpoints) {
   std::vector<std::vector<const pb::RunCheckpoint*>> runs(plan.treatments.size());
+  std::vector<std::optional<double>> final_best(plan.runs.size());
   for (std::uint32_t index = 0; index < plan.runs.size(); ++index) {
     const auto it = checkpoints.find(index);
     if (it != checkpoints.end() && !it->second.generations().empty()) {
       runs[plan.runs[index].treatment].push_back(&it->second);
+      final_best[index] = it->second.best_fitness();
     }
   }
+  const std::vector<SummaryRow> rows = SummaryRows(plan, final_best);
   std::vector<std::string> lines;
   for (std::size_t t = 0; t < plan.treatments.size(); ++t) {
     const std::string& name = plan.treatments[t].name;
@@ -43,26 +58,19 @@ std::vector<std::string> SummaryLines(
       lines.push_back(name + ": no run started");
       continue;
     }
-    std::vector<double> best;
     std::size_t rejected = 0;
     std::size_t still = 0;
     for (const pb::RunCheckpoint* run : runs[t]) {
-      best.push_back(FinalBest(*run));
-      if (best.back() > 0.0) continue;
+      if (run->best_fitness() > 0.0) continue;
       ++(AllRejected(*run) ? rejected : still);
     }
-    double mean = 0.0;
-    for (const double b : best) mean += b / static_cast<double>(best.size());
-    double squares = 0.0;
-    for (const double b : best) squares += (b - mean) * (b - mean);
-    const double sd =
-        best.size() < 2 ? 0.0 : std::sqrt(squares / static_cast<double>(best.size() - 1));
-    std::string line = name + ": final best " + Fixed(mean, 2) + " m (sd " + Fixed(sd, 2) +
-                       ") over " + Count(best.size(), "run");
+    const SummaryRow& row = rows[t];
+    std::string line = name + ": final best " + Fixed(row.mean, 2) + " m (sd " + Fixed(row.sd, 2) +
+                       ") over " + Count(row.runs_finished, "run");
     const std::size_t zeros = rejected + still;
     if (zeros > 0) {
-      line += zeros == best.size() ? "; every run ended at 0: "
-                                   : "; " + Count(zeros, "run") + " ended at 0: ";
+      line += zeros == row.runs_finished ? "; every run ended at 0: "
+                                         : "; " + Count(zeros, "run") + " ended at 0: ";
       std::string why;
       if (rejected > 0) {
         why += Count(rejected, "run") +

@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace ribo {
 namespace {
 
@@ -29,6 +31,7 @@ pb::RunCheckpoint TwoGenerations(double best0, double share0, double best1, doub
   g = run.add_generations();
   g->set_best_fitness(best1);
   g->set_fold_collision_share(share1);
+  run.set_best_fitness(std::max(best0, best1));  // As the run's driver records it.
   return run;
 }
 
