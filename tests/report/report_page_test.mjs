@@ -230,6 +230,21 @@ claim { id: "long-below-on" statement: "300 segments is worse"
     }));
     assert.deepEqual(links, ['fig7-collisions', 'lengths-chosen', null, null]);
 
+    // What a reader sees first: a line with the best treatment, the budget and the claims.
+    const summary = await tab.$eval('p.summary', (p) => p.textContent);
+    assert.match(summary, /^Best: \S+, [\d.]+ m \(mean final best of 3 runs\)\. Budget: 3 generations of 12 robots, 3 runs a treatment\. Claims: 3 of 4 checked/);
+    // The page fits its width: no table or figure makes it scroll sideways.
+    const widths = await tab.evaluate(() => [document.documentElement.scrollWidth, window.innerWidth]);
+    assert.ok(widths[0] <= widths[1], `the page is ${widths[0]} px wide in a ${widths[1]} px window`);
+    // Fig. 5 names the motors above its bars; Fig. 6's axis does not go below 0.
+    const texts = await tab.$$eval('figure.chart', (figures) => Object.fromEntries(figures.map((f) => [
+      f.dataset.figure, [...f.querySelectorAll('svg text')].map((t) => t.textContent.trim())])));
+    assert.ok(texts['fig5-final-best'].includes('1 motor'), texts['fig5-final-best'].join('|'));
+    assert.ok(!texts['fig6-best-over-evaluations'].some((t) => /^-\d/.test(t)),
+              texts['fig6-best-over-evaluations'].join('|'));
+    // The replay and the folding name their robot and its fitness.
+    assert.match(await tab.$eval('#replay h2', (h) => h.textContent), /^Replay: \S+, run \d+: fitness -?[\d.]+ m$/);
+
     const rows = await tab.$$eval('#comparisons tr', (r) => r.length);
     assert.equal(rows, 1 + 3, 'one row per pair of treatments');
     const replay = await tab.evaluate(() => window.riboReplay);
