@@ -43,4 +43,8 @@ std::string Printable(std::string_view text, std::size_t max_bytes) {
   return out;
 }
 
+std::string LeftOutNote(std::uint64_t suppressed) {
+  return suppressed ? " (" + std::to_string(suppressed) + " lines like it left out)" : "";
+}
+
 }  // namespace ribo

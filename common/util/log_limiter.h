@@ -37,6 +37,10 @@ class LogLimiter {
   std::uint64_t suppressed_total_ = 0;
 };
 
+// What a rate-limited line adds when `suppressed` lines before it were left out: " (N lines
+// like it left out)", or nothing.
+std::string LeftOutNote(std::uint64_t suppressed);
+
 // `text` for a log line: at most `max_bytes` of it, bytes outside printable ASCII as '?', and
 // "..." when cut. Peer-supplied strings (host names, reasons) go through it.
 std::string Printable(std::string_view text, std::size_t max_bytes = 64);

@@ -12,11 +12,6 @@ namespace {
 
 std::chrono::duration<double> Seconds(double s) { return std::chrono::duration<double>(s); }
 
-// What a rate-limited line adds when lines before it were left out.
-std::string LeftOut(std::uint64_t suppressed) {
-  return suppressed ? " (" + std::to_string(suppressed) + " lines like it left out)" : "";
-}
-
 }  // namespace
 
 DispatcherCore::DispatcherCore(DispatcherCoreConfig config) : config_(std::move(config)) {}
@@ -28,7 +23,7 @@ void DispatcherCore::LogAbout(std::string_view peer, LogLevel level, Clock::time
     ++counters_.log_lines_suppressed;
     return;
   }
-  actions.log.push_back({level, text() + LeftOut(log_suppressed_)});
+  actions.log.push_back({level, text() + LeftOutNote(log_suppressed_)});
 }
 
 void DispatcherCore::Send(const std::string& peer, pb::Envelope& envelope, Clock::time_point now,

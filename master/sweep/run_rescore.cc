@@ -47,8 +47,7 @@ class RescoreSource : public JobSource {
     if (result.status() == pb::INVALID_INPUT &&
         invalid_log_.Allow("", LogLimiter::Clock::now(), &left_out)) {
       spdlog::warn("a worker could not evaluate check {}: {}{}", index,
-                   Printable(result.reason(), 200),
-                   left_out ? " (" + std::to_string(left_out) + " lines like it left out)" : "");
+                   Printable(result.reason(), 200), LeftOutNote(left_out));
     }
     return {};
   }

@@ -12,6 +12,7 @@
 #include "common/net/endpoint_policy.h"
 #include "common/ops/status_server.h"
 #include "common/proto/message_io.h"
+#include "common/util/log_limiter.h"
 #include "master/cluster/dispatcher.h"
 #include "master/sweep/dashboard_page.h"
 #include "master/sweep/progress_line.h"
@@ -48,8 +49,7 @@ class CoreSource : public JobSource {
         invalid_log_.Allow("", LogLimiter::Clock::now(), &left_out)) {
       spdlog::warn("a worker could not evaluate run {} generation {} individual {}: {}{}",
                    result.key().run(), result.key().generation(), result.key().individual(),
-                   Printable(result.reason(), 200),
-                   left_out ? " (" + std::to_string(left_out) + " lines like it left out)" : "");
+                   Printable(result.reason(), 200), LeftOutNote(left_out));
     }
     return *accepted;
   }
@@ -279,8 +279,7 @@ Status Drive(SweepCore& core, WorkerService& service, const OpenedSweep& sweep,
     for (const std::string& note : core.TakeNotes()) {
       std::uint64_t left_out = 0;
       if (notes_log.Allow("", LogLimiter::Clock::now(), &left_out)) {
-        spdlog::warn("{}{}", note,
-                     left_out ? " (" + std::to_string(left_out) + " lines like it left out)" : "");
+        spdlog::warn("{}{}", note, LeftOutNote(left_out));
       }
     }
     for (const CompletedGeneration& done : core.TakeCompleted()) {

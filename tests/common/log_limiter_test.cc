@@ -44,5 +44,10 @@ TEST(Printable, BoundsAndCleansPeerStrings) {
   EXPECT_EQ(Printable("abcdef", 3), "abc...");
 }
 
+TEST(LogLimiter, TheNoteOfLinesLeftOutIsEmptyWhenNoneWere) {
+  EXPECT_EQ(LeftOutNote(0), "");
+  EXPECT_EQ(LeftOutNote(7), " (7 lines like it left out)");
+}
+
 }  // namespace
 }  // namespace ribo

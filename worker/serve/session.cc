@@ -30,7 +30,7 @@ void WorkerSession::Send(pb::Envelope envelope, Clock::time_point now, SessionAc
 void WorkerSession::Warn(std::string text, Clock::time_point now, SessionActions& actions) {
   std::uint64_t left_out = 0;
   if (!limiter_.Allow("master", now, &left_out)) return;
-  if (left_out > 0) text += " (" + std::to_string(left_out) + " lines like it left out)";
+  text += LeftOutNote(left_out);
   actions.log.push_back({LogLevel::kWarn, std::move(text)});
 }
 
