@@ -4,15 +4,11 @@
 #include <algorithm>
 #include <utility>
 
+#include "common/util/seconds.h"
+
 namespace ribo {
 
 namespace pb = ::ribo::v1;
-
-namespace {
-
-std::chrono::duration<double> Seconds(double s) { return std::chrono::duration<double>(s); }
-
-}  // namespace
 
 DispatcherCore::DispatcherCore(DispatcherCoreConfig config) : config_(std::move(config)) {}
 

@@ -17,6 +17,7 @@
 
 #include "common/cli/write_log.h"
 #include "common/net/envelope.h"
+#include "common/util/seconds.h"
 #include "worker/serve/evaluator_thread.h"
 #include "worker/serve/session.h"
 
@@ -25,8 +26,6 @@ namespace {
 
 namespace pb = ::ribo::v1;
 using Clock = std::chrono::steady_clock;
-
-std::chrono::duration<double> Seconds(double s) { return std::chrono::duration<double>(s); }
 
 std::string HostName() {
   char name[256] = {};

@@ -7,13 +7,12 @@
 
 #include "common/cli/exit_status.h"
 #include "common/net/envelope.h"
+#include "common/util/seconds.h"
 
 namespace ribo {
 namespace {
 
 namespace pb = ::ribo::v1;
-
-std::chrono::duration<double> Seconds(double s) { return std::chrono::duration<double>(s); }
 
 }  // namespace
 
