@@ -30,11 +30,12 @@ std::string Best(std::optional<double> fitness) {
   return text;
 }
 
-// The terminal's width in characters; 80 when it cannot be read.
-std::size_t TerminalWidth() {
+// The terminal's width and height in characters; 80 x 24 when they cannot be read.
+std::pair<std::size_t, std::size_t> TerminalSize() {
   winsize size{};
-  if (ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0) return size.ws_col;
-  return 80;
+  if (ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0 && size.ws_row > 0)
+    return {size.ws_col, size.ws_row};
+  return {80, 24};
 }
 
 }  // namespace
@@ -76,15 +77,29 @@ std::string ProgressLine::Format(const SweepProgress& p, std::size_t workers,
 std::vector<std::string> ProgressLine::FormatBlock(const pb::LiveView& view, std::size_t workers,
                                                    double evaluations_per_s,
                                                    std::optional<double> seconds_left,
-                                                   std::string_view waiting, std::size_t width) {
+                                                   std::string_view waiting, std::size_t width,
+                                                   std::size_t height) {
   std::size_t name_width = 3;  // "all"
   for (const pb::LiveTreatment& t : view.treatments())
     name_width = std::max(name_width, t.name().size());
   const auto padded = [name_width](const std::string& name) {
     return name + std::string(name_width - name.size() + 2, ' ');
   };
+  // A treatment not done before one done, when the terminal cannot show them all: the block is
+  // redrawn by moving up its lines, which a block taller than the terminal defeats.
+  std::vector<const pb::LiveTreatment*> shown;
+  for (const pb::LiveTreatment& t : view.treatments()) shown.push_back(&t);
+  const std::size_t room = height > 3 ? height - 3 : 0;  // Beside the sweep's line and a spare.
+  std::size_t hidden = 0;
+  if (shown.size() > room + 1) {
+    std::stable_partition(shown.begin(), shown.end(),
+                          [](const pb::LiveTreatment* t) { return t->runs_done() < t->runs(); });
+    hidden = shown.size() - room;
+    shown.resize(room);
+  }
   std::vector<std::string> lines;
-  for (const pb::LiveTreatment& t : view.treatments()) {
+  for (const pb::LiveTreatment* treatment : shown) {
+    const pb::LiveTreatment& t = *treatment;
     const std::uint32_t running = t.runs_started() - t.runs_done();
     std::string runs =
         std::to_string(t.runs_done()) + "/" + std::to_string(t.runs()) + " runs done";
@@ -93,6 +108,8 @@ std::vector<std::string> ProgressLine::FormatBlock(const pb::LiveView& view, std
     lines.push_back(padded(t.name()) + runs + "  best " +
                     Best(t.has_best_fitness() ? std::optional(t.best_fitness()) : std::nullopt));
   }
+  if (hidden > 0)
+    lines.push_back("+" + Count(hidden, "more treatment") + ": ribo-master status DIR");
   char numbers[256];
   std::snprintf(numbers, sizeof(numbers), "%u/%u runs, %u/%u run-generations | %.1f eval/s | ",
                 view.runs_done(), view.runs(), view.run_generations_done(), view.run_generations(),
@@ -154,7 +171,8 @@ void ProgressLine::Render(const SweepProgress& progress, std::size_t workers,
                        progress.generations_total - progress.generations_done);
   }
   if (terminal_) {
-    Draw(FormatBlock(view(), workers, rate, left, waiting, TerminalWidth()));
+    const auto [width, height] = TerminalSize();
+    Draw(FormatBlock(view(), workers, rate, left, waiting, width, height));
   } else {
     std::fprintf(stderr, "%s\n", Format(progress, workers, rate, left, waiting).c_str());
   }

@@ -48,12 +48,14 @@ class ProgressLine {
   static std::string Format(const SweepProgress& progress, std::size_t workers,
                             double evaluations_per_s, std::optional<double> seconds_left,
                             std::string_view waiting = {});
-  // The terminal's block, a line a treatment and the sweep's, each at most `width` characters:
-  // pure.
+  // The terminal's block, a line a treatment and the sweep's, each at most `width` characters,
+  // and at most `height` - 1 lines: treatments beyond are counted on a line of their own, those
+  // not done shown first. Pure.
   static std::vector<std::string> FormatBlock(const ::ribo::v1::LiveView& view, std::size_t workers,
                                               double evaluations_per_s,
                                               std::optional<double> seconds_left,
-                                              std::string_view waiting, std::size_t width);
+                                              std::string_view waiting, std::size_t width,
+                                              std::size_t height);
 
  private:
   using Clock = std::chrono::steady_clock;
