@@ -56,6 +56,10 @@ target_link_libraries(ribo_endpoint_policy PUBLIC ribo_common PRIVATE ribo_warni
 add_library(ribo_curve STATIC net/curve_keys.cc)
 target_link_libraries(ribo_curve PUBLIC ribo_common PRIVATE cppzmq ribo_warnings)
 
+# Starting and waiting for child processes (fork/exec).
+add_library(ribo_child_process STATIC ops/child_process.cc)
+target_link_libraries(ribo_child_process PUBLIC ribo_common PRIVATE ribo_warnings)
+
 # Metrics and health over HTTP, for the master and the worker (--metrics-bind).
 add_library(ribo_status_server STATIC ops/status_server.cc)
 target_link_libraries(ribo_status_server PUBLIC ribo_common prometheus-cpp::core

@@ -68,7 +68,7 @@ add_library(ribo_sweep STATIC
   sweep/sweep_dir.cc)
 target_link_libraries(ribo_sweep PUBLIC ribo_sweep_core ribo_dispatcher_core ribo_envelope ribo_curve
   ribo_status_server ribo_endpoint_policy cppzmq spdlog::spdlog
-  PRIVATE ribo_beside_executable ribo_warnings SQLite::SQLite3)
+  PRIVATE ribo_beside_executable ribo_child_process ribo_warnings SQLite::SQLite3)
 
 # The report of a sweep: its numbers (pure), figures as gnuplot scripts (pure), the page (pure),
 # and the shell that writes them and runs gnuplot and ribo-worker replay.
@@ -84,7 +84,7 @@ add_library(ribo_report_core STATIC
 target_link_libraries(ribo_report_core PUBLIC ribo_sweep_core PRIVATE ribo_warnings)
 add_library(ribo_report STATIC report/write_report.cc)
 target_link_libraries(ribo_report PUBLIC ribo_report_core ribo_sweep
-  PRIVATE ribo_beside_executable ribo_warnings)
+  PRIVATE ribo_beside_executable ribo_child_process ribo_warnings)
 
 # The report's 3D viewer: report/web/viewer.js and three.js bundled by esbuild into
 # report-viewer.js beside ribo-master, which inlines it into the page. The npm packages are

@@ -35,7 +35,8 @@ target_link_libraries(ribo_worker_replay PUBLIC ribo_sim ribo_proto PRIVATE ribo
 # Replays as videos: a software raster of the report's 3D scene (pure), and ffmpeg fed frames.
 add_library(ribo_video STATIC video/raster.cc video/camera.cc video/replay_scene.cc
   video/render_video.cc video/video_file.cc)
-target_link_libraries(ribo_video PUBLIC ribo_common ribo_proto Eigen3::Eigen PRIVATE ribo_warnings)
+target_link_libraries(ribo_video PUBLIC ribo_common ribo_proto Eigen3::Eigen
+  PRIVATE ribo_child_process ribo_warnings)
 
 # Folded robots as triangle meshes (STL, OBJ); pure, bytes in memory.
 add_library(ribo_export STATIC export/mesh.cc export/print_sequence.cc)

@@ -1,9 +1,7 @@
 // fork/exec of local workers.
 #include "master/cluster/local_workers.h"
 
-#include <fcntl.h>
 #include <spdlog/spdlog.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +11,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "common/ops/child_process.h"
 #include "common/util/beside_executable.h"
 
 namespace ribo {
@@ -55,29 +54,16 @@ LocalWorkers::LocalWorkers(LocalWorkers&& other) noexcept
 LocalWorkers::~LocalWorkers() { StopAll(); }
 
 Result<pid_t> LocalWorkers::Spawn(std::size_t index) const {
-  const std::string log = log_dir_ + "/worker-" + std::to_string(index) + ".log";
-  const pid_t parent = getpid();
-  const pid_t pid = fork();
-  if (pid < 0) return Failure(std::string("cannot start a worker: ") + std::strerror(errno));
-  if (pid == 0) {
-    prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (getppid() != parent) _exit(1);  // The master died before prctl took effect.
-    const int in = open("/dev/null", O_RDONLY);
-    const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    if (in >= 0) dup2(in, 0);
-    if (out >= 0) {
-      dup2(out, 1);
-      dup2(out, 2);
-    }
-    std::vector<const char*> argv = {binary_.c_str(), "--connect", endpoint_.c_str(),
-                                     "--exit-with-master"};
-    for (const std::string& arg : extra_args_) argv.push_back(arg.c_str());
-    argv.push_back(nullptr);
-    execvp(argv[0], const_cast<char* const*>(argv.data()));
-    std::fprintf(stderr, "cannot run %s: %s\n", binary_.c_str(), std::strerror(errno));
-    _exit(127);
-  }
-  return pid;
+  std::vector<std::string> argv = {binary_, "--connect", endpoint_, "--exit-with-master"};
+  argv.insert(argv.end(), extra_args_.begin(), extra_args_.end());
+  ChildSpec worker;
+  worker.argv = std::move(argv);
+  worker.output = log_dir_ + "/worker-" + std::to_string(index) + ".log";
+  worker.append = true;
+  worker.ends_with_parent = true;
+  Result<pid_t> pid = StartChild(worker);
+  if (!pid) return pid.failure().Within("cannot start a worker: ");
+  return *pid;
 }
 
 int LocalWorkers::Reap() {
@@ -89,8 +75,8 @@ int LocalWorkers::Reap() {
     const std::string how = WIFSIGNALED(status)
                                 ? std::string("signal ") + std::to_string(WTERMSIG(status))
                                 : std::string("exit ") + std::to_string(WEXITSTATUS(status));
-    // 127: it could not be run at all, and 3: refused by this master; starting again won't help.
-    if (WIFEXITED(status) && (WEXITSTATUS(status) == 127 || WEXITSTATUS(status) == 3)) {
+    // It could not be run at all, or this master refused it (3); starting again won't help.
+    if (WIFEXITED(status) && (WEXITSTATUS(status) == kCannotRun || WEXITSTATUS(status) == 3)) {
       spdlog::error("local worker {} (pid {}) ended ({}); see {}/worker-{}.log", i, pids_[i], how,
                     log_dir_, i);
       pids_[i] = 0;

@@ -2,8 +2,6 @@
 #include "master/report/write_report.h"
 
 #include <google/protobuf/text_format.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -14,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/ops/child_process.h"
 #include "common/proto/convert.h"
 #include "common/proto/message_io.h"
 #include "common/util/beside_executable.h"
@@ -33,35 +32,23 @@ namespace {
 namespace fs = std::filesystem;
 namespace pb = ::ribo::v1;
 
-// Runs a program in `cwd` and waits for it; its output goes to `log`.
-// Runs argv in directory cwd, its output into `log`. Relative paths in the tool's name and the
-// log are the caller's, so they are made absolute before the child changes directory.
+// Runs argv in directory cwd and waits for it, its output into `log`. Relative paths in the
+// tool's name and the log are the caller's, so they are made absolute before the child changes
+// directory.
 Status RunTool(std::vector<std::string> argv, const std::string& cwd,
                const std::string& relative_log) {
   if (argv[0].find('/') != std::string::npos) argv[0] = std::filesystem::absolute(argv[0]);
   const std::string log = std::filesystem::absolute(relative_log);
-  const pid_t pid = fork();
-  if (pid < 0) return Failure("cannot start " + argv[0]);
-  if (pid == 0) {
-    if (chdir(cwd.c_str()) != 0) _exit(126);
-    if (std::FILE* out = std::freopen(log.c_str(), "w", stdout)) {
-      (void)out;
-      dup2(fileno(stdout), fileno(stderr));
-    }
-    std::vector<char*> args;
-    args.reserve(argv.size());
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execvp(args[0], args.data());
-    _exit(127);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return Failure("lost " + argv[0]);
-  }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+  ChildSpec tool;
+  tool.argv = argv;
+  tool.directory = cwd;
+  tool.output = log;
+  Result<pid_t> pid = StartChild(tool);
+  if (!pid) return pid.failure();
+  const int exit_status = WaitChild(*pid);
+  if (exit_status == kCannotRun)
     return Failure(argv[0] + ": not found (is it installed? deploy/local/setup.sh installs it)");
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  if (exit_status != 0) {
     const Result<std::string> output = ReadFile(log);
     std::string tail = output ? *output : "";
     if (tail.size() > 600) tail = tail.substr(tail.size() - 600);

@@ -17,3 +17,7 @@ ribo_add_test(common_curve_keys_test LABEL unit
 ribo_add_test(common_status_server_test LABEL unit
   SOURCES status_server_test.cc
   LIBS ribo_status_server)
+# Starts real child processes (sh, cat), hence not a unit test.
+ribo_add_test(common_child_process_test LABEL integration
+  SOURCES child_process_test.cc
+  LIBS ribo_child_process)

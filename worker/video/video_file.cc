@@ -1,7 +1,6 @@
 #include "worker/video/video_file.h"
 
 #include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -12,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 #include <vector>
+
+#include "common/ops/child_process.h"
 
 namespace ribo {
 namespace fs = std::filesystem;
@@ -68,31 +69,19 @@ class Encoder {
  public:
   Status Start(const std::vector<std::string>& argv, const std::string& log) {
     int fds[2];
-    if (pipe(fds) != 0) return Failure("cannot make a pipe for ffmpeg");
-    pid_ = fork();
-    if (pid_ < 0) {
-      close(fds[0]);
-      close(fds[1]);
-      return Failure("cannot start " + argv[0]);
-    }
-    if (pid_ == 0) {
-      dup2(fds[0], 0);
-      close(fds[0]);
-      close(fds[1]);
-      const int log_fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (log_fd >= 0) {
-        dup2(log_fd, 1);
-        dup2(log_fd, 2);
-        close(log_fd);
-      }
-      std::vector<char*> args;
-      args.reserve(argv.size());
-      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-      args.push_back(nullptr);
-      execvp(args[0], args.data());
-      _exit(127);
-    }
+    // Close-on-exec: ffmpeg must not hold the write end, or it never sees the input end.
+    if (pipe2(fds, O_CLOEXEC) != 0) return Failure("cannot make a pipe for ffmpeg");
+    ChildSpec ffmpeg;
+    ffmpeg.argv = argv;
+    ffmpeg.input = fds[0];
+    ffmpeg.output = log;
+    Result<pid_t> pid = StartChild(ffmpeg);
     close(fds[0]);
+    if (!pid) {
+      close(fds[1]);
+      return pid.failure();
+    }
+    pid_ = *pid;
     pipe_ = fds[1];
     return Status::Ok();
   }
@@ -115,12 +104,9 @@ class Encoder {
   int Finish() {
     if (pipe_ >= 0) close(pipe_);
     pipe_ = -1;
-    int status = 0;
-    while (waitpid(pid_, &status, 0) < 0) {
-      if (errno != EINTR) return -1;
-    }
+    const int status = WaitChild(pid_);
     pid_ = -1;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return status;
   }
 
   ~Encoder() {
