@@ -685,9 +685,11 @@ namespace {
 FigureScript PaperChart(const pb::ClaimsReport& claims) {
   std::string data = "$paper << EOD\n";
   std::vector<std::string> drawn;
+  bool any_swept = false;
   for (const pb::ClaimTreatmentResult& t : claims.paper_figures()) {
     drawn.push_back(t.id());
     const bool swept = !t.treatment().empty();
+    any_swept = any_swept || swept;
     data += DataString(t.id()) + " " + (swept ? Number(t.final_best().mean()) : "NaN") + " " +
             (swept ? Number(t.final_best().sd()) : "NaN") + " " + Number(t.paper().mean()) + " " +
             Number(t.paper().sd()) + "\n";
@@ -706,8 +708,11 @@ FigureScript PaperChart(const pb::ClaimsReport& claims) {
               "set ylabel 'final best fitness'\nset xtics rotate by -30 left noenhanced\n"
               "set key top left noenhanced\n" +
               RotatedLabelMargins(longest) +
-              "plot $paper using 2:3:xtic(1) title 'this sweep' lc rgb '#4c72b0', "
-              "'' using 4:5 title 'the paper' lc rgb '#8c8c8c'\n"};
+              // gnuplot refuses a histogram series without a valid point: without a treatment
+              // of this sweep, the paper's alone.
+              (any_swept ? "plot $paper using 2:3:xtic(1) title 'this sweep' lc rgb '#4c72b0', "
+                           "'' using 4:5 title 'the paper' lc rgb '#8c8c8c'\n"
+                         : "plot $paper using 4:5:xtic(1) title 'the paper' lc rgb '#8c8c8c'\n")};
 }
 
 }  // namespace

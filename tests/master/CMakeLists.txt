@@ -52,9 +52,9 @@ ribo_add_test(report_test LABEL unit
     report/physics_checks_test.cc report/joined_sweeps_test.cc
   LIBS ribo_report_core)
 
-# Robot drawings rendered by gnuplot (a process, hence not a unit test).
-ribo_add_test(robot_drawing_test LABEL integration
-  SOURCES report/robot_drawing_test.cc
+# Figures rendered by gnuplot (a process, hence not a unit test).
+ribo_add_test(figure_render_test LABEL integration
+  SOURCES report/figure_render_test.cc
   LIBS ribo_report_core)
 
 # process/: real ribo-master and ribo-worker processes on loopback, driven through the

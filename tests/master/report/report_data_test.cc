@@ -294,6 +294,15 @@ TEST_F(ReportDataTest, ClaimsWithThePapersFiguresGetAChartBesideThisSweeps) {
   pb::ClaimsReport& claims = *report.mutable_claims();
   claims.add_claims()->add_treatments()->set_id("without");
   EXPECT_EQ(ChartScripts(report).size(), 5u);  // The budget chart, no paper chart.
+  // The paper's figures of a treatment this sweep lacks, alone: gnuplot would refuse a series of
+  // this sweep's without a valid point.
+  pb::ClaimTreatmentResult* alone = claims.add_paper_figures();
+  alone->set_id("300x10");
+  alone->mutable_paper()->set_mean(9.0);
+  alone->mutable_paper()->set_sd(1.0);
+  EXPECT_THAT(ChartScripts(report)[3].script,
+              HasSubstr("plot $paper using 4:5:xtic(1) title 'the paper'"));
+  claims.clear_paper_figures();
   pb::ClaimTreatmentResult* swept = claims.add_paper_figures();
   swept->set_id("150x10");
   swept->set_treatment("off");  // The sweep's treatment it matched.

@@ -1,4 +1,5 @@
-// Robot drawings rendered by gnuplot: each fits its canvas and fills it, whatever its shape.
+// Figures rendered by gnuplot: robot drawings fit their canvas and fill it, whatever the robot's
+// shape, and charts render whatever data the sweep has.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -51,6 +52,41 @@ Extent Rendered(const FigureScript& figure) {
   return e;
 }
 
+// Whether gnuplot renders `figure` without an error.
+bool Renders(const FigureScript& figure) {
+  const fs::path dir = fs::temp_directory_path() / ("ribo-chart-" + figure.name);
+  fs::create_directories(dir);
+  std::ofstream(dir / "figure.gp") << figure.script;
+  const std::string command = "cd '" + dir.string() + "' && gnuplot figure.gp 2> gnuplot.log";
+  const bool rendered =
+      std::system(command.c_str()) == 0 && fs::file_size(dir / (figure.name + ".svg")) > 0;
+  fs::remove_all(dir);
+  return rendered;
+}
+
+TEST(FigureRender, ThePaperChartRendersWithAndWithoutTreatmentsOfThisSweep) {
+  pb::Report report;
+  pb::ClaimsReport& claims = *report.mutable_claims();
+  for (const auto& [id, mean] :
+       {std::pair<const char*, double>{"150x10", 24.33}, {"150x30", 17.28}}) {
+    pb::ClaimTreatmentResult* t = claims.add_paper_figures();
+    t->set_id(id);
+    t->mutable_paper()->set_mean(mean);
+    t->mutable_paper()->set_sd(3.0);
+  }
+  const auto paper_chart = [&] {
+    for (const FigureScript& chart : ChartScripts(report)) {
+      if (chart.name == "claims-paper") return chart;
+    }
+    ADD_FAILURE() << "no claims-paper chart";
+    return FigureScript{};
+  };
+  EXPECT_TRUE(Renders(paper_chart())) << "the paper's figures alone";
+  claims.mutable_paper_figures(0)->set_treatment("150x10");
+  claims.mutable_paper_figures(0)->mutable_final_best()->set_mean(11.0);
+  EXPECT_TRUE(Renders(paper_chart())) << "beside one treatment of this sweep";
+}
+
 // A run's best robot of `segments` folded as `pattern`.
 pb::FoldedRobot Robot(const std::string& pattern) {
   const std::string sweep =
@@ -69,7 +105,7 @@ pb::FoldedRobot Robot(const std::string& pattern) {
   return report.treatments(0).runs(0).best_robot();
 }
 
-TEST(RobotDrawing, StraightCoiledAndTallRobotsFitTheirCardAndFillIt) {
+TEST(FigureRender, StraightCoiledAndTallRobotsFitTheirCardAndFillIt) {
   const std::string straight(60, '.');
   const std::string coiled = "." + std::string(29, 'U') + "." + std::string(29, 'L');
   // Up a quarter turn, then straight: a tall tower.
@@ -88,7 +124,7 @@ TEST(RobotDrawing, StraightCoiledAndTallRobotsFitTheirCardAndFillIt) {
   }
 }
 
-TEST(RobotDrawing, TheFoldingsPanelsShareOneScale) {
+TEST(FigureRender, TheFoldingsPanelsShareOneScale) {
   const FigureScript folding =
       FoldingScript(Robot("." + std::string(29, 'U') + std::string(30, '.')), "folding", 5);
   // One view for all panels, set once before the first.
