@@ -492,6 +492,13 @@ std::string ClaimFigure(const pb::Claim& claim, const Matches& matches, const pb
   }
 }
 
+// The paper's mean, sd and runs as a sample summary.
+void PaperSummary(const pb::PaperFigures& paper, pb::SampleSummary* out) {
+  out->set_mean(paper.mean());
+  if (paper.has_sd()) out->set_sd(paper.sd());
+  if (paper.has_runs()) out->set_n(paper.runs());
+}
+
 // The paper's figures of a claim treatment, from the first claim that gives its mean.
 const pb::PaperFigures* PaperFiguresOf(const pb::Claims& claims, const std::string& id) {
   for (const pb::Claim& claim : claims.claim()) {
@@ -510,9 +517,7 @@ void AddPaperFigures(const ClaimsPlan& plan, const std::map<std::string, Match>&
     if (!paper) continue;
     pb::ClaimTreatmentResult* t = out->add_paper_figures();
     t->set_id(treatment.id());
-    t->mutable_paper()->set_mean(paper->mean());
-    if (paper->has_sd()) t->mutable_paper()->set_sd(paper->sd());
-    if (paper->has_runs()) t->mutable_paper()->set_n(paper->runs());
+    PaperSummary(*paper, t->mutable_paper());
     const Match& m = matched.at(treatment.id());
     if (!m.result) continue;
     const int last = LastCommonGeneration(*m.result);
@@ -575,10 +580,7 @@ pb::ClaimsReport CheckClaims(const ClaimsPlan& plan, const SweepPlan& sweep,
       t->set_generation(static_cast<std::uint32_t>(last));
       SummaryToProto(Summarize(SampleOf(claim, *matches[id], last)), t->mutable_final_best());
       for (const pb::PaperFigures& paper : claim.paper()) {
-        if (paper.treatment() != id || !paper.has_mean()) continue;
-        t->mutable_paper()->set_mean(paper.mean());
-        if (paper.has_sd()) t->mutable_paper()->set_sd(paper.sd());
-        if (paper.has_runs()) t->mutable_paper()->set_n(paper.runs());
+        if (paper.treatment() == id && paper.has_mean()) PaperSummary(paper, t->mutable_paper());
       }
     }
     r->set_figure(ClaimFigure(claim, matches, report));
